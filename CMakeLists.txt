@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(ReachStim VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "NMES arm neuroprosthesis with a lockable passive exoskeleton")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Executables land in one folder so scripts and tests find them without searching.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# -Wno-restrict: GCC 12 false positive on std::string operator+ (GCC bug 105329).
+add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Sql SerialPort Network Test LinguistTools)
+find_package(QCustomPlotQt6 REQUIRED)
+qt_standard_project_setup()
+
+include(cmake/ReachStimTest.cmake)
+enable_testing()
+
+add_subdirectory(engine)
+add_subdirectory(devices)
+add_subdirectory(widgets)
+add_subdirectory(app)
+add_subdirectory(benchmarks)
+add_subdirectory(tests)

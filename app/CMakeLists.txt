@@ -1,0 +1,3 @@
+# The executables: the clinician's GUI (reachstim) and the headless engineer's tool (reachstim-cli).
+add_subdirectory(cli)
+add_subdirectory(gui)

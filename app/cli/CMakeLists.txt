@@ -1,0 +1,14 @@
+# reachstim-cli: the engine's computations and headless trials. Qt Core only (JSON, files); no Widgets.
+add_library(reachstim_cli_lib STATIC
+  cli_args.cpp
+  cli_output.cpp
+)
+target_include_directories(reachstim_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachstim_cli_lib PUBLIC reachstim::engine Qt6::Core)
+
+# Each command lives in its own <name>_command.cpp and registers itself in commands.cpp.
+add_executable(reachstim-cli
+  main.cpp
+  commands.cpp
+)
+target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib)

@@ -1,0 +1,3 @@
+# Benchmarks are their own executables that print measured figures. They are built with the project
+# but never registered with CTest: timing belongs here, not in unit tests. One line per benchmark:
+#   add_executable(bench_<what> bench_<what>.cpp) + target_link_libraries(...)

@@ -1,0 +1,27 @@
+#pragma once
+// The 3-DoF passive exoskeleton: joint encoders and one electromagnetic brake per joint (paper 2.2).
+
+#include "engine/common/arm.h"
+
+namespace reachstim {
+
+struct ExoskeletonReading {
+  JointArray angles{};         // rad
+  bool valid = false;          // false when the encoders could not be read
+  BrakeArray brakes_locked{};  // reported brake state
+};
+
+class Exoskeleton {
+ public:
+  virtual ~Exoskeleton() = default;
+  Exoskeleton() = default;
+  Exoskeleton(const Exoskeleton&) = delete;
+  Exoskeleton& operator=(const Exoskeleton&) = delete;
+
+  // Real-time thread only; real-time safe.
+  virtual ExoskeletonReading read() = 0;
+  // true = lock. Real-time thread only; real-time safe.
+  virtual void setBrakes(const BrakeArray& lock) = 0;
+};
+
+}  // namespace reachstim

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages ReachStim needs to build, run and test.
+# Skips apt entirely when every package is already installed.
+set -euo pipefail
+
+packages=(
+  cmake g++ ninja-build
+  qt6-base-dev qt6-serialport-dev qt6-tools-dev qt6-l10n-tools libqt6sql6-sqlite
+  libqcustomplot-dev libeigen3-dev libopencv-dev
+  libmujoco-dev libqhull-dev libgl-dev
+  xvfb xauth python3-pandas poppler-utils
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+
+echo "install-deps: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

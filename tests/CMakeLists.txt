@@ -1,0 +1,10 @@
+# Tests mirror the source tree: tests/engine/<concern>, tests/devices/<backend>, tests/app/<part>.
+foreach(area engine devices widgets app)
+  file(GLOB parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${area}
+       ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*)
+  foreach(part ${parts})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/${part}/CMakeLists.txt)
+      add_subdirectory(${area}/${part})
+    endif()
+  endforeach()
+endforeach()

@@ -1,0 +1,1 @@
+reachstim_add_test(NAME tst_cli_args SOURCES tst_cli_args.cpp LIBRARIES reachstim_cli_lib LABELS unit)

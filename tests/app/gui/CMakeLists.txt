@@ -1,0 +1,1 @@
+reachstim_add_test(NAME tst_main_window SOURCES tst_main_window.cpp LIBRARIES reachstim_gui_lib LABELS gui)
