@@ -2,6 +2,7 @@
 add_library(reachstim_cli_lib STATIC
   cli_args.cpp
   cli_output.cpp
+  csv_table.cpp
 )
 target_include_directories(reachstim_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_cli_lib PUBLIC reachstim::engine Qt6::Core)
