@@ -1,0 +1,2 @@
+reachstim_add_test(NAME tst_charge_mapping SOURCES tst_charge_mapping.cpp LIBRARIES reachstim::stimulation
+                   LABELS unit)
