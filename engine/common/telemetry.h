@@ -21,8 +21,9 @@ struct TelemetryRecord {
   BrakeArray brakes_locked{true, true, true};
   std::array<double, 3> tracker_k{};  // hand in the tracker frame, m
   bool tracker_valid = false;
-  std::int32_t movement = -1;  // index of the movement command in the task, -1 = none
-  std::int32_t phase = 0;      // MotionPhase code of the sequential mover
+  std::int32_t movement = -1;      // index of the movement command in the task, -1 = none
+  std::int32_t active_joint = -1;  // index(Joint) of the joint being controlled, -1 = none
+  std::int32_t phase = 0;          // motion::JointPhase of the active joint (0 = idle)
 };
 
 enum class EventKind : std::uint8_t {
