@@ -1,3 +1,4 @@
 # The executables: the clinician's GUI (reachstim) and the headless engineer's tool (reachstim-cli).
+add_subdirectory(reports)
 add_subdirectory(cli)
 add_subdirectory(gui)

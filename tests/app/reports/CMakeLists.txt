@@ -1,0 +1,1 @@
+reachstim_add_test(NAME tst_trial_files SOURCES tst_trial_files.cpp LIBRARIES reachstim_reports LABELS unit)
