@@ -1,0 +1,1 @@
+reachstim_engine_library(session SOURCES trial_statistics.cpp)
