@@ -1,0 +1,102 @@
+#pragma once
+// The safety supervisor: the last step of every tick before anything reaches the devices
+// (ARCHITECTURE.md "Safety is part of the tick"). It checks the proposed command and the sensor
+// frame, and on any violation returns ActuatorCommand::safe() (all charges 0, all brakes locked)
+// in that same tick, reports one Event, and stays latched in the safe state until a therapist
+// resets it explicitly.
+//
+// Checks, in this order (the first that fails names the fault):
+//  1. emergency stop raised by any EStopSource;
+//  2. loop overruns: one overrun is an Overrun event only (the stimulator keeps its last pulse for
+//     one more 40 ms period); more than max_consecutive_overruns in a row is a fault;
+//  3. sensor freshness: the frame's time must advance with valid angles at least every
+//     sensor_stale_after_s (measured on the tick clock, so the frame's own time base does not
+//     matter; a frame with angles_valid == false does not count as fresh);
+//  4. stimulator acknowledgement: more than max_missed_acks consecutive missing acks (the first
+//     tick is exempt: nothing was sent before it). RehaStim's own E-stop powers the unit off without
+//     telling the PC, so missing acks are how we notice it (SCIENCEMODE.md 3.2 and 4.1);
+//  5. joint angles finite and inside [angle_min, angle_max] (skipped while angles_valid is false);
+//  6. charge per muscle finite, >= 0, <= its calibrated maximum and <= the device limit.
+// Every comparison is written so that NaN, in the data or in the limits, counts as a violation.
+
+#include "engine/common/arm.h"
+#include "engine/common/telemetry.h"
+#include "engine/common/tick_io.h"
+#include "engine/runtime/tick_handler.h"  // TickContext only (header-only vocabulary)
+#include "engine/safety/emergency_stop.h"
+
+#include <array>
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace reachstim {
+
+// RehaStim maxima: 127 mA x 500 us = 63.5 uC per pulse phase (paper section 2.3).
+inline constexpr double kDeviceMaxChargeUC = 63.5;
+
+struct SafetyLimits {
+  MuscleArray max_charge_uC{};  // calibrated maximal tolerated charge per muscle (paper 2.3)
+  double device_max_uC = kDeviceMaxChargeUC;
+  JointArray angle_min{};  // rad; defaults (empty ranges) fail preflight and every frame
+  JointArray angle_max{};
+  double sensor_stale_after_s = 0.2;
+  int max_missed_acks = 2;           // consecutive; one more is a fault
+  int max_consecutive_overruns = 2;  // consecutive; one more is a fault
+};
+
+// True when supervise() wrote an event (every event it writes has a non-empty detail).
+inline bool hasEvent(const Event& event) {
+  return event.detail[0] != '\0';
+}
+
+class SafetySupervisor {
+ public:
+  // Any thread, before the tick starts. The EmergencyStop must outlive the supervisor.
+  SafetySupervisor(const SafetyLimits& limits, EmergencyStop& emergencyStop);
+  SafetySupervisor(const SafetySupervisor&) = delete;
+  SafetySupervisor& operator=(const SafetySupervisor&) = delete;
+
+  // Tick thread only; real-time safe. Returns the command to send: `proposed` unchanged when all
+  // checks pass, ActuatorCommand::safe() on a fault and while latched. *eventOut (if not null) is
+  // always written: an event, or an empty Event (hasEvent() == false) when nothing happened.
+  ActuatorCommand supervise(const SensorFrame& frame, const ActuatorCommand& proposed,
+                            const TickContext& context, Event* eventOut) noexcept;
+
+  // Tick thread only (the GUI sends the request through the command mailbox); real-time safe.
+  // The explicit therapist action that leaves the safe state: clears the latch and the emergency
+  // stop. If the cause persists, the next tick latches again with a new event.
+  void therapistReset() noexcept;
+
+  // Any thread; real-time safe.
+  bool latched() const noexcept { return latched_.load(std::memory_order_acquire); }
+  // Tick thread only; real-time safe. The detail of the fault that latched last ("" if none yet);
+  // other threads read it from the Event instead.
+  const char* lastFaultReason() const noexcept { return reason_.data(); }
+  // Any thread; real-time safe.
+  const SafetyLimits& limits() const noexcept { return limits_; }
+
+  // Any thread; not real-time safe. Problems with the limits, empty when they are usable
+  // (STYLE.md item 11: shown to the therapist before "Start"; no side effects).
+  static std::vector<std::string> preflight(const SafetyLimits& limits);
+  // Any thread; not real-time safe. preflight() of this supervisor's own limits.
+  std::vector<std::string> preflight() const { return preflight(limits_); }
+
+ private:
+  // Writes the first violated check into *event; false when everything is fine.
+  bool findFault(const SensorFrame& frame, const ActuatorCommand& proposed, const TickContext& context,
+                 Event* event) const noexcept;
+  void updateCounters(const SensorFrame& frame, const TickContext& context) noexcept;
+
+  const SafetyLimits limits_;
+  EmergencyStop& emergencyStop_;
+  std::atomic<bool> latched_{false};
+  std::array<char, sizeof(Event::detail)> reason_{};
+  bool started_ = false;
+  double lastFrameTime_ = 0.0;
+  double lastFreshAt_s_ = 0.0;  // tick time at which the frame last advanced
+  int missedAcks_ = 0;
+  int consecutiveOverruns_ = 0;
+};
+
+}  // namespace reachstim
