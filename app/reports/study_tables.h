@@ -1,0 +1,24 @@
+#pragma once
+// tables.md and tables.csv of `reachstim-cli study`: our per-subject figures in the layout of the
+// paper's Tables 2, 3 and 4 (Klauer et al. 2014), with the paper's values beside them. Our S1-S5 are
+// simulated subjects, not the paper's A-E; the rows stand side by side for comparison only.
+
+#include "engine/session/trial_record.h"
+
+#include <QString>
+
+#include <vector>
+
+namespace reachstim::reports {
+
+struct SubjectStudy {
+  QString subject;
+  double calibration_rms_m = 0.0;
+  std::vector<session::TrialRecord> trials;
+};
+
+// Both files into `dir`; false and *error on failure.
+bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
+                      QString* error);
+
+}  // namespace reachstim::reports
