@@ -1,3 +1,5 @@
 # Benchmarks are their own executables that print measured figures. They are built with the project
 # but never registered with CTest: timing belongs here, not in unit tests. One line per benchmark:
 #   add_executable(bench_<what> bench_<what>.cpp) + target_link_libraries(...)
+add_executable(bench_realtime_latency bench_realtime_latency.cpp)
+target_link_libraries(bench_realtime_latency PRIVATE reachstim::runtime)
