@@ -1,4 +1,5 @@
 # The executables: the clinician's GUI (reachstim) and the headless engineer's tool (reachstim-cli).
 add_subdirectory(reports)
+add_subdirectory(tasks)
 add_subdirectory(cli)
 add_subdirectory(gui)

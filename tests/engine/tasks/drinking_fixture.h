@@ -15,7 +15,7 @@ inline TaskDefinition drinkingTask() {
   const Eigen::Vector3d up10(0, 0, 0.10);
   TaskDefinition t;
   t.name = "drinking";
-  t.title = "task.drinking";
+  t.title = "Drink from a cup";
   t.steps = {
       TaskStep::move("above_object", MoveTarget::object("cup", up10)),
       TaskStep::move("object", MoveTarget::object("cup")),

@@ -127,7 +127,7 @@ class TstTaskStateMachine : public QObject {
     QCOMPARE(m.movementCount(), 8);
     QVERIFY(m.start(0.5));
     QCOMPARE(m.question(), Question::ConfirmCancel);
-    QCOMPARE(m.questionText(), std::string_view("task.drinking"));
+    QCOMPARE(m.questionText(), std::string_view("Drink from a cup"));
 
     FakeMover mover;
     const Run run = drive(m, mover);

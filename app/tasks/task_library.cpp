@@ -1,0 +1,57 @@
+#include "app/tasks/task_library.h"
+
+#include "app/tasks/task_file.h"
+#include "engine/tasks/task_validation.h"
+
+#include <QDir>
+#include <QFileInfo>
+
+namespace reachstim::tasks {
+namespace {
+
+Result<TaskDefinition> expectName(Result<TaskDefinition> task, const QString& name, const QString& path) {
+  if (task.ok() && QString::fromStdString(task->name) != name) {
+    return Error{(path + ": \"name\" is '" + QString::fromStdString(task->name) + "', expected '" + name +
+                  "' (the file's base name)")
+                     .toStdString()};
+  }
+  return task;
+}
+
+}  // namespace
+
+QStringList builtInTaskNames() {
+  QStringList names;
+  const QFileInfoList files = QDir(kBuiltInTaskDir).entryInfoList({"*.json"}, QDir::Files, QDir::Name);
+  for (const QFileInfo& f : files) {
+    names << f.completeBaseName();
+  }
+  return names;
+}
+
+Result<TaskDefinition> loadTaskResource(const QString& name) {
+  const QString path = QString(kBuiltInTaskDir) + "/" + name + ".json";
+  if (!isValidName(name.toStdString())) {
+    return Error{("'" + name + "' is not a task name (letters, digits, '_' or '-')").toStdString()};
+  }
+  if (!QFileInfo::exists(path)) {
+    return Error{
+        ("no built-in task '" + name + "' (have: " + builtInTaskNames().join(", ") + ")").toStdString()};
+  }
+  return expectName(loadTaskFile(path), name, path);
+}
+
+Result<TaskDefinition> loadTask(const QString& name, const QStringList& overrideDirs) {
+  if (!isValidName(name.toStdString())) {
+    return Error{("'" + name + "' is not a task name (letters, digits, '_' or '-')").toStdString()};
+  }
+  for (const QString& dir : overrideDirs) {
+    const QString path = QDir(dir).filePath(name + ".json");
+    if (QFileInfo::exists(path)) {
+      return expectName(loadTaskFile(path), name, path);
+    }
+  }
+  return loadTaskResource(name);
+}
+
+}  // namespace reachstim::tasks
