@@ -9,7 +9,7 @@ namespace reachstim {
 
 struct TickContext {
   std::uint64_t index = 0;   // 0, 1, 2, ... consecutive, also across skipped periods
-  double now_s = 0.0;        // when this tick actually started, seconds since the runner's start
+  double now_s = 0.0;        // when this tick actually started, s since tick 0 was due
   double scheduled_s = 0.0;  // when it was due (a whole number of periods since the start)
   bool overrun = false;      // the previous tick missed its deadline (and periods were skipped)
 };

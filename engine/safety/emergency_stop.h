@@ -44,16 +44,25 @@ class EmergencyStop {
   EmergencyStop& operator=(const EmergencyStop&) = delete;
 
   // Any thread, including signal handlers; real-time safe, lock-free.
-  void raise(EStopSource source) noexcept { sources_.fetch_or(bit(source), std::memory_order_release); }
+  void raise(EStopSource source) noexcept {
+    std::uint8_t none = kNone;
+    first_.compare_exchange_strong(none, static_cast<std::uint8_t>(source), std::memory_order_relaxed);
+    sources_.fetch_or(bit(source), std::memory_order_release);
+  }
   // Any thread; real-time safe. true while any source's request has not been cleared.
   bool raised() const noexcept { return sources_.load(std::memory_order_acquire) != 0; }
   // Any thread; real-time safe. Whether this source has raised the stop.
   bool raisedBy(EStopSource source) const noexcept {
     return (sources_.load(std::memory_order_acquire) & bit(source)) != 0;
   }
-  // Any thread; real-time safe. The lowest-numbered source that raised it (only meaningful if raised()).
+  // Any thread; real-time safe. The source that raised it first since the last clear() (only
+  // meaningful while raised(); if a raise races with clear(), the lowest-numbered raised source).
   EStopSource firstSource() const noexcept {
     const std::uint32_t bits = sources_.load(std::memory_order_acquire);
+    const std::uint8_t first = first_.load(std::memory_order_relaxed);
+    if (first != kNone && (bits & (1u << first)) != 0) {
+      return static_cast<EStopSource>(first);
+    }
     for (std::uint8_t s = 0; s < kEStopSourceCount; ++s) {
       if (bits & (1u << s)) {
         return static_cast<EStopSource>(s);
@@ -62,12 +71,18 @@ class EmergencyStop {
     return EStopSource::Software;
   }
   // Tick thread only, as part of SafetySupervisor::therapistReset(); real-time safe.
-  void clear() noexcept { sources_.store(0, std::memory_order_release); }
+  void clear() noexcept {
+    sources_.store(0, std::memory_order_release);
+    first_.store(kNone, std::memory_order_relaxed);
+  }
 
  private:
   static constexpr std::uint32_t bit(EStopSource source) { return 1u << static_cast<std::uint8_t>(source); }
+  static constexpr std::uint8_t kNone = 0xFF;
+  static_assert(std::atomic<std::uint8_t>::is_always_lock_free, "needed for async-signal safety");
 
-  std::atomic<std::uint32_t> sources_{0};
+  std::atomic<std::uint32_t> sources_{0};  // one bit per EStopSource
+  std::atomic<std::uint8_t> first_{kNone};
 };
 
 }  // namespace reachstim

@@ -272,6 +272,20 @@ class TstSupervisor : public QObject {
     QVERIFY(same(s.supervise(cleanFrame(0.12), proposed(), at(3), &e), proposed()));
   }
 
+  void emergencyStopNamesTheFirstSource() {
+    EmergencyStop estop;
+    SafetySupervisor s(testLimits(), estop);
+    estop.raise(EStopSource::Udp);
+    estop.raise(EStopSource::Button);  // lower-numbered, but second
+    Event e;
+    QVERIFY(isSafe(s.supervise(cleanFrame(0.0), proposed(), at(0), &e)));
+    QVERIFY2(QByteArray(e.detail.data()).contains("udp"), e.detail.data());
+    QVERIFY(estop.raisedBy(EStopSource::Button));
+    s.therapistReset();
+    estop.raise(EStopSource::Keyboard);
+    QCOMPARE(estop.firstSource(), EStopSource::Keyboard);  // clear() forgot the old first source
+  }
+
   void emergencyStopFromAnotherThreadAndASignalHandler() {
     EmergencyStop estop;
     SafetySupervisor s(testLimits(), estop);
