@@ -30,11 +30,13 @@ struct Command {
   std::array<double, 3> values{};                                      // e.g. a position, m
   double posted_s = 0.0;                                               // sender's time stamp, s
 
+  // Any thread; real-time safe.
   static Command of(CommandKind k) {
     Command c;
     c.kind = static_cast<std::uint16_t>(k);
     return c;
   }
+  // Any thread; real-time safe.
   bool is(CommandKind k) const { return kind == static_cast<std::uint16_t>(k); }
 };
 

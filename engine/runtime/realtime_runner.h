@@ -31,7 +31,7 @@ struct RealtimeOptions {
   double period_s = kSamplePeriod;  // 40 ms, the stimulation and control rate (paper 2.3)
   bool request_fifo = true;         // try SCHED_FIFO; false = stay SCHED_OTHER (with a warning)
   int priority = 80;                // SCHED_FIFO priority 1..99 (sched(7))
-  bool lock_memory = false;         // mlockall for the whole process (needs CAP_IPC_LOCK or memlock)
+  bool lock_memory = false;         // mlockall, process-wide and kept after stop (CAP_IPC_LOCK/memlock)
   int cpu = -1;                     // pin the thread to this CPU; -1 = let the kernel choose
 };
 

@@ -45,7 +45,7 @@ struct SafetyLimits {
   int max_consecutive_overruns = 2;  // consecutive; one more is a fault
 };
 
-// True when supervise() wrote an event (every event it writes has a non-empty detail).
+// Any thread; real-time safe. True when supervise() wrote an event (all its events have a detail).
 inline bool hasEvent(const Event& event) {
   return event.detail[0] != '\0';
 }
