@@ -6,4 +6,5 @@ reachstim_engine_library(tasks
     task_definition.cpp
     task_validation.cpp
     task_state_machine.cpp
+    task_state_names.cpp
 )

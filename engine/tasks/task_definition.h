@@ -27,6 +27,7 @@ struct MoveTarget {
   Eigen::Vector3d offset_g{0, 0, 0};  // Object, RelativeTo; m, global frame
   double delta_rad = 0.0;             // ShoulderBy, ElbowBy
 
+  // Factories for code-built tasks and the file loader. Any thread; allocate (set-up only).
   static MoveTarget object(std::string object, const Eigen::Vector3d& offset = Eigen::Vector3d::Zero());
   static MoveTarget pose(std::string pose);
   static MoveTarget relativeTo(std::string movement, const Eigen::Vector3d& offset);
@@ -59,6 +60,7 @@ struct TaskStep {
   // empty, ends the task in state Stopped with every brake holding the arm where it is.
   std::string stop_goes_to;
 
+  // Factories; handAction() fills in the default text key. Any thread; allocate (set-up only).
   static TaskStep move(std::string movement, MoveTarget target);
   static TaskStep handAction(HandAction action, std::string text_key = {});
   static TaskStep confirm(std::string text_key, std::string stop_goes_to = {});

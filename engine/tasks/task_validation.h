@@ -6,6 +6,7 @@
 #include "engine/tasks/task_context.h"
 #include "engine/tasks/task_definition.h"
 
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ namespace reachstim::tasks {
 struct Valid {};  // the value of a successful validation
 
 inline constexpr double kMaxOffsetM = 1.0;  // longer offsets than an arm's reach are typos
-inline constexpr double kMaxAngleChangeRad = 3.14159265358979323846;  // |delta| <= 180 deg
+inline constexpr double kMaxAngleChangeRad = std::numbers::pi;  // |delta| <= 180 deg
 
 // Structural problems: empty task, no movements, bad or duplicate names, a relative target referring
 // to a missing, later or own movement, a STOP jump to a missing movement or past a movement a later
