@@ -1,0 +1,37 @@
+#pragma once
+// Elbow flexion/extension (paper 2.5.5): the biceps charge is integrated with constant slope c_e toward
+// the sign of the error within [0, max tolerated] (equation 16). Before the brake is released the charge
+// ramps in 1 s to 50 % of the intensity the previous activation ended with, so the forearm does not drop.
+// Tick thread only; RT-safe.
+
+#include "engine/control/sign_integral.h"
+#include "engine/motion/joint_law.h"
+#include "engine/motion/motion_config.h"
+
+namespace reachstim::motion {
+
+class ElbowLaw final : public JointLaw {
+ public:
+  void configure(double max_uC, const MotionConfig& config);
+  void setLastIntensity(double uC) { last_ = uC; }
+  double lastIntensity() const { return last_; }
+
+  double rampTarget() const override { return rampFraction_ * last_; }
+  double rampDuration() const override { return rampTarget() > 0.0 ? rampSeconds_ : 0.0; }
+  void activate(double y0, double target) override;
+  double step(double measured) override;
+  double reference() const override { return target_; }
+  bool referenceSettled() const override { return true; }
+  bool saturated() const override { return law_.saturated(); }
+  void applyCharges(double u, MuscleArray& charges) const override;
+  void finish(double lastSignal) override { last_ = lastSignal; }
+
+ private:
+  control::SignIntegralLaw law_{0.067, 0.0, 0.0};
+  double last_ = 0.0;
+  double rampFraction_ = 0.5;
+  double rampSeconds_ = 1.0;
+  double target_ = 0.0;
+};
+
+}  // namespace reachstim::motion

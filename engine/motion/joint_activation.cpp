@@ -1,0 +1,85 @@
+#include "engine/motion/joint_activation.h"
+
+#include <cmath>
+
+namespace reachstim::motion {
+
+void JointActivation::begin(double target, double measured) {
+  target_ = target;
+  end_ = JointEnd::None;
+  activeSamples_ = 0;
+  saturatedSamples_ = 0;
+  rampIndex_ = 0;
+  rampSamples_ = static_cast<int>(std::lround(law_.rampDuration() / kSamplePeriod));
+  signal_ = 0.0;
+  if (rampSamples_ > 0) {
+    phase_ = JointPhase::RampUp;
+  } else {
+    phase_ = JointPhase::Active;
+    law_.activate(measured, target_);
+  }
+}
+
+void JointActivation::abort() {
+  if (busy()) {
+    end_ = JointEnd::Aborted;
+    law_.finish(signal_);
+  }
+  phase_ = JointPhase::Done;
+  signal_ = 0.0;
+}
+
+JointTick JointActivation::step(double measured) {
+  JointTick tick;
+  tick.reference = std::nan("");
+  switch (phase_) {
+    case JointPhase::Idle:
+    case JointPhase::Done:
+      tick.phase = phase_;
+      return tick;
+    case JointPhase::RampUp: {
+      ++rampIndex_;
+      signal_ = law_.rampTarget() * static_cast<double>(rampIndex_) / rampSamples_;
+      tick.phase = JointPhase::RampUp;
+      tick.signal = signal_;
+      if (rampIndex_ >= rampSamples_) {
+        // The ramp has reached the stored intensity: release the brake from the next tick on.
+        phase_ = JointPhase::Active;
+        law_.activate(measured, target_);
+      }
+      return tick;
+    }
+    case JointPhase::Active: {
+      signal_ = law_.step(measured);
+      ++activeSamples_;
+      saturatedSamples_ = law_.saturated() ? saturatedSamples_ + 1 : 0;
+      tick.phase = JointPhase::Active;
+      tick.signal = signal_;
+      tick.reference = law_.reference();
+      const bool reached = law_.referenceSettled() && std::abs(target_ - measured) < config_.tolerance_rad;
+      if (reached) {
+        end_ = JointEnd::Reached;
+      } else if (saturatedSamples_ * kSamplePeriod > config_.saturation_limit_s) {
+        end_ = JointEnd::Saturated;
+      } else if (activeSamples_ * kSamplePeriod > config_.activation_timeout_s) {
+        end_ = JointEnd::TimedOut;
+      }
+      tick.brake_locked = end_ != JointEnd::None;
+      if (end_ != JointEnd::None) {
+        // Lock now; the last charge keeps holding the arm while the brake engages.
+        phase_ = JointPhase::Locking;
+        law_.finish(signal_);
+      }
+      return tick;
+    }
+    case JointPhase::Locking:
+      tick.phase = JointPhase::Locking;
+      tick.signal = signal_;
+      phase_ = JointPhase::Done;
+      signal_ = 0.0;
+      return tick;
+  }
+  return tick;
+}
+
+}  // namespace reachstim::motion

@@ -1,0 +1,55 @@
+#pragma once
+// One activation of one joint controller (paper Figure 6): ramp-up with the brake locked, brake release
+// and closed-loop control, deactivation by the first of three rules (|error| < 1 deg, control signal
+// saturated for > 2 s, active for > 15 s), then the brake locks while the last charge still holds the arm
+// for one tick. Tick thread only; real-time safe.
+
+#include "engine/motion/joint_law.h"
+#include "engine/motion/motion_config.h"
+
+namespace reachstim::motion {
+
+enum class JointPhase { Idle, RampUp, Active, Locking, Done };
+enum class JointEnd { None, Reached, Saturated, TimedOut, Aborted };
+
+struct JointTick {
+  JointPhase phase = JointPhase::Idle;
+  bool brake_locked = true;
+  double signal = 0.0;     // control signal of this tick (charge or virtual actuation, uC)
+  double reference = 0.0;  // NaN unless Active
+};
+
+class JointActivation {
+ public:
+  JointActivation(JointLaw& law, const MotionConfig& config) : law_(law), config_(config) {}
+
+  // Starts a new activation toward `target` from the measured angle.
+  void begin(double target, double measured);
+  // Advances one 40 ms sample with the measured angle.
+  JointTick step(double measured);
+  // Stops at once: brake locked, zero signal from the next tick on.
+  void abort();
+
+  JointPhase phase() const { return phase_; }
+  JointEnd end() const { return end_; }
+  bool busy() const {
+    return phase_ == JointPhase::RampUp || phase_ == JointPhase::Active || phase_ == JointPhase::Locking;
+  }
+  double target() const { return target_; }
+  double activeSeconds() const { return activeSamples_ * kSamplePeriod; }
+  const JointLaw& law() const { return law_; }
+
+ private:
+  JointLaw& law_;
+  const MotionConfig& config_;
+  JointPhase phase_ = JointPhase::Idle;
+  JointEnd end_ = JointEnd::None;
+  double target_ = 0.0;
+  double signal_ = 0.0;
+  int rampSamples_ = 0;
+  int rampIndex_ = 0;
+  int activeSamples_ = 0;
+  int saturatedSamples_ = 0;
+};
+
+}  // namespace reachstim::motion

@@ -1,0 +1,192 @@
+#include "engine/motion/sequential_mover.h"
+
+#include "engine/kinematics/inverse_kinematics.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace reachstim::motion {
+
+namespace {
+constexpr int kShoulder = static_cast<int>(index(Joint::ShoulderElevation));
+constexpr int kRotation = static_cast<int>(index(Joint::ShoulderRotation));
+constexpr int kElbow = static_cast<int>(index(Joint::Elbow));
+}  // namespace
+
+SequentialMover::SequentialMover()
+    : activations_{JointActivation(shoulderLaw_, setup_.config), JointActivation(rotationLaw_, setup_.config),
+                   JointActivation(elbowLaw_, setup_.config)} {}
+
+void SequentialMover::configure(const MoverSetup& setup) {
+  setup_ = setup;
+  const auto& stim = setup_.stimulation;
+  shoulderLaw_.configure(setup_.shoulder, muscle(stim, Muscle::DeltoidMedial).threshold_uC,
+                         muscle(stim, Muscle::DeltoidMedial).max_uC, setup_.config);
+  rotationLaw_.configure(setup_.config.rotation_slope_uC, muscle(stim, Muscle::DeltoidAnterior).max_uC,
+                         muscle(stim, Muscle::DeltoidPosterior).max_uC);
+  elbowLaw_.configure(muscle(stim, Muscle::Biceps).max_uC, setup_.config);
+}
+
+void SequentialMover::setStoredIntensities(double shoulder_uC, double elbow_uC) {
+  shoulderLaw_.setStoredIntensity(shoulder_uC);
+  elbowLaw_.setLastIntensity(elbow_uC);
+}
+
+void SequentialMover::setFailure(const char* text) {
+  std::snprintf(failure_, sizeof failure_, "%s", text);
+}
+
+bool SequentialMover::resolveTargets(const MovementCommand& command, const JointArray& measured) {
+  targets_ = storedReferences_;
+  switch (command.kind) {
+    case MovementKind::HandToPosition: {
+      const auto angles = inverseKinematics(setup_.arm, command.target_g, setup_.limits);
+      if (!angles) {
+        setFailure(angles.error().c_str());
+        return false;
+      }
+      targets_ = {(*angles)[0], (*angles)[1], (*angles)[2]};
+      break;
+    }
+    case MovementKind::ShoulderBy:
+      targets_[kShoulder] += command.delta_rad;
+      break;
+    case MovementKind::ElbowBy:
+      targets_[kElbow] += command.delta_rad;
+      break;
+    case MovementKind::ToJointAngles:
+      targets_ = command.angles;
+      break;
+  }
+  const Eigen::Vector3d t(targets_[0], targets_[1], targets_[2]);
+  if (!t.allFinite() || !setup_.limits.contains(t, 1e-6)) {
+    setFailure("target angles outside the exoskeleton's joint range");
+    return false;
+  }
+  (void)measured;
+  return true;
+}
+
+bool SequentialMover::start(const MovementCommand& command, const JointArray& measured) {
+  failure_[0] = '\0';
+  slips_ = 0;
+  corrections_ = 0;
+  activeSeconds_ = 0.0;
+  outcome_ = MovementOutcome::Reached;
+  handled_ = {};
+  slipped_ = {};
+  correctionCount_ = {};
+  if (!resolveTargets(command, measured)) {
+    outcome_ = MovementOutcome::Unreachable;
+    busy_ = false;
+    return false;
+  }
+  if (!lockAnglesKnown_) {
+    lockAngles_ = measured;
+    lockAnglesKnown_ = true;
+  }
+  storedReferences_ = targets_;
+  busy_ = true;
+  nextInSequence_ = 0;
+  activeJoint_ = -1;
+  beginNextJoint(measured);
+  return true;
+}
+
+int SequentialMover::nextCorrection(const JointArray& measured) const {
+  if (!setup_.config.slip_correction) {
+    return -1;
+  }
+  for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
+    const bool off = std::abs(measured[j] - targets_[j]) > setup_.config.slip_threshold_rad;
+    if (handled_[j] && slipped_[j] && off && correctionCount_[j] < setup_.config.max_corrections_per_joint) {
+      return j;
+    }
+  }
+  return -1;
+}
+
+void SequentialMover::beginNextJoint(const JointArray& measured) {
+  activeJoint_ = -1;
+  // A joint that slipped after it was placed goes first, so it is right before the next joint moves.
+  if (const int j = nextCorrection(measured); j >= 0) {
+    ++correctionCount_[j];
+    ++corrections_;
+    slipped_[j] = false;
+    activeJoint_ = j;
+    activations_[j].begin(targets_[j], measured[j]);
+    return;
+  }
+  while (nextInSequence_ < static_cast<int>(kJointCount)) {
+    const int j = nextInSequence_++;
+    handled_[j] = true;
+    slipped_[j] = false;
+    if (std::abs(targets_[j] - measured[j]) < setup_.config.tolerance_rad) {
+      continue;  // already there: the brake stays locked
+    }
+    activeJoint_ = j;
+    activations_[j].begin(targets_[j], measured[j]);
+    return;
+  }
+  busy_ = false;  // every joint is placed
+}
+
+void SequentialMover::finishJoint(int joint, const JointArray& measured) {
+  const auto& activation = activations_[joint];
+  activeSeconds_ += activation.activeSeconds();
+  lockAngles_[joint] = measured[joint];
+  const JointEnd end = activation.end();
+  // Report the worst way any joint ended.
+  if (end == JointEnd::TimedOut) {
+    outcome_ = MovementOutcome::TimedOut;
+  } else if (end == JointEnd::Saturated && outcome_ != MovementOutcome::TimedOut) {
+    outcome_ = MovementOutcome::Saturated;
+  }
+}
+
+void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& tick) {
+  for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
+    if (j == activeJoint_ && activations_[j].busy()) {
+      continue;
+    }
+    if (std::abs(measured[j] - lockAngles_[j]) > setup_.config.slip_threshold_rad) {
+      ++slips_;
+      slipped_[j] = true;
+      tick.slipped_joint = j;
+      lockAngles_[j] = measured[j];  // a further drift from here is a new slip episode
+    }
+  }
+}
+
+MoverTick SequentialMover::step(const JointArray& measured) {
+  MoverTick tick;
+  watchLockedJoints(measured, tick);
+  if (!busy_ || activeJoint_ < 0) {
+    return tick;
+  }
+  auto& activation = activations_[activeJoint_];
+  const JointTick jt = activation.step(measured[activeJoint_]);
+  tick.active_joint = activeJoint_;
+  tick.phase = jt.phase;
+  activation.law().applyCharges(jt.signal, tick.command.charge_uC);
+  tick.command.brakes_lock[activeJoint_] = jt.brake_locked;
+  tick.reference[activeJoint_] = jt.reference;
+  if (activation.phase() == JointPhase::Done) {
+    finishJoint(activeJoint_, measured);
+    beginNextJoint(measured);
+  }
+  return tick;
+}
+
+void SequentialMover::abort() {
+  for (auto& activation : activations_) {
+    activation.abort();
+  }
+  if (busy_) {
+    outcome_ = MovementOutcome::Aborted;
+  }
+  busy_ = false;
+  activeJoint_ = -1;
+}
+
+}  // namespace reachstim::motion

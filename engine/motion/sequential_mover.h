@@ -1,0 +1,105 @@
+#pragma once
+// The sequential mover (paper 2.5.1, Figure 6): turns one movement command into joint targets and moves
+// one joint at a time -- shoulder flexion/extension, then horizontal rotation, then elbow -- while the
+// brakes hold the other two. A joint already within tolerance is not activated.
+//
+// Beyond the paper: every locked joint is watched; one that drifts more than the slip threshold from
+// where it was locked is counted as a brake slip, and with slip correction it is driven back to its target
+// before the next joint moves (the paper names brake slip its largest error source, section 4).
+//
+// configure() allocates (call it outside the tick); start(), step() and abort() run in the tick thread
+// and are real-time safe.
+
+#include "engine/common/stimulation_calibration.h"
+#include "engine/common/telemetry.h"
+#include "engine/common/tick_io.h"
+#include "engine/control/pole_placement.h"
+#include "engine/kinematics/arm_geometry.h"
+#include "engine/kinematics/joint_limits.h"
+#include "engine/motion/elbow_law.h"
+#include "engine/motion/joint_activation.h"
+#include "engine/motion/movement_command.h"
+#include "engine/motion/rotation_law.h"
+#include "engine/motion/shoulder_law.h"
+
+#include <array>
+
+namespace reachstim::motion {
+
+struct MoverSetup {
+  ArmGeometry arm;
+  JointLimits limits;
+  StimulationCalibration stimulation;
+  control::RstDesign shoulder;
+  MotionConfig config;
+};
+
+struct MoverTick {
+  ActuatorCommand command;                                         // charges and brakes for this tick
+  JointArray reference{kNoReference, kNoReference, kNoReference};  // NaN for joints not controlled
+  int active_joint = -1;
+  JointPhase phase = JointPhase::Idle;
+  int slipped_joint = -1;  // a slip was detected on this joint in this tick
+};
+
+class SequentialMover {
+ public:
+  SequentialMover();
+
+  // Allocates; call outside the tick.
+  void configure(const MoverSetup& setup);
+  const MoverSetup& setup() const { return setup_; }
+
+  // The angles the next relative command (ShoulderBy, ElbowBy) starts from; the mover keeps them updated.
+  void setStoredReferences(const JointArray& references) { storedReferences_ = references; }
+  const JointArray& storedReferences() const { return storedReferences_; }
+  // The intensities the controllers start from (carried from one activation to the next).
+  void setStoredIntensities(double shoulder_uC, double elbow_uC);
+
+  // Begins a movement; false (and failureReason()) when the target cannot be reached.
+  bool start(const MovementCommand& command, const JointArray& measured);
+  MoverTick step(const JointArray& measured);
+  void abort();
+
+  bool busy() const { return busy_; }
+  MovementOutcome outcome() const { return outcome_; }
+  const JointArray& targets() const { return targets_; }
+  int slips() const { return slips_; }
+  int corrections() const { return corrections_; }
+  double activeSeconds() const { return activeSeconds_; }
+  const char* failureReason() const { return failure_; }
+  double storedShoulderIntensity() const { return shoulderLaw_.storedIntensity(); }
+  double storedElbowIntensity() const { return elbowLaw_.lastIntensity(); }
+
+ private:
+  bool resolveTargets(const MovementCommand& command, const JointArray& measured);
+  void beginNextJoint(const JointArray& measured);
+  int nextCorrection(const JointArray& measured) const;
+  void finishJoint(int joint, const JointArray& measured);
+  void watchLockedJoints(const JointArray& measured, MoverTick& tick);
+  void setFailure(const char* text);
+
+  MoverSetup setup_;
+  ShoulderLaw shoulderLaw_;
+  RotationLaw rotationLaw_;
+  ElbowLaw elbowLaw_;
+  std::array<JointActivation, kJointCount> activations_;
+
+  JointArray targets_{};
+  JointArray storedReferences_{};
+  JointArray lockAngles_{};
+  bool lockAnglesKnown_ = false;
+  std::array<bool, kJointCount> handled_{};
+  std::array<bool, kJointCount> slipped_{};
+  std::array<int, kJointCount> correctionCount_{};
+  int nextInSequence_ = 0;
+  int activeJoint_ = -1;
+  bool busy_ = false;
+  MovementOutcome outcome_ = MovementOutcome::Reached;
+  int slips_ = 0;
+  int corrections_ = 0;
+  double activeSeconds_ = 0.0;
+  char failure_[160] = {};
+};
+
+}  // namespace reachstim::motion

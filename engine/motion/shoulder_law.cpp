@@ -1,0 +1,37 @@
+#include "engine/motion/shoulder_law.h"
+
+#include <algorithm>
+
+namespace reachstim::motion {
+
+void ShoulderLaw::configure(const control::RstDesign& design, double min_uC, double max_uC,
+                            const MotionConfig& config) {
+  min_ = min_uC;
+  max_ = max_uC;
+  stored_ = std::clamp(stored_, min_, max_);
+  rampSeconds_ = config.shoulder_ramp_s;
+  trajectory_ = control::CosineReference(config.reference_hold_samples, config.reference_transition_samples);
+  settledSample_ = config.reference_hold_samples + config.reference_transition_samples;
+  controller_.configure(design, min_, max_);
+}
+
+void ShoulderLaw::activate(double y0, double target) {
+  y0_ = y0;
+  target_ = target;
+  sample_ = 0;
+  reference_ = y0;
+  // Angles relative to the activation angle avoid the transient an absolute offset would cause (2.5.2).
+  controller_.reset(std::clamp(stored_, min_, max_), 0.0, 0.0);
+}
+
+double ShoulderLaw::step(double measured) {
+  reference_ = trajectory_.at(sample_, y0_, target_);
+  ++sample_;
+  return controller_.step(reference_ - y0_, measured - y0_);
+}
+
+void ShoulderLaw::applyCharges(double u, MuscleArray& charges) const {
+  charges[index(Muscle::DeltoidMedial)] = u;
+}
+
+}  // namespace reachstim::motion
