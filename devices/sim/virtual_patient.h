@@ -1,0 +1,114 @@
+#pragma once
+// The virtual patient: a simulated user in the 3-DoF exoskeleton behind the same device interfaces
+// as the hardware (stimulator, exoskeleton encoders + brakes, hand tracker), advanced under a virtual
+// clock. Physics: MuJoCo rigid bodies (arm_dynamics.h), NMES muscles (muscle_channel.h), spring and
+// elastic-band weight support, passive tissue, Karnopp brakes (brake.h), sensors with noise and latency,
+// a tracker that sees the exoskeleton's non-rigid deflection (hand_kinematics.h).
+//
+// Threads: ONE thread drives a VirtualPatient (the tick thread, or a test's main thread). Every method,
+// including the device interfaces and the truth accessors, must be called from that thread. Nothing
+// allocates after create(): advance() and all interface methods are real-time safe.
+//
+// Typical tick: read() / latest() -> controller -> send() / setBrakes() -> advance(kSamplePeriod).
+
+#include "devices/interfaces/exoskeleton.h"
+#include "devices/interfaces/hand_tracker.h"
+#include "devices/interfaces/stimulator.h"
+#include "devices/sim/arm_dynamics.h"
+#include "devices/sim/brake.h"
+#include "devices/sim/encoder_model.h"
+#include "devices/sim/fault_injection.h"
+#include "devices/sim/muscle_channel.h"
+#include "devices/sim/subject.h"
+#include "devices/sim/therapist_guide.h"
+#include "devices/sim/tracker_model.h"
+#include "engine/common/result.h"
+
+#include <array>
+#include <memory>
+#include <string>
+
+namespace reachstim::sim {
+
+inline constexpr double kMaxDeviceCharge_uC = 127.0 * 500.0 / 1000.0;  // I_max pw_max = 63.5 uC (paper 2.3)
+
+struct VirtualPatientOptions {
+  double step_s = 0.004;                        // physics step; 10 per 40 ms tick
+  JointArray initial_angles{0.35, 0.10, 0.70};  // rad, per Joint; a relaxed rest pose
+  BrakeArray initial_brakes{true, true, true};  // locked, as after power-up
+  std::string mjcf_path;                        // empty = the MJCF compiled into the library
+};
+
+class VirtualPatient final : public Stimulator, public Exoskeleton, public HandTracker {
+ public:
+  // Builds the patient. Any thread; not real-time safe.
+  static Result<std::unique_ptr<VirtualPatient>> create(const SubjectParams& subject,
+                                                        const VirtualPatientOptions& options = {});
+
+  // --- Stimulator (tick thread; real-time safe) ---
+  // Charges (uC) are clamped to [0, 63.5]; NaN counts as 0. Takes effect after the stimulator latency.
+  bool send(const MuscleArray& charge_uC) override;
+  void stopAll() override;                   // always works, even while not acknowledging
+  std::string description() const override;  // not real-time safe (builds a string)
+
+  // --- Exoskeleton (tick thread; real-time safe) ---
+  ExoskeletonReading read() override;
+  void setBrakes(const BrakeArray& lock) override;
+
+  // --- HandTracker (tick thread; real-time safe) ---
+  TrackerSample latest() override;
+
+  // --- Virtual clock (tick thread; real-time safe) ---
+  void advance(double dt_s);  // integrates whole physics steps up to time() + dt_s
+  double time() const { return static_cast<double>(steps_) * options_.step_s; }
+
+  // --- The therapist's hands (tick thread; real-time safe) ---
+  void guideTo(const JointArray& target, double speed_rad_s);
+  void releaseGuide();
+  bool guideSettled() const;
+
+  // --- Truth for tests and benchmarks (tick thread; real-time safe) ---
+  JointArray trueAngles() const { return arm_->angles(); }
+  JointArray trueVelocities() const { return arm_->velocities(); }
+  Eigen::Vector3d trueHandGlobal() const;   // where the marker is, deflection included
+  Eigen::Vector3d rigidHandGlobal() const;  // equation (1) on the true angles and lengths
+  const SubjectParams& subject() const { return subject_; }
+  double muscleTorque(Muscle m) const { return muscles_[index(m)].torque(); }
+  double fitness(Muscle m) const { return muscles_[index(m)].fitness(); }
+  double activation(Muscle m) const { return muscles_[index(m)].activation(); }
+  MuscleArray appliedCharge() const { return output_uC_; }
+  double brakeTorque(Joint j) const { return friction_torque_[index(j)]; }  // friction of the last step
+  bool jointStuck(Joint j) const { return friction_.stuck(j); }
+  double brakeHoldingFraction(Joint j) const;  // 0 released .. 1 engaged (0 when failing open)
+  // Teleports the arm to q at rest (test set-up). Tick thread; real-time safe.
+  void setPose(const JointArray& q);
+  ArmDynamics& dynamics() { return *arm_; }
+
+  // --- Fault injection (tick thread; real-time safe) ---
+  void setFaults(const FaultInjection& faults) { faults_ = faults; }
+  const FaultInjection& faults() const { return faults_; }
+
+ private:
+  VirtualPatient(const SubjectParams& subject, const VirtualPatientOptions& options,
+                 std::unique_ptr<ArmDynamics> arm);
+  void physicsStep();
+  JointArray supportTorque(const JointArray& q, const JointArray& gravity) const;
+
+  SubjectParams subject_;
+  VirtualPatientOptions options_;
+  std::unique_ptr<ArmDynamics> arm_;
+  std::array<MuscleChannel, kMuscleCount> muscles_{};
+  std::array<BrakeCoil, kJointCount> coils_{};
+  StickSlip friction_;
+  TherapistGuide guide_;
+  EncoderModel encoder_;
+  TrackerModel tracker_;
+  FaultInjection faults_{};
+  long long steps_ = 0;
+  double target_time_s_ = 0.0;
+  MuscleArray output_uC_{};
+  JointArray friction_torque_{};
+  ExoskeletonReading last_reading_{};
+};
+
+}  // namespace reachstim::sim
