@@ -3,6 +3,7 @@ add_library(reachstim_cli_lib STATIC
   cli_args.cpp
   cli_output.cpp
   csv_table.cpp
+  kinematics_json.cpp
 )
 target_include_directories(reachstim_cli_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_cli_lib PUBLIC reachstim::engine Qt6::Core)
@@ -11,5 +12,8 @@ target_link_libraries(reachstim_cli_lib PUBLIC reachstim::engine Qt6::Core)
 add_executable(reachstim-cli
   main.cpp
   commands.cpp
+  fk_command.cpp
+  ik_command.cpp
+  calibrate_command.cpp
 )
 target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib)
