@@ -1,0 +1,4 @@
+# Virtual patient tests (label sim): physics, muscles, sensors and faults under the virtual clock,
+# and the engine's identification and kinematic calibration run on the simulated cohort.
+reachstim_add_test(NAME tst_sim_geometry SOURCES tst_sim_geometry.cpp
+                   LIBRARIES reachstim::sim reachstim::kinematics LABELS sim)
