@@ -2,3 +2,4 @@
 # and the engine's identification and kinematic calibration run on the simulated cohort.
 reachstim_add_test(NAME tst_sim_geometry SOURCES tst_sim_geometry.cpp
                    LIBRARIES reachstim::sim reachstim::kinematics LABELS sim)
+reachstim_add_test(NAME tst_sim_brakes SOURCES tst_sim_brakes.cpp LIBRARIES reachstim::sim LABELS sim)
