@@ -17,9 +17,9 @@
 // Rise time -> poles: A_cl1 and A_cl2 are the pole pairs of continuous second-order systems
 // s^2 + 2 D w0 s + w0^2 mapped by z = exp(s h). The paper does not say which rise-time definition it
 // uses; here t_r is the 10 % -> 90 % rise time of that system's unit step response, computed exactly
-// (no rule-of-thumb formula), so w0 = normalisedRiseTime(D) / t_r (about 3.36 / t_r for D = 0.999).
-// Astrom & Wittenmark's alternative, 1 / (maximum slope), would give w0 = e / t_r at D = 1, i.e. 19 %
-// slower poles for the same number.
+// (no rule-of-thumb formula), so w0 = normalisedRiseTime(D) / t_r (about 3.353 / t_r for D = 0.999).
+// Astrom & Wittenmark's alternative, 1 / (maximum slope), would give w0 = e / t_r at D = 1, i.e. a 19 %
+// lower w0 (slower poles) for the same number.
 
 #include "engine/common/arm.h"
 #include "engine/common/result.h"
@@ -52,8 +52,8 @@ struct RstDesign {
   Eigen::VectorXd A_cl1, A_cl2;  // the two monic second-order factors (reference / disturbance poles)
 };
 
-// w0 * t_r for the 10-90 % rise time t_r of s^2 + 2 D w0 s + w0^2; D > 0 (about 3.36 at D = 1,
-// 1.80 at D = 0.5). Any thread; real-time safe but not cheap (a few thousand evaluations).
+// w0 * t_r for the 10-90 % rise time t_r of s^2 + 2 D w0 s + w0^2; D > 0 (3.358 at D = 1,
+// 1.638 at D = 0.5). Any thread; real-time safe but not cheap (a few thousand evaluations).
 double normalisedRiseTime(double damping);
 
 // The discrete pole pair z = exp(s h) of that continuous system with rise time t_r. Any thread;

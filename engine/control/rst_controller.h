@@ -1,7 +1,7 @@
 #pragma once
 // The polynomial controller of eq. (8), R u = T r - S y with R = (1 - q) R_bar, run sample by sample
-// with the standard anti-windup scheme of Astrom & Wittenmark (1996, Computer-Controlled Systems,
-// section 9.4) named in Klauer et al. 2014, section 2.5.2:
+// with the standard anti-windup scheme for polynomial controllers of Astrom & Wittenmark (1996,
+// Computer-Controlled Systems, 3rd ed., on integrator windup) named in Klauer et al. 2014, section 2.5.2:
 //   A_aw v = T r - S y + (A_aw - R) u,   u = sat(v) in [u_min, u_max],
 // which is the unconstrained law whenever u = v and keeps the controller state consistent with the
 // applied (saturated) u otherwise. In backward form (all polynomials of degree n, divided by q^n):
@@ -23,7 +23,8 @@ class RstController {
   enum class AntiWindup { Observer, None };
 
   // Takes the design's R, S, T, A_aw (deg S, deg T <= deg R = deg A_aw) and the charge limits.
-  // Refuses inconsistent polynomials and u_min >= u_max. Until configured, step() returns 0.
+  // Refuses inconsistent polynomials and u_min >= u_max (keeping any previous configuration). Until
+  // configured, step() returns 0.
   // Control or set-up thread, before the loop uses it; allocates.
   Result<bool> configure(const RstDesign& design, double u_min, double u_max,
                          AntiWindup mode = AntiWindup::Observer);

@@ -8,8 +8,8 @@
 // The constant is not part of the model the controller uses: the controller works on deviations from
 // the angle at activation (paper 2.5.2), so only b0, a1, a2 and d matter there.
 //
-// Method (Ljung 1999, System Identification, 2nd ed., sections 7.6 and 15.3; Young 2011, Recursive
-// Estimation and Time-Series Analysis, ch. 7):
+// Method (Ljung 1999, System Identification, 2nd ed., section 7.6, instrumental-variable methods;
+// Young 2011, Recursive Estimation and Time-Series Analysis, 2nd ed., refined IV):
 //  1. least squares (LS); biased when the equation error is coloured, which it is whenever the noise is
 //     not exactly the q^2/A(q) e of eq. (7), e.g. encoder noise or slow drift on the output;
 //  2. instrumental variables with instruments [-x(k-1), -x(k-2), u(k-d), 1], x the noise-free simulated
