@@ -3,3 +3,4 @@
 reachstim_add_test(NAME tst_sim_geometry SOURCES tst_sim_geometry.cpp
                    LIBRARIES reachstim::sim reachstim::kinematics LABELS sim)
 reachstim_add_test(NAME tst_sim_brakes SOURCES tst_sim_brakes.cpp LIBRARIES reachstim::sim LABELS sim)
+reachstim_add_test(NAME tst_sim_muscles SOURCES tst_sim_muscles.cpp LIBRARIES reachstim::sim LABELS sim)
