@@ -4,3 +4,5 @@ reachstim_add_test(NAME tst_sim_geometry SOURCES tst_sim_geometry.cpp
                    LIBRARIES reachstim::sim reachstim::kinematics LABELS sim)
 reachstim_add_test(NAME tst_sim_brakes SOURCES tst_sim_brakes.cpp LIBRARIES reachstim::sim LABELS sim)
 reachstim_add_test(NAME tst_sim_muscles SOURCES tst_sim_muscles.cpp LIBRARIES reachstim::sim LABELS sim)
+reachstim_add_test(NAME tst_sim_step_identification SOURCES tst_sim_step_identification.cpp
+                   LIBRARIES reachstim::sim reachstim::identification LABELS sim)
