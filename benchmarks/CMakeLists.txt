@@ -3,3 +3,5 @@
 #   add_executable(bench_<what> bench_<what>.cpp) + target_link_libraries(...)
 add_executable(bench_realtime_latency bench_realtime_latency.cpp)
 target_link_libraries(bench_realtime_latency PRIVATE reachstim::runtime)
+add_executable(bench_virtual_patient bench_virtual_patient.cpp)
+target_link_libraries(bench_virtual_patient PRIVATE reachstim::sim)
