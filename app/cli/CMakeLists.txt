@@ -12,6 +12,8 @@ target_link_libraries(reachstim_cli_lib PUBLIC reachstim::engine Qt6::Core)
 add_executable(reachstim-cli
   main.cpp
   commands.cpp
+  identify_command.cpp
+  design_command.cpp
   fk_command.cpp
   ik_command.cpp
   calibrate_command.cpp

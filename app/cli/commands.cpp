@@ -3,6 +3,8 @@
 namespace reachstim::cli {
 
 // Declarations of the command entry points (one file each).
+int runIdentifyCommand(const QStringList& args);
+int runDesignCommand(const QStringList& args);
 int runFkCommand(const QStringList& args);
 int runIkCommand(const QStringList& args);
 int runCalibrateCommand(const QStringList& args);
@@ -11,6 +13,10 @@ namespace {
 // Register new commands here, in the order "help" lists them.
 constexpr Command kCommands[] = {
     {"help", "help                      list the commands", nullptr},
+    {"identify", "identify --step STEP.csv [--delay 6]   ARX model (eq. 7) by instrumental variables",
+     runIdentifyCommand},
+    {"design", "design --b0 B --a1 A1 --a2 A2 [--tr1 --d1 --tr2 --d2]  pole-placement RST design",
+     runDesignCommand},
     {"fk", "fk --params P.json --angles TU,PU,TF   hand position (m) for angles (rad)", runFkCommand},
     {"ik", "ik --params P.json --target X,Y,Z      angles (rad) for a hand position (m)", runIkCommand},
     {"calibrate", "calibrate --poses POSES.csv            9-parameter kinematic calibration",
