@@ -1,5 +1,7 @@
 # The executables: the clinician's GUI (reachstim) and the headless engineer's tool (reachstim-cli).
-add_subdirectory(reports)
 add_subdirectory(tasks)
+add_subdirectory(session)
+add_subdirectory(reports)
+add_subdirectory(storage)
 add_subdirectory(cli)
 add_subdirectory(gui)

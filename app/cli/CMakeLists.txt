@@ -17,5 +17,15 @@ add_executable(reachstim-cli
   fk_command.cpp
   ik_command.cpp
   calibrate_command.cpp
+  trial_command.cpp
+  study_command.cpp
 )
-target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib)
+target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_lib)
+
+# The headless trial on the virtual patient, shared by the trial and study commands (and their tests).
+add_library(reachstim_trial_lib STATIC
+  trial_runner.cpp
+  calibration_json.cpp
+)
+target_link_libraries(reachstim_trial_lib PUBLIC reachstim_cli_lib reachstim_app_session reachstim_reports
+                      reachstim::tasks_io)

@@ -8,6 +8,8 @@ int runDesignCommand(const QStringList& args);
 int runFkCommand(const QStringList& args);
 int runIkCommand(const QStringList& args);
 int runCalibrateCommand(const QStringList& args);
+int runTrialCommand(const QStringList& args);
+int runStudyCommand(const QStringList& args);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -21,6 +23,10 @@ constexpr Command kCommands[] = {
     {"ik", "ik --params P.json --target X,Y,Z      angles (rad) for a hand position (m)", runIkCommand},
     {"calibrate", "calibrate --poses POSES.csv            9-parameter kinematic calibration",
      runCalibrateCommand},
+    {"trial", "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] --out DIR",
+     runTrialCommand},
+    {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR   S1-S5 x 5 trials, Tables 2-4",
+     runStudyCommand},
 };
 }  // namespace
 

@@ -40,7 +40,10 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
   targets_ = storedReferences_;
   switch (command.kind) {
     case MovementKind::HandToPosition: {
-      const auto angles = inverseKinematics(setup_.arm, command.target_g, setup_.limits);
+      // Of two admissible solutions take the one nearer the current pose, so the arm does not swing over.
+      const auto angles = inverseKinematicsNearest(setup_.arm, command.target_g,
+                                                   Eigen::Vector3d(measured[0], measured[1], measured[2]),
+                                                   setup_.limits);
       if (!angles) {
         setFailure(angles.error().c_str());
         return false;
@@ -63,7 +66,6 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
     setFailure("target angles outside the exoskeleton's joint range");
     return false;
   }
-  (void)measured;
   return true;
 }
 

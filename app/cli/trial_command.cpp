@@ -1,0 +1,62 @@
+// reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] --out DIR
+// The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
+// answered automatically; the report files go into DIR and the summary to stdout.
+#include "app/cli/cli_args.h"
+#include "app/cli/cli_output.h"
+#include "app/cli/trial_runner.h"
+#include "app/tasks/task_library.h"
+#include "devices/sim/subject.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace reachstim::cli {
+
+int runTrialCommand(const QStringList& arguments) {
+  const QString command = "trial";
+  auto args = CliArgs::parse(arguments, {"no-slip-correction"});
+  if (!args) {
+    return fail(command, args.error());
+  }
+  if (const QStringList unknown =
+          args->unknown({"subject", "task", "repeat", "seed", "no-slip-correction", "out"});
+      !unknown.isEmpty()) {
+    return fail(command, "unknown option " + unknown.join(", ").toStdString());
+  }
+  auto out = args->required("out");
+  auto repeat = args->number("repeat", 1);
+  auto seed = args->number("seed", 1);
+  if (!out || !repeat || !seed) {
+    return fail(command, !out ? out.error() : !repeat ? repeat.error() : seed.error());
+  }
+  if (*repeat < 1 || *repeat > 100 || *repeat != std::floor(*repeat)) {
+    return fail(command, "--repeat must be a whole number from 1 to 100");
+  }
+  if (*seed < 0 || *seed != std::floor(*seed)) {
+    return fail(command, "--seed must be a non-negative whole number");
+  }
+  auto subject = sim::subjectPreset(args->value("subject", "S1").toStdString());
+  if (!subject) {
+    return fail(command, subject.error());
+  }
+  auto task = tasks::loadTaskResource(args->value("task", "drinking"));
+  if (!task) {
+    return fail(command, task.error());
+  }
+  TrialRunOptions options;
+  options.repeat = static_cast<int>(*repeat);
+  options.seed = static_cast<std::uint64_t>(*seed);
+  options.slip_correction = !args->has("no-slip-correction");
+  auto run = runSubject(*subject, *task, options);
+  if (!run) {
+    std::fprintf(stderr, "reachstim-cli trial: %s\n", run.error().c_str());
+    return 1;  // the run failed, not the input
+  }
+  auto summary = writeTrialDirectory(*out, *run);
+  if (!summary) {
+    return fail(command, summary.error());
+  }
+  return printJson(*summary);
+}
+
+}  // namespace reachstim::cli

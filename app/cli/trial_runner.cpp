@@ -1,0 +1,155 @@
+#include "app/cli/trial_runner.h"
+
+#include "app/cli/calibration_json.h"
+#include "app/reports/csv_writer.h"
+#include "app/reports/trial_files.h"
+#include "app/reports/trial_summary.h"
+#include "app/session/simulated_setup.h"
+#include "app/session/simulated_trial.h"
+#include "devices/sim/virtual_patient.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+
+#include <cstdio>
+
+namespace reachstim::cli {
+
+namespace {
+
+void progress(const QString& text) {
+  std::fprintf(stderr, "%s\n", text.toUtf8().constData());
+  std::fflush(stderr);
+}
+
+Result<bool> writeJson(const QString& path, const QJsonObject& object) {
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+      file.write(QJsonDocument(object).toJson(QJsonDocument::Indented)) < 0 || !file.flush()) {
+    return Error{"cannot write '" + path.toStdString() + "': " + file.errorString().toStdString()};
+  }
+  return true;
+}
+
+Result<bool> writePoses(const QString& path, const session::SetupResult& setup) {
+  reports::CsvWriter csv(path);
+  csv.writeRow({"theta_u", "phi_u", "theta_f", "x_k", "y_k", "z_k"});
+  for (const auto& pose : setup.poses) {
+    QStringList row;
+    for (int i = 0; i < 3; ++i) {
+      row << reports::CsvWriter::number(pose.angles[i], 8);
+    }
+    for (int i = 0; i < 3; ++i) {
+      row << reports::CsvWriter::number(pose.hand_k[i], 8);
+    }
+    csv.writeRow(row);
+  }
+  if (!csv.finish()) {
+    return Error{csv.error().toStdString()};
+  }
+  return true;
+}
+
+Result<bool> writeStepResponse(const QString& path, const session::SetupResult& setup) {
+  reports::CsvWriter csv(path);
+  csv.writeRow({"charge_uC", "theta_u_rad"});
+  for (std::size_t i = 0; i < setup.step_charges.size(); ++i) {
+    csv.writeRow({reports::CsvWriter::number(setup.step_charges[i], 6),
+                  reports::CsvWriter::number(setup.step_angles[i], 8)});
+  }
+  if (!csv.finish()) {
+    return Error{csv.error().toStdString()};
+  }
+  return true;
+}
+
+}  // namespace
+
+Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
+                              const TrialRunOptions& options) {
+  sim::SubjectParams s = subject;
+  s.seed = options.seed;
+  auto created = sim::VirtualPatient::create(s);
+  if (!created) {
+    return Error{"virtual patient " + s.name + ": " + created.error()};
+  }
+  sim::VirtualPatient& patient = **created;
+  progress(QString("%1: set-up (thresholds, 12 poses, step response, teach-in)")
+               .arg(QString::fromStdString(s.name)));
+  auto setup = session::runSimulatedSetup(patient);
+  if (!setup) {
+    return Error{"set-up of " + s.name + " failed: " + setup.error()};
+  }
+  SubjectRun run;
+  run.setup = *setup;
+  progress(QString("%1: set-up done in %2 s (calibration RMS %3 cm, shoulder delay %4, fit %5 %)")
+               .arg(QString::fromStdString(s.name))
+               .arg(setup->duration_s, 0, 'f', 0)
+               .arg(setup->kinematics.rms_m * 100, 0, 'f', 2)
+               .arg(setup->shoulder.fit.model.delay)
+               .arg(setup->shoulder.fit.fit_percent, 0, 'f', 1));
+  std::array<double, 2> intensities{0.0, 0.0};
+  for (int t = 1; t <= options.repeat; ++t) {
+    if (t > 1) {
+      patient.setBrakes({true, true, true});
+      patient.send({0, 0, 0, 0});
+      for (double r = 0; r < options.rest_between_trials_s; r += kSamplePeriod) {
+        patient.advance(kSamplePeriod);
+      }
+    }
+    session::SimulatedTrialOptions trialOptions;
+    trialOptions.subject = s.name;
+    trialOptions.trial = t;
+    trialOptions.slip_correction = options.slip_correction;
+    trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);
+    auto trial = session::runSimulatedTrial(patient, run.setup, task, trialOptions, intensities);
+    if (!trial) {
+      return Error{trial.error()};
+    }
+    double total = 0.0;
+    for (const auto& m : trial->movements) {
+      total += m.active_s;
+    }
+    progress(QString("%1 trial %2/%3: %4, %5 movements, %6 s active")
+                 .arg(QString::fromStdString(s.name))
+                 .arg(t)
+                 .arg(options.repeat)
+                 .arg(session::toString(trial->outcome))
+                 .arg(trial->movements.size())
+                 .arg(total, 0, 'f', 1));
+    run.trials.push_back(std::move(*trial));
+  }
+  return run;
+}
+
+Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& run) {
+  if (!QDir().mkpath(dir)) {
+    return Error{"cannot create the output folder '" + dir.toStdString() + "'"};
+  }
+  const QDir out(dir);
+  QString error;
+  if (!reports::writeMovementsCsv(out.filePath("movements.csv"), run.trials, &error) ||
+      !reports::writeTimeseriesCsv(out.filePath("timeseries.csv"), run.trials, &error) ||
+      !reports::writeEventsCsv(out.filePath("events.csv"), run.trials, &error)) {
+    return Error{error.toStdString()};
+  }
+  for (auto written : {writeJson(out.filePath("calibration.json"), calibrationToJson(run.setup)),
+                       writePoses(out.filePath("poses.csv"), run.setup),
+                       writeStepResponse(out.filePath("step_response.csv"), run.setup)}) {
+    if (!written) {
+      return Error{written.error()};
+    }
+  }
+  QJsonObject summary = reports::summaryJson(run.trials);
+  summary["calibration_rms_m"] = run.setup.kinematics.rms_m;
+  summary["shoulder_delay"] = run.setup.shoulder.fit.model.delay;
+  summary["shoulder_fit_percent"] = run.setup.shoulder.fit.fit_percent;
+  summary["setup_duration_s"] = run.setup.duration_s;
+  if (auto written = writeJson(out.filePath("summary.json"), summary); !written) {
+    return Error{written.error()};
+  }
+  return summary;
+}
+
+}  // namespace reachstim::cli

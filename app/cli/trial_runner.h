@@ -1,0 +1,36 @@
+#pragma once
+// What `reachstim-cli trial` and `study` share: one subject on the virtual patient, set up once, then the
+// task repeated, with a rest between trials as in a clinical session. Progress lines go to stderr.
+
+#include "app/session/setup_result.h"
+#include "devices/sim/subject.h"
+#include "engine/session/trial_record.h"
+#include "engine/tasks/task_definition.h"
+
+#include <QJsonObject>
+#include <QString>
+
+#include <vector>
+
+namespace reachstim::cli {
+
+struct TrialRunOptions {
+  int repeat = 1;
+  std::uint64_t seed = 1;
+  bool slip_correction = true;
+  double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
+};
+
+struct SubjectRun {
+  session::SetupResult setup;
+  std::vector<session::TrialRecord> trials;
+};
+
+Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
+                              const TrialRunOptions& options);
+
+// Writes movements.csv, timeseries.csv, events.csv, calibration.json, poses.csv, step_response.csv and
+// summary.json into `dir` (created if needed); the summary object is also returned for stdout.
+Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& run);
+
+}  // namespace reachstim::cli

@@ -1,0 +1,197 @@
+#include "app/session/arm_system.h"
+
+#include "engine/kinematics/arm_geometry.h"
+
+#include <cmath>
+
+namespace reachstim::session {
+
+namespace {
+std::array<double, 3> toArray(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+}  // namespace
+
+ArmSystem::ArmSystem(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTracker& tracker,
+                     EmergencyStop& emergencyStop, const ArmSystemSetup& setup)
+    : stimulator_(stimulator),
+      exoskeleton_(exoskeleton),
+      tracker_(tracker),
+      setup_(setup),
+      supervisor_(setup.safety, emergencyStop) {
+  mover_.configure(setup_.mover);
+  mover_.setStoredIntensities(setup_.shoulder_intensity_uC, setup_.elbow_intensity_uC);
+}
+
+Result<tasks::Valid> ArmSystem::load(const tasks::TaskDefinition& task, const tasks::TaskContext& context) {
+  auto loaded = task_.load(task, context);
+  objectNames_.clear();
+  for (const auto& [name, position] : context.objects) {
+    objectNames_.push_back(name);
+  }
+  taskState_.store(task_.state(), std::memory_order_release);
+  question_.store(task_.question(), std::memory_order_release);
+  return loaded;
+}
+
+int ArmSystem::objectSlot(std::string_view name) const {
+  for (std::size_t i = 0; i < objectNames_.size(); ++i) {
+    if (objectNames_[i] == name) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+bool ArmSystem::post(TaskCommand command, int argument, const Eigen::Vector3d& values) {
+  Command c;
+  c.kind = static_cast<std::uint16_t>(command);
+  c.argument = argument;
+  c.values = {values.x(), values.y(), values.z()};
+  return mailbox_.post(c);
+}
+
+Eigen::Vector3d ArmSystem::handFromAngles(const JointArray& angles) const {
+  return forwardKinematics(setup_.kinematics.arm, Eigen::Vector3d(angles[0], angles[1], angles[2]));
+}
+
+SensorFrame ArmSystem::readSensors(double now_s) {
+  SensorFrame frame;
+  frame.time_s = now_s;
+  const ExoskeletonReading exo = exoskeleton_.read();
+  frame.angles = exo.angles;
+  frame.angles_valid = exo.valid;
+  frame.brakes_locked = exo.brakes_locked;
+  frame.stimulator_ack = lastAck_;
+  frame.tracker = tracker_.latest();
+  if (frame.tracker.valid) {
+    lastTracker_ = frame.tracker;
+  }
+  return frame;
+}
+
+void ArmSystem::applyCommands(double now_s) {
+  Command commands[16];
+  const std::size_t n = mailbox_.drain(commands, 16);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Command& c = commands[i];
+    if (c.is(CommandKind::TherapistReset)) {
+      supervisor_.therapistReset();
+      task_.reset(now_s);
+      continue;
+    }
+    switch (static_cast<TaskCommand>(c.kind)) {
+      case TaskCommand::Start:
+        task_.start(now_s);
+        break;
+      case TaskCommand::AnswerGo:
+        task_.answer(now_s, tasks::Answer::Go);
+        break;
+      case TaskCommand::AnswerStop:
+        task_.answer(now_s, tasks::Answer::Stop);
+        break;
+      case TaskCommand::HandActionDone:
+        task_.handActionDone(now_s);
+        break;
+      case TaskCommand::Abort:
+        mover_.abort();
+        task_.abort(now_s);
+        break;
+      case TaskCommand::SetObject:
+        if (c.argument >= 0 && c.argument < static_cast<int>(objectNames_.size())) {
+          task_.setObjectPosition(objectNames_[static_cast<std::size_t>(c.argument)],
+                                  Eigen::Vector3d(c.values[0], c.values[1], c.values[2]));
+        }
+        break;
+    }
+  }
+}
+
+void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
+  if (movementRunning_ || task_.state() != tasks::TaskState::WaitingForMover) {
+    return;
+  }
+  const auto command = task_.takeMovement(now_s);
+  if (!command) {
+    return;  // unresolvable target: the task machine aborted with an event
+  }
+  current_ = MovementReport{};
+  current_.movement = task_.movementIndex();
+  current_.start_s = now_s;
+  if (!frame.angles_valid || !mover_.start(*command, frame.angles)) {
+    events_.tryPush(Event::make(now_s, EventKind::SafetyFault, "movement refused: %.70s",
+                                frame.angles_valid ? mover_.failureReason() : "no valid joint angles"));
+    task_.movementFinished(now_s, motion::MovementOutcome::Unreachable, handFromAngles(frame.angles),
+                           frame.angles);
+    return;
+  }
+  current_.target_g = toArray(handFromAngles(mover_.targets()));
+  movementRunning_ = true;
+  events_.tryPush(Event::make(now_s, EventKind::PhaseChange, "movement %d started", current_.movement));
+}
+
+void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
+  movementRunning_ = false;
+  current_.end_s = now_s;
+  current_.active_s = mover_.activeSeconds();
+  const Eigen::Vector3d exo = handFromAngles(frame.angles);
+  current_.exo_g = toArray(exo);
+  current_.tracker_valid = lastTracker_.valid && now_s - lastTracker_.time_s <= setup_.tracker_stale_s;
+  if (current_.tracker_valid) {
+    current_.tracker_g = toArray(setup_.kinematics.tracker.toGlobal(lastTracker_.hand_k));
+  }
+  current_.slips = mover_.slips();
+  current_.corrections = mover_.corrections();
+  current_.outcome = mover_.outcome();
+  movements_.tryPush(current_);
+  events_.tryPush(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
+  task_.movementFinished(now_s, mover_.outcome(), exo, frame.angles);
+}
+
+void ArmSystem::tick(const TickContext& context) noexcept {
+  const double now = context.now_s;
+  SensorFrame frame = readSensors(now);
+  applyCommands(now);
+  startMovementIfDue(now, frame);
+
+  const bool wasBusy = mover_.busy();
+  const motion::MoverTick moved = mover_.step(frame.angles);
+  if (moved.slipped_joint >= 0) {
+    events_.tryPush(Event::make(now, EventKind::BrakeSlip, "brake slip on %s",
+                                name(static_cast<Joint>(moved.slipped_joint)).data()));
+  }
+
+  Event safetyEvent;
+  const ActuatorCommand command = supervisor_.supervise(frame, moved.command, context, &safetyEvent);
+  if (hasEvent(safetyEvent)) {
+    events_.tryPush(safetyEvent);
+  }
+  if (supervisor_.latched() && (mover_.busy() || task_.running())) {
+    mover_.abort();
+    task_.emergencyStop(now);
+  }
+  if (wasBusy && !mover_.busy()) {
+    finishMovement(now, frame);
+  }
+
+  lastAck_ = stimulator_.send(command.charge_uC);
+  exoskeleton_.setBrakes(command.brakes_lock);
+
+  TelemetryRecord record;
+  record.time_s = now;
+  record.angles = frame.angles;
+  record.reference = moved.reference;
+  record.charge_uC = command.charge_uC;
+  record.brakes_locked = command.brakes_lock;
+  record.tracker_valid = frame.tracker.valid;
+  record.tracker_k = {frame.tracker.hand_k.x(), frame.tracker.hand_k.y(), frame.tracker.hand_k.z()};
+  record.movement = movementRunning_ || (wasBusy && !mover_.busy()) ? current_.movement : -1;
+  record.active_joint = moved.active_joint;
+  record.phase = static_cast<std::int32_t>(moved.phase);
+  telemetry_.tryPush(record);
+
+  taskState_.store(task_.state(), std::memory_order_release);
+  question_.store(task_.question(), std::memory_order_release);
+}
+
+}  // namespace reachstim::session

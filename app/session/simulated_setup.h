@@ -1,0 +1,24 @@
+#pragma once
+// The whole set-up session on the virtual patient, with the therapist's hands and eyes simulated:
+// the arm is guided to each pose at a human pace, "motion visible" is pressed when the encoder shows the
+// joint moving in the muscle's direction, and the simulated user says "maximum tolerated" at their comfort
+// limit. The engine's set-up procedures do the work; this only plays the people at the bedside.
+// Runs under a virtual clock on the calling thread; allocates.
+
+#include "app/session/setup_result.h"
+#include "devices/sim/virtual_patient.h"
+#include "engine/common/result.h"
+
+namespace reachstim::session {
+
+struct SimulatedSetupOptions {
+  double guide_speed_rad_s = 0.6;     // a therapist moves the arm at roughly this pace
+  double visible_motion_rad = 0.035;  // 2 deg in the muscle's direction counts as "motion visible"
+  JointArray rest{0.26, 0.0, 1.2};    // where the therapist teaches the rest pose (hand on the table)
+  JointArray mouth{0.61, 0.87, 2.2};  // in front of the mouth (inward rotation, elbow flexed)
+};
+
+Result<SetupResult> runSimulatedSetup(sim::VirtualPatient& patient,
+                                      const SimulatedSetupOptions& options = {});
+
+}  // namespace reachstim::session
