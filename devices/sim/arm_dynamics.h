@@ -48,7 +48,9 @@ class ArmDynamics {
 
   JointArray angles() const;      // per Joint, rad. Tick thread; real-time safe.
   JointArray velocities() const;  // per Joint, rad/s. Tick thread; real-time safe.
+  // Physics step, s. Tick thread; real-time safe.
   double stepSize() const { return step_s_; }
+  // The segment parameters MuJoCo was given. Tick thread; real-time safe.
   const ArmInertia& inertia() const { return inertia_; }
   // MuJoCo's own hand-marker position for the current angles (runs mj_forward; for tests).
   // Tick thread; not real-time critical but allocation-free.

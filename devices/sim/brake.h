@@ -25,7 +25,9 @@ class BrakeCoil {
   void command(bool lock);
   // Advances by dt; returns the holding fraction in [0, 1]. Tick thread; real-time safe.
   double step(double dt_s);
+  // Current holding fraction. Tick thread; real-time safe.
   double fraction() const { return fraction_; }
+  // The last command (true = lock). Tick thread; real-time safe.
   bool commandedLock() const { return target_; }
 
  private:
@@ -48,6 +50,7 @@ class StickSlip {
   JointArray solve(const Eigen::Matrix3d& mass, const Eigen::Vector3d& other_force,
                    const Eigen::Vector3d& qvel, const Eigen::Vector3d& qpos,
                    const Eigen::Vector3d& static_capacity, double kinetic_ratio, double step_s);
+  // Whether the joint stuck in the last solve. Tick thread; real-time safe.
   bool stuck(Joint j) const { return stuck_[index(j)]; }
 
  private:

@@ -32,9 +32,13 @@ class MuscleChannel {
   // The muscle torque (Nm) after the last step; multiply by params().coupling for joint torques.
   // Tick thread; real-time safe.
   double torque() const { return torque_; }
+  // Fitness mu in [mu_min, 1]. Tick thread; real-time safe.
   double fitness() const { return fitness_; }
+  // Output of the second activation lag in [0, 1]. Tick thread; real-time safe.
   double activation() const { return act2_; }
-  double recruitment() const { return recruitment_; }  // delayed recruitment now driving the lags
+  // The delayed recruitment now driving the lags. Tick thread; real-time safe.
+  double recruitment() const { return recruitment_; }
+  // Any thread that owns the channel; real-time safe.
   const MuscleParams& params() const { return params_; }
 
  private:

@@ -15,6 +15,7 @@ class TherapistGuide {
   void start(const JointArray& from, const JointArray& target, double speed_rad_s);
   // Hands off. Tick thread; real-time safe.
   void release() { active_ = false; }
+  // Whether the hands are on the arm. Tick thread; real-time safe.
   bool active() const { return active_; }
 
   // Guidance torque for one step of dt at angles q; `residual_load` is the arm's net static torque

@@ -52,10 +52,13 @@ class VirtualPatient final : public Stimulator, public Exoskeleton, public HandT
   std::string description() const override;  // not real-time safe (builds a string)
 
   // --- Exoskeleton (tick thread; real-time safe) ---
+  // Encoder angles now (noise 0.2 deg RMS, 0.1 deg steps); brakes_locked = coil engaged >= 50 %.
   ExoskeletonReading read() override;
+  // Coils follow with 30 ms engage / 45 ms release delays.
   void setBrakes(const BrakeArray& lock) override;
 
   // --- HandTracker (tick thread; real-time safe) ---
+  // The newest 30 Hz frame delivered ~50 ms after capture; time_s = capture time.
   TrackerSample latest() override;
 
   // --- Virtual clock (tick thread; real-time safe) ---
@@ -63,8 +66,12 @@ class VirtualPatient final : public Stimulator, public Exoskeleton, public HandT
   double time() const { return static_cast<double>(steps_) * options_.step_s; }
 
   // --- The therapist's hands (tick thread; real-time safe) ---
+  // Moves the arm to `target` at about speed_rad_s and holds it there until releaseGuide(). Meant for
+  // the unlocked arm: against locked brakes the hands push (up to 15 / 8 / 6 Nm) and may slip them.
   void guideTo(const JointArray& target, double speed_rad_s);
+  // Hands off; the arm is left to brakes, springs and muscles.
   void releaseGuide();
+  // The guided arm is at the target (within 0.3 deg) and still (below 0.5 deg/s).
   bool guideSettled() const;
 
   // --- Truth for tests and benchmarks (tick thread; real-time safe) ---
@@ -82,6 +89,7 @@ class VirtualPatient final : public Stimulator, public Exoskeleton, public HandT
   double brakeHoldingFraction(Joint j) const;  // 0 released .. 1 engaged (0 when failing open)
   // Teleports the arm to q at rest (test set-up). Tick thread; real-time safe.
   void setPose(const JointArray& q);
+  // The MuJoCo part, for tests that compare against it.
   ArmDynamics& dynamics() { return *arm_; }
 
   // --- Fault injection (tick thread; real-time safe) ---
