@@ -2,5 +2,6 @@
 add_subdirectory(tasks)
 add_subdirectory(session)
 add_subdirectory(reports)
+add_subdirectory(storage)
 add_subdirectory(cli)
 add_subdirectory(gui)

@@ -1,0 +1,207 @@
+#include "app/storage/recorder.h"
+
+#include <pthread.h>
+
+namespace reachstim::storage {
+
+namespace {
+
+constexpr std::size_t kDrainChunk = 1024;  // records copied out of a queue per popBatch call
+
+}  // namespace
+
+StoreFactory sqliteStore(const QString& path, const OpenOptions& options) {
+  return [path, options]() -> Result<std::unique_ptr<TrialStore>> {
+    auto store = SqliteTrialStore::open(path, options);
+    if (!store) {
+      return Error{store.error()};
+    }
+    return std::unique_ptr<TrialStore>(std::move(store.value()));
+  };
+}
+
+Recorder::Recorder(StoreFactory store, std::unique_ptr<RecordSource<TelemetryRecord>> telemetry,
+                   std::unique_ptr<RecordSource<Event>> events, RecorderOptions options)
+    : factory_(std::move(store)),
+      telemetry_(std::move(telemetry)),
+      events_(std::move(events)),
+      options_(options) {
+  scratchSamples_.resize(kDrainChunk);
+  scratchEvents_.resize(kDrainChunk);
+}
+
+Recorder::~Recorder() {
+  if (thread_.joinable()) {
+    finishTrial(session::TrialOutcome::Interrupted, {});
+  }
+}
+
+void Recorder::onWriteFailure(std::function<void(const std::string&)> callback) {
+  onFailure_ = std::move(callback);
+}
+
+Result<std::int64_t> Recorder::beginTrial(const TrialStart& start) {
+  if (thread_.joinable()) {
+    return Error{"the recorder is already recording trial " + std::to_string(trialId())};
+  }
+  finishRequested_ = false;
+  finished_ = std::promise<Status>();
+  failureReported_ = false;
+  writeFailed_.store(false);
+  samplesWritten_.store(0);
+  eventsWritten_.store(0);
+  samplesLost_.store(0);
+  eventsLost_.store(0);
+  samplesDroppedAtBegin_.store(telemetry_->dropped());
+  eventsDroppedAtBegin_.store(events_->dropped());
+  {
+    std::lock_guard lock(mutex_);
+    lastError_.clear();
+  }
+  std::promise<Result<std::int64_t>> begun;
+  auto result = begun.get_future();
+  thread_ = std::thread(&Recorder::run, this, start, std::move(begun));
+  auto id = result.get();
+  if (!id) {
+    thread_.join();
+  }
+  return id;
+}
+
+Status Recorder::finishTrial(session::TrialOutcome outcome,
+                             const std::vector<session::MovementResult>& movements) {
+  if (!thread_.joinable()) {
+    return Error{"the recorder has no trial open"};
+  }
+  auto finished = finished_.get_future();
+  {
+    std::lock_guard lock(mutex_);
+    finishRequested_ = true;
+    end_ = TrialEnd{};
+    end_.outcome = outcome;
+    end_.movements = movements;
+  }
+  wake_.notify_one();
+  Status status = finished.get();
+  thread_.join();
+  return status;
+}
+
+std::uint64_t Recorder::samplesDropped() const {
+  return telemetry_->dropped() - samplesDroppedAtBegin_.load() + samplesLost_.load();
+}
+
+std::uint64_t Recorder::eventsDropped() const {
+  return events_->dropped() - eventsDroppedAtBegin_.load() + eventsLost_.load();
+}
+
+std::string Recorder::lastError() const {
+  std::lock_guard lock(mutex_);
+  return lastError_;
+}
+
+void Recorder::run(TrialStart start, std::promise<Result<std::int64_t>> begun) {
+  pthread_setname_np(pthread_self(), "recorder");
+  auto opened = factory_();
+  if (!opened) {
+    begun.set_value(Error{opened.error()});
+    return;
+  }
+  std::unique_ptr<TrialStore> store = std::move(opened.value());
+  auto id = store->beginTrial(start);
+  if (!id) {
+    begun.set_value(Error{id.error()});
+    return;
+  }
+  trialId_.store(*id, std::memory_order_release);
+  recording_.store(true, std::memory_order_release);
+  begun.set_value(*id);
+
+  auto lastDurable = std::chrono::steady_clock::now();
+  bool finishing = false;
+  while (!finishing) {
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait_for(lock, options_.batch_period, [this] { return finishRequested_; });
+      finishing = finishRequested_;
+    }
+    drain();
+    writePending(*store);
+    const auto now = std::chrono::steady_clock::now();
+    if (now - lastDurable >= options_.durable_period) {
+      store->makeDurable();  // a busy reader can delay it; the next second tries again
+      lastDurable = now;
+    }
+  }
+
+  Status status = Done{};
+  if (!pendingSamples_.empty() || !pendingEvents_.empty()) {
+    status = Error{"the last " + std::to_string(pendingSamples_.size()) + " samples and " +
+                   std::to_string(pendingEvents_.size()) + " events could not be written: " + lastError()};
+  } else if (auto closed = store->finishTrial(*id, trialEnd()); !closed) {
+    reportFailure(closed.error());
+    status = closed;
+  } else {
+    store->makeDurable();
+  }
+  pendingSamples_.clear();
+  pendingEvents_.clear();
+  recording_.store(false, std::memory_order_release);
+  store.reset();  // the connection closes on the thread that opened it
+  finished_.set_value(status);
+}
+
+void Recorder::drain() {
+  const auto take = [](auto& source, auto& scratch, auto& pending, std::size_t cap, auto& lost) {
+    std::size_t n = 0;
+    while ((n = source.popBatch(scratch.data(), scratch.size())) > 0) {
+      const std::size_t room = pending.size() < cap ? cap - pending.size() : 0;
+      const std::size_t kept = n < room ? n : room;
+      pending.insert(pending.end(), scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(kept));
+      lost.fetch_add(n - kept, std::memory_order_relaxed);
+    }
+  };
+  // While writes succeed, pending is empty before each drain and the cap never bites.
+  take(*telemetry_, scratchSamples_, pendingSamples_, options_.max_backlog, samplesLost_);
+  take(*events_, scratchEvents_, pendingEvents_, options_.max_backlog, eventsLost_);
+}
+
+void Recorder::writePending(TrialStore& store) {
+  if (pendingSamples_.empty() && pendingEvents_.empty()) {
+    return;
+  }
+  auto written = store.appendTelemetry(trialId(), pendingSamples_, pendingEvents_);
+  if (!written) {
+    reportFailure(written.error());
+    return;  // kept for the next batch
+  }
+  samplesWritten_.fetch_add(pendingSamples_.size(), std::memory_order_relaxed);
+  eventsWritten_.fetch_add(pendingEvents_.size(), std::memory_order_relaxed);
+  pendingSamples_.clear();
+  pendingEvents_.clear();
+}
+
+void Recorder::reportFailure(const std::string& message) {
+  {
+    std::lock_guard lock(mutex_);
+    lastError_ = message;
+  }
+  writeFailed_.store(true, std::memory_order_release);
+  if (!failureReported_) {
+    failureReported_ = true;
+    if (onFailure_) {
+      onFailure_(message);
+    }
+  }
+}
+
+TrialEnd Recorder::trialEnd() {
+  std::lock_guard lock(mutex_);
+  TrialEnd end = end_;
+  end.samples_dropped = samplesDropped();
+  end.events_dropped = eventsDropped();
+  end.ended_at = QDateTime::currentDateTimeUtc();
+  return end;
+}
+
+}  // namespace reachstim::storage

@@ -1,0 +1,46 @@
+#pragma once
+// Small helpers that turn Qt SQL's bool + lastError() into Status, and the value conversions every
+// table shares (wall-clock text, NaN <-> NULL). Internal to app/storage.
+
+#include "app/storage/storage_types.h"
+
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QVariant>
+
+namespace reachstim::storage {
+
+// Owning thread of the query; not RT-safe. Runs `sql` directly.
+Status exec(QSqlQuery& query, const QString& sql);
+// Owning thread of the query; not RT-safe. Runs the prepared statement with its bound values.
+Status exec(QSqlQuery& query);
+// Owning thread of the query; not RT-safe.
+Status prepare(QSqlQuery& query, const QString& sql);
+
+// A write transaction that takes the write lock at once (BEGIN IMMEDIATE: a second writer waits for
+// the busy timeout instead of failing half-way) and rolls back unless committed.
+class Transaction {
+ public:
+  explicit Transaction(QSqlDatabase& db) : db_(db) {}
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  ~Transaction();
+
+  // Owning thread of the database; not RT-safe.
+  Status begin();
+  // Owning thread of the database; not RT-safe.
+  Status commit();
+
+ private:
+  QSqlDatabase& db_;
+  bool open_ = false;
+};
+
+// Any thread; not RT-safe. ISO 8601 UTC with milliseconds; an invalid time becomes NULL.
+QVariant isoText(const QDateTime& time);
+QDateTime fromIsoText(const QVariant& value);
+// Any thread; not RT-safe. NaN is stored as NULL (SQLite has no NaN) and read back as NaN.
+QVariant nullableReal(double value);
+double realOrNaN(const QVariant& value);
+
+}  // namespace reachstim::storage

@@ -1,0 +1,163 @@
+// SqliteTrialStore: patients, sessions and calibrations (the rows around the trials).
+#include "app/storage/sql_helpers.h"
+#include "app/storage/sqlite_trial_store.h"
+
+#include <QJsonDocument>
+#include <QSqlQuery>
+
+namespace reachstim::storage {
+
+namespace {
+
+QVariant idOrNull(std::int64_t id) {
+  return id > 0 ? QVariant::fromValue(id) : QVariant(QMetaType::fromType<qlonglong>());
+}
+
+}  // namespace
+
+Result<std::int64_t> SqliteTrialStore::addPatient(const Patient& patient) {
+  if (patient.code.trimmed().isEmpty()) {
+    return Error{"a patient needs a (pseudonymised) code"};
+  }
+  QSqlQuery query(db_);
+  if (auto prepared = prepare(query, "INSERT INTO patients (code, notes, created_at) VALUES (?, ?, ?)");
+      !prepared) {
+    return Error{prepared.error()};
+  }
+  query.addBindValue(patient.code.trimmed());
+  query.addBindValue(patient.notes);
+  query.addBindValue(
+      isoText(patient.created_at.isValid() ? patient.created_at : QDateTime::currentDateTimeUtc()));
+  if (auto done = exec(query); !done) {
+    return Error{"cannot add patient '" + patient.code.toStdString() + "': " + done.error()};
+  }
+  return query.lastInsertId().toLongLong();
+}
+
+Result<std::optional<Patient>> SqliteTrialStore::patientByCode(const QString& code) {
+  QSqlQuery query(db_);
+  if (auto prepared = prepare(query, "SELECT id, code, notes, created_at FROM patients WHERE code = ?");
+      !prepared) {
+    return Error{prepared.error()};
+  }
+  query.addBindValue(code.trimmed());
+  if (auto done = exec(query); !done) {
+    return Error{done.error()};
+  }
+  if (!query.next()) {
+    return std::optional<Patient>{};
+  }
+  Patient p;
+  p.id = query.value(0).toLongLong();
+  p.code = query.value(1).toString();
+  p.notes = query.value(2).toString();
+  p.created_at = fromIsoText(query.value(3));
+  return std::optional<Patient>{p};
+}
+
+Result<std::int64_t> SqliteTrialStore::addSession(const SessionInfo& session) {
+  QSqlQuery query(db_);
+  if (auto prepared = prepare(query,
+                              "INSERT INTO sessions (patient_id, date, therapist, exoskeleton_notes, "
+                              "electrode_notes) VALUES (?, ?, ?, ?, ?)");
+      !prepared) {
+    return Error{prepared.error()};
+  }
+  query.addBindValue(idOrNull(session.patient_id));
+  query.addBindValue((session.date.isValid() ? session.date : QDate::currentDate()).toString(Qt::ISODate));
+  query.addBindValue(session.therapist);
+  query.addBindValue(session.exoskeleton_notes);
+  query.addBindValue(session.electrode_notes);
+  if (auto done = exec(query); !done) {
+    return Error{"cannot add the session: " + done.error()};
+  }
+  return query.lastInsertId().toLongLong();
+}
+
+Result<std::vector<SessionInfo>> SqliteTrialStore::sessionsOf(std::int64_t patientId) {
+  QSqlQuery query(db_);
+  if (auto prepared = prepare(query,
+                              "SELECT id, patient_id, date, therapist, exoskeleton_notes, electrode_notes "
+                              "FROM sessions WHERE patient_id = ? ORDER BY date, id");
+      !prepared) {
+    return Error{prepared.error()};
+  }
+  query.addBindValue(QVariant::fromValue(patientId));
+  if (auto done = exec(query); !done) {
+    return Error{done.error()};
+  }
+  std::vector<SessionInfo> out;
+  while (query.next()) {
+    SessionInfo s;
+    s.id = query.value(0).toLongLong();
+    s.patient_id = query.value(1).toLongLong();
+    s.date = QDate::fromString(query.value(2).toString(), Qt::ISODate);
+    s.therapist = query.value(3).toString();
+    s.exoskeleton_notes = query.value(4).toString();
+    s.electrode_notes = query.value(5).toString();
+    out.push_back(s);
+  }
+  return out;
+}
+
+Result<std::int64_t> SqliteTrialStore::addCalibration(const Calibration& c) {
+  if (c.kind.isEmpty()) {
+    return Error{"a calibration needs a kind"};
+  }
+  QSqlQuery query(db_);
+  if (auto prepared =
+          prepare(query,
+                  "INSERT INTO calibrations (session_id, kind, format_version, good, result_json, "
+                  "created_at) VALUES (?, ?, ?, ?, ?, ?)");
+      !prepared) {
+    return Error{prepared.error()};
+  }
+  query.addBindValue(idOrNull(c.session_id));
+  query.addBindValue(c.kind);
+  query.addBindValue(c.format_version);
+  query.addBindValue(c.good ? 1 : 0);
+  query.addBindValue(QString::fromUtf8(QJsonDocument(c.result).toJson(QJsonDocument::Compact)));
+  query.addBindValue(isoText(c.created_at.isValid() ? c.created_at : QDateTime::currentDateTimeUtc()));
+  if (auto done = exec(query); !done) {
+    return Error{"cannot store the calibration: " + done.error()};
+  }
+  return query.lastInsertId().toLongLong();
+}
+
+Result<std::optional<Calibration>> SqliteTrialStore::lastGoodCalibration(std::int64_t patientId,
+                                                                         const QString& kind) {
+  QSqlQuery query(db_);
+  if (auto prepared = prepare(query,
+                              "SELECT c.id, c.session_id, c.kind, c.format_version, c.good, c.result_json, "
+                              "c.created_at FROM calibrations c JOIN sessions s ON s.id = c.session_id "
+                              "WHERE s.patient_id = ? AND c.kind = ? AND c.good = 1 "
+                              "ORDER BY c.created_at DESC, c.id DESC LIMIT 1");
+      !prepared) {
+    return Error{prepared.error()};
+  }
+  query.addBindValue(QVariant::fromValue(patientId));
+  query.addBindValue(kind);
+  if (auto done = exec(query); !done) {
+    return Error{done.error()};
+  }
+  if (!query.next()) {
+    return std::optional<Calibration>{};
+  }
+  Calibration c;
+  c.id = query.value(0).toLongLong();
+  c.session_id = query.value(1).toLongLong();
+  c.kind = query.value(2).toString();
+  c.format_version = query.value(3).toInt();
+  c.good = query.value(4).toInt() != 0;
+  QJsonParseError parseError;
+  const QJsonDocument doc = QJsonDocument::fromJson(query.value(5).toString().toUtf8(), &parseError);
+  if (!doc.isObject()) {
+    return Error{"calibration " + std::to_string(c.id) +
+                 " holds invalid JSON: " + parseError.errorString().toStdString()};
+  }
+  c.result = doc.object();
+  c.created_at = fromIsoText(query.value(6));
+  return std::optional<Calibration>{c};
+}
+
+}  // namespace reachstim::storage
