@@ -13,7 +13,7 @@ std::vector<Target> controlTargets() {
   };
 }
 
-const char* toString(TargetKind kind) {
+const char* name(TargetKind kind) {
   switch (kind) {
     case TargetKind::Object:
       return "object";

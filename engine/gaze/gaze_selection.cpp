@@ -205,7 +205,7 @@ DwellFeedback GazeSelection::dwell() const {
   return {};
 }
 
-const char* toString(SelectionState state) {
+const char* name(SelectionState state) {
   switch (state) {
     case SelectionState::Standby:
       return "standby";
@@ -225,7 +225,7 @@ const char* toString(SelectionState state) {
   return "unknown";
 }
 
-const char* toString(IntentKind kind) {
+const char* name(IntentKind kind) {
   switch (kind) {
     case IntentKind::Start:
       return "start";

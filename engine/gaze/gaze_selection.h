@@ -117,8 +117,9 @@ class GazeSelection {
   int pending_ = -1;  // index into targets_
 };
 
-// Log names ("standby", "confirming_target", ..., "target_chosen"). Any thread; real-time safe.
-const char* toString(SelectionState state);
-const char* toString(IntentKind kind);
+// Log names ("standby", "confirming_target", ..., "target_chosen"). Not toString(): QTest would find it
+// by ADL for QCOMPARE messages and free the literal. Any thread; real-time safe.
+const char* name(SelectionState state);
+const char* name(IntentKind kind);
 
 }  // namespace reachstim::gaze

@@ -39,6 +39,6 @@ constexpr bool isWorkspaceKind(TargetKind kind) {
 }
 
 // Log/report name of a kind ("object", "emergency", ...). Any thread; real-time safe.
-const char* toString(TargetKind kind);
+const char* name(TargetKind kind);
 
 }  // namespace reachstim::gaze

@@ -214,9 +214,9 @@ class TstGazeSelection : public QObject {
           break;
       }
       QCOMPARE(s.state(), wanted);
-      QVERIFY2(u.look(kEmergencyRect, 0.38).empty(), toString(wanted));  // shorter dwell, still a dwell
+      QVERIFY2(u.look(kEmergencyRect, 0.38).empty(), name(wanted));  // shorter dwell, still a dwell
       auto got = u.look(kEmergencyRect, 0.04);
-      QVERIFY2(got.size() == 1, toString(wanted));
+      QVERIFY2(got.size() == 1, name(wanted));
       QCOMPARE(got[0].kind, IntentKind::EmergencyStop);
       QCOMPARE(s.state(), SelectionState::EmergencyStopped);  // no confirm step
     }
