@@ -1,9 +1,14 @@
 # Reusable Qt widgets. No business logic: a widget shows a model and emits intents.
 add_library(reachstim_widgets STATIC
   indicators/emergency_stop_button.cpp
+  plots/monitor_view.cpp
+  plots/event_markers.cpp
+  arm_view/arm_view.cpp
+  gaze/gaze_screen.cpp
+  gaze/gaze_screen_paint.cpp
 )
 add_library(reachstim::widgets ALIAS reachstim_widgets)
 target_include_directories(reachstim_widgets PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(reachstim_widgets PUBLIC QCUSTOMPLOT_USE_LIBRARY)
-target_link_libraries(reachstim_widgets PUBLIC reachstim::common Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
+target_link_libraries(reachstim_widgets PUBLIC reachstim::common reachstim::kinematics reachstim::gaze Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6)
 set_target_properties(reachstim_widgets PROPERTIES AUTOMOC ON)

@@ -1,0 +1,1 @@
+reachstim_add_test(NAME tst_monitor_view SOURCES tst_monitor_view.cpp LIBRARIES reachstim::widgets LABELS gui)

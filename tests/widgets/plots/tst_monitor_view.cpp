@@ -1,0 +1,176 @@
+// MonitorView accepts batches, trims every series to the window (data counts), keeps the window in
+// [10, 120] s, normalises charges to the calibrated ranges as in the paper's Figure 9, draws references
+// as +-1 deg bands with gaps where a joint is not controlled, shows brake states as steps and events as
+// markers that scroll out with the window.
+#include "widgets/plots/monitor_scales.h"
+#include "widgets/plots/monitor_view.h"
+
+#include <qcustomplot.h>
+
+#include <QtTest>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+using namespace reachstim;
+
+namespace {
+
+// n records at 25 Hz from t0; the elbow is controlled and its brake released during the second half.
+std::vector<TelemetryRecord> records(double t0, int n) {
+  std::vector<TelemetryRecord> out(n);
+  for (int i = 0; i < n; ++i) {
+    TelemetryRecord& r = out[i];
+    r.time_s = t0 + i * kSamplePeriod;
+    r.angles = {0.5, 0.1, 1.0};
+    r.charge_uC = {10.0, 5.0, 0.0, 30.0};
+    const bool controlled = i >= n / 2;
+    r.reference[index(Joint::Elbow)] = controlled ? 1.0 : kNoReference;
+    r.brakes_locked = {true, true, !controlled};
+  }
+  return out;
+}
+
+StimulationCalibration calibration() {
+  StimulationCalibration c{};
+  c[index(Muscle::Biceps)] = {5.0, 20.0};
+  c[index(Muscle::DeltoidAnterior)] = {4.0, 10.0};
+  c[index(Muscle::DeltoidPosterior)] = {4.0, 10.0};
+  c[index(Muscle::DeltoidMedial)] = {20.0, 40.0};
+  return c;
+}
+
+}  // namespace
+
+class TstMonitorView : public QObject {
+  Q_OBJECT
+ private slots:
+  void acceptsBatchesAndTrimsToTheWindow() {
+    MonitorView view;
+    view.resize(1000, 700);
+    view.setWindowSeconds(30.0);
+    const auto data = records(0.0, 1500);  // 60 s in 25-record batches, like a 25 Hz tick drained at 1 Hz
+    for (std::size_t i = 0; i < data.size(); i += 25) {
+      view.appendBatch(data.data() + i, 25);
+      view.refresh();
+    }
+    QCOMPARE(view.latestTime(), 1499 * kSamplePeriod);
+    // Keys from latest - 30 s to latest: 30 s * 25 Hz + 1.
+    for (Joint j : kAllJoints) {
+      QCOMPARE(view.angleGraph(j)->data()->size(), 751);
+      QCOMPARE(view.brakeGraph(j)->data()->size(), 751);
+      QCOMPARE(view.referenceUpperGraph(j)->data()->size(), 751);
+    }
+    for (Muscle m : kAllMuscles) {
+      QCOMPARE(view.chargeGraph(m)->data()->size(), 751);
+    }
+    const QCPRange x = view.plot()->graph(0)->keyAxis()->range();
+    QVERIFY(std::abs(x.upper - view.latestTime()) < 1e-9);
+    QVERIFY(std::abs(x.size() - 30.0) < 1e-9);
+  }
+
+  void windowIsClampedTo10To120Seconds() {
+    MonitorView view;
+    view.setWindowSeconds(1.0);
+    QCOMPARE(view.windowSeconds(), 10.0);
+    view.setWindowSeconds(1000.0);
+    QCOMPARE(view.windowSeconds(), 120.0);
+    view.setWindowSeconds(45.0);
+    QCOMPARE(view.windowSeconds(), 45.0);
+    view.setWindowSeconds(std::nan(""));
+    QCOMPARE(view.windowSeconds(), 45.0);
+
+    const auto data = records(0.0, 4000);  // 160 s
+    view.appendBatch(data.data(), data.size());
+    view.setWindowSeconds(10.0);
+    view.refresh();
+    QCOMPARE(view.angleGraph(Joint::Elbow)->data()->size(), 251);
+  }
+
+  void plotsDegreesBandsNormalisedChargesAndBrakeSteps() {
+    MonitorView view;
+    view.setCalibration(calibration());
+    const auto data = records(0.0, 100);
+    view.appendBatch(data.data(), data.size());
+    view.refresh();
+
+    const auto* elbow = view.angleGraph(Joint::Elbow)->data().data();
+    QVERIFY(std::abs(elbow->at(0)->value - 180.0 / std::numbers::pi) < 1e-9);
+    // Band: NaN (gap) while uncontrolled, reference +-1 deg afterwards.
+    const auto* upper = view.referenceUpperGraph(Joint::Elbow)->data().data();
+    const auto* lower = view.referenceLowerGraph(Joint::Elbow)->data().data();
+    QVERIFY(std::isnan(upper->at(0)->value));
+    QVERIFY(std::abs(upper->at(99)->value - (plots::degrees(1.0) + 1.0)) < 1e-9);
+    QVERIFY(std::abs(lower->at(99)->value - (plots::degrees(1.0) - 1.0)) < 1e-9);
+    QVERIFY(std::isnan(view.referenceUpperGraph(Joint::ShoulderElevation)->data()->at(99)->value));
+
+    // Biceps 10 uC of [0, 20] -> 0.5; medial deltoid 30 uC of [20, 40] -> 0.5 (threshold is its floor).
+    QCOMPARE(view.chargeGraph(Muscle::Biceps)->data()->at(0)->value, 0.5);
+    QCOMPARE(view.chargeGraph(Muscle::DeltoidAnterior)->data()->at(0)->value, 0.5);
+    QCOMPARE(view.chargeGraph(Muscle::DeltoidPosterior)->data()->at(0)->value, 0.0);
+    QCOMPARE(view.chargeGraph(Muscle::DeltoidMedial)->data()->at(0)->value, 0.5);
+
+    // The elbow brake steps down from locked to released at the half.
+    QCOMPARE(view.brakeGraph(Joint::Elbow)->lineStyle(), QCPGraph::lsStepLeft);
+    QCOMPARE(view.brakeGraph(Joint::Elbow)->data()->at(0)->value, plots::brakeLevel(Joint::Elbow, true));
+    QCOMPARE(view.brakeGraph(Joint::Elbow)->data()->at(99)->value, plots::brakeLevel(Joint::Elbow, false));
+  }
+
+  void uncalibratedChargesAreNotDrawn() {
+    MonitorView view;
+    const auto data = records(0.0, 10);
+    view.appendBatch(data.data(), data.size());
+    QVERIFY(std::isnan(view.chargeGraph(Muscle::Biceps)->data()->at(0)->value));
+    QVERIFY(std::isnan(plots::chargeFraction(StimulationCalibration{}, Muscle::Biceps, 5.0)));
+    // Above the calibrated maximum stays above 1, so it shows.
+    QCOMPARE(plots::chargeFraction(calibration(), Muscle::Biceps, 30.0), 1.5);
+  }
+
+  void eventMarkersScrollOutWithTheWindow() {
+    MonitorView view;
+    view.setWindowSeconds(10.0);
+    const Event events[] = {Event::make(1.0, EventKind::PhaseChange, "movement 0 started"),
+                            Event::make(5.0, EventKind::BrakeSlip, "brake slip on phi_u"),
+                            Event::make(18.0, EventKind::Confirmation, "GO: drinking.finished")};
+    view.appendEvents(events, 3);
+    QCOMPARE(view.eventMarkerCount(), 3);
+    const int items_per_marker = view.plot()->itemCount() / 3;
+    QCOMPARE(items_per_marker, 4);  // a line in each of the three plots and one label
+
+    const auto data = records(0.0, 501);  // up to 20 s: the window starts at 10 s
+    view.appendBatch(data.data(), data.size());
+    view.refresh();
+    QCOMPARE(view.eventMarkerCount(), 1);
+    QCOMPARE(view.plot()->itemCount(), items_per_marker);
+    view.clear();
+    QCOMPARE(view.eventMarkerCount(), 0);
+    QCOMPARE(view.plot()->itemCount(), 0);
+  }
+
+  void anOlderRecordStartsANewSession() {
+    MonitorView view;
+    auto first = records(100.0, 50);
+    view.appendBatch(first.data(), first.size());
+    auto second = records(0.0, 20);
+    view.appendBatch(second.data(), second.size());
+    view.refresh();
+    QCOMPARE(view.angleGraph(Joint::Elbow)->data()->size(), 20);
+    QCOMPARE(view.latestTime(), 19 * kSamplePeriod);
+  }
+
+  void replotsOffscreen() {
+    MonitorView view;
+    view.resize(1000, 700);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    const auto data = records(0.0, 1500);
+    view.appendBatch(data.data(), data.size());
+    view.refresh();
+    view.plot()->replot(QCustomPlot::rpImmediateRefresh);
+    QVERIFY(!view.plot()->toPixmap(800, 600).isNull());
+  }
+};
+
+QTEST_MAIN(TstMonitorView)
+#include "tst_monitor_view.moc"
