@@ -56,8 +56,11 @@ Result<StimulationCalibration> findThresholds(Bedside& bedside, const SimulatedS
     procedure.start(step.muscle);
     while (procedure.state() == setup::ThresholdProcedure::State::Ramping) {
       const SensorFrame frame = bedside.read();
-      if (!procedure.thresholdFound(step.muscle) &&
-          step.direction * (frame.angles[joint] - start) > options.visible_motion_rad) {
+      // The therapist sees the contraction under the skin (paper 2.3: "onset of a visible muscle
+      // contraction") or the joint starting to move in the muscle's direction, whichever comes first.
+      const bool contraction = bedside.patient().activation(step.muscle) > options.visible_activation;
+      const bool motion = step.direction * (frame.angles[joint] - start) > options.visible_motion_rad;
+      if (!procedure.thresholdFound(step.muscle) && (contraction || motion)) {
         procedure.motionVisible();
       }
       if (procedure.charge() >= truth.max_tolerated_uC[index(step.muscle)]) {

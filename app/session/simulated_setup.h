@@ -14,6 +14,7 @@ namespace reachstim::session {
 struct SimulatedSetupOptions {
   double guide_speed_rad_s = 0.6;     // a therapist moves the arm at roughly this pace
   double visible_motion_rad = 0.035;  // 2 deg in the muscle's direction counts as "motion visible"
+  double visible_activation = 0.03;   // 3 % of the fibres contracting is visible under the skin
   JointArray rest{0.26, 0.0, 1.2};    // where the therapist teaches the rest pose (hand on the table)
   JointArray mouth{0.61, 0.87, 2.2};  // in front of the mouth (inward rotation, elbow flexed)
 };

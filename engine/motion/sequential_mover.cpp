@@ -41,9 +41,9 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
   switch (command.kind) {
     case MovementKind::HandToPosition: {
       // Of two admissible solutions take the one nearer the current pose, so the arm does not swing over.
-      const auto angles = inverseKinematicsNearest(setup_.arm, command.target_g,
-                                                   Eigen::Vector3d(measured[0], measured[1], measured[2]),
-                                                   setup_.limits);
+      const auto angles =
+          inverseKinematicsNearest(setup_.arm, command.target_g,
+                                   Eigen::Vector3d(measured[0], measured[1], measured[2]), setup_.limits);
       if (!angles) {
         setFailure(angles.error().c_str());
         return false;
@@ -51,11 +51,14 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
       targets_ = {(*angles)[0], (*angles)[1], (*angles)[2]};
       break;
     }
+    // Commands 2 and 3 (paper 2.5) change one joint; the other two stay braked where they are.
     case MovementKind::ShoulderBy:
-      targets_[kShoulder] += command.delta_rad;
+      targets_ = measured;
+      targets_[kShoulder] = storedReferences_[kShoulder] + command.delta_rad;
       break;
     case MovementKind::ElbowBy:
-      targets_[kElbow] += command.delta_rad;
+      targets_ = measured;
+      targets_[kElbow] = storedReferences_[kElbow] + command.delta_rad;
       break;
     case MovementKind::ToJointAngles:
       targets_ = command.angles;

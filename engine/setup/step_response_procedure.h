@@ -26,8 +26,10 @@ struct StepResponseConfig {
   double recorded_hold_s = 1.0;
   double step_s = 6.0;           // 150 samples after the step
   double angle_guard_rad = 1.9;  // stop the step early above ~110 deg
-  int delay_min = 4;             // identify() picks the delay with the best fit in [min, max]
-  int delay_max = 8;
+  // identify() picks the delay with the best fit in [min, max]. The paper fixes six samples ("typically
+  // observed", 2.5.2); widen the range to let a subject show another delay.
+  int delay_min = 6;
+  int delay_max = 6;
   control::PolePlacementSpec design;
 };
 
