@@ -1,0 +1,3 @@
+reachstim_add_test(NAME tst_storage_schema SOURCES tst_storage_schema.cpp LIBRARIES reachstim_storage LABELS unit)
+reachstim_add_test(NAME tst_storage_round_trip SOURCES tst_storage_round_trip.cpp LIBRARIES reachstim_storage
+                   LABELS unit)
