@@ -1,0 +1,138 @@
+// reachstim-cli trial as other programs use it: the files it writes, their contract headers and keys, the
+// figures in summary.json recomputed from movements.csv, calibration.json read back by fk, and bad input.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+namespace {
+
+struct Run {
+  int exitCode = -1;
+  QByteArray out, err;
+};
+
+Run runCli(const QStringList& args) {
+  QProcess process;
+  process.start(REACHSTIM_BINARY_DIR "/reachstim-cli", args);
+  Run run;
+  if (!process.waitForFinished(240000)) {
+    process.kill();
+    return run;
+  }
+  run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+  run.out = process.readAllStandardOutput();
+  run.err = process.readAllStandardError();
+  return run;
+}
+
+QStringList lines(const QString& path) {
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
+    return {};
+  }
+  return QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+}
+
+QJsonObject jsonFile(const QString& path) {
+  QFile f(path);
+  f.open(QIODevice::ReadOnly);
+  return QJsonDocument::fromJson(f.readAll()).object();
+}
+
+}  // namespace
+
+class TstCliTrial : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+
+ private slots:
+  void writesTheContractFiles() {
+    const QString out = dir_.filePath("trial");
+    const Run run = runCli(
+        {"trial", "--subject", "S2", "--task", "drinking", "--repeat", "2", "--seed", "3", "--out", out});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QDir d(out);
+    for (const char* f : {"movements.csv", "timeseries.csv", "events.csv", "calibration.json", "poses.csv",
+                          "step_response.csv", "summary.json"}) {
+      QVERIFY2(d.exists(f), f);
+    }
+    const QStringList movements = lines(d.filePath("movements.csv"));
+    QVERIFY(
+        movements[0].startsWith("subject,trial,movement,start_s,end_s,duration_s,target_x,target_y,target_z,"
+                                "exo_x,exo_y,exo_z,tracker_x,tracker_y,tracker_z,slips"));
+    QCOMPARE(movements.size(), 1 + 2 * 8);  // two trials of eight movements
+    QVERIFY(lines(d.filePath("timeseries.csv"))[0].startsWith(
+        "subject,trial,time_s,theta_u,phi_u,theta_f,ref_theta_u,ref_phi_u,ref_theta_f,q_biceps,q_deltoid_ant,"
+        "q_deltoid_med,q_deltoid_post,brake_theta_u,brake_phi_u,brake_theta_f,phase"));
+    QCOMPARE(lines(d.filePath("poses.csv"))[0], QString("theta_u,phi_u,theta_f,x_k,y_k,z_k"));
+    QCOMPARE(lines(d.filePath("poses.csv")).size(), 13);
+    QCOMPARE(lines(d.filePath("step_response.csv"))[0], QString("charge_uC,theta_u_rad"));
+
+    const QJsonObject calibration = jsonFile(d.filePath("calibration.json"));
+    for (const char* key :
+         {"l_u", "l_f", "phi_f", "euler", "R_k", "t_k", "rms_m", "std_error", "iterations"}) {
+      QVERIFY2(calibration["kinematics"].toObject().contains(key), key);
+    }
+    for (const char* m : {"biceps", "deltoid_ant", "deltoid_med", "deltoid_post"}) {
+      const QJsonObject s = calibration["stimulation"].toObject()[m].toObject();
+      QVERIFY2(s.contains("threshold_uC") && s.contains("max_uC"), m);
+      QVERIFY(s["max_uC"].toDouble() > s["threshold_uC"].toDouble());
+    }
+
+    // summary.json's object figure equals the norm of the mean error vector over the `object` rows.
+    const QStringList header = movements[0].split(',');
+    const int name = header.indexOf("movement");
+    double sum[3] = {0, 0, 0};
+    int n = 0;
+    for (int i = 1; i < movements.size(); ++i) {
+      const QStringList c = movements[i].split(',');
+      if (c[name] != "object") {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k) {
+        sum[k] += c[header.indexOf(QString("exo_") + "xyz"[k])].toDouble() -
+                  c[header.indexOf(QString("target_") + "xyz"[k])].toDouble();
+      }
+      ++n;
+    }
+    QCOMPARE(n, 2);
+    const double norm = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]) / n;
+    const QJsonObject summary = jsonFile(d.filePath("summary.json"));
+    const double reported = summary["via_exo"].toObject()["object"].toObject()["norm_of_mean_m"].toDouble();
+    QVERIFY(std::abs(norm - reported) < 2e-5);  // the CSV keeps 10 um
+    QCOMPARE(summary["completed"].toInt(), 2);
+
+    // The kinematics object is what fk --params reads.
+    QFile kin(dir_.filePath("params.json"));
+    QVERIFY(kin.open(QIODevice::WriteOnly));
+    kin.write(QJsonDocument(calibration["kinematics"].toObject()).toJson());
+    kin.close();
+    const Run fk = runCli({"fk", "--params", kin.fileName(), "--angles", "0.5,0.2,1.0"});
+    QCOMPARE(fk.exitCode, 0);
+  }
+
+  void refusesBadInput() {
+    for (const QStringList& args :
+         {QStringList{"trial", "--subject", "S9", "--out", dir_.filePath("x")},
+          QStringList{"trial", "--subject", "S1"},
+          QStringList{"trial", "--subject", "S1", "--task", "juggling", "--out", "y"},
+          QStringList{"trial", "--repeat", "0", "--out", "y"},
+          QStringList{"trial", "--speed", "2", "--out", "y"},
+          QStringList{"study", "--repeat", "-1", "--out", "y"}}) {
+      const Run run = runCli(args);
+      QCOMPARE(run.exitCode, 2);
+      QVERIFY(run.out.isEmpty());
+      QCOMPARE(run.err.count('\n'), 1);
+    }
+  }
+};
+
+QTEST_GUILESS_MAIN(TstCliTrial)
+#include "tst_cli_trial.moc"
