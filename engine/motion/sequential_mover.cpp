@@ -140,6 +140,7 @@ void SequentialMover::finishJoint(int joint, const JointArray& measured) {
   const auto& activation = activations_[joint];
   activeSeconds_ += activation.activeSeconds();
   lockAngles_[joint] = measured[joint];
+  quietTicks_[joint] = -1;
   const JointEnd end = activation.end();
   // Report the worst way any joint ended.
   if (end == JointEnd::TimedOut) {
@@ -150,15 +151,25 @@ void SequentialMover::finishJoint(int joint, const JointArray& measured) {
 }
 
 void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& tick) {
+  if (!lockAnglesKnown_) {
+    return;  // nothing has been locked by the mover yet
+  }
   for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
     if (j == activeJoint_ && activations_[j].busy()) {
       continue;
     }
-    if (std::abs(measured[j] - lockAngles_[j]) > setup_.config.slip_threshold_rad) {
-      ++slips_;
+    const bool drifted = std::abs(measured[j] - lockAngles_[j]) > setup_.config.slip_threshold_rad;
+    if (drifted) {
+      // One episode is counted once, however far the joint slides; the watch follows it.
+      if (quietTicks_[j] < 0) {
+        ++slips_;
+        tick.slipped_joint = j;
+      }
       slipped_[j] = true;
-      tick.slipped_joint = j;
-      lockAngles_[j] = measured[j];  // a further drift from here is a new slip episode
+      lockAngles_[j] = measured[j];
+      quietTicks_[j] = 0;
+    } else if (quietTicks_[j] >= 0 && ++quietTicks_[j] >= kSlipEpisodeEndTicks) {
+      quietTicks_[j] = -1;  // still for a second: a further drift is a new episode
     }
   }
 }

@@ -89,6 +89,9 @@ class SequentialMover {
   JointArray storedReferences_{};
   JointArray lockAngles_{};
   bool lockAnglesKnown_ = false;
+  // Per joint: ticks without drift since the last slip detection, -1 when no slip episode is open.
+  static constexpr int kSlipEpisodeEndTicks = 25;
+  std::array<int, kJointCount> quietTicks_{-1, -1, -1};
   std::array<bool, kJointCount> handled_{};
   std::array<bool, kJointCount> slipped_{};
   std::array<int, kJointCount> correctionCount_{};
