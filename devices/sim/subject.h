@@ -84,7 +84,7 @@ struct SubjectParams {
 
   // Passive tissue: tau = -K (q - rest) - B qdot (VIRTUAL_PATIENT.md 2.2 and section 4).
   JointArray passive_stiffness{2.0, 1.0, 0.5};
-  JointArray passive_rest_rad{0.5, 0.2, 1.3};
+  JointArray passive_rest_rad{0.15, 0.2, 1.3};
   JointArray passive_damping{1.0, 0.6, 0.3};
 
   // Muscles, indexed by Muscle; shared timing (section 4 step 1 and 3).

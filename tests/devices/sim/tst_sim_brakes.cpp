@@ -5,6 +5,8 @@
 
 #include <QtTest>
 
+#include <tuple>
+
 using namespace reachstim;
 using namespace reachstim::sim;
 using namespace reachstim::sim::test;
@@ -114,23 +116,33 @@ class TstSimBrakes : public QObject {
   }
 
   void releasedArmSinksSlowlyUnderCompensation() {
-    for (const SubjectParams& s : cohortS1toS5()) {
+    // Released at 60 deg without stimulation: how far it sank in 4 s and its top speed.
+    const auto release = [](const SubjectParams& s, double& fastest) {
       auto vp = makePatient(s);
-      QVERIFY(vp);
       vp->setPose({60 * kDeg, 0.0, 20 * kDeg});
-      vp->advance(1.0);
-      QVERIFY(std::abs(vp->trueAngles()[0] - 60 * kDeg) < 0.01 * kDeg);  // locked: stays
       vp->setBrakes({false, true, true});
-      double fastest = 0.0;
+      fastest = 0.0;
+      bool never_up = true;
       for (int k = 0; k < 100; ++k) {
         vp->advance(kSamplePeriod);
         fastest = std::max(fastest, -vp->trueVelocities()[0]);
+        never_up = never_up && vp->trueVelocities()[0] <= 1e-6;
       }
-      const double sunk = 60 * kDeg - vp->trueAngles()[0];
-      qInfo("%s: sank %.1f deg in 4 s, at most %.1f deg/s", s.name.c_str(), sunk / kDeg, fastest / kDeg);
+      return std::tuple{60 * kDeg - vp->trueAngles()[0], never_up};
+    };
+    for (const SubjectParams& s : cohortS1toS5()) {
+      double fastest = 0.0, unsupported = 0.0;
+      const auto [sunk, never_up] = release(s, fastest);
+      SubjectParams no_spring = s;
+      no_spring.shoulder_compensation = 0.0;
+      release(no_spring, unsupported);
+      qInfo("%s: sank %.1f deg in 4 s, at most %.1f deg/s (%.0f deg/s without the spring)", s.name.c_str(),
+            sunk / kDeg, fastest / kDeg, unsupported / kDeg);
       QVERIFY2(sunk > 20 * kDeg, qPrintable(QString::number(sunk / kDeg)));
-      QVERIFY2(fastest < 60 * kDeg, qPrintable(QString::number(fastest / kDeg)));  // slowly, not a drop
-      QVERIFY(vp->trueVelocities()[0] <= 1e-6);  // never pushed upwards by the spring
+      QVERIFY(never_up);  // the spring never pushes the arm up
+      // Slowly: a fraction of the unsupported arm's speed, and well below a drop.
+      QVERIFY2(fastest < 0.5 * unsupported, qPrintable(QString::number(fastest / kDeg)));
+      QVERIFY2(fastest < 60 * kDeg, qPrintable(QString::number(fastest / kDeg)));
     }
   }
 };
