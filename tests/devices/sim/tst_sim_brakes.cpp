@@ -97,6 +97,21 @@ class TstSimBrakes : public QObject {
     QVERIFY(std::abs(calm->trueAngles()[index(Joint::ShoulderRotation)]) < 0.1 * kDeg);
   }
 
+  void jointLimitsStopTheArm() {
+    // The MJCF ranges (-65..95 deg horizontal, 0..152 deg elbow) hold against a steady push.
+    auto vp = makePatient(preset("S1"));
+    QVERIFY(vp);
+    vp->setPose({60 * kDeg, 0.0, 90 * kDeg});
+    vp->setBrakes({true, false, false});
+    FaultInjection push;
+    push.extra_load_Nm = {0.0, 3.0, -3.0};
+    vp->setFaults(push);
+    vp->advance(4.0);
+    const JointArray q = vp->trueAngles();
+    QVERIFY2(q[1] > 90 * kDeg && q[1] < 96.5 * kDeg, qPrintable(QString::number(q[1] / kDeg)));
+    QVERIFY2(q[2] > -1.5 * kDeg && q[2] < 1 * kDeg, qPrintable(QString::number(q[2] / kDeg)));
+  }
+
   void coilsSwitchWithTheirDelays() {
     auto vp = makePatient(preset("S1"));
     QVERIFY(vp);
