@@ -108,7 +108,7 @@ class GazeScreen : public QWidget {
   QString promptText() const;
   void paintTable(QPainter& p) const;
   void paintTarget(QPainter& p, const gaze::Target& target) const;
-  void paintDwell(QPainter& p) const;
+  void paintDwell(QPainter& p, const gaze::Target& target) const;
 
   gaze::GazeSelection selection_;
   QList<Item> workspace_;

@@ -154,6 +154,7 @@ void GazeScreen::paintTarget(QPainter& p, const gaze::Target& target) const {
   p.setBrush(fill);
   const double radius = std::min(r.width(), r.height()) * 0.15;
   p.drawRoundedRect(r, radius, radius);
+  paintDwell(p, target);  // under the label, which stays readable
 
   const bool dark_text = gaze::isWorkspaceKind(target.kind);
   p.setPen(dark_text ? QColor(30, 30, 30) : QColor(255, 255, 255));
@@ -164,9 +165,9 @@ void GazeScreen::paintTarget(QPainter& p, const gaze::Target& target) const {
   p.drawText(r, Qt::AlignCenter | Qt::TextWordWrap, labelOf(target));
 }
 
-void GazeScreen::paintDwell(QPainter& p) const {
+void GazeScreen::paintDwell(QPainter& p, const gaze::Target& target) const {
   const gaze::DwellFeedback dwell = selection_.dwell();
-  if (dwell.target == nullptr || dwell.fraction <= 0.0) {
+  if (dwell.target != &target || dwell.fraction <= 0.0) {
     return;
   }
   // A ring that closes as the dwell runs: the user sees the selection coming and can look away.
@@ -209,7 +210,6 @@ void GazeScreen::paintEvent(QPaintEvent*) {
   p.setPen(s == SelectionState::EmergencyStopped ? QColor(255, 90, 90) : kText);
   p.drawText(prompt, Qt::AlignCenter | Qt::TextWordWrap, promptText());
 
-  paintDwell(p);
   if (gaze_valid_) {
     p.setPen(QPen(QColor(255, 255, 255, 160), 2));
     p.setBrush(Qt::NoBrush);

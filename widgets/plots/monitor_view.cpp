@@ -19,8 +19,9 @@ const std::array<QColor, kJointCount> kJointColours{QColor(31, 119, 180), QColor
 // Opaque light tints of the joint colours: alpha and antialiasing are what make replots slow.
 const std::array<QColor, kJointCount> kBandColours{QColor(198, 219, 239), QColor(199, 233, 192),
                                                    QColor(252, 200, 190)};
-const std::array<QColor, kMuscleCount> kMuscleColours{QColor(214, 39, 40), QColor(255, 127, 14),
-                                                      QColor(148, 103, 189), QColor(31, 119, 180)};
+// Not the joint colours: the two plots sit one above the other.
+const std::array<QColor, kMuscleCount> kMuscleColours{QColor(140, 86, 75), QColor(255, 127, 14),
+                                                      QColor(148, 103, 189), QColor(23, 170, 190)};
 
 QString jointLabel(Joint j) {
   switch (j) {
@@ -48,14 +49,20 @@ QString muscleLabel(Muscle m) {
   return {};
 }
 
-QCPLegend* addLegend(QCustomPlot* plot, QCPAxisRect* rect) {
+// A one-line legend in its own layout row above its plot, so it never hides data or event labels.
+QCPLegend* addLegendRow(QCustomPlot* plot, int row) {
+  auto* line = new QCPLayoutGrid;  // legend left, an empty stretching cell right: entries stay together
+  plot->plotLayout()->addElement(row, 0, line);
+  plot->plotLayout()->setRowStretchFactor(row, 0.001);
   auto* legend = new QCPLegend;
-  rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignLeft);
+  line->addElement(0, 0, legend);
+  line->addElement(0, 1, new QCPLayoutElement(plot));
+  line->setColumnStretchFactor(0, 0.001);
   legend->setLayer(QLatin1String("legend"));
   legend->setFont(QFont(plot->font().family(), 8));
   legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
-  legend->setBrush(QBrush(Qt::white));
-  legend->setRowSpacing(0);
+  legend->setBorderPen(Qt::NoPen);
+  legend->setMargins(QMargins(4, 1, 4, 1));
   return legend;
 }
 
@@ -91,9 +98,11 @@ MonitorView::MonitorView(QWidget* parent) : QWidget(parent) {
   angle_rect_ = new QCPAxisRect(plot_);
   charge_rect_ = new QCPAxisRect(plot_);
   brake_rect_ = new QCPAxisRect(plot_);
-  int row = 0;
+  // Rows: 0 angle legend, 1 angles, 2 charge legend, 3 charges, 4 brakes.
+  const int rows[] = {1, 3, 4};
+  int next = 0;
   for (QCPAxisRect* rect : {angle_rect_, charge_rect_, brake_rect_}) {
-    plot_->plotLayout()->addElement(row++, 0, rect);
+    plot_->plotLayout()->addElement(rows[next++], 0, rect);
     rect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
     rect->setRangeDrag(Qt::Orientations());
     rect->setRangeZoom(Qt::Orientations());
@@ -103,8 +112,8 @@ MonitorView::MonitorView(QWidget* parent) : QWidget(parent) {
     x->setRange(0.0, window_s_);
   }
   brake_rect_->axis(QCPAxis::atBottom)->setLabel(tr("time (min:s)"));
-  plot_->plotLayout()->setRowStretchFactor(0, 1.4);
-  plot_->plotLayout()->setRowStretchFactor(2, 0.6);
+  plot_->plotLayout()->setRowStretchFactor(1, 1.4);
+  plot_->plotLayout()->setRowStretchFactor(4, 0.6);
 
   buildAnglePlot(angle_rect_);
   buildChargePlot(charge_rect_);
@@ -118,7 +127,7 @@ MonitorView::~MonitorView() = default;
 void MonitorView::buildAnglePlot(QCPAxisRect* rect) {
   rect->axis(QCPAxis::atLeft)->setLabel(tr("angle (deg)"));
   rect->axis(QCPAxis::atLeft)->setRange(-30.0, 120.0);
-  QCPLegend* legend = addLegend(plot_, rect);
+  QCPLegend* legend = addLegendRow(plot_, 0);
   // Bands first so that the measured angles are drawn over them.
   for (Joint j : kAllJoints) {
     const QPen band_pen(kBandColours[index(j)], 0);
@@ -135,7 +144,7 @@ void MonitorView::buildAnglePlot(QCPAxisRect* rect) {
 void MonitorView::buildChargePlot(QCPAxisRect* rect) {
   rect->axis(QCPAxis::atLeft)->setLabel(tr("charge (norm.)"));
   rect->axis(QCPAxis::atLeft)->setRange(-0.05, 1.15);
-  QCPLegend* legend = addLegend(plot_, rect);
+  QCPLegend* legend = addLegendRow(plot_, 2);
   for (Muscle m : kAllMuscles) {
     charge_[index(m)] = addGraph(plot_, rect, QPen(kMuscleColours[index(m)], 0), muscleLabel(m), legend);
   }
