@@ -3,3 +3,11 @@ reachstim_add_test(NAME tst_storage_round_trip SOURCES tst_storage_round_trip.cp
                    LABELS unit)
 reachstim_add_test(NAME tst_storage_bad_files SOURCES tst_storage_bad_files.cpp LIBRARIES reachstim_storage
                    LABELS unit)
+reachstim_add_test(NAME tst_recorder SOURCES tst_recorder.cpp LIBRARIES reachstim_storage LABELS unit)
+
+# The SIGKILL test runs a helper that records until it is killed.
+add_executable(storage_crash_helper storage_crash_helper.cpp)
+target_link_libraries(storage_crash_helper PRIVATE reachstim_storage)
+reachstim_add_test(NAME tst_storage_crash SOURCES tst_storage_crash.cpp LIBRARIES reachstim_storage
+                   LABELS slow)
+add_dependencies(tst_storage_crash storage_crash_helper)
