@@ -35,6 +35,18 @@ QString jointLabel(Joint j) {
   return {};
 }
 
+QString jointSymbol(Joint j) {
+  switch (j) {
+    case Joint::ShoulderElevation:
+      return MonitorView::tr("θu");
+    case Joint::ShoulderRotation:
+      return MonitorView::tr("φu");
+    case Joint::Elbow:
+      return MonitorView::tr("θf");
+  }
+  return {};
+}
+
 QString muscleLabel(Muscle m) {
   switch (m) {
     case Muscle::Biceps:
@@ -156,7 +168,7 @@ void MonitorView::buildBrakePlot(QCPAxisRect* rect) {
   y->setRange(-0.3, plots::brakeRowBase(Joint::ShoulderElevation) + 1.3);
   QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
   for (Joint j : kAllJoints) {
-    ticker->addTick(plots::brakeRowBase(j) + 0.5, QString::fromLatin1(name(j).data(), name(j).size()));
+    ticker->addTick(plots::brakeRowBase(j) + 0.5, jointSymbol(j));
     brake_[index(j)] = addGraph(plot_, rect, QPen(kJointColours[index(j)], 0), jointLabel(j), nullptr);
     brake_[index(j)]->setLineStyle(QCPGraph::lsStepLeft);
   }
