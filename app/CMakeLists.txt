@@ -2,6 +2,7 @@
 add_subdirectory(tasks)
 add_subdirectory(session)
 add_subdirectory(reports)
+add_subdirectory(settings)
 add_subdirectory(storage)
 add_subdirectory(cli)
 add_subdirectory(gui)

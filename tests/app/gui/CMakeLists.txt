@@ -1,1 +1,2 @@
 reachstim_add_test(NAME tst_main_window SOURCES tst_main_window.cpp LIBRARIES reachstim_gui_lib LABELS gui)
+reachstim_add_test(NAME tst_app_settings SOURCES tst_app_settings.cpp LIBRARIES reachstim::settings LABELS unit)
