@@ -4,7 +4,7 @@
 add_executable(bench_realtime_latency bench_realtime_latency.cpp)
 target_link_libraries(bench_realtime_latency PRIVATE reachstim::runtime)
 add_executable(bench_virtual_patient bench_virtual_patient.cpp)
-target_link_libraries(bench_virtual_patient PRIVATE reachstim::sim)
+target_link_libraries(bench_virtual_patient PRIVATE reachstim::sim reachstim::motion reachstim::identification)
 add_executable(bench_monitor_replot bench_monitor_replot.cpp)
 target_link_libraries(bench_monitor_replot PRIVATE reachstim::widgets Qt6::Test)
 add_executable(bench_headless_trial bench_headless_trial.cpp)
