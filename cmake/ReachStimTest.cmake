@@ -20,6 +20,7 @@ function(reachstim_add_test)
   add_executable(${ARG_NAME} ${ARG_SOURCES})
   set_target_properties(${ARG_NAME} PROPERTIES AUTOMOC ON)
   target_link_libraries(${ARG_NAME} PRIVATE ${ARG_LIBRARIES} Qt6::Test)
+  target_include_directories(${ARG_NAME} PRIVATE ${PROJECT_SOURCE_DIR})  # tests/support/ helpers
   target_compile_definitions(${ARG_NAME} PRIVATE
     REACHSTIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     REACHSTIM_BINARY_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")

@@ -1,5 +1,7 @@
 #include "app/session/arm_system.h"
 
+#include "app/session/sensor_reading.h"
+
 #include "engine/kinematics/arm_geometry.h"
 
 #include <cmath>
@@ -55,15 +57,8 @@ Eigen::Vector3d ArmSystem::handFromAngles(const JointArray& angles) const {
   return forwardKinematics(setup_.kinematics.arm, Eigen::Vector3d(angles[0], angles[1], angles[2]));
 }
 
-SensorFrame ArmSystem::readSensors(double now_s) {
-  SensorFrame frame;
-  frame.time_s = now_s;
-  const ExoskeletonReading exo = exoskeleton_.read();
-  frame.angles = exo.angles;
-  frame.angles_valid = exo.valid;
-  frame.brakes_locked = exo.brakes_locked;
-  frame.stimulator_ack = lastAck_;
-  frame.tracker = tracker_.latest();
+SensorFrame ArmSystem::readFrame(double now_s) {
+  SensorFrame frame = readSensors(exoskeleton_, tracker_, lastAck_, now_s);
   if (frame.tracker.valid) {
     lastTracker_ = frame.tracker;
   }
@@ -150,7 +145,7 @@ void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
 
 void ArmSystem::tick(const TickContext& context) noexcept {
   const double now = context.now_s;
-  SensorFrame frame = readSensors(now);
+  SensorFrame frame = readFrame(now);
   applyCommands(now);
   startMovementIfDue(now, frame);
 

@@ -100,7 +100,7 @@ class ArmSystem final : public TickHandler {
     SpscQueue<Event, kEventCapacity>& queue_;
   };
 
-  SensorFrame readSensors(double now_s);
+  SensorFrame readFrame(double now_s);
   void applyCommands(double now_s);
   void startMovementIfDue(double now_s, const SensorFrame& frame);
   void finishMovement(double now_s, const SensorFrame& frame);

@@ -1,5 +1,7 @@
 #include "app/session/bedside.h"
 
+#include "app/session/sensor_reading.h"
+
 namespace reachstim::session {
 
 Bedside::Bedside(sim::VirtualPatient& patient, const SafetyLimits& limits)
@@ -14,15 +16,7 @@ void Bedside::setLimits(const SafetyLimits& limits) {
 }
 
 SensorFrame Bedside::read() {
-  SensorFrame frame;
-  frame.time_s = time();
-  const ExoskeletonReading exo = patient_.read();
-  frame.angles = exo.angles;
-  frame.angles_valid = exo.valid;
-  frame.brakes_locked = exo.brakes_locked;
-  frame.stimulator_ack = lastAck_;
-  frame.tracker = patient_.latest();
-  return frame;
+  return readSensors(patient_, patient_, lastAck_, time());
 }
 
 bool Bedside::apply(const SensorFrame& frame, const ActuatorCommand& proposed) {

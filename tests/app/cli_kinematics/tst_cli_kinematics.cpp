@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "tests/support/cli_process.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -16,25 +18,8 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-struct Run {
-  int exitCode = -1;
-  QByteArray out, err;
-  QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
-
-Run runCli(const QStringList& args) {
-  QProcess process;
-  process.start(REACHSTIM_BINARY_DIR "/reachstim-cli", args);
-  Run run;
-  if (!process.waitForFinished(30000)) {
-    process.kill();
-    return run;
-  }
-  run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
-}
+using Run = reachstim::testing::CliRun;
+using reachstim::testing::runCli;
 
 Eigen::Matrix3d rotZ(double a) {
   return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ()).toRotationMatrix();

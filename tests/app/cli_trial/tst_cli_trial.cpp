@@ -9,28 +9,14 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "tests/support/cli_process.h"
+
 #include <cmath>
 
 namespace {
 
-struct Run {
-  int exitCode = -1;
-  QByteArray out, err;
-};
-
-Run runCli(const QStringList& args) {
-  QProcess process;
-  process.start(REACHSTIM_BINARY_DIR "/reachstim-cli", args);
-  Run run;
-  if (!process.waitForFinished(240000)) {
-    process.kill();
-    return run;
-  }
-  run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
-}
+using Run = reachstim::testing::CliRun;
+using reachstim::testing::runCli;
 
 QStringList lines(const QString& path) {
   QFile f(path);

@@ -1,0 +1,33 @@
+#pragma once
+// Runs the built reachstim-cli as another program would and captures what it answers. For tests only.
+
+#include <QByteArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QStringList>
+
+namespace reachstim::testing {
+
+struct CliRun {
+  int exitCode = -1;  // -1: crashed or timed out
+  QByteArray out, err;
+  QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
+};
+
+inline CliRun runCli(const QStringList& args, int timeout_ms = 60000) {
+  QProcess process;
+  process.start(REACHSTIM_BINARY_DIR "/reachstim-cli", args);
+  CliRun run;
+  if (!process.waitForFinished(timeout_ms)) {
+    process.kill();
+    process.waitForFinished();
+    return run;
+  }
+  run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
+  run.out = process.readAllStandardOutput();
+  run.err = process.readAllStandardError();
+  return run;
+}
+
+}  // namespace reachstim::testing
