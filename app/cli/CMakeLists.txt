@@ -29,3 +29,7 @@ add_library(reachstim_trial_lib STATIC
 )
 target_link_libraries(reachstim_trial_lib PUBLIC reachstim_cli_lib reachstim_app_session reachstim_reports
                       reachstim::tasks_io)
+
+# Recorded trials in the database (app/storage): export and db check.
+target_sources(reachstim-cli PRIVATE export_command.cpp db_command.cpp)
+target_link_libraries(reachstim-cli PRIVATE reachstim_storage reachstim_reports)

@@ -10,6 +10,8 @@ int runIkCommand(const QStringList& args);
 int runCalibrateCommand(const QStringList& args);
 int runTrialCommand(const QStringList& args);
 int runStudyCommand(const QStringList& args);
+int runExportCommand(const QStringList& args);
+int runDbCommand(const QStringList& args);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -27,6 +29,10 @@ constexpr Command kCommands[] = {
      runTrialCommand},
     {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR   S1-S5 x 5 trials, Tables 2-4",
      runStudyCommand},
+    {"export", "export --db FILE --trial last|ID --out DIR   a recorded trial as report files + trial.json",
+     runExportCommand},
+    {"db", "db check --db FILE       schema version and integrity of a database (exit 1 if damaged)",
+     runDbCommand},
 };
 }  // namespace
 
