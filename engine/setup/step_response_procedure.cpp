@@ -1,5 +1,6 @@
 #include "engine/setup/step_response_procedure.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace reachstim::setup {
@@ -38,34 +39,70 @@ double StepResponseProcedure::progress() const {
   return std::min(1.0, static_cast<double>(tick_) / total);
 }
 
+bool StepResponseProcedure::armStill() const {
+  const auto window = static_cast<std::size_t>(samplesFor(config_.still_window_s));
+  if (angles_.size() < window || window == 0) {
+    return false;
+  }
+  const auto [lo, hi] = std::minmax_element(angles_.end() - static_cast<long>(window), angles_.end());
+  return *hi - *lo < config_.still_band_rad;
+}
+
 ActuatorCommand StepResponseProcedure::step(const SensorFrame& frame) {
   ActuatorCommand command = ActuatorCommand::safe();
   if (state_ == State::Idle || state_ == State::Recorded || state_ == State::Stopped) {
     return command;
   }
-  const int rampEnd = samplesFor(config_.ramp_in_s);
-  const int holdEnd = rampEnd + samplesFor(config_.hold_s);
-  const int recordFrom = holdEnd - samplesFor(config_.recorded_hold_s);
-  const int stepEnd = holdEnd + samplesFor(config_.step_s);
   ++tick_;
-  double charge = low_;
-  if (tick_ <= rampEnd) {
-    state_ = State::RampingIn;
-    charge = low_ * tick_ / std::max(rampEnd, 1);
-  } else {
-    command.brakes_lock[index(Joint::ShoulderElevation)] = false;
-    state_ = tick_ <= holdEnd ? State::Holding : State::Stepping;
-    charge = tick_ <= holdEnd ? low_ : high_;
-  }
   const double angle = frame.angles[index(Joint::ShoulderElevation)];
-  if (tick_ > recordFrom && tick_ <= stepEnd && frame.angles_valid && std::isfinite(angle) &&
-      charges_.size() < charges_.capacity()) {
-    charges_.push_back(charge);
-    angles_.push_back(angle);
+  const bool usable = frame.angles_valid && std::isfinite(angle);
+  double charge = low_;
+  switch (state_) {
+    case State::RampingIn: {
+      const int rampTicks = std::max(samplesFor(config_.ramp_in_s), 1);
+      charge = low_ * std::min(tick_, rampTicks) / rampTicks;
+      if (tick_ >= rampTicks) {
+        state_ = State::Holding;
+        phaseStart_ = tick_;
+      }
+      break;
+    }
+    case State::Holding: {
+      // Keep only the last recorded_hold_s of the hold: the identification starts from the settled arm.
+      const auto keep = static_cast<std::size_t>(samplesFor(config_.recorded_hold_s));
+      if (usable) {
+        if (charges_.size() >= keep && !charges_.empty()) {
+          charges_.erase(charges_.begin());
+          angles_.erase(angles_.begin());
+        }
+        charges_.push_back(low_);
+        angles_.push_back(angle);
+      }
+      const double held = (tick_ - phaseStart_) * kSamplePeriod;
+      if ((held >= config_.hold_s && armStill()) || held >= config_.max_hold_s) {
+        state_ = State::Stepping;
+        phaseStart_ = tick_;
+      }
+      break;
+    }
+    case State::Stepping: {
+      charge = high_;
+      if (usable && charges_.size() < charges_.capacity()) {
+        charges_.push_back(high_);
+        angles_.push_back(angle);
+      }
+      if ((tick_ - phaseStart_) * kSamplePeriod >= config_.step_s ||
+          (usable && angle > config_.angle_guard_rad)) {
+        state_ = State::Recorded;
+        return ActuatorCommand::safe();
+      }
+      break;
+    }
+    default:
+      break;
   }
-  if (tick_ >= stepEnd || (state_ == State::Stepping && angle > config_.angle_guard_rad)) {
-    state_ = State::Recorded;
-    return ActuatorCommand::safe();
+  if (state_ != State::RampingIn) {
+    command.brakes_lock[index(Joint::ShoulderElevation)] = false;
   }
   command.charge_uC[index(Muscle::DeltoidMedial)] = charge;
   return command;

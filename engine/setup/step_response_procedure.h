@@ -4,9 +4,9 @@
 // then steps to v_low + 0.8 (v_high - v_low); the recorded charge and theta_u samples identify the ARX
 // model of equation (7), from which the pole-placement controller is designed.
 //
-// States: Idle -> RampingIn -> Holding -> Stepping -> Recorded (or Stopped; the angle guard stops the step
-// early, keeping what was recorded). step() and stop() are tick-thread, real-time safe (the sample buffers
-// are reserved by the constructor); identify() allocates and runs outside the tick.
+// States: Idle -> RampingIn -> Holding (until still) -> Stepping -> Recorded (or Stopped; the angle guard
+// stops the step early, keeping what was recorded). step() and stop() are tick-thread, real-time safe (the
+// sample buffers are reserved by the constructor); identify() allocates and runs outside the tick.
 
 #include "engine/common/result.h"
 #include "engine/common/stimulation_calibration.h"
@@ -22,14 +22,20 @@ struct StepResponseConfig {
   double low_fraction = 0.2;   // paper 2.5.2
   double high_fraction = 0.8;  // paper 2.5.2
   double ramp_in_s = 1.0;      // brake still locked while the charge reaches the low level
-  double hold_s = 2.0;         // arm settles at the low level; the last second is recorded
+  // The arm settles at the low level for at least hold_s and until it is still (its angle within
+  // still_band_rad over still_window_s), at most max_hold_s; the last recorded_hold_s are recorded, so
+  // the identification starts from a settled arm.
+  double hold_s = 2.0;
+  double max_hold_s = 6.0;
+  double still_window_s = 0.5;
+  double still_band_rad = 0.005;  // 0.3 deg, above the encoder noise
   double recorded_hold_s = 1.0;
   double step_s = 6.0;           // 150 samples after the step
   double angle_guard_rad = 1.9;  // stop the step early above ~110 deg
-  // identify() picks the delay with the best fit in [min, max]. The paper fixes six samples ("typically
-  // observed", 2.5.2); widen the range to let a subject show another delay.
-  int delay_min = 6;
-  int delay_max = 6;
+  // identify() picks the delay with the best simulation fit in [min, max] around the paper's six samples
+  // ("typically observed", 2.5.2): each subject's own delay, not an assumed one.
+  int delay_min = 4;
+  int delay_max = 8;
   control::PolePlacementSpec design;
 };
 
@@ -65,7 +71,10 @@ class StepResponseProcedure {
   State state_ = State::Idle;
   double low_ = 0.0;
   double high_ = 0.0;
+  bool armStill() const;
+
   int tick_ = 0;
+  int phaseStart_ = 0;
   std::vector<double> charges_;
   std::vector<double> angles_;
 };
