@@ -2,6 +2,8 @@
 
 #include <pthread.h>
 
+#include <algorithm>
+
 namespace reachstim::storage {
 
 namespace {
@@ -50,8 +52,6 @@ Result<std::int64_t> Recorder::beginTrial(const TrialStart& start) {
   writeFailed_.store(false);
   samplesWritten_.store(0);
   eventsWritten_.store(0);
-  samplesLost_.store(0);
-  eventsLost_.store(0);
   samplesDroppedAtBegin_.store(telemetry_->dropped());
   eventsDroppedAtBegin_.store(events_->dropped());
   {
@@ -88,11 +88,11 @@ Status Recorder::finishTrial(session::TrialOutcome outcome,
 }
 
 std::uint64_t Recorder::samplesDropped() const {
-  return telemetry_->dropped() - samplesDroppedAtBegin_.load() + samplesLost_.load();
+  return telemetry_->dropped() - samplesDroppedAtBegin_.load();
 }
 
 std::uint64_t Recorder::eventsDropped() const {
-  return events_->dropped() - eventsDroppedAtBegin_.load() + eventsLost_.load();
+  return events_->dropped() - eventsDroppedAtBegin_.load();
 }
 
 std::string Recorder::lastError() const {
@@ -118,19 +118,28 @@ void Recorder::run(TrialStart start, std::promise<Result<std::int64_t>> begun) {
   begun.set_value(*id);
 
   auto lastDurable = std::chrono::steady_clock::now();
-  bool finishing = false;
-  while (!finishing) {
+  bool more = false;  // the last drain stopped at the backlog bound: go on without waiting
+  while (true) {
+    bool finishing = false;
     {
       std::unique_lock lock(mutex_);
-      wake_.wait_for(lock, options_.batch_period, [this] { return finishRequested_; });
+      if (!more) {
+        wake_.wait_for(lock, options_.batch_period, [this] { return finishRequested_; });
+      }
       finishing = finishRequested_;
     }
-    drain();
+    more = drain();
     writePending(*store);
+    if (!pendingSamples_.empty() || !pendingEvents_.empty()) {
+      more = false;  // the write failed: retry after a period instead of spinning
+    }
     const auto now = std::chrono::steady_clock::now();
     if (now - lastDurable >= options_.durable_period) {
       store->makeDurable();  // a busy reader can delay it; the next second tries again
       lastDurable = now;
+    }
+    if (finishing && !more) {
+      break;
     }
   }
 
@@ -151,19 +160,23 @@ void Recorder::run(TrialStart start, std::promise<Result<std::int64_t>> begun) {
   finished_.set_value(status);
 }
 
-void Recorder::drain() {
-  const auto take = [](auto& source, auto& scratch, auto& pending, std::size_t cap, auto& lost) {
-    std::size_t n = 0;
-    while ((n = source.popBatch(scratch.data(), scratch.size())) > 0) {
-      const std::size_t room = pending.size() < cap ? cap - pending.size() : 0;
-      const std::size_t kept = n < room ? n : room;
-      pending.insert(pending.end(), scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(kept));
-      lost.fetch_add(n - kept, std::memory_order_relaxed);
+bool Recorder::drain() {
+  // Never more than max_backlog records in memory: beyond that they wait in the queue, and what the
+  // queue cannot take is refused and counted there (SpscQueue::dropped), so no loss goes uncounted.
+  const auto take = [](auto& source, auto& scratch, auto& pending, std::size_t cap) {
+    while (pending.size() < cap) {
+      const std::size_t room = std::min(scratch.size(), cap - pending.size());
+      const std::size_t n = source.popBatch(scratch.data(), room);
+      if (n == 0) {
+        return false;
+      }
+      pending.insert(pending.end(), scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(n));
     }
+    return true;
   };
-  // While writes succeed, pending is empty before each drain and the cap never bites.
-  take(*telemetry_, scratchSamples_, pendingSamples_, options_.max_backlog, samplesLost_);
-  take(*events_, scratchEvents_, pendingEvents_, options_.max_backlog, eventsLost_);
+  const bool moreSamples = take(*telemetry_, scratchSamples_, pendingSamples_, options_.max_backlog);
+  const bool moreEvents = take(*events_, scratchEvents_, pendingEvents_, options_.max_backlog);
+  return moreSamples || moreEvents;
 }
 
 void Recorder::writePending(TrialStore& store) {

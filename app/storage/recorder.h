@@ -13,8 +13,9 @@
 // leaves it running, and the next open of the database marks it interrupted, keeping every sample.
 //
 // A failed write (disk full, file gone read-only) sets writeFailed(), keeps the unwritten records in
-// memory (up to RecorderOptions::max_backlog samples), retries every batch, and calls the failure
-// callback once, so the application can stop stimulation safely.
+// memory (up to RecorderOptions::max_backlog; beyond that they stay in the queue, which counts what it
+// must refuse), retries every batch, and calls the failure callback once, so the application can stop
+// stimulation safely.
 //
 // Threads: construct, beginTrial(), finishTrial() and the destructor on one control thread (never the
 // tick); the accessors from any thread. The queues' consumer side belongs to the recorder thread
@@ -45,7 +46,8 @@ StoreFactory sqliteStore(const QString& path, const OpenOptions& options = {});
 struct RecorderOptions {
   std::chrono::milliseconds batch_period{200};     // one transaction per batch
   std::chrono::milliseconds durable_period{1000};  // TrialStore::makeDurable()
-  std::size_t max_backlog = 25 * 600;              // samples kept while writes fail: 10 min at 25 Hz
+  std::size_t max_backlog = 25 * 600;              // records held in memory (one batch at most, or the
+                                                   // backlog while writes fail): 10 min at 25 Hz
 };
 
 class Recorder {
@@ -80,8 +82,7 @@ class Recorder {
   bool writeFailed() const { return writeFailed_.load(std::memory_order_acquire); }
   std::uint64_t samplesWritten() const { return samplesWritten_.load(std::memory_order_relaxed); }
   std::uint64_t eventsWritten() const { return eventsWritten_.load(std::memory_order_relaxed); }
-  // Any thread; real-time safe. Records lost during this trial: refused by a full queue, plus (after
-  // write failures) discarded because the in-memory backlog was full.
+  // Any thread; real-time safe. Records lost during this trial: pushes the full queue refused.
   std::uint64_t samplesDropped() const;
   std::uint64_t eventsDropped() const;
   // Any thread; not RT-safe (copies under a mutex). Empty while no write failed.
@@ -89,7 +90,7 @@ class Recorder {
 
  private:
   void run(TrialStart start, std::promise<Result<std::int64_t>> begun);
-  void drain();
+  bool drain();
   void writePending(TrialStore& store);
   void reportFailure(const std::string& message);
   TrialEnd trialEnd();
@@ -120,8 +121,6 @@ class Recorder {
   std::atomic<bool> writeFailed_{false};
   std::atomic<std::uint64_t> samplesWritten_{0};
   std::atomic<std::uint64_t> eventsWritten_{0};
-  std::atomic<std::uint64_t> samplesLost_{0};  // backlog overflow
-  std::atomic<std::uint64_t> eventsLost_{0};
   std::atomic<std::uint64_t> samplesDroppedAtBegin_{0};  // the queues count from their construction
   std::atomic<std::uint64_t> eventsDroppedAtBegin_{0};
 };

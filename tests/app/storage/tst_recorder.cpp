@@ -102,6 +102,34 @@ class TstRecorder : public QObject {
     QVERIFY(!store->trialInfo(*id)->running);
   }
 
+  void aProducerFasterThanOneBatchLosesNothing() {
+    // The in-memory bound is far below what arrives per batch: the recorder must keep draining and
+    // writing, and only pushes the queue refused count as dropped.
+    const QString path = dir_.filePath("fast-producer.sqlite");
+    auto telemetry = std::make_unique<SpscQueue<TelemetryRecord, 256>>();
+    Events events;
+    RecorderOptions options = fast();
+    options.max_backlog = 64;
+    Recorder recorder(sqliteStore(path), *telemetry, events, options);
+    QVERIFY(recorder.beginTrial(startOf("S1")).ok());
+    std::uint64_t refused = 0;
+    for (int k = 0; k < 5000;) {
+      if (telemetry->tryPush(sampleAt(k))) {
+        ++k;
+      } else {
+        ++refused;
+        std::this_thread::yield();
+      }
+    }
+    QVERIFY(recorder.finishTrial(session::TrialOutcome::Completed, {}).ok());
+    QCOMPARE(recorder.samplesWritten(), 5000u);
+    QCOMPARE(recorder.samplesDropped(), refused);
+    auto trial = openStore(path)->loadTrial(recorder.trialId());
+    QVERIFY(trial.ok());
+    QCOMPARE(trial->samples.size(), 5000u);
+    QCOMPARE(trial->samples.back().time_s, 4999 * kSamplePeriod);
+  }
+
   void queueOverflowIsCountedAndStoredWithTheTrial() {
     const QString path = dir_.filePath("overflow.sqlite");
     SpscQueue<TelemetryRecord, 16> tiny;
