@@ -1,4 +1,6 @@
-// reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] --out DIR
+// reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
+// [--realtime]
+//                    --out DIR
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
 #include "app/cli/cli_args.h"
@@ -14,12 +16,12 @@ namespace reachstim::cli {
 
 int runTrialCommand(const QStringList& arguments) {
   const QString command = "trial";
-  auto args = CliArgs::parse(arguments, {"no-slip-correction"});
+  auto args = CliArgs::parse(arguments, {"no-slip-correction", "realtime"});
   if (!args) {
     return fail(command, args.error());
   }
   if (const QStringList unknown =
-          args->unknown({"subject", "task", "repeat", "seed", "no-slip-correction", "out"});
+          args->unknown({"subject", "task", "repeat", "seed", "no-slip-correction", "realtime", "out"});
       !unknown.isEmpty()) {
     return fail(command, "unknown option " + unknown.join(", ").toStdString());
   }
@@ -47,6 +49,7 @@ int runTrialCommand(const QStringList& arguments) {
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args->has("no-slip-correction");
+  options.realtime = args->has("realtime");
   auto run = runSubject(*subject, *task, options);
   if (!run) {
     std::fprintf(stderr, "reachstim-cli trial: %s\n", run.error().c_str());

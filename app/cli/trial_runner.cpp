@@ -102,6 +102,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
     trialOptions.subject = s.name;
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
+    trialOptions.realtime = options.realtime;
     trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);
     auto trial = session::runSimulatedTrial(patient, run.setup, task, trialOptions, intensities);
     if (!trial) {

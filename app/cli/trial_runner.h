@@ -19,6 +19,7 @@ struct TrialRunOptions {
   std::uint64_t seed = 1;
   bool slip_correction = true;
   double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
+  bool realtime = false;  // trials at 25 Hz wall clock (the set-up still runs on the virtual clock)
 };
 
 struct SubjectRun {

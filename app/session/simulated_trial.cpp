@@ -1,7 +1,12 @@
 #include "app/session/simulated_trial.h"
 
 #include "engine/kinematics/tracker_transform.h"
+#include "engine/runtime/realtime_runner.h"
 #include "engine/runtime/virtual_clock_runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
 
 #include <cmath>
 #include <random>
@@ -134,7 +139,6 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
   record.trial = options.trial;
   record.task = task.name;
   SimulatedPlant plant(*system, patient);
-  VirtualClockRunner runner;
 
   tasks::Question asked = tasks::Question::None;
   double askedAt = 0.0;
@@ -165,14 +169,14 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
     }
   };
   // The simulated user answers each question after the time a gaze selection or a hand action takes.
-  const auto answer = [&](const TickContext& context) {
+  const auto answer = [&](double now_s) {
     const tasks::Question q = system->question();
     if (q != asked) {
       asked = q;
-      askedAt = context.now_s;
+      askedAt = now_s;
       return;
     }
-    const double waited = context.now_s - askedAt;
+    const double waited = now_s - askedAt;
     bool posted = false;
     switch (q) {
       case tasks::Question::Start:
@@ -193,16 +197,40 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
     }
   };
   bool started = false;
-  const auto maxTicks = static_cast<std::uint64_t>(options.max_trial_s / kSamplePeriod);
-  runner.runUntil(
-      plant,
-      [&](const TickContext& context) {
-        drain();
-        answer(context);
-        started = started || system->taskState() != tasks::TaskState::Standby;
-        return started && finished(system->taskState());
-      },
-      maxTicks);
+  const auto over = [&] {
+    started = started || system->taskState() != tasks::TaskState::Standby;
+    return started && finished(system->taskState());
+  };
+  if (options.realtime) {
+    // 25 Hz on the wall clock through the real-time runner; this thread drains and answers meanwhile.
+    RealtimeRunner runner;
+    if (auto ok = runner.start(plant); !ok) {
+      return Error{"real-time runner: " + ok.error()};
+    }
+    if (runner.schedulingWarning()[0] != '\0') {
+      std::fprintf(stderr, "warning: %s\n", runner.schedulingWarning());
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    double now = 0.0;
+    while (!over() && now < options.max_trial_s) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      drain();
+      answer(now);
+    }
+    runner.stop();
+  } else {
+    VirtualClockRunner runner;
+    const auto maxTicks = static_cast<std::uint64_t>(options.max_trial_s / kSamplePeriod);
+    runner.runUntil(
+        plant,
+        [&](const TickContext& context) {
+          drain();
+          answer(context.now_s);
+          return over();
+        },
+        maxTicks);
+  }
   drain();
   record.outcome = finished(system->taskState()) ? outcomeOf(system->taskState()) : TrialOutcome::Aborted;
   intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};

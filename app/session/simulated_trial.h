@@ -20,6 +20,7 @@ struct SimulatedTrialOptions {
   double hand_action_s = 1.5;   // the user opens or closes the hand
   double max_trial_s = 600.0;   // a trial that has not ended by then is aborted
   std::uint64_t seed = 1;       // where the objects stand on the table
+  bool realtime = false;        // 25 Hz wall clock through the RealtimeRunner instead of the virtual clock
 };
 
 // The global-frame positions of the task's objects as the calibrated tracker reports them, from where the
