@@ -4,8 +4,10 @@
 
 #include "engine/runtime/spsc_queue.h"
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <thread>
 
 namespace reachstim::storage {
 
@@ -31,5 +33,17 @@ class QueueSource final : public RecordSource<T> {
  private:
   SpscQueue<T, Capacity>& queue_;
 };
+
+// Producer thread of a queue that is NOT the real-time tick (a virtual-clock trial driver that forwards
+// what it drains into the recorder's queue); not RT-safe: it waits while the queue is full instead of
+// dropping, so nothing is counted as lost. The producer's view of the size never undercounts, so the
+// push after the wait always succeeds.
+template <typename T, std::size_t Capacity>
+void pushWaiting(SpscQueue<T, Capacity>& queue, const T& value) {
+  while (queue.sizeApprox() >= Capacity) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  queue.tryPush(value);
+}
 
 }  // namespace reachstim::storage

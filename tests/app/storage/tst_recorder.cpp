@@ -130,6 +130,25 @@ class TstRecorder : public QObject {
     QCOMPARE(trial->samples.back().time_s, 4999 * kSamplePeriod);
   }
 
+  void aVirtualClockDriverWaitsInsteadOfDropping() {
+    // A headless trial forwards what it drains into the recorder's queue far faster than 25 Hz.
+    const QString path = dir_.filePath("virtual-clock.sqlite");
+    auto telemetry = std::make_unique<SpscQueue<TelemetryRecord, 128>>();
+    Events events;
+    Recorder recorder(sqliteStore(path), *telemetry, events, fast());
+    QVERIFY(recorder.beginTrial(startOf("S1")).ok());
+    for (int k = 0; k < 3000; ++k) {
+      pushWaiting(*telemetry, sampleAt(k));
+      if (k % 300 == 0) {
+        pushWaiting(events, Event::make(k * kSamplePeriod, EventKind::Info, "k=%d", k));
+      }
+    }
+    QVERIFY(recorder.finishTrial(session::TrialOutcome::Completed, {}).ok());
+    QCOMPARE(recorder.samplesDropped(), 0u);
+    QCOMPARE(recorder.samplesWritten(), 3000u);
+    QCOMPARE(recorder.eventsWritten(), 10u);
+  }
+
   void queueOverflowIsCountedAndStoredWithTheTrial() {
     const QString path = dir_.filePath("overflow.sqlite");
     SpscQueue<TelemetryRecord, 16> tiny;
