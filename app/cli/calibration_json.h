@@ -12,4 +12,10 @@ namespace reachstim::cli {
 
 QJsonObject calibrationToJson(const session::SetupResult& setup);
 
+// Reads calibration.json back (the controller design is recomputed from the stored shoulder model, so a
+// stale or edited design can never disagree with its model). The error names the missing or bad key.
+// The recorded poses and step response are not part of the file and stay empty.
+Result<session::SetupResult> calibrationFromJson(const QJsonObject& object);
+Result<session::SetupResult> readCalibrationFile(const QString& path);
+
 }  // namespace reachstim::cli

@@ -25,7 +25,9 @@ constexpr Command kCommands[] = {
     {"ik", "ik --params P.json --target X,Y,Z      angles (rad) for a hand position (m)", runIkCommand},
     {"calibrate", "calibrate --poses POSES.csv            9-parameter kinematic calibration",
      runCalibrateCommand},
-    {"trial", "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] --out DIR",
+    {"trial",
+     "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
+     "[--calibration FILE] --out DIR",
      runTrialCommand},
     {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR   S1-S5 x 5 trials, Tables 2-4",
      runStudyCommand},

@@ -1,8 +1,9 @@
 // reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
 // [--realtime]
-//                    --out DIR
+//                    [--calibration calibration.json] --out DIR
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
+#include "app/cli/calibration_json.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/trial_runner.h"
@@ -20,8 +21,8 @@ int runTrialCommand(const QStringList& arguments) {
   if (!args) {
     return fail(command, args.error());
   }
-  if (const QStringList unknown =
-          args->unknown({"subject", "task", "repeat", "seed", "no-slip-correction", "realtime", "out"});
+  if (const QStringList unknown = args->unknown(
+          {"subject", "task", "repeat", "seed", "no-slip-correction", "realtime", "calibration", "out"});
       !unknown.isEmpty()) {
     return fail(command, "unknown option " + unknown.join(", ").toStdString());
   }
@@ -50,6 +51,13 @@ int runTrialCommand(const QStringList& arguments) {
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args->has("no-slip-correction");
   options.realtime = args->has("realtime");
+  if (args->has("calibration")) {
+    auto calibration = readCalibrationFile(args->value("calibration"));
+    if (!calibration) {
+      return fail(command, calibration.error());
+    }
+    options.calibration = *calibration;
+  }
   auto run = runSubject(*subject, *task, options);
   if (!run) {
     std::fprintf(stderr, "reachstim-cli trial: %s\n", run.error().c_str());

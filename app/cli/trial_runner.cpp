@@ -75,20 +75,25 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
     return Error{"virtual patient " + s.name + ": " + created.error()};
   }
   sim::VirtualPatient& patient = **created;
-  progress(QString("%1: set-up (thresholds, 12 poses, step response, teach-in)")
-               .arg(QString::fromStdString(s.name)));
-  auto setup = session::runSimulatedSetup(patient);
-  if (!setup) {
-    return Error{"set-up of " + s.name + " failed: " + setup.error()};
-  }
   SubjectRun run;
-  run.setup = *setup;
+  if (options.calibration) {
+    run.setup = *options.calibration;
+    progress(QString("%1: starting from the given calibration").arg(QString::fromStdString(s.name)));
+  } else {
+    progress(QString("%1: set-up (thresholds, 12 poses, step response, teach-in)")
+                 .arg(QString::fromStdString(s.name)));
+    auto setup = session::runSimulatedSetup(patient);
+    if (!setup) {
+      return Error{"set-up of " + s.name + " failed: " + setup.error()};
+    }
+    run.setup = *setup;
+  }
   progress(QString("%1: set-up done in %2 s (calibration RMS %3 cm, shoulder delay %4, fit %5 %)")
                .arg(QString::fromStdString(s.name))
-               .arg(setup->duration_s, 0, 'f', 0)
-               .arg(setup->kinematics.rms_m * 100, 0, 'f', 2)
-               .arg(setup->shoulder.fit.model.delay)
-               .arg(setup->shoulder.fit.fit_percent, 0, 'f', 1));
+               .arg(run.setup.duration_s, 0, 'f', 0)
+               .arg(run.setup.kinematics.rms_m * 100, 0, 'f', 2)
+               .arg(run.setup.shoulder.fit.model.delay)
+               .arg(run.setup.shoulder.fit.fit_percent, 0, 'f', 1));
   std::array<double, 2> intensities{0.0, 0.0};
   for (int t = 1; t <= options.repeat; ++t) {
     if (t > 1) {
@@ -135,11 +140,16 @@ Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& ru
       !reports::writeEventsCsv(out.filePath("events.csv"), run.trials, &error)) {
     return Error{error.toStdString()};
   }
-  for (auto written : {writeJson(out.filePath("calibration.json"), calibrationToJson(run.setup)),
-                       writePoses(out.filePath("poses.csv"), run.setup),
-                       writeStepResponse(out.filePath("step_response.csv"), run.setup)}) {
-    if (!written) {
-      return Error{written.error()};
+  // poses.csv and step_response.csv are what this session recorded: none when it started from a file.
+  std::vector<Result<bool>> written{
+      writeJson(out.filePath("calibration.json"), calibrationToJson(run.setup))};
+  if (!run.setup.poses.empty()) {
+    written.push_back(writePoses(out.filePath("poses.csv"), run.setup));
+    written.push_back(writeStepResponse(out.filePath("step_response.csv"), run.setup));
+  }
+  for (const auto& result : written) {
+    if (!result) {
+      return Error{result.error()};
     }
   }
   QJsonObject summary = reports::summaryJson(run.trials);

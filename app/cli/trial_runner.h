@@ -10,6 +10,7 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace reachstim::cli {
@@ -20,6 +21,7 @@ struct TrialRunOptions {
   bool slip_correction = true;
   double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
   bool realtime = false;  // trials at 25 Hz wall clock (the set-up still runs on the virtual clock)
+  std::optional<session::SetupResult> calibration;  // start from an earlier set-up instead of a new one
 };
 
 struct SubjectRun {

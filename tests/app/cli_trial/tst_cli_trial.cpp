@@ -38,6 +38,13 @@ class TstCliTrial : public QObject {
   Q_OBJECT
   QTemporaryDir dir_;
 
+  QString corruptCalibration() {
+    QFile f(dir_.filePath("corrupt.json"));
+    f.open(QIODevice::WriteOnly);
+    f.write(R"({"kinematics": {"l_u": 0.3}, "stimulation": {}})");
+    return f.fileName();
+  }
+
  private slots:
   void writesTheContractFiles() {
     const QString out = dir_.filePath("trial");
@@ -102,6 +109,18 @@ class TstCliTrial : public QObject {
     kin.close();
     const Run fk = runCli({"fk", "--params", kin.fileName(), "--angles", "0.5,0.2,1.0"});
     QCOMPARE(fk.exitCode, 0);
+
+    // A later session starts from this calibration: no new set-up, so nothing recorded for it.
+    const QString again = dir_.filePath("again");
+    const Run rerun =
+        runCli({"trial", "--subject", "S2", "--calibration", d.filePath("calibration.json"), "--out", again},
+               240000);
+    QVERIFY2(rerun.exitCode == 0, rerun.err.constData());
+    QVERIFY(QDir(again).exists("movements.csv"));
+    QVERIFY(!QDir(again).exists("poses.csv"));
+    const QJsonObject reread = jsonFile(QDir(again).filePath("calibration.json"));
+    QCOMPARE(reread["stimulation"], calibration["stimulation"]);
+    QCOMPARE(reread["shoulder_model"], calibration["shoulder_model"]);
   }
 
   void refusesBadInput() {
