@@ -1,9 +1,20 @@
 # The GUI's windows and wiring live in a library so tests drive the same code the executable runs.
 add_library(reachstim_gui_lib STATIC
+  activity.cpp
+  fast_runner.cpp
+  session_controller.cpp
+  session_loop.cpp
+  setup_activities.cpp
+  simulated_hands.cpp
+  simulated_user.cpp
+  supervised_activity.cpp
+  trial_activity.cpp
   main_window.cpp
 )
 target_include_directories(reachstim_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(reachstim_gui_lib PUBLIC reachstim::engine reachstim::widgets Qt6::Widgets)
+target_link_libraries(reachstim_gui_lib PUBLIC reachstim::engine reachstim::widgets reachstim::settings
+                      reachstim_app_session reachstim_trial_lib reachstim_reports reachstim::tasks_io Qt6::Widgets)
+set_target_properties(reachstim_gui_lib PROPERTIES AUTOMOC ON)
 
 qt_add_executable(reachstim main.cpp)
 target_link_libraries(reachstim PRIVATE reachstim_gui_lib)

@@ -1,0 +1,77 @@
+#pragma once
+// A task trial as a session activity: the ArmSystem tick (task machine -> mover -> supervisor -> devices)
+// on the virtual patient, answered by the therapist's buttons, the gaze screen, or the simulated user.
+// Timing matches the headless trial (app/session/simulated_trial.cpp) exactly: ArmSystem tick, patient
+// advance, then the user's answer, on a clock that starts at 0 with the activity. So with the same
+// SetupResult, seed and a fresh patient, the GUI's fast mode reproduces the headless report.
+//
+// Pause (the therapist's "Pause"): the movement in progress finishes, then the trial holds at the next
+// question with nothing stimulated and every brake locked; nothing is answered until Resume. Stopping a
+// movement half-way would leave the task with no way to continue (the task machine aborts an interrupted
+// movement), so an immediate stop is Abort, and the emergency stop is always there.
+//
+// Threads: as Activity. drainMovements() belongs to the GUI thread; system() may be read from any thread
+// for the task's static information (names, steps) once created.
+
+#include "app/gui/activity.h"
+#include "app/gui/simulated_user.h"
+#include "app/session/setup_result.h"
+#include "devices/sim/virtual_patient.h"
+#include "engine/common/result.h"
+#include "engine/tasks/task_definition.h"
+
+#include <memory>
+
+namespace reachstim::gui {
+
+struct TrialActivityOptions {
+  bool slip_correction = true;
+  std::uint64_t seed = 1;                   // where the objects stand (taskContextFor)
+  bool simulated_user = true;               // the virtual patient's user answers by itself
+  std::array<double, 2> intensities{0, 0};  // stored intensities of the previous trial (0 = from set-up)
+};
+
+class TrialActivity final : public Activity {
+ public:
+  // GUI thread; allocates. Builds the ArmSystem and loads the task with the objects placed for `seed`.
+  // Reads only the patient's immutable subject parameters here.
+  static Result<std::unique_ptr<TrialActivity>> create(sim::VirtualPatient& patient,
+                                                       EmergencyStop& emergencyStop,
+                                                       const session::SetupResult& setup,
+                                                       const tasks::TaskDefinition& task,
+                                                       const TrialActivityOptions& options);
+
+  void afterAdvance(const TickContext& local) noexcept override;
+  std::size_t backlog() const noexcept override;
+  std::size_t drainTelemetry(TelemetryRecord* out, std::size_t max) noexcept override;
+  std::size_t drainEvents(Event* out, std::size_t max) noexcept override;
+  std::uint64_t telemetryDropped() const noexcept override;
+  // GUI thread. Task commands (session::TaskCommand codes) from the therapist's buttons or the gaze screen.
+  bool post(const Command& command) override;
+  bool requestReset() override;
+
+  // GUI thread. Per-movement reports, oldest first.
+  std::size_t drainMovements(session::MovementReport* out, std::size_t max) noexcept;
+  // Any thread. See the header comment for what pausing means.
+  void setPaused(bool paused) { paused_.store(paused, std::memory_order_release); }
+  bool paused() const { return paused_.load(std::memory_order_acquire); }
+  // Any thread; the task's static information.
+  const session::ArmSystem& system() const { return *system_; }
+  const tasks::TaskDefinition& task() const { return task_; }
+  const TrialActivityOptions& options() const { return options_; }
+
+ private:
+  TrialActivity(std::unique_ptr<session::ArmSystem> system, const tasks::TaskDefinition& task,
+                const TrialActivityOptions& options);
+  void run(const TickContext& local) noexcept override;
+
+  std::unique_ptr<session::ArmSystem> system_;
+  tasks::TaskDefinition task_;
+  TrialActivityOptions options_;
+  SimulatedUser user_;
+  std::atomic<bool> paused_{false};
+  bool started_ = false;
+  std::int64_t finishedTick_ = -1;
+};
+
+}  // namespace reachstim::gui
