@@ -56,7 +56,21 @@ JointTick JointActivation::step(double measured) {
       tick.phase = JointPhase::Active;
       tick.signal = signal_;
       tick.reference = law_.reference();
-      const bool reached = law_.referenceSettled() && std::abs(target_ - measured) < config_.tolerance_rad;
+      // Beyond the paper: with a lead time the error rule also locks a joint that will reach the band
+      // within the muscle's delay, so a joint moving fast does not overshoot while its brake engages.
+      history_[activeSamples_ % kHistory] = measured;
+      double predicted = measured;
+      if (lead_s_ > 0.0 && activeSamples_ > kHistory) {
+        const double velocity =
+            (measured - history_[(activeSamples_ + 1) % kHistory]) / ((kHistory - 1) * kSamplePeriod);
+        predicted = measured + velocity * lead_s_;
+      }
+      const double error = target_ - measured;
+      const double predictedError = target_ - predicted;
+      const bool inBand = std::abs(error) < config_.tolerance_rad;
+      const bool arriving = std::abs(predictedError) < config_.tolerance_rad ||
+                            (error > 0) != (predictedError > 0);  // crosses the target within the lead
+      const bool reached = law_.referenceSettled() && (inBand || arriving);
       if (reached) {
         end_ = JointEnd::Reached;
       } else if (saturatedSamples_ * kSamplePeriod > config_.saturation_limit_s) {

@@ -7,6 +7,8 @@
 #include "engine/motion/joint_law.h"
 #include "engine/motion/motion_config.h"
 
+#include <array>
+
 namespace reachstim::motion {
 
 enum class JointPhase { Idle, RampUp, Active, Locking, Done };
@@ -22,6 +24,9 @@ struct JointTick {
 class JointActivation {
  public:
   JointActivation(JointLaw& law, const MotionConfig& config) : law_(law), config_(config) {}
+
+  // Lead time of the error rule (0 = the paper's rule on the measured angle).
+  void setLeadTime(double seconds) { lead_s_ = seconds; }
 
   // Starts a new activation toward `target` from the measured angle.
   void begin(double target, double measured);
@@ -50,6 +55,9 @@ class JointActivation {
   int rampIndex_ = 0;
   int activeSamples_ = 0;
   int saturatedSamples_ = 0;
+  static constexpr int kHistory = 4;  // velocity over the last 3 samples (120 ms): noise below 2.5 deg/s
+  std::array<double, kHistory> history_{};
+  double lead_s_ = 0.0;
 };
 
 }  // namespace reachstim::motion

@@ -36,6 +36,13 @@ struct MotionConfig {
   double elbow_ramp_s = 1.0;         // ramp-up before brake release (2.5.5)
   double elbow_ramp_fraction = 0.5;  // to 50 % of the last activation's final intensity (2.5.5)
 
+  // Beyond the paper: the error rule of the sign-integral joints judges the angle predicted this far
+  // ahead (measured + velocity x lead), because their muscles keep pulling for the ~0.2 s of delay and
+  // activation after the lock and the weak brakes (2.5 / 1.5 Nm) cannot stop a joint that still moves.
+  // 0 = the paper's rule on the measured angle.
+  double rotation_lead_s = 0.04;
+  double elbow_lead_s = 0.04;
+
   // Beyond the paper: a locked joint that drifts more than this from where it was locked has slipped
   // (the paper's largest error source, section 4); with slip_correction it is driven back before the
   // next joint moves.

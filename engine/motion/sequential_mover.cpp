@@ -25,6 +25,8 @@ void SequentialMover::configure(const MoverSetup& setup) {
   rotationLaw_.configure(setup_.config.rotation_slope_uC, muscle(stim, Muscle::DeltoidAnterior).max_uC,
                          muscle(stim, Muscle::DeltoidPosterior).max_uC);
   elbowLaw_.configure(muscle(stim, Muscle::Biceps).max_uC, setup_.config);
+  activations_[kRotation].setLeadTime(setup_.config.rotation_lead_s);
+  activations_[kElbow].setLeadTime(setup_.config.elbow_lead_s);
 }
 
 void SequentialMover::setStoredIntensities(double shoulder_uC, double elbow_uC) {
