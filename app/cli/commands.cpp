@@ -31,7 +31,7 @@ constexpr Command kCommands[] = {
      runTrialCommand},
     {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR   S1-S5 x 5 trials, Tables 2-4",
      runStudyCommand},
-    {"export", "export --db FILE --trial last|ID --out DIR   a recorded trial as report files + trial.json",
+    {"export", "export --db FILE (--trial last|ID | --session ID) --out DIR   stored trial(s) as report files",
      runExportCommand},
     {"db", "db check --db FILE       schema version and integrity of a database (exit 1 if damaged)",
      runDbCommand},

@@ -1,12 +1,14 @@
-// reachstim-cli export --db FILE --trial last|ID --out DIR
+// reachstim-cli export --db FILE (--trial last|ID | --session ID) --out DIR
 // A recorded trial as the files `trial --out` writes (movements.csv, timeseries.csv, events.csv, same
 // headers and values) plus trial.json with its ids and outcome; trial.json's content goes to stdout.
+// With --session, all trials of the session in the same three files, plus session.json.
 // The file is opened read-write when it may be written (so a trial whose recorder died reads as
 // interrupted and an old schema is upgraded, as the app does at start), read-only otherwise.
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/storage/database_file.h"
 #include "app/storage/schema.h"
+#include "app/storage/session_export.h"
 #include "app/storage/sqlite_trial_store.h"
 #include "app/storage/trial_export.h"
 
@@ -16,15 +18,12 @@ namespace reachstim::cli {
 
 namespace {
 
-Result<std::int64_t> trialIdFrom(const QString& text, storage::SqliteTrialStore& store) {
-  if (text == "last") {
-    return store.lastTrialId();
-  }
+Result<std::int64_t> idFrom(const QString& option, const QString& text) {
   bool ok = false;
   const qlonglong id = text.toLongLong(&ok);
   if (!ok || id <= 0) {
-    return Error{"--trial must be 'last' or a trial id (a positive whole number), not '" +
-                 text.toStdString() + "'"};
+    return Error{"--" + option.toStdString() + " must be " + (option == "trial" ? "'last' or " : "") +
+                 "an id (a positive whole number), not '" + text.toStdString() + "'"};
   }
   return static_cast<std::int64_t>(id);
 }
@@ -37,14 +36,23 @@ int runExportCommand(const QStringList& arguments) {
   if (!args) {
     return fail(command, args.error());
   }
-  if (const QStringList unknown = args->unknown({"db", "trial", "out"}); !unknown.isEmpty()) {
+  if (const QStringList unknown = args->unknown({"db", "trial", "session", "out"}); !unknown.isEmpty()) {
     return fail(command, "unknown option " + unknown.join(", ").toStdString());
   }
+  if (args->has("trial") == args->has("session")) {
+    return fail(command, "give either --trial last|ID or --session ID");
+  }
+  const bool wholeSession = args->has("session");
   auto db = args->required("db");
-  auto trial = args->required("trial");
   auto out = args->required("out");
-  if (!db || !trial || !out) {
-    return fail(command, !db ? db.error() : !trial ? trial.error() : out.error());
+  if (!db || !out) {
+    return fail(command, !db ? db.error() : out.error());
+  }
+  const QString which = args->value(wholeSession ? "session" : "trial");
+  auto requested = which == "last" && !wholeSession ? Result<std::int64_t>(0)
+                                                    : idFrom(wholeSession ? "session" : "trial", which);
+  if (!requested) {
+    return fail(command, requested.error());
   }
   if (!QFileInfo(*db).isFile()) {
     return fail(command, "no database at '" + db->toStdString() + "'");
@@ -60,11 +68,12 @@ int runExportCommand(const QStringList& arguments) {
                              std::to_string((*store)->schemaVersion()) +
                              " and is read-only; open it once read-write to upgrade");
   }
-  auto id = trialIdFrom(*trial, **store);
+  auto id = *requested > 0 || wholeSession ? Result<std::int64_t>(*requested) : (*store)->lastTrialId();
   if (!id) {
     return fail(command, id.error());
   }
-  auto exported = storage::exportTrial(**store, *id, *out);
+  auto exported =
+      wholeSession ? storage::exportSession(**store, *id, *out) : storage::exportTrial(**store, *id, *out);
   if (!exported) {
     return fail(command, exported.error());
   }

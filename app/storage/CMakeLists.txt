@@ -5,6 +5,7 @@ add_library(reachstim_storage STATIC
   recorder.cpp
   recording_lock.cpp
   schema.cpp
+  session_export.cpp
   sql_helpers.cpp
   sqlite_patient_rows.cpp
   sqlite_trial_store.cpp

@@ -9,8 +9,62 @@ namespace reachstim::storage {
 
 namespace {
 
+const char* const kPatientColumns = "SELECT id, code, notes, created_at FROM patients";
+const char* const kSessionColumns =
+    "SELECT id, patient_id, date, therapist, exoskeleton_notes, electrode_notes FROM sessions";
+const char* const kCalibrationColumns =
+    "SELECT c.id, c.session_id, c.kind, c.format_version, c.good, c.result_json, c.created_at FROM "
+    "calibrations c";
+
 QVariant idOrNull(std::int64_t id) {
   return id > 0 ? QVariant::fromValue(id) : QVariant(QMetaType::fromType<qlonglong>());
+}
+
+Patient readPatient(const QSqlQuery& q) {
+  Patient p;
+  p.id = q.value(0).toLongLong();
+  p.code = q.value(1).toString();
+  p.notes = q.value(2).toString();
+  p.created_at = fromIsoText(q.value(3));
+  return p;
+}
+
+SessionInfo readSession(const QSqlQuery& q) {
+  SessionInfo s;
+  s.id = q.value(0).toLongLong();
+  s.patient_id = q.value(1).toLongLong();
+  s.date = QDate::fromString(q.value(2).toString(), Qt::ISODate);
+  s.therapist = q.value(3).toString();
+  s.exoskeleton_notes = q.value(4).toString();
+  s.electrode_notes = q.value(5).toString();
+  return s;
+}
+
+Result<Calibration> readCalibration(const QSqlQuery& q) {
+  Calibration c;
+  c.id = q.value(0).toLongLong();
+  c.session_id = q.value(1).toLongLong();
+  c.kind = q.value(2).toString();
+  c.format_version = q.value(3).toInt();
+  c.good = q.value(4).toInt() != 0;
+  QJsonParseError parseError;
+  const QJsonDocument doc = QJsonDocument::fromJson(q.value(5).toString().toUtf8(), &parseError);
+  if (!doc.isObject()) {
+    return Error{"calibration " + std::to_string(c.id) +
+                 " holds invalid JSON: " + parseError.errorString().toStdString()};
+  }
+  c.result = doc.object();
+  c.created_at = fromIsoText(q.value(6));
+  return c;
+}
+
+// Runs `sql` with one bound id.
+Status selectById(QSqlQuery& query, const QString& sql, std::int64_t id) {
+  if (auto prepared = prepare(query, sql); !prepared) {
+    return prepared;
+  }
+  query.addBindValue(QVariant::fromValue(id));
+  return exec(query);
 }
 
 }  // namespace
@@ -36,8 +90,7 @@ Result<std::int64_t> SqliteTrialStore::addPatient(const Patient& patient) {
 
 Result<std::optional<Patient>> SqliteTrialStore::patientByCode(const QString& code) {
   QSqlQuery query(db_);
-  if (auto prepared = prepare(query, "SELECT id, code, notes, created_at FROM patients WHERE code = ?");
-      !prepared) {
+  if (auto prepared = prepare(query, QString(kPatientColumns) + " WHERE code = ?"); !prepared) {
     return Error{prepared.error()};
   }
   query.addBindValue(code.trimmed());
@@ -47,12 +100,18 @@ Result<std::optional<Patient>> SqliteTrialStore::patientByCode(const QString& co
   if (!query.next()) {
     return std::optional<Patient>{};
   }
-  Patient p;
-  p.id = query.value(0).toLongLong();
-  p.code = query.value(1).toString();
-  p.notes = query.value(2).toString();
-  p.created_at = fromIsoText(query.value(3));
-  return std::optional<Patient>{p};
+  return std::optional<Patient>{readPatient(query)};
+}
+
+Result<Patient> SqliteTrialStore::patientById(std::int64_t patientId) {
+  QSqlQuery query(db_);
+  if (auto done = selectById(query, QString(kPatientColumns) + " WHERE id = ?", patientId); !done) {
+    return Error{done.error()};
+  }
+  if (!query.next()) {
+    return Error{"no patient with id " + std::to_string(patientId)};
+  }
+  return readPatient(query);
 }
 
 Result<std::int64_t> SqliteTrialStore::addSession(const SessionInfo& session) {
@@ -76,28 +135,27 @@ Result<std::int64_t> SqliteTrialStore::addSession(const SessionInfo& session) {
 
 Result<std::vector<SessionInfo>> SqliteTrialStore::sessionsOf(std::int64_t patientId) {
   QSqlQuery query(db_);
-  if (auto prepared = prepare(query,
-                              "SELECT id, patient_id, date, therapist, exoskeleton_notes, electrode_notes "
-                              "FROM sessions WHERE patient_id = ? ORDER BY date, id");
-      !prepared) {
-    return Error{prepared.error()};
-  }
-  query.addBindValue(QVariant::fromValue(patientId));
-  if (auto done = exec(query); !done) {
+  if (auto done =
+          selectById(query, QString(kSessionColumns) + " WHERE patient_id = ? ORDER BY date, id", patientId);
+      !done) {
     return Error{done.error()};
   }
   std::vector<SessionInfo> out;
   while (query.next()) {
-    SessionInfo s;
-    s.id = query.value(0).toLongLong();
-    s.patient_id = query.value(1).toLongLong();
-    s.date = QDate::fromString(query.value(2).toString(), Qt::ISODate);
-    s.therapist = query.value(3).toString();
-    s.exoskeleton_notes = query.value(4).toString();
-    s.electrode_notes = query.value(5).toString();
-    out.push_back(s);
+    out.push_back(readSession(query));
   }
   return out;
+}
+
+Result<SessionInfo> SqliteTrialStore::sessionById(std::int64_t sessionId) {
+  QSqlQuery query(db_);
+  if (auto done = selectById(query, QString(kSessionColumns) + " WHERE id = ?", sessionId); !done) {
+    return Error{done.error()};
+  }
+  if (!query.next()) {
+    return Error{"no session with id " + std::to_string(sessionId)};
+  }
+  return readSession(query);
 }
 
 Result<std::int64_t> SqliteTrialStore::addCalibration(const Calibration& c) {
@@ -127,11 +185,10 @@ Result<std::int64_t> SqliteTrialStore::addCalibration(const Calibration& c) {
 Result<std::optional<Calibration>> SqliteTrialStore::lastGoodCalibration(std::int64_t patientId,
                                                                          const QString& kind) {
   QSqlQuery query(db_);
-  if (auto prepared = prepare(query,
-                              "SELECT c.id, c.session_id, c.kind, c.format_version, c.good, c.result_json, "
-                              "c.created_at FROM calibrations c JOIN sessions s ON s.id = c.session_id "
-                              "WHERE s.patient_id = ? AND c.kind = ? AND c.good = 1 "
-                              "ORDER BY c.created_at DESC, c.id DESC LIMIT 1");
+  if (auto prepared =
+          prepare(query, QString(kCalibrationColumns) +
+                             " JOIN sessions s ON s.id = c.session_id WHERE s.patient_id = ? AND "
+                             "c.kind = ? AND c.good = 1 ORDER BY c.created_at DESC, c.id DESC LIMIT 1");
       !prepared) {
     return Error{prepared.error()};
   }
@@ -143,21 +200,29 @@ Result<std::optional<Calibration>> SqliteTrialStore::lastGoodCalibration(std::in
   if (!query.next()) {
     return std::optional<Calibration>{};
   }
-  Calibration c;
-  c.id = query.value(0).toLongLong();
-  c.session_id = query.value(1).toLongLong();
-  c.kind = query.value(2).toString();
-  c.format_version = query.value(3).toInt();
-  c.good = query.value(4).toInt() != 0;
-  QJsonParseError parseError;
-  const QJsonDocument doc = QJsonDocument::fromJson(query.value(5).toString().toUtf8(), &parseError);
-  if (!doc.isObject()) {
-    return Error{"calibration " + std::to_string(c.id) +
-                 " holds invalid JSON: " + parseError.errorString().toStdString()};
+  auto c = readCalibration(query);
+  if (!c) {
+    return Error{c.error()};
   }
-  c.result = doc.object();
-  c.created_at = fromIsoText(query.value(6));
-  return std::optional<Calibration>{c};
+  return std::optional<Calibration>{*c};
+}
+
+Result<std::vector<Calibration>> SqliteTrialStore::calibrationsOf(std::int64_t sessionId) {
+  QSqlQuery query(db_);
+  if (auto done = selectById(query, QString(kCalibrationColumns) + " WHERE c.session_id = ? ORDER BY c.id",
+                             sessionId);
+      !done) {
+    return Error{done.error()};
+  }
+  std::vector<Calibration> out;
+  while (query.next()) {
+    auto c = readCalibration(query);
+    if (!c) {
+      return Error{c.error()};
+    }
+    out.push_back(*c);
+  }
+  return out;
 }
 
 }  // namespace reachstim::storage

@@ -47,10 +47,13 @@ class SqliteTrialStore final : public TrialStore {
   Result<std::int64_t> addPatient(const Patient& patient) override;
   Result<std::optional<Patient>> patientByCode(const QString& code) override;
   Result<std::int64_t> addSession(const SessionInfo& session) override;
+  Result<Patient> patientById(std::int64_t patientId) override;
   Result<std::vector<SessionInfo>> sessionsOf(std::int64_t patientId) override;
+  Result<SessionInfo> sessionById(std::int64_t sessionId) override;
   Result<std::int64_t> addCalibration(const Calibration& calibration) override;
   Result<std::optional<Calibration>> lastGoodCalibration(std::int64_t patientId,
                                                          const QString& kind) override;
+  Result<std::vector<Calibration>> calibrationsOf(std::int64_t sessionId) override;
 
   // Owning thread; not RT-safe.
   Result<std::int64_t> beginTrial(const TrialStart& start) override;

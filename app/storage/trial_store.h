@@ -24,14 +24,20 @@ class TrialStore {
   virtual Result<std::optional<Patient>> patientByCode(const QString& code) = 0;
   // Owning thread; not RT-safe. Returns the session id.
   virtual Result<std::int64_t> addSession(const SessionInfo& session) = 0;
+  // Owning thread; not RT-safe. An error names the id when there is no such patient.
+  virtual Result<Patient> patientById(std::int64_t patientId) = 0;
   // Owning thread; not RT-safe. Sessions of one patient, oldest first.
   virtual Result<std::vector<SessionInfo>> sessionsOf(std::int64_t patientId) = 0;
+  // Owning thread; not RT-safe. An error names the id when there is no such session.
+  virtual Result<SessionInfo> sessionById(std::int64_t sessionId) = 0;
   // Owning thread; not RT-safe. Returns the calibration id.
   virtual Result<std::int64_t> addCalibration(const Calibration& calibration) = 0;
   // Owning thread; not RT-safe. The newest calibration of that kind marked good, over all the
   // patient's sessions; std::nullopt when there is none.
   virtual Result<std::optional<Calibration>> lastGoodCalibration(std::int64_t patientId,
                                                                  const QString& kind) = 0;
+  // Owning thread; not RT-safe. Every calibration of one session, oldest first.
+  virtual Result<std::vector<Calibration>> calibrationsOf(std::int64_t sessionId) = 0;
 
   // Owning thread; not RT-safe. Inserts the trial as running: until finishTrial() it reads as
   // "interrupted", so a process that dies leaves a detectable trial. Returns the trial id.

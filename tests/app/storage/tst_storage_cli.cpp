@@ -125,6 +125,31 @@ class TstStorageCli : public QObject {
     QCOMPARE(storage_test::fileBytes(garbage), QByteArray(5000, '\x5a'));
   }
 
+  void exportOfASessionAndItsBadInput() {
+    const QString path = dir_.filePath("sessions.sqlite");
+    std::int64_t sessionId = 0;
+    {
+      auto store = SqliteTrialStore::open(path);
+      QVERIFY(store.ok());
+      auto patient = (*store)->addPatient(Patient{0, "P-1", "", {}});
+      sessionId = (*store)->addSession(SessionInfo{0, *patient, QDate(2026, 4, 1), "", "", ""}).value();
+      TrialStart start;
+      start.session_id = sessionId;
+      for (int n = 1; n <= 2; ++n) {
+        QVERIFY(saveTrialRecord(**store, storage_test::richTrial(10), start).ok());
+      }
+    }
+    const QString out = dir_.filePath("session-out");
+    const Run run = runCli({"export", "--db", path, "--session", QString::number(sessionId), "--out", out});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QCOMPARE(run.json()["trials"].toArray().size(), 2);
+    QCOMPARE(run.json()["patient_code"].toString(), QString("P-1"));
+    QVERIFY(QFileInfo::exists(out + "/session.json"));
+    expectBadInput({"export", "--db", path, "--session", "last", "--out", out}, "export");
+    expectBadInput({"export", "--db", path, "--session", "77", "--out", out}, "export");
+    expectBadInput({"export", "--db", path, "--session", "1", "--trial", "1", "--out", out}, "export");
+  }
+
   void checkReportsVersionAndIntegrityOfAGoodFile() {
     const Run run = runCli({"db", "check", "--db", db_});
     QVERIFY2(run.exitCode == 0, run.out.constData());

@@ -1,11 +1,13 @@
 // A trial exported from the database gives byte for byte the files app/reports writes for the same
 // TrialRecord (in a decimal-comma locale too), plus trial.json with the ids and the outcome.
 #include "app/reports/trial_files.h"
+#include "app/storage/session_export.h"
 #include "app/storage/sqlite_trial_store.h"
 #include "app/storage/trial_export.h"
 #include "app/storage/trial_record_io.h"
 #include "storage_test_support.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
@@ -78,6 +80,54 @@ class TstTrialExport : public QObject {
       QCOMPARE((*json)["outcome"].toString(), QString(name));
     }
     QVERIFY(!exportTrial(**store, 999, dir_.filePath("none")).ok());
+  }
+
+  void sessionExportPutsAllItsTrialsInOneMovementsFile() {
+    auto store = SqliteTrialStore::open(dir_.filePath("session.sqlite"));
+    QVERIFY(store.ok());
+    auto patient = (*store)->addPatient(Patient{0, "P-0042", "", {}});
+    QVERIFY(patient.ok());
+    auto sessionId =
+        (*store)->addSession(SessionInfo{0, *patient, QDate(2026, 3, 9), "A. T.", "spring 3", "5x5"});
+    auto otherSession = (*store)->addSession(SessionInfo{0, *patient, QDate(2026, 3, 10), "A. T.", "", ""});
+    QVERIFY(sessionId.ok() && otherSession.ok());
+    Calibration calibration;
+    calibration.session_id = *sessionId;
+    calibration.kind = "setup";
+    calibration.good = true;
+    calibration.result = QJsonObject{{"l_u", 0.3}};
+    QVERIFY((*store)->addCalibration(calibration).ok());
+
+    std::vector<session::TrialRecord> trials;
+    for (int n = 1; n <= 3; ++n) {
+      session::TrialRecord trial = storage_test::richTrial(20 * n);
+      trial.trial = n;
+      trial.outcome = n == 2 ? session::TrialOutcome::Aborted : session::TrialOutcome::Completed;
+      TrialStart start;
+      start.session_id = *sessionId;
+      QVERIFY(saveTrialRecord(**store, trial, start).ok());
+      trials.push_back(trial);
+    }
+    TrialStart elsewhere;
+    elsewhere.session_id = *otherSession;
+    QVERIFY(saveTrialRecord(**store, storage_test::richTrial(5), elsewhere).ok());  // not in the export
+
+    const QString out = dir_.filePath("session-export");
+    auto json = exportSession(**store, *sessionId, out);
+    QVERIFY2(json.ok(), json.error().c_str());
+    const QString direct = dir_.filePath("session-direct.csv");
+    QString error;
+    QVERIFY(reports::writeMovementsCsv(direct, trials, &error));
+    QCOMPARE(storage_test::fileBytes(out + "/movements.csv"), storage_test::fileBytes(direct));
+    QCOMPARE(storage_test::fileBytes(out + "/movements.csv").count('\n'), 1 + 3 * 3);
+    const QJsonObject written =
+        QJsonDocument::fromJson(storage_test::fileBytes(out + "/session.json")).object();
+    QCOMPARE(written["patient_code"].toString(), QString("P-0042"));
+    QCOMPARE(written["date"].toString(), QString("2026-03-09"));
+    QCOMPARE(written["trials"].toArray().size(), 3);
+    QCOMPARE(written["trials"].toArray()[1].toObject()["outcome"].toString(), QString("aborted"));
+    QCOMPARE(written["calibrations"].toArray().size(), 1);
+    QVERIFY(!exportSession(**store, 999, dir_.filePath("no-session")).ok());
   }
 };
 
