@@ -25,8 +25,9 @@ struct TableObject {
 const TableObject kTable[] = {
     {"cup", {0.40, 0.06, -0.24}},
     {"alarm_button", {0.38, 0.16, -0.26}},
-    {"target_spot", {0.36, -0.06, -0.24}},
-    {"body_spot", {0.10, 0.20, -0.12}},
+    {"item", {0.40, -0.02, -0.24}},         // move_object: picked up here ...
+    {"target_spot", {0.36, -0.10, -0.24}},  // ... and put down here
+    {"body_spot", {0.30, 0.20, -0.29}},     // a marker on the lap, in front of the body
 };
 
 Eigen::Vector3d tablePosition(const std::string& name) {
