@@ -94,6 +94,28 @@ class TstSimulatedTrial : public QObject {
     }
   }
 
+  void everyShippedTaskCompletes_data() {
+    QTest::addColumn<QString>("task");
+    for (const char* t : {"alarm_button", "touch_body_spot", "move_object"}) {
+      QTest::newRow(t) << QString(t);
+    }
+  }
+  void everyShippedTaskCompletes() {
+    QFETCH(QString, task);
+    auto definition = tasks::loadTaskResource(task);
+    QVERIFY(definition.ok());
+    int moves = 0;
+    for (const auto& step : definition->steps) {
+      moves += step.kind == tasks::StepKind::Move ? 1 : 0;
+    }
+    session::SimulatedTrialOptions options;
+    std::array<double, 2> intensities{0, 0};
+    auto trial = session::runSimulatedTrial(*patient_, setup_, *definition, options, intensities);
+    QVERIFY2(trial.ok(), trial.ok() ? "" : trial.error().c_str());
+    QCOMPARE(int(trial->outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(int(trial->movements.size()), moves);
+  }
+
   void emergencyStopZeroesChargeAndLocksBrakesInTheSameTick() {
     // Stop in the middle of a movement: the first record after the stop must show zero charge, all locked.
     auto setup = session::armSystemSetup(setup_, true);
