@@ -27,7 +27,7 @@ const TableObject kTable[] = {
     {"alarm_button", {0.38, 0.16, -0.26}},
     {"item", {0.40, -0.02, -0.24}},         // move_object: picked up here ...
     {"target_spot", {0.36, -0.10, -0.24}},  // ... and put down here
-    {"body_spot", {0.30, 0.20, -0.29}},     // a marker on the lap, in front of the body
+    {"body_spot", {0.34, 0.20, -0.27}},     // a marker on the lap, in front of the body
 };
 
 Eigen::Vector3d tablePosition(const std::string& name) {
