@@ -6,6 +6,7 @@ add_library(reachstim_storage STATIC
   recording_lock.cpp
   schema.cpp
   session_export.cpp
+  session_report.cpp
   sql_helpers.cpp
   sqlite_patient_rows.cpp
   sqlite_trial_store.cpp
@@ -16,3 +17,8 @@ add_library(reachstim_storage STATIC
 target_include_directories(reachstim_storage PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_storage PUBLIC reachstim::session reachstim::runtime reachstim_reports
                       Qt6::Core Qt6::Sql)
+
+# The PDF session report needs Qt Gui (QPdfWriter, fonts): its own small library, so the storage library
+# and the headless tool stay Qt Core + Sql.
+add_library(reachstim_storage_pdf STATIC session_report_pdf.cpp)
+target_link_libraries(reachstim_storage_pdf PUBLIC reachstim_storage Qt6::Gui)

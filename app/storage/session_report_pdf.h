@@ -1,0 +1,17 @@
+#pragma once
+// The session report as a PDF (QPdfWriter, A4): the sections of sessionReportSections() laid out as
+// headings, lines and tables, with page breaks and page numbers. Needs a QGuiApplication (fonts);
+// the offscreen platform is enough.
+
+#include "app/storage/session_report.h"
+
+namespace reachstim::storage {
+
+// GUI thread (QPainter on a QPdfWriter); not RT-safe. Returns the number of pages written.
+Result<int> writeSessionPdf(const QString& title, const std::vector<ReportSection>& sections,
+                            const QString& path);
+
+// GUI thread; not RT-safe. The report of `report` (see sessionReportSections) into `path`.
+Result<int> writeSessionPdf(const SessionReport& report, const QString& path);
+
+}  // namespace reachstim::storage

@@ -1,0 +1,110 @@
+// The session report: its content (patient, calibration summary, trials and movement tables, errors in
+// cm) checked as text, then the PDF written from it: a valid file whose page count grows with the
+// session, and a clear error for a folder that does not exist. QTEST_MAIN, not GUILESS: QPdfWriter
+// needs a QGuiApplication for its fonts (the offscreen platform is set by reachstim_add_test).
+#include "app/storage/session_report_pdf.h"
+#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/trial_record_io.h"
+#include "storage_test_support.h"
+
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace reachstim;
+using namespace reachstim::storage;
+
+namespace {
+
+int pdfPages(const QByteArray& pdf) {
+  return static_cast<int>(pdf.count("/Type /Page\n") + pdf.count("/Type /Page\r") +
+                          pdf.count("/Type /Page "));
+}
+
+}  // namespace
+
+class TstSessionReport : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+
+  SessionReport sessionWith(int trials, const QString& file) {
+    auto store = SqliteTrialStore::open(dir_.filePath(file));
+    const std::int64_t patient =
+        (*store)->addPatient(Patient{0, "P-0042", "prefers the left side", {}}).value();
+    const std::int64_t sessionId =
+        (*store)
+            ->addSession(SessionInfo{0, patient, QDate(2026, 3, 9), "A. Therapist", "spring 3", "5x5 cm"})
+            .value();
+    Calibration good;
+    good.session_id = sessionId;
+    good.kind = "setup";
+    good.good = true;
+    good.format_version = 2;
+    good.result = QJsonObject{{"l_u", 0.3}, {"thresholds_uC", QJsonArray{1.5, 2.5}}, {"kinect", "K2"}};
+    (*store)->addCalibration(good);
+    Calibration rejected = good;
+    rejected.good = false;
+    (*store)->addCalibration(rejected);
+    TrialStart start;
+    start.session_id = sessionId;
+    for (int n = 1; n <= trials; ++n) {
+      session::TrialRecord trial = storage_test::richTrial(30);
+      trial.trial = n;
+      for (int extra = 0; extra < 5; ++extra) {
+        trial.movements.push_back(trial.movements[0]);
+      }
+      saveTrialRecord(**store, trial, start);
+    }
+    return loadSessionReport(**store, sessionId).value();
+  }
+
+ private slots:
+  void contentNamesPatientCalibrationAndEveryMovement() {
+    const SessionReport report = sessionWith(2, "content.sqlite");
+    const auto sections = sessionReportSections(report);
+    QCOMPARE(sections.size(), 3u + 2u);  // patient/session, calibration, trials, one per trial
+    QVERIFY(sections[0].lines.contains("Patient: P-0042"));
+    QVERIFY(sections[0].lines.contains("Exoskeleton: spring 3"));
+    const QString calibration = sections[1].lines.join('\n');
+    QVERIFY2(calibration.contains("setup (format 2, accepted"), qPrintable(calibration));
+    QVERIFY(calibration.contains("rejected"));
+    QVERIFY(calibration.contains("l_u = 0.3"));
+    QVERIFY(calibration.contains("thresholds_uC = [1.5, 2.5]"));
+    QCOMPARE(sections[2].tableRows.size(), 2u);
+    QCOMPARE(sections[2].tableRows[0][2], QString("emergency_stop"));
+    QCOMPARE(sections[2].tableRows[1][4], QString("8"));  // movements
+    const auto& movements = sections[3].tableRows;
+    QCOMPARE(movements.size(), 8u);
+    QCOMPARE(movements[0][0], QString("object"));
+    QCOMPARE(movements[0][2], QString("3.3"));  // |(0.01, -0.01, 0.03)| m = 3.3 cm
+    QCOMPARE(movements[1][3], QString("-"));    // tracker invalid for the second movement
+    QCOMPARE(movements[2][5], QString("aborted"));
+    QCOMPARE(sessionReportTitle(report), QString("ReachStim session 2026-03-09, patient P-0042"));
+  }
+
+  void pdfIsWrittenAndGrowsWithTheSession() {
+    const QString small = dir_.filePath("small.pdf");
+    auto pages = writeSessionPdf(sessionWith(1, "small.sqlite"), small);
+    QVERIFY2(pages.ok(), pages.error().c_str());
+    QCOMPARE(*pages, 1);
+    const QByteArray pdf = storage_test::fileBytes(small);
+    QVERIFY(pdf.startsWith("%PDF-"));
+    QVERIFY(pdf.trimmed().endsWith("%%EOF"));
+    QCOMPARE(pdfPages(pdf), 1);
+
+    const QString big = dir_.filePath("big.pdf");
+    auto many = writeSessionPdf(sessionWith(25, "big.sqlite"), big);
+    QVERIFY2(many.ok(), many.error().c_str());
+    QVERIFY(*many > 2);
+    QCOMPARE(pdfPages(storage_test::fileBytes(big)), *many);
+  }
+
+  void missingFolderIsAnError() {
+    auto pages = writeSessionPdf(QString("t"), {}, dir_.filePath("no/such/folder/report.pdf"));
+    QVERIFY(!pages.ok());
+    QVERIFY(QString::fromStdString(pages.error()).contains("does not exist"));
+  }
+};
+
+QTEST_MAIN(TstSessionReport)
+#include "tst_session_report.moc"
