@@ -6,6 +6,13 @@ add_library(reachstim_widgets STATIC
   arm_view/arm_view.cpp
   gaze/gaze_screen.cpp
   gaze/gaze_screen_paint.cpp
+  wizard/setup_page.cpp
+  wizard/intro_pages.cpp
+  wizard/threshold_page.cpp
+  wizard/pose_page.cpp
+  wizard/pose_coverage_view.cpp
+  wizard/shoulder_page.cpp
+  wizard/teach_in_page.cpp
 )
 add_library(reachstim::widgets ALIAS reachstim_widgets)
 target_include_directories(reachstim_widgets PUBLIC ${PROJECT_SOURCE_DIR})

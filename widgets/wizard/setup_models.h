@@ -1,0 +1,89 @@
+#pragma once
+// What the calibration wizard's pages show: plain values the session fills from the engine procedures'
+// status. The pages only display these and emit intents; every number here was computed elsewhere.
+
+#include "engine/common/arm.h"
+#include "engine/common/stimulation_calibration.h"
+
+#include <QString>
+#include <QVector>
+
+#include <array>
+#include <complex>
+
+namespace reachstim::wizard {
+
+// Where the therapist's (simulated) hands are: idle, moving the arm, holding it still, locking the brakes.
+enum class Hands { Off, Guiding, Holding, Locking };
+
+struct PreflightModel {
+  QStringList problems;  // empty: ready to start
+  QString backend;       // e.g. "virtual patient S1 (fast mode)"
+};
+
+struct ThresholdModel {
+  std::array<bool, kMuscleCount> onsetFound{};
+  std::array<bool, kMuscleCount> maximumFound{};
+  StimulationCalibration values{};
+  int rampingMuscle = -1;  // index(Muscle) being ramped, -1 when none
+  double charge_uC = 0.0;
+  double searchLimit_uC = 40.0;
+  double moved_deg = 0.0;       // joint motion in the muscle's direction since the ramp started
+  bool patientSaysMax = false;  // the (virtual) patient reports the limit of tolerance
+  bool atSearchLimit = false;
+  Hands hands = Hands::Off;
+  bool complete = false;  // every maximum and the medial deltoid's onset found
+  bool latched = false;   // the safety supervisor stopped everything
+};
+
+struct PoseRow {
+  std::array<double, 3> suggested_deg{};
+  enum class State { Pending, Recording, Recorded, Failed } state = State::Pending;
+  std::array<double, 3> hand_g{};  // where the hand is at the suggested pose (nominal geometry), m
+};
+
+struct PoseModel {
+  QVector<PoseRow> poses;
+  int next = -1;       // first pose not yet recorded
+  int recording = -1;  // pose being averaged
+  Hands hands = Hands::Off;
+  bool hasFit = false;
+  double rms_m = 0.0;
+  double rmsWarning_m = 0.02;  // above this the page warns (the paper's subjects: 0.4-1.8 cm)
+  QString fitError;            // why the fit was refused (empty when it worked)
+  double upperArm_m = 0.0, forearm_m = 0.0, humeralRotation_deg = 0.0;
+  bool latched = false;
+};
+
+struct ShoulderModel {
+  bool running = false;   // the step response is being recorded
+  bool recorded = false;  // recorded (and identified, when identified is true)
+  double progress = 0.0;
+  double low_uC = 0.0, high_uC = 0.0;
+  Hands hands = Hands::Off;
+  QVector<double> time_s, measured_deg, simulated_deg;  // the recording and the model's response
+  bool identified = false;
+  QString error;
+  double fit_percent = 0.0;
+  int delay = 0;
+  double b0 = 0.0, a1 = 0.0, a2 = 0.0;
+  QVector<std::complex<double>> poles;  // the designed closed loop's poles (z plane)
+  bool accepted = false;
+  bool latched = false;
+};
+
+struct TeachInModel {
+  std::array<bool, 2> taught{};  // [rest, mouth]
+  std::array<std::array<double, 3>, 2> angles_deg{};
+  int teaching = -1;  // 0 rest, 1 mouth while averaging
+  Hands hands = Hands::Off;
+  bool latched = false;
+};
+
+struct SummaryModel {
+  QStringList lines;   // one per step
+  QString storedPath;  // calibration.json once written
+  QString error;       // why it could not be written
+};
+
+}  // namespace reachstim::wizard
