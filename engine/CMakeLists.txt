@@ -15,7 +15,8 @@ function(reachstim_engine_library concern)
   add_library(reachstim::${concern} ALIAS ${target})
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${target} PUBLIC Eigen3::Eigen reachstim_engine_common ${ARG_DEPENDS})
-  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  # No Qt here, so nothing for moc to do: skipping AUTOMOC saves an empty translation unit per library.
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)
   set_property(GLOBAL APPEND PROPERTY REACHSTIM_ENGINE_TARGETS ${target})
 endfunction()
 

@@ -25,4 +25,4 @@ add_library(reachstim::sim ALIAS reachstim_sim)
 target_include_directories(reachstim_sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_sim PUBLIC reachstim::device_interfaces reachstim::common Eigen3::Eigen
                       PRIVATE mujoco::mujoco)
-set_target_properties(reachstim_sim PROPERTIES POSITION_INDEPENDENT_CODE ON)
+set_target_properties(reachstim_sim PROPERTIES POSITION_INDEPENDENT_CODE ON AUTOMOC OFF)  # no Qt
