@@ -26,9 +26,10 @@ target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_li
 add_library(reachstim_trial_lib STATIC
   trial_runner.cpp
   calibration_json.cpp
+  database_recording.cpp
 )
 target_link_libraries(reachstim_trial_lib PUBLIC reachstim_cli_lib reachstim_app_session reachstim_reports
-                      reachstim::tasks_io)
+                      reachstim::tasks_io reachstim_storage)
 
 # Recorded trials in the database (app/storage): export and db check.
 target_sources(reachstim-cli PRIVATE export_command.cpp db_command.cpp)

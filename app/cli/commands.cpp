@@ -27,7 +27,7 @@ constexpr Command kCommands[] = {
      runCalibrateCommand},
     {"trial",
      "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
-     "[--calibration FILE] --out DIR",
+     "[--calibration FILE] [--db FILE] --out DIR",
      runTrialCommand},
     {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR   S1-S5 x 5 trials, Tables 2-4",
      runStudyCommand},

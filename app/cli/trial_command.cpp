@@ -1,6 +1,6 @@
 // reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
 // [--realtime]
-//                    [--calibration calibration.json] --out DIR
+//                    [--calibration calibration.json] [--db FILE] --out DIR
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
 #include "app/cli/calibration_json.h"
@@ -21,8 +21,8 @@ int runTrialCommand(const QStringList& arguments) {
   if (!args) {
     return fail(command, args.error());
   }
-  if (const QStringList unknown = args->unknown(
-          {"subject", "task", "repeat", "seed", "no-slip-correction", "realtime", "calibration", "out"});
+  if (const QStringList unknown = args->unknown({"subject", "task", "repeat", "seed", "no-slip-correction",
+                                                 "realtime", "calibration", "db", "out"});
       !unknown.isEmpty()) {
     return fail(command, "unknown option " + unknown.join(", ").toStdString());
   }
@@ -51,6 +51,7 @@ int runTrialCommand(const QStringList& arguments) {
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args->has("no-slip-correction");
   options.realtime = args->has("realtime");
+  options.database = args->value("db");
   if (args->has("calibration")) {
     auto calibration = readCalibrationFile(args->value("calibration"));
     if (!calibration) {

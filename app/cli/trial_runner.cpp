@@ -1,6 +1,7 @@
 #include "app/cli/trial_runner.h"
 
 #include "app/cli/calibration_json.h"
+#include "app/cli/database_recording.h"
 #include "app/reports/csv_writer.h"
 #include "app/reports/trial_files.h"
 #include "app/reports/trial_summary.h"
@@ -95,6 +96,10 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
                .arg(run.setup.shoulder.fit.model.delay)
                .arg(run.setup.shoulder.fit.fit_percent, 0, 'f', 1));
   std::array<double, 2> intensities{0.0, 0.0};
+  std::optional<DatabaseRecording> recording;
+  if (!options.database.isEmpty()) {
+    recording.emplace(options.database);
+  }
   for (int t = 1; t <= options.repeat; ++t) {
     if (t > 1) {
       patient.setBrakes({true, true, true});
@@ -108,6 +113,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
     trialOptions.realtime = options.realtime;
+    trialOptions.observer = recording ? &*recording : nullptr;
     trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);
     auto trial = session::runSimulatedTrial(patient, run.setup, task, trialOptions, intensities);
     if (!trial) {

@@ -22,6 +22,7 @@ struct TrialRunOptions {
   double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
   bool realtime = false;  // trials at 25 Hz wall clock (the set-up still runs on the virtual clock)
   std::optional<session::SetupResult> calibration;  // start from an earlier set-up instead of a new one
+  QString database;  // record every trial into this SQLite file while it runs (empty: no recording)
 };
 
 struct SubjectRun {

@@ -36,6 +36,13 @@ Result<tasks::Valid> ArmSystem::load(const tasks::TaskDefinition& task, const ta
   return loaded;
 }
 
+void ArmSystem::publish(const Event& event) {
+  events_.tryPush(event);
+  if (setup_.recording) {
+    recordEvents_.tryPush(event);
+  }
+}
+
 int ArmSystem::objectSlot(std::string_view name) const {
   for (std::size_t i = 0; i < objectNames_.size(); ++i) {
     if (objectNames_[i] == name) {
@@ -114,15 +121,15 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
   current_.movement = task_.movementIndex();
   current_.start_s = now_s;
   if (!frame.angles_valid || !mover_.start(*command, frame.angles)) {
-    events_.tryPush(Event::make(now_s, EventKind::SafetyFault, "movement refused: %.70s",
-                                frame.angles_valid ? mover_.failureReason() : "no valid joint angles"));
+    publish(Event::make(now_s, EventKind::SafetyFault, "movement refused: %.70s",
+                        frame.angles_valid ? mover_.failureReason() : "no valid joint angles"));
     task_.movementFinished(now_s, motion::MovementOutcome::Unreachable, handFromAngles(frame.angles),
                            frame.angles);
     return;
   }
   current_.target_g = toArray(handFromAngles(mover_.targets()));
   movementRunning_ = true;
-  events_.tryPush(Event::make(now_s, EventKind::PhaseChange, "movement %d started", current_.movement));
+  publish(Event::make(now_s, EventKind::PhaseChange, "movement %d started", current_.movement));
 }
 
 void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
@@ -139,7 +146,7 @@ void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
   current_.corrections = mover_.corrections();
   current_.outcome = mover_.outcome();
   movements_.tryPush(current_);
-  events_.tryPush(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
+  publish(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
   task_.movementFinished(now_s, mover_.outcome(), exo, frame.angles);
 }
 
@@ -152,14 +159,14 @@ void ArmSystem::tick(const TickContext& context) noexcept {
   const bool wasBusy = mover_.busy();
   const motion::MoverTick moved = mover_.step(frame.angles);
   if (moved.slipped_joint >= 0) {
-    events_.tryPush(Event::make(now, EventKind::BrakeSlip, "brake slip on %s",
-                                name(static_cast<Joint>(moved.slipped_joint)).data()));
+    publish(Event::make(now, EventKind::BrakeSlip, "brake slip on %s",
+                        name(static_cast<Joint>(moved.slipped_joint)).data()));
   }
 
   Event safetyEvent;
   const ActuatorCommand command = supervisor_.supervise(frame, moved.command, context, &safetyEvent);
   if (hasEvent(safetyEvent)) {
-    events_.tryPush(safetyEvent);
+    publish(safetyEvent);
   }
   if (supervisor_.latched() && (mover_.busy() || task_.running())) {
     mover_.abort();
@@ -184,6 +191,9 @@ void ArmSystem::tick(const TickContext& context) noexcept {
   record.active_joint = moved.active_joint;
   record.phase = static_cast<std::int32_t>(moved.phase);
   telemetry_.tryPush(record);
+  if (setup_.recording) {
+    recordTelemetry_.tryPush(record);
+  }
 
   taskState_.store(task_.state(), std::memory_order_release);
   question_.store(task_.question(), std::memory_order_release);

@@ -55,6 +55,9 @@ struct ArmSystemSetup {
   double shoulder_intensity_uC = 0.0;  // where the first activations start
   double elbow_intensity_uC = 0.0;
   double tracker_stale_s = 0.2;  // a tracker sample older than this is not used for a position
+  // Also publish into the recorder's own queues (ARCHITECTURE.md: the GUI and the recorder each have a
+  // ring, so a slow display can never cost a recorded sample).
+  bool recording = false;
 };
 
 class ArmSystem final : public TickHandler {
@@ -62,6 +65,7 @@ class ArmSystem final : public TickHandler {
   static constexpr std::size_t kTelemetryCapacity = 4096;  // ~160 s at 25 Hz if nobody drains
   static constexpr std::size_t kEventCapacity = 512;
   static constexpr std::size_t kMovementCapacity = 64;
+  static constexpr std::size_t kRecordCapacity = 8192;  // 5.5 min at 25 Hz: room for a long disk stall
 
   ArmSystem(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTracker& tracker,
             EmergencyStop& emergencyStop, const ArmSystemSetup& setup);
@@ -85,19 +89,25 @@ class ArmSystem final : public TickHandler {
   SpscQueue<TelemetryRecord, kTelemetryCapacity>& telemetry() { return telemetry_; }
   SpscQueue<Event, kEventCapacity>& events() { return events_; }
   SpscQueue<MovementReport, kMovementCapacity>& movements() { return movements_; }
+  // The recorder's rings (filled only with ArmSystemSetup::recording).
+  SpscQueue<TelemetryRecord, kRecordCapacity>& recordTelemetry() { return recordTelemetry_; }
+  SpscQueue<Event, kEventCapacity>& recordEvents() { return recordEvents_; }
   // The task machine's static information (names) is safe to read from any thread once loaded.
   const tasks::TaskStateMachine& task() const { return task_; }
   // Outside the tick, after the runner stopped: intensities to carry into the next trial.
   const motion::SequentialMover& mover() const { return mover_; }
 
  private:
+  // Tick thread; real-time safe. Into the display ring and, when recording, the recorder's.
+  void publish(const Event& event);
+
   class EventForwarder final : public tasks::TaskEventSink {
    public:
-    explicit EventForwarder(SpscQueue<Event, kEventCapacity>& queue) : queue_(queue) {}
-    void push(const Event& event) override { queue_.tryPush(event); }
+    explicit EventForwarder(ArmSystem& system) : system_(system) {}
+    void push(const Event& event) override { system_.publish(event); }
 
    private:
-    SpscQueue<Event, kEventCapacity>& queue_;
+    ArmSystem& system_;
   };
 
   SensorFrame readFrame(double now_s);
@@ -114,7 +124,9 @@ class ArmSystem final : public TickHandler {
   SpscQueue<TelemetryRecord, kTelemetryCapacity> telemetry_;
   SpscQueue<Event, kEventCapacity> events_;
   SpscQueue<MovementReport, kMovementCapacity> movements_;
-  EventForwarder forwarder_{events_};
+  SpscQueue<TelemetryRecord, kRecordCapacity> recordTelemetry_;
+  SpscQueue<Event, kEventCapacity> recordEvents_;
+  EventForwarder forwarder_{*this};
   tasks::TaskStateMachine task_{forwarder_};
   motion::SequentialMover mover_;
   CommandMailbox<64> mailbox_;

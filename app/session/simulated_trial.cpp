@@ -23,8 +23,7 @@ struct TableObject {
   Eigen::Vector3d position;
 };
 const TableObject kTable[] = {
-    {"cup", {0.40, 0.06, -0.24}},
-    {"alarm_button", {0.38, 0.16, -0.26}},
+    {"cup", {0.40, 0.06, -0.24}},          {"alarm_button", {0.38, 0.16, -0.26}},
     {"item", {0.40, -0.02, -0.24}},         // move_object: picked up here ...
     {"target_spot", {0.36, -0.10, -0.24}},  // ... and put down here
     {"body_spot", {0.34, 0.20, -0.27}},     // a marker on the lap, in front of the body
@@ -124,6 +123,7 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
                                       const tasks::TaskDefinition& task, const SimulatedTrialOptions& options,
                                       std::array<double, 2>& intensities) {
   ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction);
+  systemSetup.recording = options.observer != nullptr;
   if (intensities[0] > 0.0) {
     systemSetup.shoulder_intensity_uC = intensities[0];
     systemSetup.elbow_intensity_uC = intensities[1];
@@ -140,6 +140,11 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
   record.trial = options.trial;
   record.task = task.name;
   SimulatedPlant plant(*system, patient);
+  if (options.observer) {
+    if (auto ok = options.observer->started(*system, record); !ok) {
+      return Error{ok.error()};
+    }
+  }
 
   tasks::Question asked = tasks::Question::None;
   double askedAt = 0.0;
@@ -235,6 +240,11 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
   drain();
   record.outcome = finished(system->taskState()) ? outcomeOf(system->taskState()) : TrialOutcome::Aborted;
   intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};
+  if (options.observer) {
+    if (auto ok = options.observer->finished(record); !ok) {
+      return Error{ok.error()};
+    }
+  }
   return record;
 }
 

@@ -12,6 +12,16 @@
 
 namespace reachstim::session {
 
+// Sees a trial start and end, e.g. to record it into the database while it runs. Calling thread.
+class TrialObserver {
+ public:
+  virtual ~TrialObserver() = default;
+  // The system is loaded and about to run; an error stops the trial before it starts.
+  virtual Result<bool> started(ArmSystem& system, const TrialRecord& header) = 0;
+  // The runner has stopped; `record` is complete.
+  virtual Result<bool> finished(const TrialRecord& record) = 0;
+};
+
 struct SimulatedTrialOptions {
   std::string subject = "S1";
   int trial = 1;
@@ -21,6 +31,7 @@ struct SimulatedTrialOptions {
   double max_trial_s = 600.0;   // a trial that has not ended by then is aborted
   std::uint64_t seed = 1;       // where the objects stand on the table
   bool realtime = false;        // 25 Hz wall clock through the RealtimeRunner instead of the virtual clock
+  TrialObserver* observer = nullptr;  // with an observer the tick also fills the recorder's queues
 };
 
 // The global-frame positions of the task's objects as the calibrated tracker reports them, from where the

@@ -123,6 +123,22 @@ class TstCliTrial : public QObject {
     QCOMPARE(reread["shoulder_model"], calibration["shoulder_model"]);
   }
 
+  void recordsIntoTheDatabaseWhileItRuns() {
+    // The trial recorded through the recorder's queues exports to the same rows the trial wrote itself.
+    const QString out = dir_.filePath("recorded");
+    const QString db = dir_.filePath("trials.db");
+    const Run run = runCli({"trial", "--subject", "S4", "--seed", "5", "--db", db, "--out", out}, 240000);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const QString exported = dir_.filePath("exported");
+    const Run exportRun = runCli({"export", "--db", db, "--trial", "last", "--out", exported});
+    QVERIFY2(exportRun.exitCode == 0, exportRun.err.constData());
+    for (const char* file : {"movements.csv", "timeseries.csv", "events.csv"}) {
+      QCOMPARE(lines(QDir(exported).filePath(file)), lines(QDir(out).filePath(file)));
+    }
+    QCOMPARE(jsonFile(QDir(exported).filePath("trial.json"))["outcome"].toString(), QString("completed"));
+    QCOMPARE(jsonFile(QDir(exported).filePath("trial.json"))["samples_dropped"].toInt(), 0);
+  }
+
   void refusesBadInput() {
     for (const QStringList& args :
          {QStringList{"trial", "--subject", "S9", "--out", dir_.filePath("x")},

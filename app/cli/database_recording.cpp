@@ -1,0 +1,38 @@
+#include "app/cli/database_recording.h"
+
+namespace reachstim::cli {
+
+Result<bool> DatabaseRecording::started(session::ArmSystem& system, const session::TrialRecord& header) {
+  recorder_ = std::make_unique<storage::Recorder>(storage::sqliteStore(path_), system.recordTelemetry(),
+                                                  system.recordEvents());
+  recorder_->onWriteFailure([&system](const std::string&) { system.post(session::TaskCommand::Abort); });
+  storage::TrialStart start;
+  start.subject = QString::fromStdString(header.subject);
+  start.trial_number = header.trial;
+  start.task = QString::fromStdString(header.task);
+  auto id = recorder_->beginTrial(start);
+  if (!id) {
+    recorder_.reset();
+    return Error{"database '" + path_.toStdString() + "': " + id.error()};
+  }
+  lastTrialId_ = *id;
+  return true;
+}
+
+Result<bool> DatabaseRecording::finished(const session::TrialRecord& record) {
+  if (!recorder_) {
+    return Error{"no recording was started"};
+  }
+  const auto status = recorder_->finishTrial(record.outcome, record.movements);
+  const std::string lastError = recorder_->lastError();
+  recorder_.reset();
+  if (!status) {
+    return Error{"database '" + path_.toStdString() + "': " + status.error()};
+  }
+  if (!lastError.empty()) {
+    return Error{"database '" + path_.toStdString() + "': " + lastError};
+  }
+  return true;
+}
+
+}  // namespace reachstim::cli

@@ -1,0 +1,30 @@
+#pragma once
+// `reachstim-cli trial --db FILE`: each trial is recorded into the database while it runs, through the
+// same Recorder and queues the application uses. A failed write aborts the task at once (headless, nobody
+// is there to decide otherwise); what was recorded stays in the file.
+
+#include "app/session/simulated_trial.h"
+#include "app/storage/recorder.h"
+
+#include <QString>
+
+#include <memory>
+
+namespace reachstim::cli {
+
+class DatabaseRecording final : public session::TrialObserver {
+ public:
+  explicit DatabaseRecording(QString path) : path_(std::move(path)) {}
+
+  Result<bool> started(session::ArmSystem& system, const session::TrialRecord& header) override;
+  Result<bool> finished(const session::TrialRecord& record) override;
+
+  std::int64_t lastTrialId() const { return lastTrialId_; }
+
+ private:
+  QString path_;
+  std::unique_ptr<storage::Recorder> recorder_;
+  std::int64_t lastTrialId_ = 0;
+};
+
+}  // namespace reachstim::cli
