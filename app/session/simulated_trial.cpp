@@ -233,6 +233,11 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
         [&](const TickContext& context) {
           drain();
           answer(context.now_s);
+          // The virtual clock outruns any disk: let the recorder catch up before its ring fills.
+          while (options.observer &&
+                 system->recordTelemetry().sizeApprox() > ArmSystem::kRecordCapacity / 2) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          }
           return over();
         },
         maxTicks);
