@@ -1,0 +1,174 @@
+#pragma once
+// Shared by the motion tests on the virtual patient: a calibrated subject (the app's simulated set-up:
+// thresholds, poses, step response, teach-in) and a loop that runs one JointActivation on it with the
+// other two brakes locked. Test thread only; allocates.
+
+#include "app/session/simulated_setup.h"
+#include "devices/sim/virtual_patient.h"
+#include "engine/motion/joint_activation.h"
+#include "engine/motion/sequential_mover.h"
+
+#include <cmath>
+#include <memory>
+#include <vector>
+
+namespace reachstim::motion_test {
+
+using motion::JointActivation;
+using motion::JointEnd;
+using motion::JointPhase;
+using motion::JointTick;
+using motion::kDeg;
+
+struct CalibratedSubject {
+  sim::SubjectParams subject;
+  std::unique_ptr<sim::VirtualPatient> patient;  // the one the set-up ran on
+  session::SetupResult setup;
+};
+
+// A fresh (unfatigued, unmoved) patient of the same subject, so each test starts from the same state
+// whatever ran before it; the set-up's calibration applies to it unchanged.
+inline std::unique_ptr<sim::VirtualPatient> freshPatient(const CalibratedSubject& calibrated) {
+  auto created = sim::VirtualPatient::create(calibrated.subject);
+  return created.ok() ? std::move(created.value()) : nullptr;
+}
+
+// Creates the subject's virtual patient and runs the simulated bedside set-up on it. Empty on failure.
+inline CalibratedSubject calibrate(const char* name) {
+  CalibratedSubject out;
+  auto subject = sim::subjectPreset(name);
+  if (!subject.ok()) {
+    return out;
+  }
+  auto created = sim::VirtualPatient::create(*subject);
+  if (!created.ok()) {
+    return out;
+  }
+  auto setup = session::runSimulatedSetup(*created.value());
+  if (!setup.ok()) {
+    return out;
+  }
+  out.subject = *subject;
+  out.patient = std::move(created.value());
+  out.setup = *setup;
+  return out;
+}
+
+// Holds everything locked and unstimulated for `seconds`.
+inline void holdLocked(sim::VirtualPatient& patient, double seconds) {
+  for (double t = 0; t < seconds - 1e-9; t += kSamplePeriod) {
+    patient.send(MuscleArray{});
+    patient.setBrakes({true, true, true});
+    patient.advance(kSamplePeriod);
+  }
+}
+
+// Puts the arm at `pose` at rest with every brake locked and lets it settle.
+inline void placeAt(sim::VirtualPatient& patient, const JointArray& pose) {
+  patient.send(MuscleArray{});
+  patient.setBrakes({true, true, true});
+  patient.advance(0.2);
+  patient.setPose(pose);
+  holdLocked(patient, 0.5);
+}
+
+struct ActivationRun {
+  JointEnd end = JointEnd::None;
+  std::vector<JointTick> ticks;
+  std::vector<double> measured;      // the joint's encoder angle each tick
+  std::vector<double> truth;         // the joint's true angle each tick
+  double lastSignal = std::nan("");  // the signal of the last Active tick
+  double measuredAtEnd = std::nan("");
+  double trueAfterHold = std::nan("");  // true angle 1 s after the activation ended (brakes locked)
+  int activeTicks = 0;
+};
+
+// One activation of `activation` (whose law drives `joint`) toward `target`; the other brakes stay
+// locked. `during(tick)` may change the patient (faults) before each tick.
+template <typename During>
+ActivationRun runActivation(sim::VirtualPatient& patient, JointActivation& activation, Joint joint,
+                            double target, During&& during, int maxTicks = 1500) {
+  ActivationRun run;
+  const std::size_t j = index(joint);
+  activation.begin(target, patient.read().angles[j]);
+  for (int i = 0; i < maxTicks && activation.busy(); ++i) {
+    during(i);
+    const ExoskeletonReading reading = patient.read();
+    const JointTick tick = activation.step(reading.angles[j]);
+    MuscleArray charges{};
+    activation.law().applyCharges(tick.signal, charges);
+    BrakeArray brakes{true, true, true};
+    brakes[j] = tick.brake_locked;
+    patient.send(charges);
+    patient.setBrakes(brakes);
+    patient.advance(kSamplePeriod);
+    run.ticks.push_back(tick);
+    run.measured.push_back(reading.angles[j]);
+    run.truth.push_back(patient.trueAngles()[j]);
+    if (tick.phase == JointPhase::Active) {
+      ++run.activeTicks;
+      run.lastSignal = tick.signal;
+      run.measuredAtEnd = reading.angles[j];
+    }
+  }
+  run.end = activation.end();
+  holdLocked(patient, 1.0);
+  run.trueAfterHold = patient.trueAngles()[j];
+  return run;
+}
+
+inline ActivationRun runActivation(sim::VirtualPatient& patient, JointActivation& activation, Joint joint,
+                                   double target) {
+  return runActivation(patient, activation, joint, target, [](int) {});
+}
+
+struct MoverRun {
+  bool started = false;
+  std::vector<motion::MoverTick> ticks;
+  std::vector<JointArray> measured;  // encoder angles each tick, before the step
+  JointArray finalMeasured{};        // encoder angles after the movement ended
+  JointArray finalTruth{};           // true angles 1 s after the movement ended (all locked)
+};
+
+// One movement of `mover` on the patient; `during(i)` may change the patient before tick i.
+template <typename During>
+MoverRun runMovement(sim::VirtualPatient& patient, motion::SequentialMover& mover,
+                     const motion::MovementCommand& command, During&& during, int maxTicks = 6000) {
+  MoverRun run;
+  run.started = mover.start(command, patient.read().angles);
+  for (int i = 0; i < maxTicks && mover.busy(); ++i) {
+    during(i);
+    const ExoskeletonReading reading = patient.read();
+    const motion::MoverTick tick = mover.step(reading.angles);
+    patient.send(tick.command.charge_uC);
+    patient.setBrakes(tick.command.brakes_lock);
+    patient.advance(kSamplePeriod);
+    run.ticks.push_back(tick);
+    run.measured.push_back(reading.angles);
+  }
+  run.finalMeasured = patient.read().angles;
+  holdLocked(patient, 1.0);
+  run.finalTruth = patient.trueAngles();
+  return run;
+}
+
+inline MoverRun runMovement(sim::VirtualPatient& patient, motion::SequentialMover& mover,
+                            const motion::MovementCommand& command) {
+  return runMovement(patient, mover, command, [](int) {});
+}
+
+// The joints in the order their activations began (a joint appears again for each correction).
+inline std::vector<int> activationOrder(const MoverRun& run) {
+  std::vector<int> order;
+  for (std::size_t i = 0; i < run.ticks.size(); ++i) {
+    const auto& t = run.ticks[i];
+    const bool begins = t.active_joint >= 0 && (i == 0 || run.ticks[i - 1].active_joint < 0 ||
+                                                run.ticks[i - 1].phase == JointPhase::Locking);
+    if (begins) {
+      order.push_back(t.active_joint);
+    }
+  }
+  return order;
+}
+
+}  // namespace reachstim::motion_test

@@ -1,0 +1,383 @@
+// The sequential mover of paper 2.5.1 (Figure 6) on the virtual patient (S1, calibrated by the app's
+// simulated set-up): one joint at a time in the order shoulder flexion/extension, horizontal rotation,
+// elbow, the others braked; joints already within 1 deg stay braked; ShoulderBy/ElbowBy move one joint;
+// an unreachable hand target is refused before anything moves; and the slip watch (beyond the paper)
+// notices a locked joint pushed through its brake and, with slip correction, drives it back.
+#include "app/session/simulated_trial.h"
+#include "tests/engine/motion/patient_bench.h"
+
+#include <QtTest>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+using namespace reachstim;
+using namespace reachstim::motion;
+using reachstim::motion_test::activationOrder;
+using reachstim::motion_test::calibrate;
+using reachstim::motion_test::CalibratedSubject;
+using reachstim::motion_test::freshPatient;
+using reachstim::motion_test::MoverRun;
+using reachstim::motion_test::placeAt;
+using reachstim::motion_test::runMovement;
+
+namespace {
+
+double deg(double rad) {
+  return rad / kDeg;
+}
+
+QString orderText(const std::vector<int>& order) {
+  QStringList parts;
+  for (int j : order) {
+    parts << QString::number(j);
+  }
+  return parts.join(' ');
+}
+
+// The muscles each joint's law drives (paper Table 1).
+bool drives(int joint, Muscle m) {
+  switch (m) {
+    case Muscle::DeltoidMedial:
+      return joint == 0;
+    case Muscle::DeltoidAnterior:
+    case Muscle::DeltoidPosterior:
+      return joint == 1;
+    case Muscle::Biceps:
+      return joint == 2;
+  }
+  return false;
+}
+
+// Every tick: at most one brake released, and only the active joint's; charges only on its muscles.
+bool oneJointAtATime(const MoverRun& run, QString* why) {
+  for (std::size_t i = 0; i < run.ticks.size(); ++i) {
+    const MoverTick& t = run.ticks[i];
+    int released = 0;
+    for (int j = 0; j < 3; ++j) {
+      if (!t.command.brakes_lock[j]) {
+        ++released;
+        if (j != t.active_joint) {
+          *why = QString("tick %1: brake %2 released while joint %3 is active")
+                     .arg(i)
+                     .arg(j)
+                     .arg(t.active_joint);
+          return false;
+        }
+      }
+    }
+    if (released > 1) {
+      *why = QString("tick %1: %2 brakes released").arg(i).arg(released);
+      return false;
+    }
+    for (Muscle m : kAllMuscles) {
+      if (t.command.charge_uC[index(m)] != 0.0 && !drives(t.active_joint, m)) {
+        *why = QString("tick %1: %2 stimulated while joint %3 is active")
+                   .arg(i)
+                   .arg(name(m).data())
+                   .arg(t.active_joint);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool everyTickLocked(const MoverRun& run, int joint) {
+  for (const MoverTick& t : run.ticks) {
+    if (!t.command.brakes_lock[static_cast<std::size_t>(joint)]) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+class TstSequentialMover : public QObject {
+  Q_OBJECT
+  CalibratedSubject s1_;
+
+  MoverSetup setupFor(bool slipCorrection) const {
+    return session::armSystemSetup(s1_.setup, slipCorrection).mover;
+  }
+  void prepare(SequentialMover& mover, const MoverSetup& setup) const {
+    mover.configure(setup);
+    mover.setStoredIntensities(muscle(s1_.setup.stimulation, Muscle::DeltoidMedial).threshold_uC, 0.0);
+  }
+
+ private slots:
+  void initTestCase() {
+    s1_ = calibrate("S1");
+    QVERIFY(s1_.patient);
+  }
+
+  void jointsMoveOneAtATimeShoulderRotationElbow() {
+    const auto patient = freshPatient(s1_);
+    QVERIFY(patient);
+    SequentialMover mover;
+    prepare(mover, setupFor(true));
+    placeAt(*patient, {30 * kDeg, 10 * kDeg, 60 * kDeg});
+    const JointArray target{45 * kDeg, 25 * kDeg, 80 * kDeg};
+    const MoverRun run = runMovement(*patient, mover, MovementCommand::toAngles(target));
+    QVERIFY(run.started);
+    QVERIFY(!mover.busy());
+    QCOMPARE(mover.targets(), target);
+    QString why;
+    QVERIFY2(oneJointAtATime(run, &why), qPrintable(why));
+    const std::vector<int> order = activationOrder(run);
+    QVERIFY2(order.size() >= 3, qPrintable(orderText(order)));
+    QCOMPARE((std::vector<int>{order[0], order[1], order[2]}), (std::vector<int>{0, 1, 2}));
+    // Every activation after the first three is a counted slip correction.
+    QCOMPARE(int(order.size()), 3 + mover.corrections());
+    QVERIFY(mover.outcome() == MovementOutcome::Reached || mover.outcome() == MovementOutcome::Saturated ||
+            mover.outcome() == MovementOutcome::TimedOut);
+    QVERIFY(mover.activeSeconds() > 0.0 && mover.activeSeconds() <= run.ticks.size() * kSamplePeriod);
+    // After the movement nothing is stimulated and everything is locked.
+    const MoverTick after = mover.step(patient->read().angles);
+    QCOMPARE(after.active_joint, -1);
+    QCOMPARE(after.command.brakes_lock, (BrakeArray{true, true, true}));
+    QCOMPARE(after.command.charge_uC, (MuscleArray{0, 0, 0, 0}));
+    // "Reached" should mean the arm is there when the movement ends.
+    if (mover.outcome() == MovementOutcome::Reached) {
+      double worst = 0.0;
+      for (int j = 0; j < 3; ++j) {
+        worst = std::max(worst, std::abs(run.finalMeasured[j] - target[j]));
+      }
+      QEXPECT_FAIL("",
+                   "BUG the outcome is Reached although a joint ends far off its target: the rotation and "
+                   "elbow slide through their brakes after each activation (see tst_joint_laws_on_patient) "
+                   "and once max_corrections_per_joint is spent the mover still reports Reached",
+                   Continue);
+      QVERIFY2(deg(worst) < 1.5,
+               qPrintable(QString("worst joint %1 deg off, order %2").arg(deg(worst)).arg(orderText(order))));
+    }
+  }
+
+  void jointAlreadyWithinOneDegreeStaysBraked() {
+    const auto patient = freshPatient(s1_);
+    QVERIFY(patient);
+    SequentialMover mover;
+    prepare(mover, setupFor(true));
+    placeAt(*patient, {30 * kDeg, 10 * kDeg, 60 * kDeg});
+    const JointArray here = patient->trueAngles();
+    const JointArray target{45 * kDeg, here[1] + 0.4 * kDeg, 80 * kDeg};
+    const MoverRun run = runMovement(*patient, mover, MovementCommand::toAngles(target));
+    QVERIFY(run.started);
+    const std::vector<int> order = activationOrder(run);
+    QCOMPARE(order, (std::vector<int>{0, 2}));
+    QVERIFY(everyTickLocked(run, 1));
+    for (const MoverTick& t : run.ticks) {
+      QCOMPARE(t.command.charge_uC[index(Muscle::DeltoidAnterior)], 0.0);
+      QCOMPARE(t.command.charge_uC[index(Muscle::DeltoidPosterior)], 0.0);
+      QVERIFY(std::isnan(t.reference[1]));
+    }
+  }
+
+  void movementToWhereTheArmIsMovesNothing() {
+    const auto patient = freshPatient(s1_);
+    QVERIFY(patient);
+    SequentialMover mover;
+    prepare(mover, setupFor(true));
+    placeAt(*patient, {40 * kDeg, 20 * kDeg, 70 * kDeg});
+    const JointArray here = patient->read().angles;
+    QVERIFY(mover.start(MovementCommand::toAngles(here), here));
+    QVERIFY(!mover.busy());  // every joint within 1 deg: done before the first tick
+    QCOMPARE(mover.outcome(), MovementOutcome::Reached);
+    const MoverTick t = mover.step(patient->read().angles);
+    QCOMPARE(t.active_joint, -1);
+    QCOMPARE(t.command.brakes_lock, (BrakeArray{true, true, true}));
+    QCOMPARE(t.command.charge_uC, (MuscleArray{0, 0, 0, 0}));
+  }
+
+  void shoulderByAndElbowByMoveOnlyTheirJoint_data() {
+    QTest::addColumn<int>("kind");
+    QTest::addColumn<int>("joint");
+    QTest::addColumn<double>("deltaDeg");
+    QTest::newRow("shoulder +15") << int(MovementKind::ShoulderBy) << 0 << 15.0;
+    QTest::newRow("shoulder -15") << int(MovementKind::ShoulderBy) << 0 << -15.0;
+    QTest::newRow("elbow +20") << int(MovementKind::ElbowBy) << 2 << 20.0;
+  }
+  void shoulderByAndElbowByMoveOnlyTheirJoint() {
+    QFETCH(int, kind);
+    QFETCH(int, joint);
+    QFETCH(double, deltaDeg);
+    const auto patient = freshPatient(s1_);
+    QVERIFY(patient);
+    SequentialMover mover;
+    prepare(mover, setupFor(true));
+    placeAt(*patient, {45 * kDeg, 15 * kDeg, 60 * kDeg});
+    // The previous movement's targets: where the relative command starts from (not the noisy reading).
+    const JointArray references{45 * kDeg, 15 * kDeg, 60 * kDeg};
+    mover.setStoredReferences(references);
+    const MovementCommand command = kind == int(MovementKind::ShoulderBy)
+                                        ? MovementCommand::shoulderBy(deltaDeg * kDeg)
+                                        : MovementCommand::elbowBy(deltaDeg * kDeg);
+    const JointArray measuredAtStart = patient->read().angles;
+    QVERIFY(mover.start(command, measuredAtStart));
+    // The moved joint's target is relative to the stored reference; the other two keep where they are.
+    const auto j = static_cast<std::size_t>(joint);
+    QCOMPARE(mover.targets()[j], references[j] + deltaDeg * kDeg);
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (k != j) {
+        QCOMPARE(mover.targets()[k], measuredAtStart[k]);
+      }
+    }
+    QCOMPARE(mover.storedReferences(), mover.targets());
+    mover.abort();
+    QCOMPARE(mover.outcome(), MovementOutcome::Aborted);
+
+    const MoverRun run = runMovement(*patient, mover, command);
+    QVERIFY(run.started);
+    QCOMPARE(activationOrder(run), std::vector<int>{joint});
+    for (int k = 0; k < 3; ++k) {
+      if (k != joint) {
+        QVERIFY2(everyTickLocked(run, k), qPrintable(QString("joint %1 released").arg(k)));
+      }
+    }
+    QString why;
+    QVERIFY2(oneJointAtATime(run, &why), qPrintable(why));
+  }
+
+  void unreachableHandTargetIsRefusedBeforeAnythingMoves_data() {
+    QTest::addColumn<int>("kind");
+    QTest::addColumn<Eigen::Vector3d>("where");
+    QTest::addColumn<QByteArray>("reason");
+    QTest::newRow("hand 1.5 m away") << int(MovementKind::HandToPosition) << Eigen::Vector3d(1.5, 0.0, 0.0)
+                                     << QByteArray("outside the workspace");
+    QTest::newRow("hand at the shoulder")
+        << int(MovementKind::HandToPosition) << Eigen::Vector3d(0.0, 0.0, 0.0)
+        << QByteArray("outside the workspace");
+    QTest::newRow("angles past the 120 deg stop")
+        << int(MovementKind::ToJointAngles) << Eigen::Vector3d(130 * kDeg, 0.0, 60 * kDeg)
+        << QByteArray("joint range");
+    QTest::newRow("not a number") << int(MovementKind::HandToPosition) << Eigen::Vector3d(std::nan(""), 0, 0)
+                                  << QByteArray("not finite");
+  }
+  void unreachableHandTargetIsRefusedBeforeAnythingMoves() {
+    QFETCH(int, kind);
+    QFETCH(Eigen::Vector3d, where);
+    QFETCH(QByteArray, reason);
+    const auto patient = freshPatient(s1_);
+    QVERIFY(patient);
+    SequentialMover mover;
+    prepare(mover, setupFor(true));
+    placeAt(*patient, {40 * kDeg, 20 * kDeg, 70 * kDeg});
+    const JointArray before = patient->trueAngles();
+    const MovementCommand command = kind == int(MovementKind::HandToPosition)
+                                        ? MovementCommand::handTo(where)
+                                        : MovementCommand::toAngles({where[0], where[1], where[2]});
+    QVERIFY(!mover.start(command, patient->read().angles));
+    QCOMPARE(mover.outcome(), MovementOutcome::Unreachable);
+    QVERIFY(!mover.busy());
+    QVERIFY2(std::strstr(mover.failureReason(), reason.constData()) != nullptr, mover.failureReason());
+    for (int i = 0; i < 25; ++i) {
+      const MoverTick t = mover.step(patient->read().angles);
+      QCOMPARE(t.active_joint, -1);
+      QCOMPARE(t.command.brakes_lock, (BrakeArray{true, true, true}));
+      QCOMPARE(t.command.charge_uC, (MuscleArray{0, 0, 0, 0}));
+      patient->send(t.command.charge_uC);
+      patient->setBrakes(t.command.brakes_lock);
+      patient->advance(kSamplePeriod);
+    }
+    for (std::size_t j = 0; j < 3; ++j) {
+      QVERIFY(std::abs(patient->trueAngles()[j] - before[j]) < 0.2 * kDeg);
+    }
+    // A later reachable command starts normally (the refusal left no state behind).
+    QVERIFY(mover.start(MovementCommand::toAngles(before), patient->read().angles));
+    QCOMPARE(mover.failureReason()[0], '\0');
+  }
+
+  // A push on the locked horizontal rotation (4 Nm for 0.4 s against its 2.5 Nm brake + 0.3 Nm bearing)
+  // while the elbow moves. The slip watch must see it during the elbow's activation; with slip
+  // correction the rotation is driven back before the movement ends, without it it stays where it slid.
+  void slipOnALockedJointIsWatchedAndCorrected_data() {
+    QTest::addColumn<bool>("correction");
+    QTest::addColumn<double>("rotationSlope");
+    // 0.02 uC/sample: a rotation law that settles where it stops (tst_joint_laws_on_patient), so that
+    // what is tested is the mover's correction, not the law's own overshoot.
+    QTest::newRow("correction, settling rotation law") << true << 0.02;
+    QTest::newRow("no correction, settling rotation law") << false << 0.02;
+    QTest::newRow("correction, paper slope 0.3") << true << 0.3;
+  }
+  void slipOnALockedJointIsWatchedAndCorrected() {
+    QFETCH(bool, correction);
+    QFETCH(double, rotationSlope);
+    const auto patient = freshPatient(s1_);
+    QVERIFY(patient);
+    MoverSetup setup = setupFor(correction);
+    setup.config.rotation_slope_uC = rotationSlope;
+    SequentialMover mover;
+    prepare(mover, setup);
+    placeAt(*patient, {40 * kDeg, 20 * kDeg, 60 * kDeg});
+    const JointArray start = patient->read().angles;
+    const JointArray target{start[0], start[1], 80 * kDeg};  // only the elbow has to move
+    int firstRotationSlip = -1;
+    const MoverRun run = runMovement(*patient, mover, MovementCommand::toAngles(target), [&](int i) {
+      sim::FaultInjection faults;
+      if (i >= 5 && i < 15) {
+        faults.extra_load_Nm[index(Joint::ShoulderRotation)] = 4.0;
+      }
+      patient->setFaults(faults);
+    });
+    for (std::size_t i = 0; i < run.ticks.size(); ++i) {
+      if (run.ticks[i].slipped_joint == 1 && firstRotationSlip < 0) {
+        firstRotationSlip = static_cast<int>(i);
+      }
+    }
+    QVERIFY(run.started);
+    QVERIFY(mover.slips() >= 1);
+    QVERIFY2(firstRotationSlip >= 5, qPrintable(QString::number(firstRotationSlip)));
+    // Seen while the elbow was still the active joint, with the rotation brake locked.
+    QCOMPARE(run.ticks[static_cast<std::size_t>(firstRotationSlip)].active_joint, 2);
+    QVERIFY(run.ticks[static_cast<std::size_t>(firstRotationSlip)].command.brakes_lock[1]);
+    // One push, one slip episode, however far the joint slid (17-19 deg here).
+    int rotationSlipsWhileElbowActive = 0;
+    for (const MoverTick& t : run.ticks) {
+      if (t.active_joint != 2) {
+        break;
+      }
+      rotationSlipsWhileElbowActive += t.slipped_joint == 1 ? 1 : 0;
+    }
+    QCOMPARE(rotationSlipsWhileElbowActive, 1);
+    QString why;
+    QVERIFY2(oneJointAtATime(run, &why), qPrintable(why));
+    const std::vector<int> order = activationOrder(run);
+    QCOMPARE(order.front(), 2);
+    const double rotationOff = deg(std::abs(run.finalMeasured[1] - target[1]));
+    if (!correction) {
+      QCOMPARE(mover.corrections(), 0);
+      QCOMPARE(std::count(order.begin(), order.end(), 1), 0L);
+      QVERIFY2(rotationOff > 3.0, qPrintable(QString::number(rotationOff)));  // it stays where it slid
+      return;
+    }
+    QVERIFY(mover.corrections() >= 1);
+    QVERIFY2(std::count(order.begin(), order.end(), 1) >= 1, qPrintable(orderText(order)));
+    // The corrective activation drove the rotation back into the 1 deg band and locked it there...
+    int lastRotationActive = -1;
+    for (std::size_t i = 0; i < run.ticks.size(); ++i) {
+      if (run.ticks[i].active_joint == 1 && run.ticks[i].phase == JointPhase::Active) {
+        lastRotationActive = static_cast<int>(i);
+      }
+    }
+    QVERIFY(lastRotationActive > firstRotationSlip);
+    const double lockedOff =
+        deg(std::abs(run.measured[static_cast<std::size_t>(lastRotationActive)][1] - target[1]));
+    QVERIFY2(lockedOff < 1.5, qPrintable(QString::number(lockedOff)));
+    // ...and it is still there when the movement ends (1 deg band plus the law's own settling after the
+    // lock, up to 1 deg for the 0.02 uC/sample law; 1.9 deg is typical here).
+    if (rotationSlope > 0.1) {
+      QEXPECT_FAIL(
+          "",
+          "BUG with the printed c_r = 0.3 each corrective rotation activation itself slides 10-15 deg "
+          "past the target after locking, so two corrections never bring it back",
+          Continue);
+    }
+    QVERIFY2(rotationOff < 2.5,
+             qPrintable(QString("%1 deg off, order %2").arg(rotationOff).arg(orderText(order))));
+  }
+};
+
+QTEST_GUILESS_MAIN(TstSequentialMover)
+#include "tst_sequential_mover.moc"
