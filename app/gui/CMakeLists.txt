@@ -5,6 +5,8 @@ add_library(reachstim_gui_lib STATIC
   session_controller.cpp
   session_loop.cpp
   setup_activities.cpp
+  setup_session.cpp
+  setup_wizard.cpp
   simulated_hands.cpp
   simulated_user.cpp
   supervised_activity.cpp

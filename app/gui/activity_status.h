@@ -83,6 +83,7 @@ struct ActivityStatus {
   BrakeArray brakes_locked{true, true, true};
   HandsState hands = HandsState::Off;
   bool hands_timed_out = false;
+  std::uint32_t commands = 0;    // therapist commands taken from the mailbox so far
   std::array<char, 96> fault{};  // the latched fault's reason
   ThresholdStatus thresholds;
   PoseStatus poses;

@@ -39,6 +39,7 @@ void SupervisedActivity::run(const TickContext& local) noexcept {
 
   Command commands[8];
   const std::size_t n = mailbox_.drain(commands, 8);
+  commands_ += static_cast<std::uint32_t>(n);
   for (std::size_t i = 0; i < n; ++i) {
     if (commands[i].is(CommandKind::TherapistReset)) {
       supervisor_.therapistReset();
@@ -85,6 +86,7 @@ void SupervisedActivity::run(const TickContext& local) noexcept {
   status.brakes_locked = command.brakes_lock;
   status.hands = hands_.state();
   status.hands_timed_out = hands_.timedOut();
+  status.commands = commands_;
   if (latched) {
     std::snprintf(status.fault.data(), status.fault.size(), "%s", supervisor_.lastFaultReason());
   }

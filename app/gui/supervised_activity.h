@@ -60,6 +60,7 @@ class SupervisedActivity : public Activity {
   bool lastAck_ = true;
   double lastTrackerTime_s_ = -1.0;
   bool wasLatched_ = false;
+  std::uint32_t commands_ = 0;
 };
 
 // Holds the arm: everything locked, nothing stimulated, the devices and the supervisor watched. Runs

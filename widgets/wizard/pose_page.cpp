@@ -122,7 +122,7 @@ void PosePage::refresh() {
   coverage_->setPoses(model_.poses, selected_);
   const bool valid = selected_ >= 0 && selected_ < model_.poses.size();
   const bool handsBusy = model_.hands == Hands::Guiding || model_.hands == Hands::Locking;
-  const bool idle = model_.recording < 0 && !handsBusy && !model_.latched;
+  const bool idle = model_.recording < 0 && !handsBusy && !model_.latched && !model_.pending;
   const bool redo = valid && model_.poses[selected_].state == PoseRow::State::Recorded;
   guide_->setEnabled(valid && idle);
   record_->setEnabled(valid && idle);

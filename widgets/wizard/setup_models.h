@@ -34,6 +34,7 @@ struct ThresholdModel {
   Hands hands = Hands::Off;
   bool complete = false;  // every maximum and the medial deltoid's onset found
   bool latched = false;   // the safety supervisor stopped everything
+  bool pending = false;   // a click has not reached the procedure yet
 };
 
 struct PoseRow {
@@ -53,6 +54,7 @@ struct PoseModel {
   QString fitError;            // why the fit was refused (empty when it worked)
   double upperArm_m = 0.0, forearm_m = 0.0, humeralRotation_deg = 0.0;
   bool latched = false;
+  bool pending = false;
 };
 
 struct ShoulderModel {
@@ -70,6 +72,7 @@ struct ShoulderModel {
   QVector<std::complex<double>> poles;  // the designed closed loop's poles (z plane)
   bool accepted = false;
   bool latched = false;
+  bool pending = false;
 };
 
 struct TeachInModel {
@@ -78,6 +81,7 @@ struct TeachInModel {
   int teaching = -1;  // 0 rest, 1 mouth while averaging
   Hands hands = Hands::Off;
   bool latched = false;
+  bool pending = false;
 };
 
 struct SummaryModel {

@@ -92,7 +92,7 @@ void ShoulderPage::simulatedHandsChanged() {
 
 void ShoulderPage::refresh() {
   const bool handsBusy = model_.hands == Hands::Guiding || model_.hands == Hands::Locking;
-  const bool idle = !model_.running && !handsBusy && !model_.latched;
+  const bool idle = !model_.running && !handsBusy && !model_.latched && !model_.pending;
   progress_->setValue(static_cast<int>(model_.progress * 100));
   place_->setEnabled(idle);
   record_->setEnabled(idle);

@@ -53,7 +53,7 @@ void TeachInPage::simulatedHandsChanged() {
 
 void TeachInPage::refresh() {
   const bool handsBusy = model_.hands == Hands::Guiding || model_.hands == Hands::Locking;
-  const bool idle = model_.teaching < 0 && !handsBusy && !model_.latched;
+  const bool idle = model_.teaching < 0 && !handsBusy && !model_.latched && !model_.pending;
   for (int pose : {kRest, kMouth}) {
     guide_[pose]->setEnabled(idle);
     teach_[pose]->setEnabled(idle);

@@ -162,7 +162,7 @@ void ThresholdPage::refresh() {
   }
   const bool ramping = model_.rampingMuscle >= 0;
   const bool handsBusy = model_.hands == Hands::Guiding || model_.hands == Hands::Locking;
-  const bool idle = !ramping && !handsBusy && !model_.latched;
+  const bool idle = !ramping && !handsBusy && !model_.latched && !model_.pending;
   charge_->setRange(0, static_cast<int>(model_.searchLimit_uC * 10));
   charge_->setValue(ramping ? static_cast<int>(model_.charge_uC * 10) : 0);
   charge_->setFormat(ramping ? charge(model_.charge_uC) : tr("no stimulation"));
@@ -184,8 +184,9 @@ void ThresholdPage::refresh() {
   }
   place_->setEnabled(idle);
   start_->setEnabled(idle);
-  visible_->setEnabled(ramping && !model_.onsetFound[static_cast<std::size_t>(model_.rampingMuscle)]);
-  maximum_->setEnabled(ramping);
+  visible_->setEnabled(ramping && !model_.pending &&
+                       !model_.onsetFound[static_cast<std::size_t>(model_.rampingMuscle)]);
+  maximum_->setEnabled(ramping && !model_.pending);
   stop_->setEnabled(ramping);
 }
 

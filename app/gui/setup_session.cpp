@@ -1,0 +1,483 @@
+#include "app/gui/setup_session.h"
+
+#include "app/cli/calibration_json.h"
+#include "app/gui/setup_activities.h"
+#include "app/session/simulated_setup.h"
+#include "engine/identification/arx_model.h"
+#include "engine/kinematics/arm_geometry.h"
+#include "engine/kinematics/calibration_poses.h"
+#include "engine/kinematics/joint_limits.h"
+#include "engine/kinematics/pose_calibration.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonDocument>
+
+#include <cmath>
+
+namespace reachstim::gui {
+
+namespace {
+
+constexpr double kToDeg = 180.0 / M_PI;
+
+wizard::Hands toHands(HandsState s) {
+  switch (s) {
+    case HandsState::Off:
+      return wizard::Hands::Off;
+    case HandsState::Guiding:
+      return wizard::Hands::Guiding;
+    case HandsState::Holding:
+      return wizard::Hands::Holding;
+    case HandsState::Locking:
+      return wizard::Hands::Locking;
+  }
+  return wizard::Hands::Off;
+}
+
+// The exoskeleton's joint ranges with 5 deg of slack, and one charge ceiling for every muscle.
+SafetyLimits setupLimits(double maxCharge_uC) {
+  SafetyLimits limits;
+  const JointLimits joints;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    limits.angle_min[j] = joints.lower[static_cast<Eigen::Index>(j)] - 5 * kDegree;
+    limits.angle_max[j] = joints.upper[static_cast<Eigen::Index>(j)] + 5 * kDegree;
+  }
+  limits.max_charge_uC.fill(maxCharge_uC);
+  return limits;
+}
+
+JointArray teachTarget(int which) {
+  const session::SimulatedSetupOptions bedside;  // the poses the headless set-up teaches
+  return which == kTeachMouth ? bedside.mouth : bedside.rest;
+}
+
+}  // namespace
+
+SetupSession::SetupSession(SessionController& controller, QObject* parent)
+    : QObject(parent), controller_(controller), suggested_(suggestedCalibrationPoses()) {
+  connect(&controller_, &SessionController::statusChanged, this, &SetupSession::onStatus);
+}
+
+wizard::PreflightModel SetupSession::preflight() const {
+  wizard::PreflightModel model;
+  model.backend = tr("virtual patient %1 (%2)")
+                      .arg(controller_.options().subject)
+                      .arg(controller_.realTime() ? tr("real time, 25 Hz") : tr("fast mode"));
+  if (!controller_.ok()) {
+    model.problems << controller_.error();
+  }
+  for (const auto& problem : SafetySupervisor::preflight(setupLimits(kSearchLimit_uC))) {
+    model.problems << QString::fromStdString(problem);
+  }
+  if (controller_.emergencyStopRaised()) {
+    model.problems << tr("The emergency stop is raised: reset it in the main window first.");
+  }
+  return model;
+}
+
+SafetyLimits SetupSession::calibratedLimits() const {
+  SafetyLimits limits = setupLimits(0.0);
+  for (Muscle m : kAllMuscles) {
+    limits.max_charge_uC[index(m)] = muscle(result_.stimulation, m).max_uC;
+  }
+  return limits;
+}
+
+void SetupSession::startActivity(std::shared_ptr<Activity> activity) {
+  if (const auto& current = controller_.current(); current && current->log().hasStatus) {
+    simulated_s_ += current->log().status.time_s;
+  }
+  status_ = ActivityStatus{};
+  posted_ = 0;
+  controller_.start(std::move(activity));
+}
+
+bool SetupSession::post(const Command& command) {
+  const auto& current = controller_.current();
+  const bool posted = current && current->post(command);
+  if (posted) {
+    ++posted_;
+    onStatus();  // the pages show the click as pending at once, not at the next status
+  }
+  return posted;
+}
+
+void SetupSession::enterThresholds() {
+  if (!wall_.isValid()) {
+    wall_.start();
+  }
+  startActivity(std::make_shared<ThresholdActivity>(controller_.patient(), controller_.emergencyStopFlag(),
+                                                    setupLimits(kSearchLimit_uC)));
+}
+
+void SetupSession::enterPoses() {
+  fit_.reset();
+  fittedStates_.clear();
+  fitError_.clear();
+  startActivity(std::make_shared<PoseActivity>(controller_.patient(), controller_.emergencyStopFlag(),
+                                               calibratedLimits(), suggested_));
+}
+
+void SetupSession::enterStepResponse() {
+  shoulder_ = wizard::ShoulderModel{};
+  identified_.reset();
+  startActivity(std::make_shared<StepActivity>(controller_.patient(), controller_.emergencyStopFlag(),
+                                               calibratedLimits(),
+                                               muscle(result_.stimulation, Muscle::DeltoidMedial)));
+}
+
+void SetupSession::enterTeachIn() {
+  startActivity(std::make_shared<TeachActivity>(controller_.patient(), controller_.emergencyStopFlag(),
+                                                calibratedLimits()));
+}
+
+void SetupSession::hold() {
+  if (const auto& current = controller_.current(); current && current->kind() == ActivityKind::Hold) {
+    return;
+  }
+  const bool calibrated = thresholdsDone_;
+  startActivity(
+      std::make_shared<HoldActivity>(controller_.patient(), controller_.emergencyStopFlag(),
+                                     calibrated ? calibratedLimits() : setupLimits(kSearchLimit_uC)));
+}
+
+// --- clicks ---
+
+void SetupSession::placeArmForMuscle(int m) {
+  post(makeCommand(SetupCommand::PlaceArm, 1, thresholdPose(kAllMuscles[static_cast<std::size_t>(m)])));
+}
+void SetupSession::startRamp(int m) {
+  post(makeCommand(SetupCommand::StartMuscle, m));
+}
+void SetupSession::motionVisible() {
+  post(makeCommand(SetupCommand::MotionVisible));
+}
+void SetupSession::maximumTolerated() {
+  post(makeCommand(SetupCommand::MaximumTolerated));
+}
+void SetupSession::stopRamp() {
+  post(makeCommand(SetupCommand::StopRamp));
+}
+
+void SetupSession::guideToPose(int pose) {
+  if (pose >= 0 && pose < static_cast<int>(suggested_.size())) {
+    const Eigen::Vector3d& s = suggested_[static_cast<std::size_t>(pose)];
+    post(makeCommand(SetupCommand::PlaceArm, 0, {s.x(), s.y(), s.z()}));  // hold it there while recording
+  }
+}
+void SetupSession::recordPose(int pose) {
+  post(makeCommand(SetupCommand::RecordPose, pose));
+}
+
+void SetupSession::placeArmForStep() {
+  post(makeCommand(SetupCommand::PlaceArm, 1, session::SimulatedSetupOptions{}.rest));
+}
+void SetupSession::startStep() {
+  identified_.reset();
+  shoulder_.identified = false;
+  shoulder_.accepted = false;
+  shoulder_.error.clear();
+  // Until the tick shows the new recording running, a Recorded status is the old one, whose samples the
+  // tick is about to clear: they must not be read.
+  stepRestarting_ = post(makeCommand(SetupCommand::StartStep));
+}
+void SetupSession::stopStep() {
+  post(makeCommand(SetupCommand::StopStep));
+}
+
+void SetupSession::guideToTeachPose(int which) {
+  post(makeCommand(SetupCommand::PlaceArm, 1, teachTarget(which)));
+}
+void SetupSession::teach(int which) {
+  post(makeCommand(SetupCommand::Teach, which));
+}
+
+// --- results ---
+
+bool SetupSession::acceptThresholds() {
+  if (status_.kind != ActivityKind::Thresholds || !status_.thresholds.complete) {
+    return false;
+  }
+  result_.stimulation = status_.thresholds.found;
+  thresholdsDone_ = true;
+  return true;
+}
+
+bool SetupSession::acceptPoses() {
+  if (!fit_) {
+    return false;
+  }
+  post(makeCommand(SetupCommand::LockAndLetGo));
+  result_.kinematics = *fit_;
+  result_.poses = fittedPoses_;
+  posesDone_ = true;
+  return true;
+}
+
+void SetupSession::acceptShoulder() {
+  if (!identified_) {
+    return;
+  }
+  result_.shoulder = *identified_;
+  result_.step_charges = stepCharges_;
+  result_.step_angles = stepAngles_;
+  shoulderDone_ = true;
+  shoulder_.accepted = true;
+  emit shoulderChanged(shoulder_);
+}
+
+bool SetupSession::acceptTeachIn() {
+  const TeachStatus& t = status_.teach;
+  if (status_.kind != ActivityKind::TeachIn || !t.taught[kTeachRest] || !t.taught[kTeachMouth]) {
+    return false;
+  }
+  result_.rest = t.angles[kTeachRest];
+  result_.mouth = t.angles[kTeachMouth];
+  teachDone_ = true;
+  return true;
+}
+
+bool SetupSession::complete() const {
+  return thresholdsDone_ && posesDone_ && shoulderDone_ && teachDone_;
+}
+
+wizard::SummaryModel SetupSession::summary() const {
+  wizard::SummaryModel model;
+  if (thresholdsDone_) {
+    QStringList parts;
+    for (Muscle m : kAllMuscles) {
+      parts << tr("%1 %2–%3 µC")
+                   .arg(QString::fromUtf8(name(m).data()))
+                   .arg(muscle(result_.stimulation, m).threshold_uC, 0, 'f', 1)
+                   .arg(muscle(result_.stimulation, m).max_uC, 0, 'f', 1);
+    }
+    model.lines << tr("Thresholds: %1").arg(parts.join(", "));
+  }
+  if (posesDone_) {
+    const auto& arm = result_.kinematics.params.arm;
+    model.lines << tr("Kinematics: RMS %1 cm over %2 poses; upper arm %3 cm, forearm %4 cm")
+                       .arg(result_.kinematics.rms_m * 100, 0, 'f', 2)
+                       .arg(result_.poses.size())
+                       .arg(arm.l_u * 100, 0, 'f', 1)
+                       .arg(arm.l_f * 100, 0, 'f', 1);
+  }
+  if (shoulderDone_) {
+    model.lines << tr("Shoulder: fit %1 %, delay %2 samples, controller designed")
+                       .arg(result_.shoulder.fit.fit_percent, 0, 'f', 1)
+                       .arg(result_.shoulder.fit.model.delay);
+  }
+  if (teachDone_) {
+    model.lines << tr("Rest and mouth taught");
+  }
+  model.lines << tr("Bedside time %1 s (simulated), wall-clock %2 s")
+                     .arg(result_.duration_s > 0 ? result_.duration_s : simulated_s_ + status_.time_s, 0, 'f',
+                          0)
+                     .arg(wallSeconds(), 0, 'f', 0);
+  return model;
+}
+
+Result<QString> SetupSession::store(const QString& dir) {
+  if (!complete()) {
+    return Error{"the set-up is not complete"};
+  }
+  result_.duration_s = simulated_s_ + status_.time_s;
+  if (!QDir().mkpath(dir)) {
+    return Error{"cannot create '" + dir.toStdString() + "'"};
+  }
+  const QString path = QDir(dir).filePath("calibration.json");
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+      file.write(QJsonDocument(cli::calibrationToJson(result_)).toJson(QJsonDocument::Indented)) < 0 ||
+      !file.flush()) {
+    return Error{"cannot write '" + path.toStdString() + "': " + file.errorString().toStdString()};
+  }
+  return path;
+}
+
+void SetupSession::finish() {
+  hold();
+  emit finished(result_);
+}
+
+// --- status -> page models ---
+
+void SetupSession::onStatus() {
+  const auto& current = controller_.current();
+  if (!current) {
+    return;
+  }
+  if (current->log().hasStatus) {
+    status_ = current->log().status;
+  } else {
+    status_ = ActivityStatus{};  // not ticked yet: only the pending clicks are news
+    status_.kind = current->kind();
+  }
+  bool stimulating = false;
+  for (double q : status_.charge_uC) {
+    stimulating = stimulating || q > 0.0;
+  }
+  if (stimulating != stimulating_) {
+    stimulating_ = stimulating;
+    emit stimulatingChanged(stimulating);
+  }
+  switch (status_.kind) {
+    case ActivityKind::Thresholds: {
+      const ThresholdStatus& t = status_.thresholds;
+      wizard::ThresholdModel model;
+      model.onsetFound = t.threshold_found;
+      model.maximumFound = t.maximum_found;
+      model.values = t.found;
+      model.rampingMuscle =
+          t.state == static_cast<int>(setup::ThresholdProcedure::State::Ramping) ? t.muscle : -1;
+      model.charge_uC = t.charge_uC;
+      model.searchLimit_uC = kSearchLimit_uC;
+      model.moved_deg = t.moved_rad * kToDeg;
+      model.patientSaysMax = t.patient_says_max;
+      model.atSearchLimit = t.at_search_limit;
+      model.hands = toHands(status_.hands);
+      model.complete = t.complete;
+      model.latched = status_.latched;
+      model.pending = posted_ > status_.commands;
+      emit thresholdsChanged(model);
+      break;
+    }
+    case ActivityKind::Poses:
+      updatePoses(status_);
+      break;
+    case ActivityKind::StepResponse:
+      updateShoulder(status_);
+      break;
+    case ActivityKind::TeachIn: {
+      wizard::TeachInModel model;
+      model.taught = status_.teach.taught;
+      for (int i = 0; i < 2; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          model.angles_deg[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
+              status_.teach.angles[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * kToDeg;
+        }
+      }
+      model.teaching = status_.teach.teaching;
+      model.hands = toHands(status_.hands);
+      model.latched = status_.latched;
+      model.pending = posted_ > status_.commands;
+      emit teachInChanged(model);
+      break;
+    }
+    case ActivityKind::Hold:
+    case ActivityKind::Trial:
+      break;
+  }
+}
+
+void SetupSession::updatePoses(const ActivityStatus& status) {
+  const PoseStatus& p = status.poses;
+  using PoseState = setup::PoseCalibrationProcedure::PoseState;
+  std::vector<std::uint8_t> states;
+  std::vector<CalibrationPose> recorded;
+  for (int i = 0; i < p.count; ++i) {
+    const PoseSlot& slot = p.poses[static_cast<std::size_t>(i)];
+    states.push_back(slot.state);
+    if (slot.state == static_cast<std::uint8_t>(PoseState::Recorded)) {
+      recorded.push_back({Eigen::Vector3d(slot.angles.data()), Eigen::Vector3d(slot.hand_k.data())});
+    }
+  }
+  // Fit once every pose is recorded and whenever a redo changed the recordings: the same as
+  // PoseCalibrationProcedure::fit() over the published records, here because it allocates.
+  const bool allRecorded = p.count > 0 && p.next_pending < 0 && p.recording < 0;
+  if (allRecorded && states != fittedStates_) {
+    fittedStates_ = states;
+    auto fit = calibrateKinematics(recorded);
+    fit_.reset();
+    fitError_.clear();
+    if (fit) {
+      fit_ = *fit;
+      fittedPoses_ = recorded;
+    } else {
+      fitError_ = QString::fromStdString(fit.error());
+    }
+  } else if (!allRecorded) {
+    fittedStates_.clear();
+    fit_.reset();
+  }
+
+  wizard::PoseModel model;
+  const ArmGeometry nominal = PoseCalibrationOptions{}.nominal;
+  for (int i = 0; i < p.count; ++i) {
+    wizard::PoseRow row;
+    const Eigen::Vector3d& s = suggested_[static_cast<std::size_t>(i)];
+    row.suggested_deg = {s.x() * kToDeg, s.y() * kToDeg, s.z() * kToDeg};
+    row.state = static_cast<wizard::PoseRow::State>(p.poses[static_cast<std::size_t>(i)].state);
+    const Eigen::Vector3d hand = forwardKinematics(nominal, s);
+    row.hand_g = {hand.x(), hand.y(), hand.z()};
+    model.poses.push_back(row);
+  }
+  model.next = p.next_pending;
+  model.recording = p.recording;
+  model.hands = toHands(status.hands);
+  model.hasFit = fit_.has_value();
+  model.rmsWarning_m = kRmsWarning_m;
+  model.fitError = fitError_;
+  if (fit_) {
+    model.rms_m = fit_->rms_m;
+    model.upperArm_m = fit_->params.arm.l_u;
+    model.forearm_m = fit_->params.arm.l_f;
+    model.humeralRotation_deg = fit_->params.arm.phi_f * kToDeg;
+  }
+  model.latched = status.latched;
+  model.pending = posted_ > status.commands;
+  emit posesChanged(model);
+}
+
+void SetupSession::updateShoulder(const ActivityStatus& status) {
+  using S = setup::StepResponseProcedure::State;
+  const auto state = static_cast<S>(status.step.state);
+  shoulder_.running = state == S::RampingIn || state == S::Holding || state == S::Stepping;
+  shoulder_.recorded = state == S::Recorded;
+  shoulder_.progress = status.step.progress;
+  shoulder_.low_uC = status.step.low_uC;
+  shoulder_.high_uC = status.step.high_uC;
+  shoulder_.hands = toHands(status.hands);
+  shoulder_.latched = status.latched;
+  shoulder_.pending = posted_ > status.commands;
+  stepRestarting_ = stepRestarting_ && !shoulder_.running && !status.latched;
+  auto* step = dynamic_cast<StepActivity*>(controller_.current().get());
+  if (state == S::Recorded && step && !stepRestarting_ && !identified_ && shoulder_.error.isEmpty()) {
+    // Recorded: the tick no longer writes the samples (StepActivity::recorded()).
+    const auto& procedure = step->recorded();
+    stepCharges_ = procedure.charges();
+    stepAngles_ = procedure.angles();
+    shoulder_.time_s.clear();
+    shoulder_.measured_deg.clear();
+    shoulder_.simulated_deg.clear();
+    for (std::size_t i = 0; i < stepAngles_.size(); ++i) {
+      shoulder_.time_s << static_cast<double>(i) * kSamplePeriod;
+      shoulder_.measured_deg << stepAngles_[i] * kToDeg;
+    }
+    auto identified = procedure.identify();
+    if (identified) {
+      identified_ = *identified;
+      const auto& fit = identified->fit;
+      std::vector<double> u;
+      for (double q : stepCharges_) {
+        u.push_back(q - fit.input_offset_uC);
+      }
+      for (double y : identification::simulateArx(fit.model, u, fit.output_offset_rad)) {
+        shoulder_.simulated_deg << y * kToDeg;
+      }
+      shoulder_.identified = true;
+      shoulder_.fit_percent = fit.fit_percent;
+      shoulder_.delay = fit.model.delay;
+      shoulder_.b0 = fit.model.b0;
+      shoulder_.a1 = fit.model.a1;
+      shoulder_.a2 = fit.model.a2;
+      shoulder_.poles = QVector<std::complex<double>>(identified->design.closed_loop_poles.begin(),
+                                                      identified->design.closed_loop_poles.end());
+    } else {
+      shoulder_.error = QString::fromStdString(identified.error());
+    }
+  }
+  emit shoulderChanged(shoulder_);
+}
+
+}  // namespace reachstim::gui

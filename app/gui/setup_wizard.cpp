@@ -1,0 +1,120 @@
+#include "app/gui/setup_wizard.h"
+
+#include "widgets/wizard/intro_pages.h"
+#include "widgets/wizard/pose_page.h"
+#include "widgets/wizard/shoulder_page.h"
+#include "widgets/wizard/teach_in_page.h"
+#include "widgets/wizard/threshold_page.h"
+
+#include <QDateTime>
+#include <QDir>
+
+namespace reachstim::gui {
+
+SetupWizard::SetupWizard(SetupSession& session, const QString& exportDir, QWidget* parent)
+    : QWizard(parent), session_(session), exportDir_(exportDir) {
+  setObjectName("setupWizard");
+  setWindowTitle(tr("Set-up"));
+  setWizardStyle(QWizard::ClassicStyle);
+  setOption(QWizard::NoBackButtonOnStartPage);
+  setOption(QWizard::NoBackButtonOnLastPage);
+  preflight_ = new wizard::PreflightPage(this);
+  thresholds_ = new wizard::ThresholdPage(this);
+  poses_ = new wizard::PosePage(this);
+  shoulder_ = new wizard::ShoulderPage(this);
+  teachIn_ = new wizard::TeachInPage(this);
+  summary_ = new wizard::SummaryPage(this);
+  setPage(kPreflight, preflight_);
+  setPage(kThresholds, thresholds_);
+  setPage(kPoses, poses_);
+  setPage(kShoulder, shoulder_);
+  setPage(kTeachIn, teachIn_);
+  setPage(kSummary, summary_);
+
+  using wizard::PosePage, wizard::ShoulderPage, wizard::TeachInPage, wizard::ThresholdPage;
+  connect(thresholds_, &ThresholdPage::placeArmRequested, &session_, &SetupSession::placeArmForMuscle);
+  connect(thresholds_, &ThresholdPage::startRequested, &session_, &SetupSession::startRamp);
+  connect(thresholds_, &ThresholdPage::motionVisibleRequested, &session_, &SetupSession::motionVisible);
+  connect(thresholds_, &ThresholdPage::maximumToleratedRequested, &session_, &SetupSession::maximumTolerated);
+  connect(thresholds_, &ThresholdPage::stopRequested, &session_, &SetupSession::stopRamp);
+  connect(thresholds_, &ThresholdPage::acceptRequested, &session_, &SetupSession::acceptThresholds);
+  connect(poses_, &PosePage::guideRequested, &session_, &SetupSession::guideToPose);
+  connect(poses_, &PosePage::recordRequested, &session_, &SetupSession::recordPose);
+  connect(poses_, &PosePage::acceptRequested, &session_, &SetupSession::acceptPoses);
+  connect(shoulder_, &ShoulderPage::placeArmRequested, &session_, &SetupSession::placeArmForStep);
+  connect(shoulder_, &ShoulderPage::recordRequested, &session_, &SetupSession::startStep);
+  connect(shoulder_, &ShoulderPage::stopRequested, &session_, &SetupSession::stopStep);
+  connect(shoulder_, &ShoulderPage::acceptRequestedByTherapist, &session_, &SetupSession::acceptShoulder);
+  connect(teachIn_, &TeachInPage::guideRequested, &session_, &SetupSession::guideToTeachPose);
+  connect(teachIn_, &TeachInPage::teachRequested, &session_, &SetupSession::teach);
+  connect(teachIn_, &TeachInPage::acceptRequested, &session_, &SetupSession::acceptTeachIn);
+
+  connect(&session_, &SetupSession::thresholdsChanged, thresholds_, &ThresholdPage::setModel);
+  connect(&session_, &SetupSession::posesChanged, poses_, &PosePage::setModel);
+  connect(&session_, &SetupSession::shoulderChanged, shoulder_, &ShoulderPage::setModel);
+  connect(&session_, &SetupSession::teachInChanged, teachIn_, &TeachInPage::setModel);
+  connect(&session_, &SetupSession::stimulatingChanged, this, [this](bool on) {
+    for (int id : pageIds()) {
+      static_cast<wizard::SetupPage*>(page(id))->setStimulating(on);
+    }
+  });
+  connect(this, &QWizard::currentIdChanged, this, &SetupWizard::onPageChanged);
+  preflight_->setModel(session_.preflight());
+}
+
+void SetupWizard::restartSetup() {
+  storedPath_.clear();
+  preflight_->setModel(session_.preflight());
+  restart();
+}
+
+void SetupWizard::onPageChanged(int id) {
+  switch (id) {
+    case kPreflight:
+      preflight_->setModel(session_.preflight());
+      session_.hold();
+      break;
+    case kThresholds:
+      session_.enterThresholds();
+      break;
+    case kPoses:
+      session_.enterPoses();
+      break;
+    case kShoulder:
+      session_.enterStepResponse();
+      break;
+    case kTeachIn:
+      session_.enterTeachIn();
+      break;
+    case kSummary: {
+      session_.hold();
+      const QString folder =
+          QDir(exportDir_)
+              .filePath(QString("setup-%1").arg(QDateTime::currentDateTime().toString("yyyyMMdd-hhmmss")));
+      auto stored = session_.store(folder);
+      wizard::SummaryModel model = session_.summary();
+      if (stored) {
+        storedPath_ = *stored;
+        model.storedPath = storedPath_;
+      } else {
+        model.error = tr("calibration.json was not written: %1").arg(QString::fromStdString(stored.error()));
+      }
+      summary_->setModel(model);
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+void SetupWizard::accept() {
+  session_.finish();
+  QWizard::accept();
+}
+
+void SetupWizard::reject() {
+  session_.hold();
+  QWizard::reject();
+}
+
+}  // namespace reachstim::gui

@@ -1,0 +1,171 @@
+// The calibration wizard driven by clicks on its real buttons completes on the virtual patient (fast mode,
+// 20x real time, the therapist's hands simulated) and stores its results: the SetupResult the trials use
+// and calibration.json, which reads back to the same values.
+#include "app/cli/calibration_json.h"
+#include "app/gui/session_controller.h"
+#include "app/gui/setup_session.h"
+#include "app/gui/setup_wizard.h"
+#include "widgets/wizard/intro_pages.h"
+#include "widgets/wizard/pose_page.h"
+#include "widgets/wizard/shoulder_page.h"
+#include "widgets/wizard/teach_in_page.h"
+#include "widgets/wizard/threshold_page.h"
+
+#include <QAbstractButton>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace reachstim;
+using namespace reachstim::gui;
+using namespace reachstim::wizard;
+
+namespace {
+
+constexpr int kWaitMs = 20000;
+
+// Waits until the button can be pressed, then presses it as the therapist would.
+bool press(QAbstractButton* button) {
+  if (!button || !QTest::qWaitFor([&] { return button->isEnabled() && button->isVisible(); }, kWaitMs)) {
+    return false;
+  }
+  QTest::mouseClick(button, Qt::LeftButton);
+  return true;
+}
+
+QPushButton* named(QWidget* page, const char* name) {
+  return page->findChild<QPushButton*>(name);
+}
+
+}  // namespace
+
+class TstSetupWizard : public QObject {
+  Q_OBJECT
+
+  bool next(SetupWizard& wizard, int expectedId) {
+    return press(wizard.button(QWizard::NextButton)) &&
+           QTest::qWaitFor([&] { return wizard.currentId() == expectedId; }, kWaitMs);
+  }
+
+ private slots:
+  void wizardCompletesOnTheVirtualPatient() {
+    QTemporaryDir out;
+    SessionOptions options;
+    options.mode = settings::RunMode::Fast;
+    options.fast_factor = 20.0;
+    SessionController controller(options);
+    QVERIFY(controller.ok());
+    SetupSession session(controller);
+    SetupWizard wizard(session, out.path());
+    wizard.resize(1000, 760);
+    wizard.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&wizard));
+    QCOMPARE(wizard.currentId(), int(SetupWizard::kPreflight));
+    QVERIFY(next(wizard, SetupWizard::kThresholds));
+
+    // Thresholds: place, ramp, "motion visible" once the joint moved 2 deg, "maximum" when the patient says
+    // so.
+    ThresholdPage* thresholds = wizard.thresholdPage();
+    for (Muscle m : kThresholdOrder) {
+      QCOMPARE(thresholds->selectedMuscle(), static_cast<int>(index(m)));
+      QVERIFY(press(named(thresholds, "placeButton")));
+      QVERIFY(press(named(thresholds, "startButton")));
+      QVERIFY2(QTest::qWaitFor(
+                   [&] { return thresholds->model().rampingMuscle == static_cast<int>(index(m)); }, kWaitMs),
+               qPrintable(QString("hands %1 pending %2 latched %3")
+                              .arg(int(thresholds->model().hands))
+                              .arg(thresholds->model().pending)
+                              .arg(thresholds->model().latched)));
+      QVERIFY(QTest::qWaitFor(
+          [&] { return thresholds->model().moved_deg > 2.0 || thresholds->model().patientSaysMax; },
+          kWaitMs));
+      if (!thresholds->model().patientSaysMax) {
+        QVERIFY(press(named(thresholds, "visibleButton")));
+      }
+      QVERIFY(QTest::qWaitFor(
+          [&] { return thresholds->model().patientSaysMax || thresholds->model().atSearchLimit; }, 60000));
+      QVERIFY(press(named(thresholds, "maximumButton")));
+      QVERIFY(QTest::qWaitFor([&] { return thresholds->model().rampingMuscle < 0; }, kWaitMs));
+    }
+    QVERIFY(thresholds->model().complete);
+    QVERIFY(next(wizard, SetupWizard::kPoses));
+
+    // 12 poses: move there, record; redo a pose whose recording failed.
+    PosePage* poses = wizard.posePage();
+    QVERIFY(QTest::qWaitFor([&] { return poses->model().poses.size() == 12; }, kWaitMs));
+    for (int i = 0; i < 12; ++i) {
+      QCOMPARE(poses->selectedPose(), i);
+      QVERIFY(press(named(poses, "guideButton")));
+      for (int attempt = 0; attempt < 3; ++attempt) {
+        QVERIFY(QTest::qWaitFor([&] { return poses->model().hands == Hands::Holding; }, kWaitMs));
+        QVERIFY(press(named(poses, "recordButton")));
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+              const auto s = poses->model().poses[i].state;
+              return poses->model().recording < 0 &&
+                     (s == PoseRow::State::Recorded || s == PoseRow::State::Failed);
+            },
+            kWaitMs));
+        if (poses->model().poses[i].state == PoseRow::State::Recorded) {
+          break;
+        }
+        poses->selectPose(i);
+      }
+      QCOMPARE(poses->model().poses[i].state, PoseRow::State::Recorded);
+    }
+    QVERIFY(QTest::qWaitFor([&] { return poses->model().hasFit; }, kWaitMs));
+    QVERIFY2(poses->model().rms_m < 0.03, qPrintable(QString::number(poses->model().rms_m)));
+    QVERIFY(next(wizard, SetupWizard::kShoulder));
+
+    // Shoulder: rest pose, step response, identified model and design, accept.
+    ShoulderPage* shoulder = wizard.shoulderPage();
+    QVERIFY(press(named(shoulder, "placeButton")));
+    QVERIFY(press(named(shoulder, "recordButton")));
+    QVERIFY(QTest::qWaitFor(
+        [&] { return shoulder->model().identified || !shoulder->model().error.isEmpty(); }, kWaitMs));
+    QVERIFY2(shoulder->model().identified, qPrintable(shoulder->model().error));
+    QVERIFY(shoulder->model().simulated_deg.size() == shoulder->model().measured_deg.size());
+    QVERIFY(press(named(shoulder, "acceptButton")));
+    QVERIFY(next(wizard, SetupWizard::kTeachIn));
+
+    // Teach-in: mouth, then rest.
+    TeachInPage* teach = wizard.teachInPage();
+    for (const char* pose : {"mouth", "rest"}) {
+      const int which = QString(pose) == "mouth" ? TeachInPage::kMouth : TeachInPage::kRest;
+      QVERIFY(press(named(teach, qPrintable(QString("guide_%1").arg(pose)))));
+      QVERIFY(press(named(teach, qPrintable(QString("teach_%1").arg(pose)))));
+      QVERIFY(
+          QTest::qWaitFor([&] { return teach->model().taught[static_cast<std::size_t>(which)]; }, kWaitMs));
+    }
+    QVERIFY(next(wizard, SetupWizard::kSummary));
+
+    // Stored: the result and calibration.json agree, and they describe this subject.
+    QVERIFY(session.complete());
+    QVERIFY(!wizard.storedPath().isEmpty());
+    auto reread = cli::readCalibrationFile(wizard.storedPath());
+    QVERIFY2(reread.ok(), reread.ok() ? "" : reread.error().c_str());
+    const session::SetupResult& result = session.result();
+    for (Muscle m : kAllMuscles) {
+      QCOMPARE(muscle(reread->stimulation, m).max_uC, muscle(result.stimulation, m).max_uC);
+      QVERIFY(muscle(result.stimulation, m).max_uC > 0.0);
+    }
+    const auto& dm = muscle(result.stimulation, Muscle::DeltoidMedial);
+    QVERIFY(dm.threshold_uC > 0.0 && dm.threshold_uC < dm.max_uC);
+    QVERIFY(std::abs(result.kinematics.params.arm.l_u - controller.subject().upper_arm_length_m) < 0.02);
+    QVERIFY(std::abs(result.kinematics.params.arm.l_f - controller.subject().forearm_length_m) < 0.02);
+    QCOMPARE(result.poses.size(), std::size_t(12));
+    QVERIFY(result.shoulder.fit.fit_percent > 50.0);
+    QCOMPARE(reread->mouth, result.mouth);
+    QVERIFY(result.duration_s > 60.0);
+
+    QSignalSpy finished(&session, &SetupSession::finished);
+    QVERIFY(press(wizard.button(QWizard::FinishButton)));
+    QCOMPARE(finished.count(), 1);
+    qInfo("set-up: %.0f s at the bedside (simulated), %.1f s wall clock in the fast mode", result.duration_s,
+          session.wallSeconds());
+  }
+};
+
+QTEST_MAIN(TstSetupWizard)
+#include "tst_setup_wizard.moc"
