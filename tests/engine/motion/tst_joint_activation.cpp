@@ -211,6 +211,81 @@ class TstJointActivation : public QObject {
     QCOMPARE(activation.phase(), reached ? JointPhase::Locking : JointPhase::Active);
   }
 
+  // Beyond the paper (motion_config.h rotation_lead_s / elbow_lead_s): with a lead time the error rule
+  // judges measured + velocity x lead, the velocity taken over the last three samples.
+  void leadTimeLocksAJointThatWillReachTheBand_data() {
+    QTest::addColumn<double>("lead");
+    QTest::addColumn<int>("activeSamples");
+    QTest::addColumn<double>("errorDegAtLock");
+    // The joint approaches at 2 deg per sample (50 deg/s) from 20 deg below the target.
+    QTest::newRow("paper rule") << 0.0 << 11 << 0.0;
+    QTest::newRow("40 ms lead") << 0.04 << 10 << 2.0;  // 2 deg short, in the band 40 ms later
+    QTest::newRow("80 ms lead") << 0.08 << 9 << 4.0;   // 4 deg short, 80 ms before
+  }
+  void leadTimeLocksAJointThatWillReachTheBand() {
+    QFETCH(double, lead);
+    QFETCH(int, activeSamples);
+    QFETCH(double, errorDegAtLock);
+    ScriptedLaw law;
+    law.ramp_s = 0.0;
+    MotionConfig config;
+    JointActivation activation(law, config);
+    activation.setLeadTime(lead);
+    activation.begin(kTarget, kTarget - 20 * kDegree);
+    const auto at = [](int i) { return kTarget - 20 * kDegree + 2 * kDegree * i; };
+    const auto ticks = run(activation, at, 40);
+    QCOMPARE(activation.end(), JointEnd::Reached);
+    QCOMPARE(countPhase(ticks, JointPhase::Active), activeSamples);
+    QVERIFY(std::abs((kTarget - at(activeSamples - 1)) / kDegree - errorDegAtLock) < 1e-9);
+  }
+
+  void leadTimeLocksAJointThatWouldJumpOverTheBand() {
+    // 5 deg per sample: from 1.5 deg short the next sample is 3.5 deg past; the paper rule never sees
+    // the joint inside the 1 deg band, the lead sees it cross within 40 ms.
+    const auto at = [](int i) { return kTarget - 21.5 * kDegree + 5 * kDegree * i; };
+    for (double lead : {0.0, 0.04}) {
+      ScriptedLaw law;
+      law.ramp_s = 0.0;
+      MotionConfig config;
+      JointActivation activation(law, config);
+      activation.setLeadTime(lead);
+      activation.begin(kTarget, at(0));
+      const auto ticks = run(activation, at, 12);
+      if (lead > 0.0) {
+        QCOMPARE(activation.end(), JointEnd::Reached);
+        QCOMPARE(countPhase(ticks, JointPhase::Active), 5);  // locked at 1.5 deg short
+      } else {
+        QCOMPARE(activation.end(), JointEnd::None);  // still active after 12 samples, far past the target
+        QCOMPARE(activation.phase(), JointPhase::Active);
+      }
+    }
+  }
+
+  void leadTimeWaitsForAVelocityAndASettledReference() {
+    ScriptedLaw law;
+    law.ramp_s = 0.0;
+    law.settled = [](int k) { return k >= 8; };
+    MotionConfig config;
+    JointActivation activation(law, config);
+    activation.setLeadTime(0.04);
+    // 2 deg/sample, arriving 2 deg short of the target at sample 7: the lead would fire there, but the
+    // reference is not settled until sample 8, where the joint is exactly 0 deg off.
+    activation.begin(kTarget, kTarget - 16 * kDegree);
+    const auto ticks = run(
+        activation, [](int i) { return kTarget - 16 * kDegree + 2 * kDegree * i; }, 40);
+    QCOMPARE(activation.end(), JointEnd::Reached);
+    QCOMPARE(countPhase(ticks, JointPhase::Active), 9);
+    // No velocity before four samples: a joint starting 2 deg short and moving fast is not locked at once.
+    ScriptedLaw fast;
+    fast.ramp_s = 0.0;
+    JointActivation early(fast, config);
+    early.setLeadTime(0.04);
+    early.begin(kTarget, kTarget - 2 * kDegree);
+    const JointTick first = early.step(kTarget - 2 * kDegree);
+    QCOMPARE(first.phase, JointPhase::Active);
+    QVERIFY(!first.brake_locked);
+  }
+
   void saturatedForMoreThanTwoSecondsEnds() {
     ScriptedLaw law;
     law.ramp_s = 0.0;

@@ -3,7 +3,8 @@
 // from the identified step response) tracking the cosine reference, and the sign-integral laws of the
 // horizontal rotation and the elbow. Each must end by the right deactivation rule: |error| < 1 deg for a
 // reachable target, saturation for one the muscle cannot hold or a joint limit blocks, the 15 s time-out
-// when the law is too slow; and it must leave the intensity for the next activation behind.
+// when the law is too slow; and it must leave the intensity for the next activation behind. The
+// sign-integral joints run with the velocity lead of MotionConfig, as SequentialMover::configure sets it.
 // The anti-windup check compares the RST's observer with its no-anti-windup mode, on an ARX plant with
 // the subject's identified parameters and on the patient itself.
 #include "engine/control/rst_controller.h"
@@ -77,6 +78,27 @@ double meanOfLastActive(const ActivationRun& run, int n) {
     }
   }
   return count > 0 ? sum / count : std::nan("");
+}
+
+// The |error| < 1 deg rule as MotionConfig configures it for the sign-integral joints: the last Active
+// sample was inside the band, or -- with the velocity lead -- the angle extrapolated `lead` seconds
+// ahead from the last three samples was inside it or past the target.
+bool metTheErrorRule(const ActivationRun& run, double target, double lead, double tolerance) {
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < run.ticks.size(); ++i) {
+    if (run.ticks[i].phase == JointPhase::Active) {
+      last = i;
+    }
+  }
+  const double y = run.measured[last];
+  if (std::abs(target - y) < tolerance) {
+    return true;
+  }
+  if (lead <= 0.0 || last < 3) {
+    return false;
+  }
+  const double predicted = y + (y - run.measured[last - 3]) / (3 * kSamplePeriod) * lead;
+  return std::abs(target - predicted) < tolerance || (target - y > 0) != (target - predicted > 0);
 }
 
 }  // namespace
@@ -410,10 +432,12 @@ class TstJointLawsOnPatient : public QObject {
     RotationLaw law;
     configureRotation(law, s, config);
     JointActivation activation(law, config);
+    activation.setLeadTime(config.rotation_lead_s);  // as SequentialMover::configure sets it
     placeAt(p, {45 * kDeg, fromDeg * kDeg, 1.0});
     const ActivationRun run = runActivation(p, activation, Joint::ShoulderRotation, toDeg * kDeg);
     QCOMPARE(run.end, JointEnd::Reached);
-    QVERIFY(std::abs(deg(run.measuredAtEnd) - toDeg) < 1.0);
+    QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.rotation_lead_s, config.tolerance_rad),
+             qPrintable(QString::number(deg(run.measuredAtEnd))));
     // u_r(0) = 0 and no ramp: the brake is released on the first tick, the charge moves 0.3 uC per sample.
     QCOMPARE(run.ticks[0].phase, JointPhase::Active);
     QVERIFY(std::abs(std::abs(run.ticks[0].signal) - config.rotation_slope_uC) < 1e-12);
@@ -426,7 +450,7 @@ class TstJointLawsOnPatient : public QObject {
         "",
         "BUG motion_config.h rotation_slope_uC = 0.3: the law crosses the 1 deg band at 40-60 deg/s "
         "with the deltoid near its maximum, the Locking tick holds that charge, and the joint slides "
-        "10-20 deg past the target through the locked brake",
+        "10-20 deg past the target through the locked brake (the 40 ms lead of bbdca08 does not help)",
         Continue);
     QVERIFY2(std::abs(deg(run.trueAfterHold) - toDeg) < 1.5,
              qPrintable(QString("%1 deg 1 s after locking").arg(deg(run.trueAfterHold))));
@@ -443,6 +467,7 @@ class TstJointLawsOnPatient : public QObject {
     RotationLaw law;
     configureRotation(law, s, config);
     JointActivation activation(law, config);
+    activation.setLeadTime(config.rotation_lead_s);  // as SequentialMover::configure sets it
     // 100 deg inward is beyond the exoskeleton's 95 deg stop and what the anterior deltoid can hold.
     placeAt(p, {45 * kDeg, 80 * kDeg, 1.0});
     const ActivationRun run = runActivation(p, activation, Joint::ShoulderRotation, 100 * kDeg);
@@ -474,17 +499,20 @@ class TstJointLawsOnPatient : public QObject {
     ElbowLaw law;
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
     placeAt(p, {30 * kDeg, 0.2, fromDeg * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, toDeg * kDeg);
     QCOMPARE(run.end, JointEnd::Reached);
-    QVERIFY(std::abs(deg(run.measuredAtEnd) - toDeg) < 1.0);
+    QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.elbow_lead_s, config.tolerance_rad),
+             qPrintable(QString::number(deg(run.measuredAtEnd))));
     for (const JointTick& t : run.ticks) {
       QVERIFY(t.signal >= 0.0 && t.signal <= stim(s, Muscle::Biceps).max_uC + 1e-9);
     }
     QEXPECT_FAIL(
         "",
         "BUG elbow law: with c_e = 0.067 uC/sample the forearm passes the 1 deg band at 50-100 deg/s "
-        "(after dropping when the brake opens), and slides 10-20 deg through the 1.5 Nm brake",
+        "(after dropping when the brake opens), and slides 10-20 deg through the 1.5 Nm brake (the 40 ms "
+        "lead of bbdca08 does not help)",
         Continue);
     QVERIFY2(std::abs(deg(run.trueAfterHold) - toDeg) < 1.5,
              qPrintable(QString("%1 deg 1 s after locking").arg(deg(run.trueAfterHold))));
@@ -502,6 +530,7 @@ class TstJointLawsOnPatient : public QObject {
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     law.setLastIntensity(4.0);
     JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
     placeAt(p, {30 * kDeg, 0.2, 100 * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 120 * kDeg);
     QVERIFY(run.end != JointEnd::None && run.end != JointEnd::Aborted);
@@ -534,6 +563,7 @@ class TstJointLawsOnPatient : public QObject {
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     law.setLastIntensity(stim(s, Muscle::Biceps).max_uC);
     JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
     // The exoskeleton's elbow stops at 152 deg; 160 deg cannot be reached however hard the biceps pulls.
     placeAt(p, {30 * kDeg, 0.2, 140 * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 160 * kDeg);
@@ -555,6 +585,7 @@ class TstJointLawsOnPatient : public QObject {
     ElbowLaw law;
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
     placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
     QCOMPARE(run.end, JointEnd::TimedOut);

@@ -131,8 +131,7 @@ class TstSequentialMover : public QObject {
     QCOMPARE((std::vector<int>{order[0], order[1], order[2]}), (std::vector<int>{0, 1, 2}));
     // Every activation after the first three is a counted slip correction.
     QCOMPARE(int(order.size()), 3 + mover.corrections());
-    QVERIFY(mover.outcome() == MovementOutcome::Reached || mover.outcome() == MovementOutcome::Saturated ||
-            mover.outcome() == MovementOutcome::TimedOut);
+    QVERIFY(mover.outcome() != MovementOutcome::Unreachable && mover.outcome() != MovementOutcome::Aborted);
     QVERIFY(mover.activeSeconds() > 0.0 && mover.activeSeconds() <= run.ticks.size() * kSamplePeriod);
     // After the movement nothing is stimulated and everything is locked.
     const MoverTick after = mover.step(patient->read().angles);
