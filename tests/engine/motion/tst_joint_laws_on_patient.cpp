@@ -7,6 +7,7 @@
 // sign-integral joints run with the velocity lead of MotionConfig, as SequentialMover::configure sets it.
 // The anti-windup check compares the RST's observer with its no-anti-windup mode, on an ARX plant with
 // the subject's identified parameters and on the patient itself.
+#include "app/session/simulated_trial.h"
 #include "engine/control/rst_controller.h"
 #include "engine/motion/elbow_law.h"
 #include "engine/motion/rotation_law.h"
@@ -516,6 +517,34 @@ class TstJointLawsOnPatient : public QObject {
         Continue);
     QVERIFY2(std::abs(deg(run.trueAfterHold) - toDeg) < 1.5,
              qPrintable(QString("%1 deg 1 s after locking").arg(deg(run.trueAfterHold))));
+  }
+
+  // The first elbow activation of a session starts from what the app's trial set-up gives it
+  // (ArmSystemSetup::elbow_intensity_uC); the forearm must not fall while the biceps charge builds up.
+  void elbowFirstActivationHoldsTheForearm_data() { subjects(); }
+  void elbowFirstActivationHoldsTheForearm() {
+    QFETCH(QByteArray, name);
+    auto& s = subject(name);
+    const auto patient = motion_test::freshPatient(s);
+    QVERIFY(patient);
+    auto& p = *patient;
+    MotionConfig config;
+    ElbowLaw law;
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    law.setLastIntensity(session::armSystemSetup(s.setup, true).elbow_intensity_uC);
+    JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);
+    placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
+    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
+    QVERIFY(run.end != JointEnd::None);
+    const double lowest = deg(*std::min_element(run.truth.begin(), run.truth.end()));
+    QEXPECT_FAIL(
+        "",
+        "BUG app/session/simulated_trial.cpp armSystemSetup sets elbow_intensity_uC = 0: no ramp "
+        "(ElbowLaw::rampDuration() is 0), the integrator starts at 0 uC and the forearm falls from 60 "
+        "to 13-20 deg before 0.067 uC/sample can hold it",
+        Continue);
+    QVERIFY2(lowest > 55.0, qPrintable(QString("the forearm fell to %1 deg").arg(lowest)));
   }
 
   void elbowStoresItsFinalIntensityAndRampsToHalfOfIt_data() { subjects(); }
