@@ -1,16 +1,23 @@
 # The GUI's windows and wiring live in a library so tests drive the same code the executable runs.
 add_library(reachstim_gui_lib STATIC
   activity.cpp
+  device_status.cpp
   fast_runner.cpp
+  gaze_link.cpp
+  results_panel.cpp
   session_controller.cpp
   session_loop.cpp
   setup_activities.cpp
   setup_session.cpp
+  setup_tab.cpp
   setup_wizard.cpp
   simulated_hands.cpp
   simulated_user.cpp
   supervised_activity.cpp
+  task_texts.cpp
   trial_activity.cpp
+  trial_panel.cpp
+  trial_session.cpp
   main_window.cpp
 )
 target_include_directories(reachstim_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})

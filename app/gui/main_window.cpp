@@ -1,39 +1,204 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/device_status.h"
+#include "app/gui/gaze_link.h"
+#include "app/gui/results_panel.h"
+#include "app/gui/setup_session.h"
+#include "app/gui/setup_tab.h"
+#include "app/gui/trial_panel.h"
+#include "app/gui/trial_session.h"
+#include "widgets/arm_view/arm_view.h"
+#include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/emergency_stop_button.h"
+#include "widgets/plots/monitor_view.h"
 
+#include <QCloseEvent>
+#include <QDateTime>
+#include <QHBoxLayout>
 #include <QLabel>
+#include <QPushButton>
 #include <QShortcut>
+#include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 namespace reachstim {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOptions& options, QWidget* parent)
+    : QMainWindow(parent),
+      settings_(settings),
+      controller_(std::make_unique<gui::SessionController>(options)) {
   setWindowTitle(tr("ReachStim"));
+  setup_ = new gui::SetupSession(*controller_, this);
+  trials_ = new gui::TrialSession(*controller_, this);
+
   auto* central = new QWidget(this);
   auto* layout = new QVBoxLayout(central);
+  layout->addWidget(buildHeader());
 
-  emergencyStop_ = new EmergencyStopButton(central);
-  layout->addWidget(emergencyStop_);
-
-  status_ = new QLabel(tr("Backend: virtual patient. No session open."), central);
-  status_->setObjectName("backendStatus");
-  layout->addWidget(status_);
-  layout->addStretch();
+  auto* splitter = new QSplitter(Qt::Horizontal, central);
+  tabs_ = new QTabWidget(splitter);
+  tabs_->setObjectName("sessionSteps");
+  setupTab_ = new gui::SetupTab(*setup_, *trials_, settings_.exportDirectory(), tabs_);
+  trialPanel_ = new gui::TrialPanel(*trials_, options.seed, tabs_);
+  results_ = new gui::ResultsPanel(*trials_, settings_, tabs_);
+  tabs_->addTab(setupTab_, tr("1  Set-up"));
+  tabs_->addTab(trialPanel_, tr("2  Task trial"));
+  tabs_->addTab(results_, tr("3  Results"));
+  auto* live = new QSplitter(Qt::Vertical, splitter);
+  monitor_ = new MonitorView(live);
+  monitor_->setWindowSeconds(settings_.monitorWindowSeconds());
+  armView_ = new ArmView(live);
+  live->setStretchFactor(0, 3);
+  live->setStretchFactor(1, 1);
+  splitter->setStretchFactor(0, 2);
+  splitter->setStretchFactor(1, 3);
+  layout->addWidget(splitter, 1);
   setCentralWidget(central);
 
-  connect(emergencyStop_, &EmergencyStopButton::emergencyStopRequested, this, &MainWindow::onEmergencyStop);
+  connect(emergencyStop_, &EmergencyStopButton::emergencyStopRequested, this,
+          [this] { onEmergencyStop(EStopSource::Button); });
   for (auto key : {Qt::Key_Space, Qt::Key_Escape}) {
     auto* shortcut = new QShortcut(QKeySequence(key), this);
-    shortcut->setContext(Qt::ApplicationShortcut);
-    connect(shortcut, &QShortcut::activated, this, &MainWindow::onEmergencyStop);
+    shortcut->setContext(Qt::ApplicationShortcut);  // also while the wizard or a table has the focus
+    connect(shortcut, &QShortcut::activated, this, [this] { onEmergencyStop(EStopSource::Keyboard); });
   }
-  resize(1024, 700);
+  connect(reset_, &QPushButton::clicked, this, [this] {
+    controller_->therapistReset();
+    statusBar()->showMessage(tr("Safe state reset by the therapist."), 5000);
+  });
+  const auto show = [this](const QString& text) { statusBar()->showMessage(text); };
+  connect(setupTab_, &gui::SetupTab::message, this, show);
+  connect(trialPanel_, &gui::TrialPanel::message, this, show);
+  connect(results_, &gui::ResultsPanel::message, this, show);
+  connect(setupTab_, &gui::SetupTab::setupReady, this, [this] {
+    armView_->setArmGeometry(trials_->setup().kinematics.params.arm);
+    trialPanel_->refresh();
+    tabs_->setCurrentIndex(kTrialTab);
+  });
+  connect(trials_, &gui::TrialSession::trialFinished, this, [this](const session::TrialRecord& record) {
+    statusBar()->showMessage(tr("Trial %1 %2: %3 movements.")
+                                 .arg(record.trial)
+                                 .arg(QString::fromUtf8(session::toString(record.outcome)))
+                                 .arg(record.movements.size()));
+  });
+  connect(trialPanel_, &gui::TrialPanel::gazeScreenRequested, this, &MainWindow::showGazeScreen);
+  connect(controller_.get(), &gui::SessionController::telemetryAppended, this, &MainWindow::onTelemetry);
+  connect(controller_.get(), &gui::SessionController::eventsAppended, this, &MainWindow::onEvents);
+  connect(controller_.get(), &gui::SessionController::statusChanged, this, &MainWindow::onStatus);
+  connect(controller_.get(), &gui::SessionController::activityStarted, this, &MainWindow::onActivityStarted);
+  connect(controller_.get(), &gui::SessionController::drained, monitor_, &MonitorView::refresh);
+
+  resize(1400, 900);
+  if (const QByteArray geometry = settings_.windowGeometry(); !geometry.isEmpty()) {
+    restoreGeometry(geometry);
+  }
+  if (const QByteArray state = settings_.windowState(); !state.isEmpty()) {
+    restoreState(state);
+  }
+  onStatus();
 }
 
-void MainWindow::onEmergencyStop() {
-  statusBar()->showMessage(tr("Emergency stop: stimulation off, brakes locked."));
+MainWindow::~MainWindow() = default;
+
+QWidget* MainWindow::buildHeader() {
+  auto* header = new QWidget(this);
+  auto* row = new QHBoxLayout(header);
+  row->setContentsMargins(0, 0, 0, 0);
+  auto* info = new QVBoxLayout;
+  session_ = new QLabel(header);
+  session_->setObjectName("sessionLabel");
+  const auto& options = controller_->options();
+  const QString mode = controller_->realTime()
+                           ? tr("real time, 25 Hz")
+                           : tr("fast mode, %1× real time").arg(options.fast_factor, 0, 'f', 0);
+  session_->setText(tr("<b>Patient:</b> %1 (virtual patient, seed %2) &nbsp; <b>Session:</b> %3 &nbsp; "
+                       "<b>Loop:</b> %4")
+                        .arg(options.subject)
+                        .arg(options.seed)
+                        .arg(QDateTime::currentDateTime().toString("yyyy-MM-dd hh:mm"))
+                        .arg(mode));
+  devices_ = new gui::DeviceStatusPanel(header);
+  info->addWidget(session_);
+  info->addWidget(devices_);
+  row->addLayout(info, 1);
+  auto* stopColumn = new QVBoxLayout;
+  emergencyStop_ = new EmergencyStopButton(header);
+  emergencyStop_->setAutoDefault(false);
+  reset_ = new QPushButton(tr("Reset safe state (therapist)"), header);
+  reset_->setObjectName("resetButton");
+  reset_->setAutoDefault(false);
+  stopColumn->addWidget(emergencyStop_);
+  stopColumn->addWidget(reset_);
+  row->addLayout(stopColumn);
+  return header;
+}
+
+void MainWindow::showGazeScreen() {
+  if (!gazeScreen_) {
+    gazeScreen_ = std::make_unique<GazeScreen>();
+    gazeScreen_->setWindowTitle(tr("ReachStim — gaze screen"));
+    gazeLink_ = new gui::GazeLink(*gazeScreen_, *trials_, *controller_, settings_, this);
+  }
+  gazeScreen_->show();
+  gazeScreen_->raise();
+  onStatus();
+}
+
+void MainWindow::onEmergencyStop(EStopSource source) {
+  lastStopTick_ = controller_->emergencyStop(source);
+  statusBar()->showMessage(
+      tr("Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.")
+          .arg(QString::fromUtf8(toString(source))));
+  if (gazeLink_) {
+    gazeLink_->sync();
+  }
+}
+
+void MainWindow::onTelemetry(int first, int count) {
+  const auto& log = controller_->current()->log();
+  monitor_->appendBatch(log.telemetry.data() + first, static_cast<std::size_t>(count));
+  armView_->setAngles(log.telemetry.back().angles);
+}
+
+void MainWindow::onEvents(int first, int count) {
+  const auto& log = controller_->current()->log();
+  monitor_->appendEvents(log.events.data() + first, static_cast<std::size_t>(count));
+}
+
+void MainWindow::onActivityStarted() {
+  monitor_->clear();  // every activity has its own clock, starting at 0
+  StimulationCalibration ranges{};
+  if (trials_->hasSetup()) {
+    ranges = trials_->setup().stimulation;
+  } else {
+    for (auto& m : ranges) {
+      m = {0.0, gui::SetupSession::kSearchLimit_uC};
+    }
+  }
+  monitor_->setCalibration(ranges);
+}
+
+void MainWindow::onStatus() {
+  const auto& current = controller_->current();
+  devices_->show(gui::deriveHealth(controller_->ok(), current ? &current->log() : nullptr,
+                                   gazeScreen_ && gazeScreen_->isVisible()));
+  reset_->setEnabled(controller_->emergencyStopRaised() || devices_->health().latched);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (trials_->running()) {
+    trials_->abort();  // never leave a stimulating trial behind
+  }
+  setup_->hold();
+  settings_.setWindowGeometry(saveGeometry());
+  settings_.setWindowState(saveState());
+  settings_.sync();
+  if (gazeScreen_) {
+    gazeScreen_->close();
+  }
+  event->accept();
 }
 
 }  // namespace reachstim

@@ -1,25 +1,91 @@
 #pragma once
-// The clinician's main window: patient and session on top, device status, the emergency stop, and
-// the session's steps. Wiring only; the work happens in the engine and the devices.
+// The clinician's main window: patient and session on top with the backends' status and the big red
+// emergency stop (always visible; Space and Esc anywhere in the application), the session's steps as tabs
+// (set-up wizard, task trial, results), and the live monitoring and arm view beside them. It composes the
+// parts and wires them; the work happens in the session objects, the engine and the devices.
+//
+// Threading: GUI thread only.
+
+#include "app/gui/session_controller.h"
+#include "app/settings/app_settings.h"
 
 #include <QMainWindow>
 
+#include <memory>
+
 class QLabel;
+class QPushButton;
+class QTabWidget;
 
 namespace reachstim {
 
+class ArmView;
 class EmergencyStopButton;
+class GazeScreen;
+class MonitorView;
+
+namespace gui {
+class DeviceStatusPanel;
+class GazeLink;
+class ResultsPanel;
+class SetupSession;
+class SetupTab;
+class TrialPanel;
+class TrialSession;
+}  // namespace gui
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  explicit MainWindow(QWidget* parent = nullptr);
+  enum Tab { kSetupTab, kTrialTab, kResultsTab };
+
+  // GUI thread. `settings` must outlive the window; geometry is restored from it and saved on close.
+  MainWindow(settings::AppSettings& settings, const gui::SessionOptions& options, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // GUI thread. The parts, for tests and the screenshot tool.
+  gui::SessionController& controller() { return *controller_; }
+  gui::SetupSession& setupSession() { return *setup_; }
+  gui::TrialSession& trialSession() { return *trials_; }
+  gui::SetupTab* setupTab() const { return setupTab_; }
+  gui::TrialPanel* trialPanel() const { return trialPanel_; }
+  gui::ResultsPanel* resultsPanel() const { return results_; }
+  QTabWidget* tabs() const { return tabs_; }
+  MonitorView* monitor() const { return monitor_; }
+  GazeScreen* gazeScreen() const { return gazeScreen_.get(); }
+  // GUI thread. Opens (or raises) the gaze screen window for the user's monitor.
+  void showGazeScreen();
+  // GUI thread. The ticks the current activity had started when the stop was last pressed.
+  std::uint64_t lastStopTick() const { return lastStopTick_; }
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
 
  private:
-  void onEmergencyStop();
+  QWidget* buildHeader();
+  void onEmergencyStop(EStopSource source);
+  void onTelemetry(int first, int count);
+  void onEvents(int first, int count);
+  void onStatus();
+  void onActivityStarted();
 
+  settings::AppSettings& settings_;
+  std::unique_ptr<gui::SessionController> controller_;
+  gui::SetupSession* setup_ = nullptr;
+  gui::TrialSession* trials_ = nullptr;
   EmergencyStopButton* emergencyStop_ = nullptr;
-  QLabel* status_ = nullptr;
+  QPushButton* reset_ = nullptr;
+  gui::DeviceStatusPanel* devices_ = nullptr;
+  QLabel* session_ = nullptr;
+  QTabWidget* tabs_ = nullptr;
+  gui::SetupTab* setupTab_ = nullptr;
+  gui::TrialPanel* trialPanel_ = nullptr;
+  gui::ResultsPanel* results_ = nullptr;
+  MonitorView* monitor_ = nullptr;
+  ArmView* armView_ = nullptr;
+  std::unique_ptr<GazeScreen> gazeScreen_;
+  gui::GazeLink* gazeLink_ = nullptr;
+  std::uint64_t lastStopTick_ = 0;
 };
 
 }  // namespace reachstim

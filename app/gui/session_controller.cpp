@@ -71,14 +71,13 @@ void SessionController::start(std::shared_ptr<Activity> activity) {
   if (!loop_ || !activity) {
     return;
   }
-  if (!loop_->submit(activity.get())) {
-    waiting_ = std::move(activity);  // the previous hand-over is still in flight: next drain pass
-    return;
+  if (current_ && current_ != waiting_) {
+    retiring_.push_back(std::move(current_));  // it runs or ran: the tick hands it back when it lets go
   }
-  if (current_) {
-    retiring_.push_back(std::move(current_));
-  }
+  // Current at once, so clicks already go into its mailbox; it ticks once the hand-over slot is free
+  // (a superseded activity that never got there is simply dropped).
   current_ = std::move(activity);
+  waiting_ = loop_->submit(current_.get()) ? nullptr : current_;
   startRunner();
   emit activityStarted(current_->kind());
 }
@@ -146,8 +145,8 @@ void SessionController::drain() {
       retiring_.erase(it);
     }
   }
-  if (waiting_) {
-    start(std::move(waiting_));
+  if (waiting_ && loop_->submit(waiting_.get())) {
+    waiting_.reset();
   }
   for (const auto& old : retiring_) {
     drainInto(*old, false);

@@ -62,8 +62,9 @@ class SessionController : public QObject {
   sim::VirtualPatient& patient() { return *patient_; }
   EmergencyStop& emergencyStopFlag() { return emergencyStop_; }
 
-  // GUI thread. Makes `activity` current at the start of the next tick (the first one starts the runner).
-  // If an earlier hand-over is still in flight it waits for the next drain pass.
+  // GUI thread. Makes `activity` current now (commands posted to it wait in its mailbox) and hands it to
+  // the tick, which runs it from its next tick on -- or, while an earlier hand-over is still in flight,
+  // from the drain pass after that. The first activity starts the runner.
   void start(std::shared_ptr<Activity> activity);
   // GUI thread. The activity last started (it may not have run its first tick yet); null before any.
   const std::shared_ptr<Activity>& current() const { return current_; }

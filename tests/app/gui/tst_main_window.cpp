@@ -1,33 +1,115 @@
-// The main window opens and always shows the emergency stop, reachable by click and by key.
+// The main window: the emergency stop is always visible, and its button, Space and Esc stop stimulation
+// within one tick -- every telemetry record from the tick after the press on has zero charge and all brakes
+// locked -- while a muscle is being stimulated, also with the focus on a wizard button. Geometry is restored
+// from the settings.
 #include "app/gui/main_window.h"
+#include "app/gui/session_controller.h"
+#include "app/gui/setup_session.h"
+#include "app/gui/setup_tab.h"
+#include "app/gui/setup_wizard.h"
 #include "widgets/indicators/emergency_stop_button.h"
+#include "widgets/wizard/threshold_page.h"
 
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QStatusBar>
+#include <QTemporaryDir>
 #include <QtTest>
+
+using namespace reachstim;
+
+namespace {
+
+bool safe(const TelemetryRecord& r) {
+  return r.charge_uC == MuscleArray{} && r.brakes_locked[0] && r.brakes_locked[1] && r.brakes_locked[2];
+}
+
+}  // namespace
 
 class TstMainWindow : public QObject {
   Q_OBJECT
- private slots:
-  void opensWithEmergencyStop() {
-    reachstim::MainWindow window;
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    auto* stop = window.findChild<reachstim::EmergencyStopButton*>("emergencyStop");
-    QVERIFY(stop);
-    QVERIFY(stop->isVisible());
-    QSignalSpy spy(stop, &reachstim::EmergencyStopButton::emergencyStopRequested);
-    QTest::mouseClick(stop, Qt::LeftButton);
-    QCOMPARE(spy.count(), 1);
-    QVERIFY(window.statusBar()->currentMessage().contains("Emergency stop"));
+  QTemporaryDir dir_;
+
+  std::unique_ptr<settings::AppSettings> settings(const QString& name) {
+    auto s = std::make_unique<settings::AppSettings>(
+        std::make_unique<QSettings>(dir_.filePath(name), QSettings::IniFormat));
+    s->setExportDirectory(dir_.filePath("out"));
+    return s;
   }
-  void escapeKeyTriggersEmergencyStop() {
-    reachstim::MainWindow window;
+
+  static gui::SessionOptions options(settings::RunMode mode) {
+    gui::SessionOptions o;
+    o.mode = mode;
+    o.fast_factor = 5.0;
+    return o;
+  }
+
+  // Starts the medial deltoid's ramp from the wizard, presses the stop once it stimulates, checks the
+  // records.
+  void stopWhileRamping(settings::RunMode mode, const std::function<void(MainWindow&)>& press) {
+    auto s = settings(QString("stop%1.ini").arg(int(mode)));
+    MainWindow window(*s, options(mode));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.statusBar()->currentMessage().isEmpty());
-    QTest::keyClick(&window, Qt::Key_Escape);
+    gui::SetupWizard* wizard = window.setupTab()->wizard();
+    QTest::mouseClick(wizard->button(QWizard::NextButton), Qt::LeftButton);
+    QCOMPARE(wizard->currentId(), int(gui::SetupWizard::kThresholds));
+    auto* start = wizard->thresholdPage()->findChild<QPushButton*>("startButton");
+    QVERIFY(QTest::qWaitFor([&] { return start->isEnabled(); }, 10000));
+    QTest::mouseClick(start, Qt::LeftButton);
+    const auto& activity = window.controller().current();
+    QVERIFY(QTest::qWaitFor(
+        [&] { return activity->log().hasStatus && activity->log().status.thresholds.charge_uC > 0.3; },
+        20000));
+    start->setFocus();  // keys must work whatever has the focus
+
+    press(window);
+    const std::uint64_t pressed = window.lastStopTick();
+    QVERIFY(pressed > 0);
+    QVERIFY(QTest::qWaitFor([&] { return activity->log().telemetry.size() > pressed + 2; }, 5000));
+    const auto& records = activity->log().telemetry;
+    QVERIFY(records[pressed - 1].charge_uC[index(Muscle::DeltoidMedial)] > 0.0);  // it was stimulating
+    for (std::size_t i = pressed; i < records.size(); ++i) {
+      QVERIFY2(safe(records[i]), qPrintable(QString("tick %1, pressed at %2").arg(i).arg(pressed)));
+    }
     QVERIFY(window.statusBar()->currentMessage().contains("Emergency stop"));
+    QVERIFY(window.controller().emergencyStopRaised());
+    // Only the therapist's reset leaves the safe state.
+    auto* reset = window.findChild<QPushButton*>("resetButton");
+    QVERIFY(QTest::qWaitFor([&] { return reset->isEnabled(); }, 2000));
+    QTest::mouseClick(reset, Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return !window.controller().emergencyStopRaised(); }, 2000));
+  }
+
+ private slots:
+  void opensWithEmergencyStopAndRestoresGeometry() {
+    auto s = settings("geometry.ini");
+    {
+      MainWindow window(*s, options(settings::RunMode::RealTime));
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      auto* stop = window.findChild<EmergencyStopButton*>("emergencyStop");
+      QVERIFY(stop && stop->isVisible());
+      window.resize(1234, 789);
+      window.close();
+    }
+    QVERIFY(!s->windowGeometry().isEmpty());
+    MainWindow again(*s, options(settings::RunMode::RealTime));
+    QCOMPARE(again.size(), QSize(1234, 789));
+  }
+
+  void buttonStopsWithinOneTickInRealTime() {
+    stopWhileRamping(settings::RunMode::RealTime, [](MainWindow& w) {
+      QTest::mouseClick(w.findChild<EmergencyStopButton*>("emergencyStop"), Qt::LeftButton);
+    });
+  }
+  void spaceStopsWithinOneTickInRealTime() {
+    stopWhileRamping(settings::RunMode::RealTime, [](MainWindow& w) { QTest::keyClick(&w, Qt::Key_Space); });
+  }
+  void escapeStopsWithinOneTickInFastMode() {
+    stopWhileRamping(settings::RunMode::Fast, [](MainWindow& w) {
+      QTest::keyClick(w.setupTab()->wizard()->thresholdPage(), Qt::Key_Escape);
+    });
   }
 };
 

@@ -1,0 +1,69 @@
+#include "app/gui/gaze_link.h"
+
+#include "app/gui/task_texts.h"
+#include "widgets/gaze/gaze_screen.h"
+
+namespace reachstim::gui {
+
+namespace {
+constexpr int kEmergency = 100;
+constexpr int kIdle = 101;
+}  // namespace
+
+GazeLink::GazeLink(GazeScreen& screen, TrialSession& trials, SessionController& controller,
+                   const settings::AppSettings& settings, QObject* parent)
+    : QObject(parent), screen_(screen), trials_(trials), controller_(controller) {
+  gaze::SelectionSettings selection;
+  selection.dwell_s = settings.gazeDwellSeconds();
+  selection.dispersion = settings.gazeDispersion();
+  screen_.setSettings(selection);
+  using session::TaskCommand;
+  connect(&screen_, &GazeScreen::emergencyStopRequested, this,
+          [this] { controller_.emergencyStop(EStopSource::GazeIcon); });
+  connect(&screen_, &GazeScreen::startRequested, this, [this] {
+    // The screen's own confirm step is the task's ConfirmCancel answer.
+    trials_.answer(TaskCommand::Start);
+    trials_.answer(TaskCommand::AnswerGo);
+  });
+  connect(&screen_, &GazeScreen::answered, this, [this](bool go) {
+    const tasks::Question q = trials_.status().question;
+    if (q == tasks::Question::HandAction) {
+      trials_.answer(TaskCommand::HandActionDone);  // GO = "done"
+    } else {
+      trials_.answer(go ? TaskCommand::AnswerGo : TaskCommand::AnswerStop);
+    }
+  });
+  connect(&trials_, &TrialSession::statusChanged, this, &GazeLink::sync);
+  sync();
+}
+
+void GazeLink::sync() {
+  int want = kIdle;
+  if (controller_.emergencyStopRaised() || trials_.status().task == tasks::TaskState::EmergencyStopped) {
+    want = kEmergency;
+  } else if (trials_.running() && !trials_.status().simulated_user) {
+    want = static_cast<int>(trials_.status().question);
+  }
+  if (want == shown_) {
+    return;
+  }
+  shown_ = want;
+  switch (want) {
+    case kEmergency:
+      screen_.showEmergencyStopped();
+      break;
+    case static_cast<int>(tasks::Question::Start):
+    case kIdle:
+      screen_.showStandby();
+      break;
+    case static_cast<int>(tasks::Question::GoStop):
+    case static_cast<int>(tasks::Question::HandAction):
+      screen_.askGoStop(trials_.askedText());
+      break;
+    default:
+      screen_.showBusy(tr("Please wait: the arm is moving."));
+      break;
+  }
+}
+
+}  // namespace reachstim::gui

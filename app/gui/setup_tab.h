@@ -1,0 +1,43 @@
+#pragma once
+// The session's first step: the calibration wizard embedded in the main window (so the emergency stop
+// stays in view), or, once it has finished, what it produced, with "run it again" and "load an earlier
+// set-up" (calibration.json).
+//
+// Threading: GUI thread only.
+
+#include "app/gui/setup_wizard.h"
+#include "app/gui/trial_session.h"
+
+#include <QWidget>
+
+class QLabel;
+class QPushButton;
+class QStackedWidget;
+
+namespace reachstim::gui {
+
+class SetupTab : public QWidget {
+  Q_OBJECT
+ public:
+  // GUI thread.
+  SetupTab(SetupSession& setup, TrialSession& trials, const QString& exportDir, QWidget* parent = nullptr);
+  SetupWizard* wizard() const { return wizard_; }
+  // GUI thread. Reads calibration.json into the trials' set-up.
+  Result<bool> loadCalibration(const QString& path);
+
+ signals:
+  void message(const QString& text);
+  // The set-up (from the wizard or a file) is ready for trials.
+  void setupReady();
+
+ private:
+  void showDone(const QString& text);
+
+  SetupSession& setup_;
+  TrialSession& trials_;
+  SetupWizard* wizard_ = nullptr;
+  QStackedWidget* stack_ = nullptr;
+  QLabel* done_ = nullptr;
+};
+
+}  // namespace reachstim::gui

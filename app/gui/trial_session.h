@@ -1,0 +1,81 @@
+#pragma once
+// The task trials of a session: runs one on the session loop (TrialActivity), forwards the therapist's
+// trial controls, collects the per-movement reports and, when the run has ended, the trial record in
+// exactly the shape the headless trial produces (samples up to and including the tick after which the
+// task had ended, the events until then, one result per movement), and exports the report files
+// (app/reports/trial_files.h).
+//
+// Threading: GUI thread only, every method and signal.
+
+#include "app/gui/session_controller.h"
+#include "app/gui/trial_activity.h"
+#include "app/session/setup_result.h"
+#include "engine/session/trial_record.h"
+
+#include <QObject>
+#include <QStringList>
+
+#include <optional>
+#include <vector>
+
+namespace reachstim::gui {
+
+class TrialSession : public QObject {
+  Q_OBJECT
+ public:
+  // GUI thread. The controller must outlive the session.
+  explicit TrialSession(SessionController& controller, QObject* parent = nullptr);
+
+  // GUI thread. The set-up the trials use (from the wizard or a calibration.json).
+  void setSetup(const session::SetupResult& setup);
+  Result<bool> loadCalibration(const QString& path);
+  bool hasSetup() const { return setup_.has_value(); }
+  const session::SetupResult& setup() const { return *setup_; }
+
+  // GUI thread. The shipped tasks.
+  static QStringList taskNames();
+  // GUI thread. Starts `task` now; `seed` places the objects (taskContextFor). Refused without a set-up
+  // or while a trial runs.
+  Result<bool> run(const QString& task, bool simulatedUser, std::uint64_t seed);
+  // GUI thread. See TrialActivity for what pausing means.
+  void setPaused(bool paused);
+  bool paused() const;
+  // GUI thread. Aborts the task at once: the mover stops, charge 0, brakes locked.
+  void abort();
+  // GUI thread. The therapist answers in the user's place (or the gaze screen does).
+  bool answer(session::TaskCommand command);
+
+  // GUI thread. The trial running or last run (null before the first).
+  const std::shared_ptr<TrialActivity>& activity() const { return activity_; }
+  bool running() const { return activity_ && !finished_; }
+  // GUI thread. Its newest status (default before it ticked).
+  TrialStatus status() const;
+  // GUI thread. What the task machine is doing and asking, in words.
+  QString stateText() const;
+  QString askedText() const;
+  // GUI thread. The movements reported so far by the current trial.
+  const std::vector<session::MovementResult>& movements() const { return movements_; }
+  // GUI thread. Every trial of this session that has ended, oldest first.
+  const std::vector<session::TrialRecord>& trials() const { return trials_; }
+  // GUI thread. movements.csv, timeseries.csv and events.csv of every ended trial into `dir`.
+  Result<QStringList> exportTo(const QString& dir) const;
+
+ signals:
+  void trialStarted(const QString& task);
+  void movementsChanged();
+  void statusChanged();
+  void trialFinished(const session::TrialRecord& record);
+
+ private:
+  void onDrained();
+
+  SessionController& controller_;
+  std::optional<session::SetupResult> setup_;
+  std::shared_ptr<TrialActivity> activity_;
+  std::vector<session::MovementResult> movements_;
+  std::vector<session::TrialRecord> trials_;
+  bool finished_ = false;
+  std::array<double, 2> intensities_{0, 0};
+};
+
+}  // namespace reachstim::gui
