@@ -168,15 +168,19 @@ void ArmSystem::tick(const TickContext& context) noexcept {
   if (hasEvent(safetyEvent)) {
     publish(safetyEvent);
   }
-  if (supervisor_.latched() && (mover_.busy() || task_.running())) {
+  const bool latched = supervisor_.latched();
+  if (latched && task_.state() != tasks::TaskState::EmergencyStopped) {
     mover_.abort();
-    task_.emergencyStop(now);
+    task_.emergencyStop(now);  // in any state, so nothing offers START until the therapist resets
   }
   if (wasBusy && !mover_.busy()) {
     finishMovement(now, frame);
   }
 
   lastAck_ = stimulator_.send(command.charge_uC);
+  if (latched) {
+    stimulator_.stopAll();  // a stimulator that stopped acknowledging may not have applied the zeros
+  }
   exoskeleton_.setBrakes(command.brakes_lock);
 
   TelemetryRecord record;

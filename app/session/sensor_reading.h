@@ -9,8 +9,9 @@ namespace reachstim::session {
 
 inline SensorFrame readSensors(Exoskeleton& exoskeleton, HandTracker& tracker, bool lastAck, double now_s) {
   SensorFrame frame;
-  frame.time_s = now_s;
   const ExoskeletonReading exo = exoskeleton.read();
+  // The device's own sample time, so a frozen device shows as stale to the supervisor.
+  frame.time_s = exo.sample_time_s >= 0.0 ? exo.sample_time_s : now_s;
   frame.angles = exo.angles;
   frame.angles_valid = exo.valid;
   frame.brakes_locked = exo.brakes_locked;

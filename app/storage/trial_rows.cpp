@@ -160,8 +160,9 @@ std::optional<session::TrialOutcome> trialOutcomeFromText(const QString& text) {
 
 std::optional<motion::MovementOutcome> movementOutcomeFromText(const QString& text) {
   using motion::MovementOutcome;
-  for (MovementOutcome o : {MovementOutcome::Reached, MovementOutcome::Saturated, MovementOutcome::TimedOut,
-                            MovementOutcome::Unreachable, MovementOutcome::Aborted}) {
+  for (MovementOutcome o :
+       {MovementOutcome::Reached, MovementOutcome::Saturated, MovementOutcome::TimedOut,
+        MovementOutcome::OffTarget, MovementOutcome::Unreachable, MovementOutcome::Aborted}) {
     if (text == QLatin1String(session::toString(o))) {
       return o;
     }

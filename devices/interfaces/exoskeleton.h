@@ -9,6 +9,9 @@ struct ExoskeletonReading {
   JointArray angles{};         // rad
   bool valid = false;          // false when the encoders could not be read
   BrakeArray brakes_locked{};  // reported brake state
+  // When the encoders were sampled (device clock, s); a frozen device repeats it. -1: the device has no
+  // clock, and the reader's time is used.
+  double sample_time_s = -1.0;
 };
 
 class Exoskeleton {

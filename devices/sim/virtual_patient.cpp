@@ -73,6 +73,7 @@ ExoskeletonReading VirtualPatient::read() {
     r.brakes_locked[j] = coils_[j].fraction() >= 0.5;
   }
   r.valid = !faults_.encoders_invalid;
+  r.sample_time_s = time();
   last_reading_ = r;
   return r;
 }

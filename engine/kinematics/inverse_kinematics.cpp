@@ -168,49 +168,52 @@ Result<Eigen::Vector3d> inverseKinematics(const ArmGeometry& arm, const Eigen::V
   return inverseKinematicsNearest(arm, target, limits.center(), limits);
 }
 
-Result<Eigen::Vector3d> inverseKinematicsNearest(const ArmGeometry& arm, const Eigen::Vector3d& target,
-                                                 const Eigen::Vector3d& preferred,
-                                                 const JointLimits& limits) {
+IkSolution solveInverseKinematics(const ArmGeometry& arm, const Eigen::Vector3d& target,
+                                  const Eigen::Vector3d& preferred, const JointLimits& limits) {
+  IkSolution out;
   if (!target.allFinite() || !preferred.allFinite()) {
-    return Error{"inverse kinematics: the target (or the preferred angles) is not finite"};
+    out.failure = IkFailure::NotFinite;
+    return out;
   }
   if (!(arm.l_u > 0.0) || !(arm.l_f > 0.0) || !std::isfinite(arm.l_u) || !std::isfinite(arm.l_f) ||
       !std::isfinite(arm.phi_f)) {
-    return Error{"inverse kinematics: the arm lengths must be positive and finite"};
+    out.failure = IkFailure::BadArm;
+    return out;
   }
   if (!limits.lower.allFinite() || !limits.upper.allFinite() ||
       !(limits.lower.array() <= limits.upper.array()).all()) {
-    return Error{"inverse kinematics: joint limits must be finite with lower <= upper"};
+    out.failure = IkFailure::BadLimits;
+    return out;
   }
   // theta_f lives in [0, pi] (paper section 2.4) intersected with the elbow limits; reach shrinks as
   // the elbow flexes, so the limits bound |p| to [reachAt(tf_max), reachAt(tf_min)].
   const double tfLow = std::max(0.0, limits.lower[2]);
   const double tfHigh = std::min(kPi, limits.upper[2]);
   if (tfLow > tfHigh) {
-    return Error{"inverse kinematics: the elbow limits exclude the whole range [0, 180] deg"};
+    out.failure = IkFailure::ElbowLimits;
+    return out;
   }
   const double d = target.norm();
-  const double reachMax = reachAt(arm, tfLow);
-  const double reachMin = reachAt(arm, tfHigh);
-  if (d > reachMax + kReachTolerance || d < reachMin - kReachTolerance) {
-    const bool tooFar = d > reachMax;
-    const double radialGap = tooFar ? d - reachMax : reachMin - d;
+  out.distance_m = d;
+  out.reach_max_m = reachAt(arm, tfLow);
+  out.reach_min_m = reachAt(arm, tfHigh);
+  out.elbow_max_rad = tfHigh;
+  if (d > out.reach_max_m + kReachTolerance || d < out.reach_min_m - kReachTolerance) {
+    const bool tooFar = d > out.reach_max_m;
+    const double radialGap = tooFar ? d - out.reach_max_m : out.reach_min_m - d;
     const double nearest =
         (forwardKinematics(arm, closestReachableAngles(arm, target, limits)) - target).norm();
-    const std::string why = tooFar ? "too far from the shoulder (" + metres(d) +
-                                         ", the arm reaches at most " + metres(reachMax) + ")"
-                                   : "too close to the shoulder (" + metres(d) + ", the elbow limit of " +
-                                         degrees(tfHigh) + " deg keeps the hand at least " +
-                                         metres(reachMin) + " away)";
-    return Error{"target is " + centimetres(std::max(radialGap, nearest)) + " outside the workspace: " + why};
+    out.failure = tooFar ? IkFailure::TooFar : IkFailure::TooClose;
+    out.outside_m = std::max(radialGap, nearest);
+    return out;
   }
   // Law of cosines in half-angle form (exact to round-off away from the ends). At a straight elbow |p|
   // carries no first-order information about theta_f, so targets within round-off of a reach limit snap
   // to that limit instead of turning a 1e-16 error in |p| into a 1e-8 rad error in theta_f.
   double theta_f = 0.0;
-  if (std::abs(d - reachMax) <= kSnapTolerance) {
+  if (std::abs(d - out.reach_max_m) <= kSnapTolerance) {
     theta_f = tfLow;
-  } else if (std::abs(d - reachMin) <= kSnapTolerance) {
+  } else if (std::abs(d - out.reach_min_m) <= kSnapTolerance) {
     theta_f = tfHigh;
   } else {
     const double sum = arm.l_u + arm.l_f, difference = std::abs(arm.l_u - arm.l_f);
@@ -220,11 +223,11 @@ Result<Eigen::Vector3d> inverseKinematicsNearest(const ArmGeometry& arm, const E
   }
 
   const Candidates candidates = shoulderSolutions(localArmVector(arm, theta_f), -target, theta_f, limits);
+  out.candidates = candidates.count;
   int chosen = -1;
   double chosenScore = 0.0;
   Eigen::Vector3d chosenAngles = Eigen::Vector3d::Zero();
   double leastViolation = 1e300;
-  Eigen::Vector3d leastViolating = Eigen::Vector3d::Zero();
   for (int i = 0; i < candidates.count; ++i) {
     Eigen::Vector3d a = candidates.angles[i];
     for (int j = 0; j < 3; ++j) {
@@ -233,7 +236,7 @@ Result<Eigen::Vector3d> inverseKinematicsNearest(const ArmGeometry& arm, const E
     const double violation = limitViolation(a, limits);
     if (violation < leastViolation) {
       leastViolation = violation;
-      leastViolating = a;
+      out.least_violating = a;
     }
     if (!limits.contains(a)) {
       continue;
@@ -248,17 +251,50 @@ Result<Eigen::Vector3d> inverseKinematicsNearest(const ArmGeometry& arm, const E
     }
   }
   if (chosen >= 0 && (forwardKinematics(arm, chosenAngles) - target).norm() < 1e-6) {
-    return chosenAngles;
+    out.ok = true;
+    out.angles = chosenAngles;
+    return out;
   }
-  const double nearest =
-      (forwardKinematics(arm, closestReachableAngles(arm, target, limits)) - target).norm();
-  std::string why = "outside the joint range";
-  if (candidates.count == 0) {
-    why += " (no shoulder rotation reaches it with phi_f = " + degrees(arm.phi_f) + " deg)";
-  } else {
-    why += " (it would need " + violatedJoints(leastViolating, limits) + ")";
+  out.failure = IkFailure::JointRange;
+  out.outside_m = (forwardKinematics(arm, closestReachableAngles(arm, target, limits)) - target).norm();
+  return out;
+}
+
+Result<Eigen::Vector3d> inverseKinematicsNearest(const ArmGeometry& arm, const Eigen::Vector3d& target,
+                                                 const Eigen::Vector3d& preferred,
+                                                 const JointLimits& limits) {
+  const IkSolution s = solveInverseKinematics(arm, target, preferred, limits);
+  switch (s.failure) {
+    case IkFailure::None:
+      return s.angles;
+    case IkFailure::NotFinite:
+      return Error{"inverse kinematics: the target (or the preferred angles) is not finite"};
+    case IkFailure::BadArm:
+      return Error{"inverse kinematics: the arm lengths must be positive and finite"};
+    case IkFailure::BadLimits:
+      return Error{"inverse kinematics: joint limits must be finite with lower <= upper"};
+    case IkFailure::ElbowLimits:
+      return Error{"inverse kinematics: the elbow limits exclude the whole range [0, 180] deg"};
+    case IkFailure::TooFar:
+      return Error{"target is " + centimetres(s.outside_m) +
+                   " outside the workspace: too far from the shoulder (" + metres(s.distance_m) +
+                   ", the arm reaches at most " + metres(s.reach_max_m) + ")"};
+    case IkFailure::TooClose:
+      return Error{"target is " + centimetres(s.outside_m) +
+                   " outside the workspace: too close to the shoulder (" + metres(s.distance_m) +
+                   ", the elbow limit of " + degrees(s.elbow_max_rad) + " deg keeps the hand at least " +
+                   metres(s.reach_min_m) + " away)"};
+    case IkFailure::JointRange: {
+      std::string why = "outside the joint range";
+      if (s.candidates == 0) {
+        why += " (no shoulder rotation reaches it with phi_f = " + degrees(arm.phi_f) + " deg)";
+      } else {
+        why += " (it would need " + violatedJoints(s.least_violating, limits) + ")";
+      }
+      return Error{"target is " + centimetres(s.outside_m) + " outside the workspace: " + why};
+    }
   }
-  return Error{"target is " + centimetres(nearest) + " outside the workspace: " + why};
+  return Error{"inverse kinematics failed"};
 }
 
 }  // namespace reachstim

@@ -28,6 +28,22 @@ Result<Eigen::Vector3d> inverseKinematicsNearest(const ArmGeometry& arm, const E
                                                  const Eigen::Vector3d& preferred,
                                                  const JointLimits& limits = {});
 
+// What inverseKinematicsNearest found, without words: the real-time tick uses this (no message is built,
+// nothing allocates); the Result form above turns a failure into its one-line explanation.
+enum class IkFailure { None, NotFinite, BadArm, BadLimits, ElbowLimits, TooFar, TooClose, JointRange };
+struct IkSolution {
+  bool ok = false;
+  Eigen::Vector3d angles = Eigen::Vector3d::Zero();
+  IkFailure failure = IkFailure::None;
+  double outside_m = 0.0;  // how far the target lies outside what the arm can reach
+  double distance_m = 0.0, reach_max_m = 0.0, reach_min_m = 0.0, elbow_max_rad = 0.0;
+  int candidates = 0;  // shoulder solutions before the joint limits
+  Eigen::Vector3d least_violating = Eigen::Vector3d::Zero();
+};
+// Any thread; real-time safe (no allocation, also on failure).
+IkSolution solveInverseKinematics(const ArmGeometry& arm, const Eigen::Vector3d& target,
+                                  const Eigen::Vector3d& preferred, const JointLimits& limits = {});
+
 // The angles inside `limits` whose hand position is nearest to `target` (damped Gauss-Newton projected
 // on the limits, started from the best point of a coarse grid, so it is a local search). The controller
 // can use it to move as close as possible to an unreachable object.

@@ -23,7 +23,10 @@ void JointActivation::begin(double target, double measured) {
 void JointActivation::abort() {
   if (busy()) {
     end_ = JointEnd::Aborted;
-    law_.finish(signal_);
+    // Only a signal the closed loop reached is worth remembering; a partial ramp is not.
+    if (phase_ == JointPhase::Active || phase_ == JointPhase::Locking) {
+      law_.finish(signal_);
+    }
   }
   phase_ = JointPhase::Done;
   signal_ = 0.0;

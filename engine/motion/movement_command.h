@@ -50,6 +50,8 @@ enum class MovementOutcome {
   Reached,      // every joint ended by the |error| < 1 deg rule or was already there
   Saturated,    // at least one joint ended because its control signal stayed saturated for > 2 s
   TimedOut,     // at least one joint ended by the 15 s time-out
+  OffTarget,    // beyond the paper: a joint ended off its target by more than the slip threshold (a brake
+                // slip that was not, or could not be, corrected)
   Unreachable,  // the target is outside the workspace: nothing moved
   Aborted,      // stopped by the user, the therapist or the safety supervisor
 };

@@ -43,14 +43,24 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
   switch (command.kind) {
     case MovementKind::HandToPosition: {
       // Of two admissible solutions take the one nearer the current pose, so the arm does not swing over.
-      const auto angles =
-          inverseKinematicsNearest(setup_.arm, command.target_g,
-                                   Eigen::Vector3d(measured[0], measured[1], measured[2]), setup_.limits);
-      if (!angles) {
-        setFailure(angles.error().c_str());
+      const IkSolution ik =
+          solveInverseKinematics(setup_.arm, command.target_g,
+                                 Eigen::Vector3d(measured[0], measured[1], measured[2]), setup_.limits);
+      if (!ik.ok) {
+        if (ik.failure == IkFailure::TooFar || ik.failure == IkFailure::TooClose ||
+            ik.failure == IkFailure::JointRange) {
+          std::snprintf(failure_, sizeof failure_, "target is %.1f cm outside the workspace (%s)",
+                        ik.outside_m * 100.0,
+                        ik.failure == IkFailure::TooFar     ? "too far"
+                        : ik.failure == IkFailure::TooClose ? "too close"
+                                                            : "joint range");
+        } else {
+          setFailure(ik.failure == IkFailure::NotFinite ? "target is not finite"
+                                                        : "the arm geometry or joint limits are not usable");
+        }
         return false;
       }
-      targets_ = {(*angles)[0], (*angles)[1], (*angles)[2]};
+      targets_ = {ik.angles[0], ik.angles[1], ik.angles[2]};
       break;
     }
     // Commands 2 and 3 (paper 2.5) change one joint; the other two stay braked where they are.
@@ -136,6 +146,13 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
     return;
   }
   busy_ = false;  // every joint is placed
+  if (outcome_ == MovementOutcome::Reached) {
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      if (std::abs(measured[j] - targets_[j]) > setup_.config.slip_threshold_rad) {
+        outcome_ = MovementOutcome::OffTarget;  // "Reached" must mean the arm is there
+      }
+    }
+  }
 }
 
 void SequentialMover::finishJoint(int joint, const JointArray& measured) {

@@ -60,6 +60,8 @@ inline const char* toString(motion::MovementOutcome outcome) {
       return "saturated";
     case motion::MovementOutcome::TimedOut:
       return "timed_out";
+    case motion::MovementOutcome::OffTarget:
+      return "off_target";
     case motion::MovementOutcome::Unreachable:
       return "unreachable";
     case motion::MovementOutcome::Aborted:

@@ -20,6 +20,8 @@ const char* outcomeName(MovementOutcome outcome) {
       return "saturated";
     case MovementOutcome::TimedOut:
       return "timed_out";
+    case MovementOutcome::OffTarget:
+      return "off_target";
     case MovementOutcome::Unreachable:
       return "unreachable";
     case MovementOutcome::Aborted:

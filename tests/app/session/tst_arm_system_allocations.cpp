@@ -413,10 +413,6 @@ class TstArmSystemAllocations : public QObject {
                 (e.kind == EventKind::SafetyFault && std::strstr(e.detail.data(), "outside the workspace"));
     }
     QVERIFY(refused);
-    QEXPECT_FAIL("",
-                 "BUG SequentialMover::start -> resolveTargets -> inverseKinematicsNearest builds its error "
-                 "message with std::string concatenation (and Result<> stores it) on the tick thread",
-                 Abort);
     QVERIFY2(
         news == 0 && mallocs == 0,
         qPrintable(QString("%1 operator new, %2 malloc-family calls%3").arg(news).arg(mallocs).arg(traces)));

@@ -270,7 +270,6 @@ class TstArmSystemSafety : public QObject {
     QVERIFY(b.ok());
     QVERIFY2(driveInto(b, state), qPrintable("never got into " + state));
     QVERIFY(!b.system->safetyLatched());
-    const TaskState before = b.system->taskState();
     const std::size_t records = b.records.size();
 
     b.stop.raise(EStopSource::GazeIcon);
@@ -282,18 +281,7 @@ class TstArmSystemSafety : public QObject {
     QVERIFY(allZero(b.patient->appliedCharge()));  // the stimulator got (and acknowledged) the zeros
     QVERIFY(b.system->safetyLatched());
     QVERIFY(b.eventThisTick(EventKind::EmergencyStop, "gaze icon"));
-    const bool idle = before == TaskState::Standby || before == TaskState::Completed;
-    if (idle) {
-      QEXPECT_FAIL("",
-                   "BUG ArmSystem::tick forwards a latched supervisor to the task only while "
-                   "mover_.busy() || task_.running(): an emergency stop in Standby/Completed leaves the task "
-                   "offering START",
-                   Continue);
-    }
     QCOMPARE(int(b.system->taskState()), int(TaskState::EmergencyStopped));
-    if (idle) {
-      QEXPECT_FAIL("", "BUG (same): the question is still Start", Continue);
-    }
     QCOMPARE(int(b.system->question()), int(Question::None));
 
     // It stays safe: nothing stimulates and nothing is released while latched, whatever the user selects.
@@ -303,9 +291,7 @@ class TstArmSystemSafety : public QObject {
       QVERIFY2(allZero(b.last().charge_uC), qPrintable(describe(b.last())));
       QCOMPARE(b.last().brakes_locked, (BrakeArray{true, true, true}));
     }
-    if (!idle) {
-      QCOMPARE(int(b.system->taskState()), int(TaskState::EmergencyStopped));
-    }
+    QCOMPARE(int(b.system->taskState()), int(TaskState::EmergencyStopped));
     QVERIFY(b.system->safetyLatched());
   }
 
@@ -357,15 +343,6 @@ class TstArmSystemSafety : public QObject {
         latchedAfter = i;
       }
     }
-    if (fault == "freeze") {
-      QEXPECT_FAIL(
-          "",
-          "BUG a frozen encoder is never noticed: ArmSystem stamps every frame with the tick's own "
-          "time (sensor_reading.h readSensors: frame.time_s = now_s) and the exoskeleton reading has "
-          "no time stamp or sequence number, so the supervisor's staleness check always sees fresh "
-          "data while the controller runs open loop on a constant angle",
-          Abort);
-    }
     QVERIFY2(latchedAfter >= 1 && latchedAfter <= allowedTicks,
              qPrintable(QString("latched after %1 ticks (-1: not within 1 s); meanwhile the shoulder moved "
                                 "%2 deg with %3 uC on the medial deltoid")
@@ -381,14 +358,6 @@ class TstArmSystemSafety : public QObject {
     // What the muscles actually get, a few ticks later.
     for (int i = 0; i < 3; ++i) {
       b.tick();
-    }
-    if (fault == "no ack") {
-      QEXPECT_FAIL(
-          "",
-          "BUG after the latch ArmSystem only send()s zero charges, which a stimulator that does not "
-          "acknowledge never applies; it never calls Stimulator::stopAll() (\"never fails "
-          "silently\"), so the last charges keep stimulating while the record shows zero",
-          Continue);
     }
     QVERIFY2(allZero(b.patient->appliedCharge()),
              qPrintable(QString("applied %1 uC on the medial deltoid")

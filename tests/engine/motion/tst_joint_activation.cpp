@@ -468,10 +468,6 @@ class TstJointActivation : public QObject {
       shoulderActivation.step(0.3);  // 3 of 38 ramp samples: 1.4 uC
     }
     shoulderActivation.abort();
-    QEXPECT_FAIL("",
-                 "BUG JointActivation::abort() calls law.finish(partial ramp value) from RampUp; the "
-                 "shoulder's stored intensity drops from 18 uC to the 1.4 uC the ramp had reached",
-                 Continue);
     QCOMPARE(shoulder.storedIntensity(), 18.0);
 
     ElbowLaw elbow;
@@ -481,8 +477,6 @@ class TstJointActivation : public QObject {
     elbowActivation.begin(kTarget, 0.3);
     elbowActivation.step(0.3);  // 1 of 25 ramp samples toward 6 uC
     elbowActivation.abort();
-    QEXPECT_FAIL("", "BUG (same): the elbow's last intensity becomes 0.24 uC, so the next ramp is to 0.12 uC",
-                 Continue);
     QCOMPARE(elbow.lastIntensity(), 12.0);
   }
 };
