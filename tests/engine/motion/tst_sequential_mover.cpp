@@ -138,20 +138,31 @@ class TstSequentialMover : public QObject {
     QCOMPARE(after.active_joint, -1);
     QCOMPARE(after.command.brakes_lock, (BrakeArray{true, true, true}));
     QCOMPARE(after.command.charge_uC, (MuscleArray{0, 0, 0, 0}));
-    // "Reached" should mean the arm is there when the movement ends.
-    if (mover.outcome() == MovementOutcome::Reached) {
-      double worst = 0.0;
-      for (int j = 0; j < 3; ++j) {
-        worst = std::max(worst, std::abs(run.finalMeasured[j] - target[j]));
-      }
-      QEXPECT_FAIL("",
-                   "BUG the outcome is Reached although a joint ends far off its target: the rotation and "
-                   "elbow slide through their brakes after each activation (see tst_joint_laws_on_patient) "
-                   "and once max_corrections_per_joint is spent the mover still reports Reached",
-                   Continue);
-      QVERIFY2(deg(worst) < 1.5,
-               qPrintable(QString("worst joint %1 deg off, order %2").arg(deg(worst)).arg(orderText(order))));
+    // "Reached" means the arm is there when the movement ends (as the mover saw it in its last tick);
+    // a joint left beyond the slip threshold makes it OffTarget.
+    const double threshold = setupFor(true).config.slip_threshold_rad;
+    double worst = 0.0;
+    for (int j = 0; j < 3; ++j) {
+      worst = std::max(worst, std::abs(run.measured.back()[j] - target[j]));
     }
+    if (mover.outcome() == MovementOutcome::Reached) {
+      QVERIFY2(worst <= threshold, qPrintable(QString("Reached with a joint %1 deg off").arg(deg(worst))));
+    }
+    if (worst > threshold) {
+      QVERIFY2(mover.outcome() != MovementOutcome::Reached, qPrintable(orderText(order)));
+    }
+    // The joint placed last was locked in the last tick; it must stay there after the movement has ended,
+    // when neither the outcome nor a correction can account for it any more.
+    const int last = order.back();
+    const double slide = deg(std::abs(run.finalTruth[last] - run.measured.back()[last]));
+    QEXPECT_FAIL(
+        "",
+        "BUG the movement ends at the last joint's Locking tick: its slide through the brake after that "
+        "(the elbow here: 79.5 -> 97 deg within 1 s) is neither corrected nor reported as OffTarget; "
+        "the next movement's slip watch counts it as its own slip",
+        Continue);
+    QVERIFY2(slide < 1.5,
+             qPrintable(QString("joint %1 slid %2 deg after the movement ended").arg(last).arg(slide)));
   }
 
   void jointAlreadyWithinOneDegreeStaysBraked() {
@@ -349,6 +360,7 @@ class TstSequentialMover : public QObject {
       QCOMPARE(mover.corrections(), 0);
       QCOMPARE(std::count(order.begin(), order.end(), 1), 0L);
       QVERIFY2(rotationOff > 3.0, qPrintable(QString::number(rotationOff)));  // it stays where it slid
+      QCOMPARE(int(mover.outcome()), int(MovementOutcome::OffTarget));
       return;
     }
     QVERIFY(mover.corrections() >= 1);
