@@ -51,7 +51,10 @@ void SessionLoop::tick(const TickContext& context) noexcept {
   current_->tick(local);
   patient_.advance(kSamplePeriod);
   current_->afterAdvance(local);
-  backlogged_.store(current_->backlog() >= kBacklogLimit, std::memory_order_release);
+}
+
+bool SessionLoop::backlogged() const noexcept {
+  return current_ != nullptr && current_->backlog() >= kBacklogLimit;
 }
 
 }  // namespace reachstim::gui

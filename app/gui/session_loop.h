@@ -34,7 +34,9 @@ class SessionLoop final : public TickHandler {
 
   // Any thread; real-time safe. For the fast runner's pacing.
   bool fastForward() const noexcept { return fastForward_.load(std::memory_order_acquire); }
-  bool backlogged() const noexcept { return backlogged_.load(std::memory_order_acquire); }
+  // Runner's thread, between ticks; real-time safe. Whether the GUI has fallen behind draining the current
+  // activity's records (evaluated now, so a runner waiting on it sees the GUI catch up).
+  bool backlogged() const noexcept;
   std::uint64_t ticks() const noexcept { return ticks_.load(std::memory_order_acquire); }
 
  private:
@@ -47,7 +49,6 @@ class SessionLoop final : public TickHandler {
   Activity* current_ = nullptr;  // tick thread only
   TickContext start_;            // the runner's context of the current activity's first tick
   std::atomic<bool> fastForward_{false};
-  std::atomic<bool> backlogged_{false};
   std::atomic<std::uint64_t> ticks_{0};
 };
 

@@ -71,8 +71,9 @@ void SetupWizard::restartSetup() {
 void SetupWizard::onPageChanged(int id) {
   switch (id) {
     case kPreflight:
+      // Nothing is started here: the brakes are locked from power-up or by the activity still running
+      // (the hold after an earlier set-up), so opening the wizard leaves the patient untouched.
       preflight_->setModel(session_.preflight());
-      session_.hold();
       break;
     case kThresholds:
       session_.enterThresholds();

@@ -41,8 +41,8 @@ void TrialActivity::run(const TickContext& local) noexcept {
 
 void TrialActivity::afterAdvance(const TickContext& local) noexcept {
   const bool paused = paused_.load(std::memory_order_acquire);
-  if (options_.simulated_user) {
-    user_.afterTick(*system_, local.now_s, paused);
+  if (options_.simulated_user && finishedTick_ < 0) {
+    user_.afterTick(*system_, local.now_s, paused);  // one run, as the headless trial: no START again
   }
   const tasks::TaskState state = system_->taskState();
   started_ = started_ || state != tasks::TaskState::Standby;

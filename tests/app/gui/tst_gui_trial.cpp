@@ -1,0 +1,129 @@
+// A full drinking task run from the GUI (fast mode, the simulated user answering) produces the same report
+// as the headless trial for the same subject and seed. The comparison is made exact by construction:
+//   - the same SetupResult: one set-up is run headless, written to calibration.json, and both sides read
+//     that file back (the GUI through its own load path);
+//   - the same patient state: both start from a freshly created virtual patient with the same subject
+//     preset and seed, and the GUI runs nothing on it before the trial;
+//   - the same clock: the GUI's fast mode ticks a virtual clock (index x 40 ms) from 0 at the trial's start,
+//     exactly as the headless VirtualClockRunner, with the same tick order (ArmSystem tick, patient advance,
+//     then the user's answer) and the same answer timing.
+// Then movements.csv, timeseries.csv and events.csv must be byte-identical.
+#include "app/cli/calibration_json.h"
+#include "app/gui/main_window.h"
+#include "app/gui/results_panel.h"
+#include "app/gui/setup_tab.h"
+#include "app/gui/trial_panel.h"
+#include "app/gui/trial_session.h"
+#include "app/reports/trial_files.h"
+#include "app/session/simulated_setup.h"
+#include "app/session/simulated_trial.h"
+#include "app/tasks/task_library.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFile>
+#include <QJsonDocument>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace reachstim;
+
+namespace {
+
+constexpr std::uint64_t kSeed = 1;
+
+QByteArray contents(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+std::unique_ptr<sim::VirtualPatient> freshPatient() {
+  sim::SubjectParams subject = *sim::subjectPreset("S1");
+  subject.seed = kSeed;
+  auto created = sim::VirtualPatient::create(subject);
+  return created ? std::move(created.value()) : nullptr;
+}
+
+}  // namespace
+
+class TstGuiTrial : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString calibration_;
+
+ private slots:
+  void initTestCase() {
+    auto patient = freshPatient();
+    QVERIFY(patient);
+    auto setup = session::runSimulatedSetup(*patient);
+    QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
+    calibration_ = dir_.filePath("calibration.json");
+    QFile file(calibration_);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(cli::calibrationToJson(*setup)).toJson());
+  }
+
+  void drinkingFromTheGuiMatchesTheHeadlessTrial() {
+    // Headless reference.
+    auto setup = cli::readCalibrationFile(calibration_);
+    QVERIFY(setup.ok());
+    auto task = tasks::loadTaskResource("drinking");
+    QVERIFY(task.ok());
+    auto patient = freshPatient();
+    session::SimulatedTrialOptions options;
+    options.subject = "S1";
+    options.trial = 1;
+    options.seed = kSeed;
+    std::array<double, 2> intensities{0, 0};
+    auto headless = session::runSimulatedTrial(*patient, *setup, *task, options, intensities);
+    QVERIFY(headless.ok());
+    QCOMPARE(int(headless->outcome), int(session::TrialOutcome::Completed));
+    const QString reference = dir_.filePath("headless");
+    QVERIFY(QDir().mkpath(reference));
+    const std::vector<session::TrialRecord> trials{*headless};
+    QVERIFY(reports::writeMovementsCsv(reference + "/movements.csv", trials, nullptr));
+    QVERIFY(reports::writeTimeseriesCsv(reference + "/timeseries.csv", trials, nullptr));
+    QVERIFY(reports::writeEventsCsv(reference + "/events.csv", trials, nullptr));
+
+    // The GUI: load the same calibration.json, choose drinking, run with the simulated user, export.
+    settings::AppSettings settings(
+        std::make_unique<QSettings>(dir_.filePath("gui.ini"), QSettings::IniFormat));
+    settings.setExportDirectory(dir_.filePath("gui"));
+    gui::SessionOptions session;
+    session.subject = "S1";
+    session.seed = kSeed;
+    session.mode = settings::RunMode::Fast;
+    session.fast_factor = 0.0;  // as fast as the simulation goes (the GUI still drains every record)
+    MainWindow window(settings, session);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::kTrialTab));
+    gui::TrialPanel* panel = window.trialPanel();
+    panel->taskCombo()->setCurrentText("drinking");
+    QVERIFY(panel->simulatedUserBox()->isChecked());
+    QSignalSpy finished(&window.trialSession(), &gui::TrialSession::trialFinished);
+    QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+    finished.wait(60000);
+    QVERIFY(!finished.isEmpty());
+    QCOMPARE(window.trialSession().activity()->telemetryDropped(), std::uint64_t(0));
+
+    gui::ResultsPanel* results = window.resultsPanel();
+    QCOMPARE(results->table()->rowCount(), 8);
+    QCOMPARE(results->table()->item(3, 2)->text(), QString("mouth"));
+    QCOMPARE(int(window.trialSession().trials().front().outcome), int(session::TrialOutcome::Completed));
+    QTest::mouseClick(results->exportButton(), Qt::LeftButton);
+    QVERIFY(!results->lastExportDir().isEmpty());
+    for (const char* file : {"movements.csv", "timeseries.csv", "events.csv"}) {
+      const QByteArray gui = contents(results->lastExportDir() + "/" + file);
+      const QByteArray expected = contents(reference + "/" + file);
+      QVERIFY2(!expected.isEmpty() && gui == expected, file);
+    }
+  }
+};
+
+QTEST_MAIN(TstGuiTrial)
+#include "tst_gui_trial.moc"
