@@ -115,7 +115,10 @@ ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection) {
     s.safety.max_charge_uC[index(m)] = muscle(setup.stimulation, m).max_uC;
   }
   s.shoulder_intensity_uC = muscle(setup.stimulation, Muscle::DeltoidMedial).threshold_uC;
-  s.elbow_intensity_uC = 0.0;
+  // The first elbow activation ramps to half of this (paper 2.5.5); with 0 the forearm would drop at the
+  // first release, so the middle of the calibrated biceps range stands in for "the last activation".
+  const auto& biceps = muscle(setup.stimulation, Muscle::Biceps);
+  s.elbow_intensity_uC = 0.5 * (biceps.threshold_uC + biceps.max_uC);
   return s;
 }
 

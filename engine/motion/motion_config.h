@@ -25,14 +25,17 @@ struct MotionConfig {
   // 25 Hz are 6 s; we take the 3 s (N = 75), which the virtual patient follows within the 1 deg band.
   int reference_transition_samples = 75;
 
-  // Shoulder horizontal rotation (2.5.4): integration slope c_r = 0.3 uC per sample, as printed.
-  double rotation_slope_uC = 0.3;
+  // Shoulder horizontal rotation (2.5.4). The paper prints c_r = 0.3 uC per sample; on the virtual patient
+  // that drives the rotation into the 1 deg band at 40-60 deg/s with the deltoid near its maximum, and the
+  // muscle's delay then slides the joint 10-20 deg through the 2.5 Nm brake after the lock. 0.1 uC per
+  // sample (2.5 uC/s) reaches the same targets a little later and stops where it locks.
+  double rotation_slope_uC = 0.1;
 
   // Elbow (2.5.5). The paper prints c_e = 6.7 nAs per sample; that is 0.0067 uC per sample, which would
-  // need over 30 s to ramp the biceps through its range. We read it as a misprinted unit and use
-  // 0.067 uC per sample (1.7 uC/s), chosen on the virtual patient: fast enough to finish elbow movements
-  // in a few seconds, slow enough that the 1 deg band is met without limit cycling.
-  double elbow_slope_uC = 0.067;
+  // need over 30 s to ramp the biceps through its range. We use 0.04 uC per sample (1 uC/s), chosen on the
+  // virtual patient: the biceps range (a few uC) is crossed in seconds, and slower than 0.067 so the
+  // forearm does not slide through the 1.5 Nm brake after the lock.
+  double elbow_slope_uC = 0.04;
   double elbow_ramp_s = 1.0;         // ramp-up before brake release (2.5.5)
   double elbow_ramp_fraction = 0.5;  // to 50 % of the last activation's final intensity (2.5.5)
 
@@ -40,15 +43,18 @@ struct MotionConfig {
   // ahead (measured + velocity x lead), because their muscles keep pulling for the ~0.2 s of delay and
   // activation after the lock and the weak brakes (2.5 / 1.5 Nm) cannot stop a joint that still moves.
   // 0 = the paper's rule on the measured angle.
-  double rotation_lead_s = 0.04;
-  double elbow_lead_s = 0.04;
+  double rotation_lead_s = 0.08;
+  double elbow_lead_s = 0.08;
 
   // Beyond the paper: a locked joint that drifts more than this from where it was locked has slipped
   // (the paper's largest error source, section 4); with slip_correction it is driven back before the
   // next joint moves.
   bool slip_correction = true;
   double slip_threshold_rad = 1.5 * kDeg;
-  int max_corrections_per_joint = 2;  // per movement; bounds the time a persistent slip can cost
+  int max_corrections_per_joint = 2;
+  // The movement ends this long after its last joint locked, so a slide through a brake right after the
+  // lock is seen (and corrected) within the movement that caused it.
+  double settle_s = 0.6;  // per movement; bounds the time a persistent slip can cost
 };
 
 }  // namespace reachstim::motion

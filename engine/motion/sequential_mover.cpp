@@ -104,6 +104,9 @@ bool SequentialMover::start(const MovementCommand& command, const JointArray& me
   }
   storedReferences_ = targets_;
   busy_ = true;
+  settled_ = false;
+  settleTicks_ = 0;
+  anyActivated_ = false;
   nextInSequence_ = 0;
   activeJoint_ = -1;
   beginNextJoint(measured);
@@ -131,6 +134,8 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
     ++corrections_;
     slipped_[j] = false;
     activeJoint_ = j;
+    settled_ = false;
+    anyActivated_ = true;
     activations_[j].begin(targets_[j], measured[j]);
     return;
   }
@@ -142,10 +147,18 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
       continue;  // already there: the brake stays locked
     }
     activeJoint_ = j;
+    settled_ = false;
+    anyActivated_ = true;
     activations_[j].begin(targets_[j], measured[j]);
     return;
   }
-  busy_ = false;  // every joint is placed
+  // Every joint is placed. Watch them a little longer: a joint that slides through its brake after the
+  // lock shows here, is corrected (with slip correction) and counts against this movement.
+  if (anyActivated_ && !settled_ && settleTicks_ == 0) {
+    settleTicks_ = std::max(1, static_cast<int>(std::lround(setup_.config.settle_s / kSamplePeriod)));
+    return;
+  }
+  busy_ = false;
   if (outcome_ == MovementOutcome::Reached) {
     for (std::size_t j = 0; j < kJointCount; ++j) {
       if (std::abs(measured[j] - targets_[j]) > setup_.config.slip_threshold_rad) {
@@ -196,7 +209,14 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
 MoverTick SequentialMover::step(const JointArray& measured) {
   MoverTick tick;
   watchLockedJoints(measured, tick);
-  if (!busy_ || activeJoint_ < 0) {
+  if (!busy_) {
+    return tick;
+  }
+  if (activeJoint_ < 0) {
+    if (settleTicks_ > 0 && --settleTicks_ == 0) {
+      settled_ = true;
+      beginNextJoint(measured);
+    }
     return tick;
   }
   auto& activation = activations_[activeJoint_];

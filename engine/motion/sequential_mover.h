@@ -96,6 +96,9 @@ class SequentialMover {
   std::array<bool, kJointCount> slipped_{};
   std::array<int, kJointCount> correctionCount_{};
   int nextInSequence_ = 0;
+  int settleTicks_ = 0;        // ticks left watching the placed joints before the movement ends
+  bool settled_ = false;       // the watch after the last placed joint is over
+  bool anyActivated_ = false;  // nothing moved: nothing to watch
   int activeJoint_ = -1;
   bool busy_ = false;
   MovementOutcome outcome_ = MovementOutcome::Reached;

@@ -26,8 +26,23 @@ void ShoulderLaw::activate(double y0, double target) {
 
 double ShoulderLaw::step(double measured) {
   reference_ = trajectory_.at(sample_, y0_, target_);
+  const double u = controller_.step(reference_ - y0_, measured - y0_);
+  recent_[sample_ % kStoreWindow] = u;
   ++sample_;
-  return controller_.step(reference_ - y0_, measured - y0_);
+  return u;
+}
+
+void ShoulderLaw::finish(double lastSignal) {
+  const int n = std::min(sample_, kStoreWindow);
+  if (n == 0) {
+    stored_ = lastSignal;
+    return;
+  }
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    sum += recent_[static_cast<std::size_t>(i)];
+  }
+  stored_ = std::clamp(sum / n, min_, max_);
 }
 
 void ShoulderLaw::applyCharges(double u, MuscleArray& charges) const {

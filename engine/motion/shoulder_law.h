@@ -11,6 +11,8 @@
 #include "engine/motion/joint_law.h"
 #include "engine/motion/motion_config.h"
 
+#include <array>
+
 namespace reachstim::motion {
 
 class ShoulderLaw final : public JointLaw {
@@ -29,7 +31,10 @@ class ShoulderLaw final : public JointLaw {
   bool referenceSettled() const override { return sample_ >= settledSample_; }
   bool saturated() const override { return controller_.saturated(); }
   void applyCharges(double u, MuscleArray& charges) const override;
-  void finish(double lastSignal) override { stored_ = lastSignal; }
+  // Stores the mean charge of the last second, not the last sample: the RST turns the encoder noise into
+  // about 1 uC of charge noise, and a noisy stored value makes the next start sag
+  // (tst_joint_laws_on_patient).
+  void finish(double lastSignal) override;
 
  private:
   control::RstController controller_;
@@ -43,6 +48,8 @@ class ShoulderLaw final : public JointLaw {
   double reference_ = 0.0;
   int sample_ = 0;
   int settledSample_ = 0;
+  static constexpr int kStoreWindow = 25;  // 1 s at 25 Hz
+  std::array<double, kStoreWindow> recent_{};
 };
 
 }  // namespace reachstim::motion

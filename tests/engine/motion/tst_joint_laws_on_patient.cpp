@@ -210,17 +210,20 @@ class TstJointLawsOnPatient : public QObject {
                                       [](const JointTick& t) { return t.phase == JointPhase::Locking; });
     QVERIFY(locking != run.ticks.end());
     QCOMPARE(locking->signal, run.lastSignal);
-    QCOMPARE(law.storedIntensity(), run.lastSignal);
-    QCOMPARE(law.rampTarget(), run.lastSignal);
+    // What is stored is the mean charge of the last second of control (the last sample carries ~1 uC of
+    // amplified encoder noise).
+    const double stored = meanOfLastActive(run, 25);
+    QVERIFY(std::abs(law.storedIntensity() - stored) < 1e-9);
+    QCOMPARE(law.rampTarget(), law.storedIntensity());
     // The next activation ramps to it with the brake locked.
     const ActivationRun next = runActivation(p, activation, Joint::ShoulderElevation, 65 * kDeg);
     QCOMPARE(countRamp(next), 38);
     for (int i = 0; i < 38; ++i) {
       QVERIFY(next.ticks[i].brake_locked);
-      QVERIFY(std::abs(next.ticks[i].signal - run.lastSignal * (i + 1) / 38) < 1e-9);
+      QVERIFY(std::abs(next.ticks[i].signal - stored * (i + 1) / 38) < 1e-9);
     }
     QCOMPARE(next.ticks[38].phase, JointPhase::Active);
-    QCOMPARE(law.storedIntensity(), next.lastSignal);
+    QVERIFY(std::abs(law.storedIntensity() - meanOfLastActive(next, 25)) < 1e-9);
   }
 
   // 2.5.2: the controller is initialised to apply the stored intensity, so that the arm does not move
@@ -266,13 +269,7 @@ class TstJointLawsOnPatient : public QObject {
     const double withMean = holdDeviation(true, unused1, unused2);
     // The law's bumpless start does work when it is given the charge that held the arm...
     QVERIFY2(deg(withMean) < 1.5, qPrintable(QString::number(deg(withMean))));
-    // ...but what it stores itself is one noisy sample.
-    QEXPECT_FAIL(
-        "",
-        "BUG ShoulderLaw::finish stores the single last RST sample; the RST turns the 0.2 deg encoder "
-        "noise into 1.1-1.4 uC RMS charge noise, so the stored value is 1-2 uC off the holding charge "
-        "and the arm sags or rises 3-7 deg while the reference holds",
-        Continue);
+    // ...and what it stores itself (the mean of its last second) starts it as well.
     QVERIFY2(deg(asStored) < 1.5,
              qPrintable(QString("%1 deg; stored %2 uC, mean of the last 25 samples %3 uC")
                             .arg(deg(asStored))

@@ -155,12 +155,6 @@ class TstSequentialMover : public QObject {
     // when neither the outcome nor a correction can account for it any more.
     const int last = order.back();
     const double slide = deg(std::abs(run.finalTruth[last] - run.measured.back()[last]));
-    QEXPECT_FAIL(
-        "",
-        "BUG the movement ends at the last joint's Locking tick: its slide through the brake after that "
-        "(the elbow here: 79.5 -> 97 deg within 1 s) is neither corrected nor reported as OffTarget; "
-        "the next movement's slip watch counts it as its own slip",
-        Continue);
     QVERIFY2(slide < 1.5,
              qPrintable(QString("joint %1 slid %2 deg after the movement ended").arg(last).arg(slide)));
   }
@@ -176,7 +170,10 @@ class TstSequentialMover : public QObject {
     const MoverRun run = runMovement(*patient, mover, MovementCommand::toAngles(target));
     QVERIFY(run.started);
     const std::vector<int> order = activationOrder(run);
-    QCOMPARE(order, (std::vector<int>{0, 2}));
+    // Shoulder then elbow; the rotation (0.4 deg off) is never activated. A repeated elbow entry is the
+    // correction of a slide seen in the watch after the last lock.
+    QVERIFY(order.size() >= 2 && order[0] == 0 && order[1] == 2);
+    QVERIFY(std::find(order.begin(), order.end(), 1) == order.end());
     QVERIFY(everyTickLocked(run, 1));
     for (const MoverTick& t : run.ticks) {
       QCOMPARE(t.command.charge_uC[index(Muscle::DeltoidAnterior)], 0.0);
@@ -240,7 +237,10 @@ class TstSequentialMover : public QObject {
 
     const MoverRun run = runMovement(*patient, mover, command);
     QVERIFY(run.started);
-    QCOMPARE(activationOrder(run), std::vector<int>{joint});
+    // Only the commanded joint is activated (a repeat is the correction of its own slide after the lock).
+    for (int j : activationOrder(run)) {
+      QCOMPARE(j, joint);
+    }
     for (int k = 0; k < 3; ++k) {
       if (k != joint) {
         QVERIFY2(everyTickLocked(run, k), qPrintable(QString("joint %1 released").arg(k)));
@@ -375,6 +375,12 @@ class TstSequentialMover : public QObject {
     QVERIFY(lastRotationActive > firstRotationSlip);
     const double lockedOff =
         deg(std::abs(run.measured[static_cast<std::size_t>(lastRotationActive)][1] - target[1]));
+    if (rotationSlope > 0.1) {
+      QEXPECT_FAIL("",
+                   "KNOWN with the printed c_r = 0.3 the rotation reaches the band too fast: the 80 ms lead "
+                   "locks it up to 2 deg early (why motion_config.h uses 0.1)",
+                   Continue);
+    }
     QVERIFY2(lockedOff < 1.5, qPrintable(QString::number(lockedOff)));
     // ...and it is still there when the movement ends (1 deg band plus the law's own settling after the
     // lock, up to 1 deg for the 0.02 uC/sample law; 1.9 deg is typical here).
