@@ -5,6 +5,7 @@ add_library(reachstim_gui_lib STATIC
   fast_runner.cpp
   gaze_link.cpp
   results_panel.cpp
+  scripted_therapist.cpp
   session_controller.cpp
   session_loop.cpp
   setup_activities.cpp
@@ -27,3 +28,7 @@ set_target_properties(reachstim_gui_lib PROPERTIES AUTOMOC ON)
 
 qt_add_executable(reachstim main.cpp)
 target_link_libraries(reachstim PRIVATE reachstim_gui_lib)
+
+# PNGs of every screen for the README (docs/screenshots/), with a scripted therapist on the virtual patient.
+qt_add_executable(reachstim-screenshots screenshots_main.cpp)
+target_link_libraries(reachstim-screenshots PRIVATE reachstim_gui_lib)

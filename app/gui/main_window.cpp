@@ -52,8 +52,8 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   armView_ = new ArmView(live);
   live->setStretchFactor(0, 3);
   live->setStretchFactor(1, 1);
-  splitter->setStretchFactor(0, 2);
-  splitter->setStretchFactor(1, 3);
+  splitter->setStretchFactor(0, 1);
+  splitter->setStretchFactor(1, 1);
   layout->addWidget(splitter, 1);
   setCentralWidget(central);
 

@@ -128,7 +128,7 @@ void TrialPanel::refresh() {
                             .arg(trials_.setup().kinematics.rms_m * 100, 0, 'f', 2)
                             .arg(trials_.setup().shoulder.fit.fit_percent, 0, 'f', 1)
                       : tr("No set-up yet: run the set-up wizard or load a calibration.json."));
-  run_->setEnabled(trials_.hasSetup() && !running);
+  run_->setEnabled(trials_.canRun());
   task_->setEnabled(!running);
   simulatedUser_->setEnabled(!running);
   pause_->setEnabled(running);

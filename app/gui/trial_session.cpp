@@ -54,6 +54,9 @@ Result<bool> TrialSession::run(const QString& taskName, bool simulatedUser, std:
   if (running()) {
     return Error{"a trial is running: abort it first"};
   }
+  if (controller_.emergencyStopRaised()) {
+    return Error{"the emergency stop is raised: the therapist resets it first"};
+  }
   auto task = tasks::loadTaskResource(taskName);
   if (!task) {
     return Error{task.error()};

@@ -30,6 +30,8 @@ class TrialSession : public QObject {
   void setSetup(const session::SetupResult& setup);
   Result<bool> loadCalibration(const QString& path);
   bool hasSetup() const { return setup_.has_value(); }
+  // GUI thread. A new trial may start: a set-up exists, none runs, the emergency stop is not raised.
+  bool canRun() const { return hasSetup() && !running() && !controller_.emergencyStopRaised(); }
   const session::SetupResult& setup() const { return *setup_; }
 
   // GUI thread. The shipped tasks.
