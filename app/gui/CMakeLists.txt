@@ -9,6 +9,7 @@ add_library(reachstim_gui_lib STATIC
   session_controller.cpp
   session_loop.cpp
   setup_activities.cpp
+  setup_page_models.cpp
   setup_session.cpp
   setup_tab.cpp
   setup_wizard.cpp

@@ -2,9 +2,8 @@
 
 #include "app/cli/calibration_json.h"
 #include "app/gui/setup_activities.h"
+#include "app/gui/setup_page_models.h"
 #include "app/session/simulated_setup.h"
-#include "engine/identification/arx_model.h"
-#include "engine/kinematics/arm_geometry.h"
 #include "engine/kinematics/calibration_poses.h"
 #include "engine/kinematics/joint_limits.h"
 #include "engine/kinematics/pose_calibration.h"
@@ -18,22 +17,6 @@
 namespace reachstim::gui {
 
 namespace {
-
-constexpr double kToDeg = 180.0 / M_PI;
-
-wizard::Hands toHands(HandsState s) {
-  switch (s) {
-    case HandsState::Off:
-      return wizard::Hands::Off;
-    case HandsState::Guiding:
-      return wizard::Hands::Guiding;
-    case HandsState::Holding:
-      return wizard::Hands::Holding;
-    case HandsState::Locking:
-      return wizard::Hands::Locking;
-  }
-  return wizard::Hands::Off;
-}
 
 // The exoskeleton's joint ranges with 5 deg of slack, and one charge ceiling for every muscle.
 SafetyLimits setupLimits(double maxCharge_uC) {
@@ -323,21 +306,7 @@ void SetupSession::onStatus() {
   }
   switch (status_.kind) {
     case ActivityKind::Thresholds: {
-      const ThresholdStatus& t = status_.thresholds;
-      wizard::ThresholdModel model;
-      model.onsetFound = t.threshold_found;
-      model.maximumFound = t.maximum_found;
-      model.values = t.found;
-      model.rampingMuscle =
-          t.state == static_cast<int>(setup::ThresholdProcedure::State::Ramping) ? t.muscle : -1;
-      model.charge_uC = t.charge_uC;
-      model.searchLimit_uC = kSearchLimit_uC;
-      model.moved_deg = t.moved_rad * kToDeg;
-      model.patientSaysMax = t.patient_says_max;
-      model.atSearchLimit = t.at_search_limit;
-      model.hands = toHands(status_.hands);
-      model.complete = t.complete;
-      model.latched = status_.latched;
+      wizard::ThresholdModel model = thresholdModel(status_, kSearchLimit_uC);
       model.pending = posted_ > status_.commands;
       emit thresholdsChanged(model);
       break;
@@ -349,17 +318,7 @@ void SetupSession::onStatus() {
       updateShoulder(status_);
       break;
     case ActivityKind::TeachIn: {
-      wizard::TeachInModel model;
-      model.taught = status_.teach.taught;
-      for (int i = 0; i < 2; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          model.angles_deg[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] =
-              status_.teach.angles[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] * kToDeg;
-        }
-      }
-      model.teaching = status_.teach.teaching;
-      model.hands = toHands(status_.hands);
-      model.latched = status_.latched;
+      wizard::TeachInModel model = teachInModel(status_);
       model.pending = posted_ > status_.commands;
       emit teachInChanged(model);
       break;
@@ -372,21 +331,16 @@ void SetupSession::onStatus() {
 
 void SetupSession::updatePoses(const ActivityStatus& status) {
   const PoseStatus& p = status.poses;
-  using PoseState = setup::PoseCalibrationProcedure::PoseState;
   std::vector<std::uint8_t> states;
-  std::vector<CalibrationPose> recorded;
   for (int i = 0; i < p.count; ++i) {
-    const PoseSlot& slot = p.poses[static_cast<std::size_t>(i)];
-    states.push_back(slot.state);
-    if (slot.state == static_cast<std::uint8_t>(PoseState::Recorded)) {
-      recorded.push_back({Eigen::Vector3d(slot.angles.data()), Eigen::Vector3d(slot.hand_k.data())});
-    }
+    states.push_back(p.poses[static_cast<std::size_t>(i)].state);
   }
   // Fit once every pose is recorded and whenever a redo changed the recordings: the same as
   // PoseCalibrationProcedure::fit() over the published records, here because it allocates.
   const bool allRecorded = p.count > 0 && p.next_pending < 0 && p.recording < 0;
   if (allRecorded && states != fittedStates_) {
     fittedStates_ = states;
+    const std::vector<CalibrationPose> recorded = recordedPoses(p);
     auto fit = calibrateKinematics(recorded);
     fit_.reset();
     fitError_.clear();
@@ -402,16 +356,7 @@ void SetupSession::updatePoses(const ActivityStatus& status) {
   }
 
   wizard::PoseModel model;
-  const ArmGeometry nominal = PoseCalibrationOptions{}.nominal;
-  for (int i = 0; i < p.count; ++i) {
-    wizard::PoseRow row;
-    const Eigen::Vector3d& s = suggested_[static_cast<std::size_t>(i)];
-    row.suggested_deg = {s.x() * kToDeg, s.y() * kToDeg, s.z() * kToDeg};
-    row.state = static_cast<wizard::PoseRow::State>(p.poses[static_cast<std::size_t>(i)].state);
-    const Eigen::Vector3d hand = forwardKinematics(nominal, s);
-    row.hand_g = {hand.x(), hand.y(), hand.z()};
-    model.poses.push_back(row);
-  }
+  model.poses = poseRows(p, suggested_);
   model.next = p.next_pending;
   model.recording = p.recording;
   model.hands = toHands(status.hands);
@@ -422,7 +367,7 @@ void SetupSession::updatePoses(const ActivityStatus& status) {
     model.rms_m = fit_->rms_m;
     model.upperArm_m = fit_->params.arm.l_u;
     model.forearm_m = fit_->params.arm.l_f;
-    model.humeralRotation_deg = fit_->params.arm.phi_f * kToDeg;
+    model.humeralRotation_deg = fit_->params.arm.phi_f * 180.0 / M_PI;
   }
   model.latched = status.latched;
   model.pending = posted_ > status.commands;
@@ -447,35 +392,13 @@ void SetupSession::updateShoulder(const ActivityStatus& status) {
     const auto& procedure = step->recorded();
     stepCharges_ = procedure.charges();
     stepAngles_ = procedure.angles();
-    shoulder_.time_s.clear();
-    shoulder_.measured_deg.clear();
-    shoulder_.simulated_deg.clear();
-    for (std::size_t i = 0; i < stepAngles_.size(); ++i) {
-      shoulder_.time_s << static_cast<double>(i) * kSamplePeriod;
-      shoulder_.measured_deg << stepAngles_[i] * kToDeg;
-    }
     auto identified = procedure.identify();
     if (identified) {
       identified_ = *identified;
-      const auto& fit = identified->fit;
-      std::vector<double> u;
-      for (double q : stepCharges_) {
-        u.push_back(q - fit.input_offset_uC);
-      }
-      for (double y : identification::simulateArx(fit.model, u, fit.output_offset_rad)) {
-        shoulder_.simulated_deg << y * kToDeg;
-      }
-      shoulder_.identified = true;
-      shoulder_.fit_percent = fit.fit_percent;
-      shoulder_.delay = fit.model.delay;
-      shoulder_.b0 = fit.model.b0;
-      shoulder_.a1 = fit.model.a1;
-      shoulder_.a2 = fit.model.a2;
-      shoulder_.poles = QVector<std::complex<double>>(identified->design.closed_loop_poles.begin(),
-                                                      identified->design.closed_loop_poles.end());
     } else {
       shoulder_.error = QString::fromStdString(identified.error());
     }
+    showIdentification(shoulder_, stepCharges_, stepAngles_, identified_ ? &*identified_ : nullptr);
   }
   emit shoulderChanged(shoulder_);
 }
