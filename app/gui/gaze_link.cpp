@@ -18,8 +18,6 @@ GazeLink::GazeLink(GazeScreen& screen, TrialSession& trials, SessionController& 
   selection.dispersion = settings.gazeDispersion();
   screen_.setSettings(selection);
   using session::TaskCommand;
-  connect(&screen_, &GazeScreen::emergencyStopRequested, this,
-          [this] { controller_.emergencyStop(EStopSource::GazeIcon); });
   connect(&screen_, &GazeScreen::startRequested, this, [this] {
     // The screen's own confirm step is the task's ConfirmCancel answer.
     trials_.answer(TaskCommand::Start);

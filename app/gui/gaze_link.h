@@ -2,7 +2,8 @@
 // Wires the gaze screen (widgets/gaze, the mouse as the gaze until a tracker exists) to the trial and the
 // emergency stop: what the task asks becomes what the screen offers (START, GO/STOP for questions and hand
 // actions, busy while the arm moves, emergency-stopped), and the user's selections become task commands.
-// The emergency icon raises the stop directly (EStopSource::GazeIcon), never through the task.
+// The emergency icon is not handled here: the main window raises the stop from it (EStopSource::GazeIcon)
+// like from its button and keys, directly, never through the task.
 //
 // Threading: GUI thread only.
 

@@ -140,6 +140,8 @@ void MainWindow::showGazeScreen() {
     gazeScreen_ = std::make_unique<GazeScreen>();
     gazeScreen_->setWindowTitle(tr("ReachStim — gaze screen"));
     gazeLink_ = new gui::GazeLink(*gazeScreen_, *trials_, *controller_, settings_, this);
+    connect(gazeScreen_.get(), &GazeScreen::emergencyStopRequested, this,
+            [this] { onEmergencyStop(EStopSource::GazeIcon); });
   }
   gazeScreen_->show();
   gazeScreen_->raise();

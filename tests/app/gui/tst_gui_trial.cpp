@@ -123,6 +123,43 @@ class TstGuiTrial : public QObject {
       QVERIFY2(!expected.isEmpty() && gui == expected, file);
     }
   }
+
+  // Pause lets the running movement finish, then holds at the next question with nothing stimulated and
+  // every brake locked; Resume continues to the end.
+  void pauseHoldsAtTheNextQuestion() {
+    settings::AppSettings settings(
+        std::make_unique<QSettings>(dir_.filePath("pause.ini"), QSettings::IniFormat));
+    gui::SessionOptions session;
+    session.mode = settings::RunMode::Fast;
+    session.fast_factor = 10.0;
+    MainWindow window(settings, session);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    gui::TrialPanel* panel = window.trialPanel();
+    panel->taskCombo()->setCurrentText("drinking");
+    QTest::mouseClick(panel->runButton(), Qt::LeftButton);
+    auto& trials = window.trialSession();
+    QVERIFY(QTest::qWaitFor([&] { return trials.status().movement == 0; }, 20000));  // above the cup
+    QTest::mouseClick(panel->pauseButton(), Qt::LeftButton);
+    QVERIFY(trials.paused());
+    // Movements 1 and 2 end, then the hand action (grasp the cup) is asked and not answered.
+    QVERIFY(QTest::qWaitFor([&] { return trials.status().question == tasks::Question::HandAction; }, 30000));
+    const auto& records = trials.activity()->log().telemetry;
+    const std::size_t heldFrom = records.size();
+    QVERIFY(QTest::qWaitFor([&] { return records.size() > heldFrom + 50; }, 10000));  // 2 s held
+    QCOMPARE(trials.status().question, tasks::Question::HandAction);
+    QCOMPARE(trials.movements().size(), std::size_t(2));
+    for (std::size_t i = heldFrom; i < records.size(); ++i) {
+      QCOMPARE(records[i].charge_uC, MuscleArray{});
+      QVERIFY(records[i].brakes_locked[0] && records[i].brakes_locked[1] && records[i].brakes_locked[2]);
+    }
+    QTest::mouseClick(panel->pauseButton(), Qt::LeftButton);  // resume
+    QVERIFY(!trials.paused());
+    QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 60000));
+    QCOMPARE(int(trials.trials().front().outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(trials.trials().front().movements.size(), std::size_t(8));
+  }
 };
 
 QTEST_MAIN(TstGuiTrial)

@@ -7,6 +7,7 @@
 #include "app/gui/setup_session.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/setup_wizard.h"
+#include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/emergency_stop_button.h"
 #include "widgets/wizard/threshold_page.h"
 
@@ -105,6 +106,14 @@ class TstMainWindow : public QObject {
   }
   void spaceStopsWithinOneTickInRealTime() {
     stopWhileRamping(settings::RunMode::RealTime, [](MainWindow& w) { QTest::keyClick(&w, Qt::Key_Space); });
+  }
+  void gazeIconStopsWithinOneTickInFastMode() {
+    stopWhileRamping(settings::RunMode::Fast, [](MainWindow& w) {
+      w.showGazeScreen();
+      QVERIFY(QTest::qWaitForWindowExposed(w.gazeScreen()));
+      QTest::mouseClick(w.gazeScreen(), Qt::LeftButton, {}, w.gazeScreen()->targetRect("emergency").center());
+      QVERIFY(w.controller().emergencyStopFlag().raisedBy(EStopSource::GazeIcon));
+    });
   }
   void escapeStopsWithinOneTickInFastMode() {
     stopWhileRamping(settings::RunMode::Fast, [](MainWindow& w) {
