@@ -100,7 +100,14 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   onStatus();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+  // Explicit order: the views and sessions go before the controller, which stops the tick and only then
+  // lets the patient and the activities go (members are destroyed before Qt deletes the children).
+  gazeScreen_.reset();
+  delete centralWidget();
+  delete trials_;
+  delete setup_;
+}
 
 QWidget* MainWindow::buildHeader() {
   auto* header = new QWidget(this);
@@ -139,7 +146,7 @@ void MainWindow::showGazeScreen() {
   if (!gazeScreen_) {
     gazeScreen_ = std::make_unique<GazeScreen>();
     gazeScreen_->setWindowTitle(tr("ReachStim — gaze screen"));
-    gazeLink_ = new gui::GazeLink(*gazeScreen_, *trials_, *controller_, settings_, this);
+    gazeLink_ = new gui::GazeLink(*gazeScreen_, *trials_, *controller_, settings_, gazeScreen_.get());
     connect(gazeScreen_.get(), &GazeScreen::emergencyStopRequested, this,
             [this] { onEmergencyStop(EStopSource::GazeIcon); });
   }
