@@ -2,7 +2,6 @@
 
 #include "app/gui/supervised_activity.h"
 
-#include <QThread>
 #include <QTimer>
 
 #include <algorithm>
@@ -88,9 +87,7 @@ std::uint64_t SessionController::emergencyStop(EStopSource source) {
   // stop.
   std::atomic_thread_fence(std::memory_order_seq_cst);
   const std::uint64_t started = current_ ? current_->ticksStarted() : 0;
-  if (QThread::currentThread() == thread()) {
-    emit emergencyStopRequested(source);
-  }
+  emit emergencyStopRequested(source);
   return started;
 }
 

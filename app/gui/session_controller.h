@@ -13,7 +13,7 @@
 //                 batches by one ~30 Hz QTimer here, which appends them to the activity's log and emits
 //                 one signal per kind and pass. No queued signal ever leaves the tick thread.
 //
-// Threads: GUI thread only (every method and signal), except emergencyStop(), which any thread may call.
+// Threads: GUI thread only (every method and signal); any thread may raise emergencyStopFlag() itself.
 
 #include "app/gui/activity.h"
 #include "app/gui/fast_runner.h"
@@ -73,8 +73,9 @@ class SessionController : public QObject {
   // GUI thread. "" when the runner got what it asked for; otherwise why not (e.g. no SCHED_FIFO).
   QString runnerWarning() const { return runnerWarning_; }
 
-  // Any thread; real-time safe. Raises the stop and returns how many ticks the current activity had
-  // started at that moment: its ticks from that index on are guaranteed to see the stop.
+  // GUI thread; never blocks. Raises the stop and returns how many ticks the current activity had started
+  // at that moment: its ticks from that index on are guaranteed to see the stop. (Other threads, e.g. a UDP
+  // receiver, raise emergencyStopFlag() directly.)
   std::uint64_t emergencyStop(EStopSource source);
   // Any thread.
   bool emergencyStopRaised() const { return emergencyStop_.raised(); }
@@ -94,7 +95,7 @@ class SessionController : public QObject {
   void statusChanged();
   // GUI thread. After each drain pass (others drain their own extra queues then).
   void drained();
-  // GUI thread (emitted by emergencyStop() only when called on the GUI thread).
+  // GUI thread. emergencyStop() was called.
   void emergencyStopRequested(EStopSource source);
 
  private:

@@ -387,7 +387,9 @@ void SetupSession::updateShoulder(const ActivityStatus& status) {
   shoulder_.pending = posted_ > status.commands;
   stepRestarting_ = stepRestarting_ && !shoulder_.running && !status.latched;
   auto* step = dynamic_cast<StepActivity*>(controller_.current().get());
-  if (state == S::Recorded && step && !stepRestarting_ && !identified_ && shoulder_.error.isEmpty()) {
+  // Only with no click in flight: a command the tick has not taken yet could still change the procedure.
+  if (state == S::Recorded && step && !shoulder_.pending && !stepRestarting_ && !identified_ &&
+      shoulder_.error.isEmpty()) {
     // Recorded: the tick no longer writes the samples (StepActivity::recorded()).
     const auto& procedure = step->recorded();
     stepCharges_ = procedure.charges();
