@@ -4,3 +4,4 @@ reachstim_add_test(NAME tst_session_controller SOURCES tst_session_controller.cp
                    LABELS sim)
 reachstim_add_test(NAME tst_setup_wizard SOURCES tst_setup_wizard.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)
 reachstim_add_test(NAME tst_gui_trial SOURCES tst_gui_trial.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)
+reachstim_add_test(NAME tst_gui_plumbing SOURCES tst_gui_plumbing.cpp LIBRARIES reachstim_gui_lib LABELS unit)
