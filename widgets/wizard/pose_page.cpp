@@ -39,7 +39,8 @@ PosePage::PosePage(QWidget* parent) : SetupPage(parent) {
   table_ = new QTableWidget(0, 4, this);
   table_->setObjectName("poseTable");
   table_->setHorizontalHeaderLabels({tr("θu"), tr("φu"), tr("θf"), tr("State")});
-  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+  table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->horizontalHeader()->setStretchLastSection(true);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
