@@ -147,19 +147,7 @@ void TrialSession::onDrained() {
   for (std::size_t n; (n = activity_->drainMovements(reports, 16)) > 0;) {
     for (std::size_t i = 0; i < n; ++i) {
       const session::MovementReport& m = reports[i];
-      session::MovementResult r;
-      r.name = std::string(activity_->system().task().movementName(m.movement));
-      r.start_s = m.start_s;
-      r.end_s = m.end_s;
-      r.active_s = m.active_s;
-      r.target_g = Eigen::Vector3d(m.target_g.data());
-      r.exo_g = Eigen::Vector3d(m.exo_g.data());
-      r.tracker_g = Eigen::Vector3d(m.tracker_g.data());
-      r.tracker_valid = m.tracker_valid;
-      r.slips = m.slips;
-      r.corrections = m.corrections;
-      r.outcome = m.outcome;
-      movements_.push_back(r);
+      movements_.push_back(session::toMovementResult(m, activity_->system().task().movementName(m.movement)));
       changed = true;
     }
   }

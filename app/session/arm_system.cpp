@@ -43,6 +43,22 @@ void ArmSystem::publish(const Event& event) {
   }
 }
 
+MovementResult toMovementResult(const MovementReport& m, std::string_view name) {
+  MovementResult r;
+  r.name = std::string(name);
+  r.start_s = m.start_s;
+  r.end_s = m.end_s;
+  r.active_s = m.active_s;
+  r.target_g = Eigen::Vector3d(m.target_g.data());
+  r.exo_g = Eigen::Vector3d(m.exo_g.data());
+  r.tracker_g = Eigen::Vector3d(m.tracker_g.data());
+  r.tracker_valid = m.tracker_valid;
+  r.slips = m.slips;
+  r.corrections = m.corrections;
+  r.outcome = m.outcome;
+  return r;
+}
+
 int ArmSystem::objectSlot(std::string_view name) const {
   for (std::size_t i = 0; i < objectNames_.size(); ++i) {
     if (objectNames_[i] == name) {

@@ -17,6 +17,7 @@
 #include "engine/runtime/spsc_queue.h"
 #include "engine/runtime/tick_handler.h"
 #include "engine/safety/supervisor.h"
+#include "engine/session/trial_record.h"
 #include "engine/tasks/task_state_machine.h"
 
 #include <atomic>
@@ -47,6 +48,9 @@ struct MovementReport {
   int corrections = 0;
   motion::MovementOutcome outcome = motion::MovementOutcome::Reached;
 };
+
+// The report row as the trial record keeps it, named from the task. Any thread outside the tick; allocates.
+MovementResult toMovementResult(const MovementReport& report, std::string_view name);
 
 struct ArmSystemSetup {
   KinematicParams kinematics;  // calibrated (the set-up's result)

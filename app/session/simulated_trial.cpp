@@ -162,19 +162,7 @@ Result<TrialRecord> runSimulatedTrial(sim::VirtualPatient& patient, const SetupR
     }
     MovementReport m;
     while (system->movements().tryPop(m)) {
-      MovementResult r;
-      r.name = std::string(system->task().movementName(m.movement));
-      r.start_s = m.start_s;
-      r.end_s = m.end_s;
-      r.active_s = m.active_s;
-      r.target_g = Eigen::Vector3d(m.target_g.data());
-      r.exo_g = Eigen::Vector3d(m.exo_g.data());
-      r.tracker_g = Eigen::Vector3d(m.tracker_g.data());
-      r.tracker_valid = m.tracker_valid;
-      r.slips = m.slips;
-      r.corrections = m.corrections;
-      r.outcome = m.outcome;
-      record.movements.push_back(r);
+      record.movements.push_back(toMovementResult(m, system->task().movementName(m.movement)));
     }
   };
   // The simulated user answers each question after the time a gaze selection or a hand action takes.
