@@ -1,5 +1,6 @@
 #include "app/gui/main_window.h"
 
+#include "app/gui/activity.h"
 #include "app/gui/device_status.h"
 #include "app/gui/gaze_link.h"
 #include "app/gui/results_panel.h"
@@ -7,6 +8,7 @@
 #include "app/gui/setup_tab.h"
 #include "app/gui/trial_panel.h"
 #include "app/gui/trial_session.h"
+#include "engine/kinematics/arm_geometry.h"
 #include "widgets/arm_view/arm_view.h"
 #include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/emergency_stop_button.h"
@@ -194,6 +196,19 @@ void MainWindow::onStatus() {
   devices_->show(gui::deriveHealth(controller_->ok(), current ? &current->log() : nullptr,
                                    gazeScreen_ && gazeScreen_->isVisible()));
   reset_->setEnabled(controller_->emergencyStopRaised() || devices_->health().latched);
+  showMovementTarget(current ? &current->log() : nullptr);
+}
+
+void MainWindow::showMovementTarget(const gui::ActivityLog* log) {
+  const bool moving = log && log->hasStatus && log->status.kind == gui::ActivityKind::Trial &&
+                      log->status.trial.moving && trials_->hasSetup();
+  if (!moving) {
+    armView_->clearTarget();
+    return;
+  }
+  const JointArray& target = log->status.trial.target_angles;
+  armView_->setTarget(forwardKinematics(trials_->setup().kinematics.params.arm,
+                                        Eigen::Vector3d(target[0], target[1], target[2])));
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

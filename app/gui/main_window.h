@@ -25,6 +25,7 @@ class GazeScreen;
 class MonitorView;
 
 namespace gui {
+struct ActivityLog;
 class DeviceStatusPanel;
 class GazeLink;
 class ResultsPanel;
@@ -52,6 +53,7 @@ class MainWindow : public QMainWindow {
   gui::ResultsPanel* resultsPanel() const { return results_; }
   QTabWidget* tabs() const { return tabs_; }
   MonitorView* monitor() const { return monitor_; }
+  ArmView* armView() const { return armView_; }
   GazeScreen* gazeScreen() const { return gazeScreen_.get(); }
   // GUI thread. Opens (or raises) the gaze screen window for the user's monitor.
   void showGazeScreen();
@@ -67,6 +69,8 @@ class MainWindow : public QMainWindow {
   void onTelemetry(int first, int count);
   void onEvents(int first, int count);
   void onStatus();
+  // The arm view's target: where the running movement takes the hand (none between movements).
+  void showMovementTarget(const gui::ActivityLog* log);
   void onActivityStarted();
 
   settings::AppSettings& settings_;

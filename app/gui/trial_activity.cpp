@@ -62,6 +62,8 @@ void TrialActivity::afterAdvance(const TickContext& local) noexcept {
   t.simulated_user = options_.simulated_user;
   t.finished_tick = finishedTick_;
   t.intensities = {system_->mover().storedShoulderIntensity(), system_->mover().storedElbowIntensity()};
+  t.moving = system_->mover().busy();
+  t.target_angles = system_->mover().targets();
   publish(status);
 }
 

@@ -54,11 +54,17 @@ void ArmView::setAngles(const JointArray& angles_rad) {
 }
 
 void ArmView::setTarget(const Eigen::Vector3d& target_g) {
+  if (target_ && target_->isApprox(target_g, 1e-9)) {
+    return;  // set on every status update; repaint only when it moves
+  }
   target_ = target_g;
   update();
 }
 
 void ArmView::clearTarget() {
+  if (!target_) {
+    return;
+  }
   target_.reset();
   update();
 }

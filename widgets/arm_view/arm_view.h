@@ -31,6 +31,8 @@ class ArmView : public QWidget {
   void setTarget(const Eigen::Vector3d& target_g);
   // GUI thread.
   void clearTarget();
+  // GUI thread. The target shown, if any.
+  const std::optional<Eigen::Vector3d>& target() const { return target_; }
 
   // GUI thread.
   QSize sizeHint() const override { return {520, 280}; }

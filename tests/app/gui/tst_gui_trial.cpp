@@ -11,6 +11,7 @@
 #include "app/cli/calibration_json.h"
 #include "app/gui/main_window.h"
 #include "app/gui/results_panel.h"
+#include "app/gui/session_controller.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/trial_panel.h"
 #include "app/gui/trial_session.h"
@@ -18,6 +19,7 @@
 #include "app/session/simulated_setup.h"
 #include "app/session/simulated_trial.h"
 #include "app/tasks/task_library.h"
+#include "widgets/arm_view/arm_view.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -28,6 +30,8 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <map>
 
 using namespace reachstim;
 
@@ -159,6 +163,49 @@ class TstGuiTrial : public QObject {
     QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 60000));
     QCOMPARE(int(trials.trials().front().outcome), int(session::TrialOutcome::Completed));
     QCOMPARE(trials.trials().front().movements.size(), std::size_t(8));
+  }
+
+  // The arm view shows where the running movement takes the hand, and nothing between movements: the
+  // target drawn during movement i is the hand position of the mover's joint targets, which the report
+  // gives as movement i's target (the commanded position, or the taught pose's hand position).
+  void armViewShowsTheMovementTarget() {
+    settings::AppSettings settings(
+        std::make_unique<QSettings>(dir_.filePath("target.ini"), QSettings::IniFormat));
+    gui::SessionOptions session;
+    session.mode = settings::RunMode::Fast;
+    session.fast_factor = 10.0;  // slow enough that every movement spans several 30 Hz status updates
+    MainWindow window(settings, session);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    window.trialPanel()->taskCombo()->setCurrentText("drinking");
+    auto& trials = window.trialSession();
+    std::map<int, Eigen::Vector3d> shown;  // movement ordinal -> last target drawn while it ran
+    int idleWithTarget = 0;
+    int idleChecks = 0;
+    QObject::connect(&window.controller(), &gui::SessionController::statusChanged, &window, [&] {
+      const auto& target = window.armView()->target();
+      const gui::TrialStatus status = trials.status();
+      if (status.moving && target) {
+        shown[status.movement] = *target;
+      } else if (!status.moving) {
+        ++idleChecks;
+        idleWithTarget += target.has_value();
+      }
+    });
+    QTest::mouseClick(window.trialPanel()->runButton(), Qt::LeftButton);
+    QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 60000));
+    const auto& movements = trials.trials().front().movements;
+    QCOMPARE(movements.size(), std::size_t(8));
+    QCOMPARE(shown.size(), movements.size());
+    for (const auto& [movement, target] : shown) {
+      const double distance = (target - movements[static_cast<std::size_t>(movement)].target_g).norm();
+      QVERIFY2(distance < 0.005,
+               qPrintable(
+                   QString("movement %1: target drawn %2 m from the report's").arg(movement).arg(distance)));
+    }
+    QVERIFY(idleChecks > 0);
+    QCOMPARE(idleWithTarget, 0);
   }
 };
 
