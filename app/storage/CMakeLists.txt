@@ -20,5 +20,5 @@ target_link_libraries(reachstim_storage PUBLIC reachstim::session reachstim::run
 
 # The PDF session report needs Qt Gui (QPdfWriter, fonts): its own small library, so the storage library
 # and the headless tool stay Qt Core + Sql.
-add_library(reachstim_storage_pdf STATIC session_report_pdf.cpp)
+add_library(reachstim_storage_pdf STATIC session_report_pdf.cpp report_plot_painter.cpp)
 target_link_libraries(reachstim_storage_pdf PUBLIC reachstim_storage Qt6::Gui)

@@ -1,8 +1,12 @@
 #include "app/storage/session_report.h"
 
+#include "app/storage/report_text.h"
+
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace reachstim::storage {
 
@@ -30,7 +34,7 @@ QStringList calibrationValues(const QJsonObject& result) {
     } else if (v.isString()) {
       text = v.toString();
     } else if (v.isBool()) {
-      text = v.toBool() ? "yes" : "no";
+      text = v.toBool() ? ReportText::tr("yes") : ReportText::tr("no");
     } else if (v.isArray()) {
       QStringList items;
       const QJsonArray a = v.toArray();
@@ -48,8 +52,37 @@ QStringList calibrationValues(const QJsonObject& result) {
 
 }  // namespace
 
+std::vector<ReportPlot> trialPlots(const session::TrialRecord& record) {
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  const std::size_t n = record.samples.size();
+  const std::size_t stride = std::max<std::size_t>(1, (n + kMaxPlotPoints - 1) / kMaxPlotPoints);
+  ReportPlot angles{
+      ReportText::tr("Joint angles"), ReportText::tr("time s"), ReportText::tr("angle deg"), {}, false};
+  for (Joint j : kAllJoints) {
+    angles.series.push_back({QString::fromUtf8(name(j).data()), {}});
+  }
+  ReportPlot charges{
+      ReportText::tr("Pulse charges"), ReportText::tr("time s"), ReportText::tr("charge uC"), {}, false};
+  for (Muscle m : kAllMuscles) {
+    charges.series.push_back({QString::fromUtf8(name(m).data()), {}});
+  }
+  for (std::size_t i = 0; i < n; i += stride) {
+    const TelemetryRecord& s = record.samples[i];
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      angles.series[j].points.emplace_back(s.time_s, s.angles[j] * kDeg);
+    }
+    for (std::size_t m = 0; m < kMuscleCount; ++m) {
+      charges.series[m].points.emplace_back(s.time_s, s.charge_uC[m]);
+    }
+  }
+  if (n == 0) {
+    return {};
+  }
+  return {angles, charges};
+}
+
 QString sessionReportTitle(const SessionReport& report) {
-  return QString("ReachStim session %1, patient %2")
+  return ReportText::tr("ReachStim session %1, patient %2")
       .arg(report.session.date.toString(Qt::ISODate), report.patient.code);
 }
 
@@ -57,28 +90,29 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
   std::vector<ReportSection> sections;
 
   ReportSection session;
-  session.heading = "Patient and session";
-  session.lines << "Patient: " + report.patient.code
-                << "Session: " + QString::number(report.session.id) + " on " +
-                       report.session.date.toString(Qt::ISODate)
-                << "Therapist: " + report.session.therapist
-                << "Exoskeleton: " + report.session.exoskeleton_notes
-                << "Electrodes: " + report.session.electrode_notes;
+  session.heading = ReportText::tr("Patient and session");
+  session.lines << ReportText::tr("Patient: %1").arg(report.patient.code)
+                << ReportText::tr("Session: %1 on %2")
+                       .arg(report.session.id)
+                       .arg(report.session.date.toString(Qt::ISODate))
+                << ReportText::tr("Therapist: %1").arg(report.session.therapist)
+                << ReportText::tr("Exoskeleton: %1").arg(report.session.exoskeleton_notes)
+                << ReportText::tr("Electrodes: %1").arg(report.session.electrode_notes);
   if (!report.patient.notes.isEmpty()) {
-    session.lines << "Notes: " + report.patient.notes;
+    session.lines << ReportText::tr("Notes: %1").arg(report.patient.notes);
   }
   sections.push_back(session);
 
   ReportSection calibration;
-  calibration.heading = "Calibration";
+  calibration.heading = ReportText::tr("Calibration");
   if (report.calibrations.empty()) {
-    calibration.lines << "No calibration stored with this session.";
+    calibration.lines << ReportText::tr("No calibration stored with this session.");
   }
   for (const Calibration& c : report.calibrations) {
-    calibration.lines << QString("%1 (format %2, %3, %4)")
+    calibration.lines << ReportText::tr("%1 (format %2, %3, %4)")
                              .arg(c.kind)
                              .arg(c.format_version)
-                             .arg(c.good ? "accepted" : "rejected")
+                             .arg(c.good ? ReportText::tr("accepted") : ReportText::tr("rejected"))
                              .arg(c.created_at.toUTC().toString("yyyy-MM-dd HH:mm 'UTC'"));
     for (const QString& value : calibrationValues(c.result)) {
       calibration.lines << "    " + value;
@@ -87,26 +121,30 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
   sections.push_back(calibration);
 
   ReportSection trials;
-  trials.heading = "Trials";
-  trials.tableHeader = QStringList{"trial", "task", "outcome", "duration s", "movements", "samples", "lost"};
+  trials.heading = ReportText::tr("Trials");
+  trials.tableHeader =
+      QStringList{ReportText::tr("trial"),      ReportText::tr("task"),      ReportText::tr("outcome"),
+                  ReportText::tr("duration s"), ReportText::tr("movements"), ReportText::tr("samples"),
+                  ReportText::tr("lost")};
   for (const TrialInfo& t : report.trials) {
     trials.tableRows.push_back({QString::number(t.trial_number), t.task, session::toString(t.outcome),
                                 number(t.end_s, 1), QString::number(t.movements), QString::number(t.samples),
                                 QString::number(t.samples_dropped + t.events_dropped)});
   }
   if (report.trials.empty()) {
-    trials.lines << "No trial recorded in this session.";
+    trials.lines << ReportText::tr("No trial recorded in this session.");
   }
   sections.push_back(trials);
 
   for (std::size_t i = 0; i < report.records.size(); ++i) {
     const session::TrialRecord& r = report.records[i];
     ReportSection movements;
-    movements.heading = QString("Trial %1: %2 (%3)")
+    movements.heading = ReportText::tr("Trial %1: %2 (%3)")
                             .arg(r.trial)
                             .arg(QString::fromStdString(r.task), session::toString(r.outcome));
-    movements.tableHeader =
-        QStringList{"movement", "duration s", "error exo cm", "error tracker cm", "slips", "outcome"};
+    movements.tableHeader = QStringList{ReportText::tr("movement"),     ReportText::tr("duration s"),
+                                        ReportText::tr("error exo cm"), ReportText::tr("error tracker cm"),
+                                        ReportText::tr("slips"),        ReportText::tr("outcome")};
     for (const session::MovementResult& m : r.movements) {
       movements.tableRows.push_back({QString::fromStdString(m.name), number(m.active_s, 2),
                                      cm((m.exo_g - m.target_g).norm()),
@@ -114,8 +152,9 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
                                      QString::number(m.slips), session::toString(m.outcome)});
     }
     if (r.movements.empty()) {
-      movements.lines << "No movement finished.";
+      movements.lines << ReportText::tr("No movement finished.");
     }
+    movements.plots = trialPlots(r);
     sections.push_back(movements);
   }
   return sections;

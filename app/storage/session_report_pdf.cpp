@@ -1,5 +1,8 @@
 #include "app/storage/session_report_pdf.h"
 
+#include "app/storage/report_plot_painter.h"
+#include "app/storage/report_text.h"
+
 #include <QDateTime>
 #include <QFileInfo>
 #include <QFontMetrics>
@@ -19,6 +22,8 @@ constexpr double kMarginMm = 15.0;
 constexpr int kTitlePoints = 16;
 constexpr int kHeadingPoints = 12;
 constexpr int kTextPoints = 9;
+constexpr double kPlotHeightMm = 58.0;
+constexpr double kMmPerInch = 25.4;
 
 // Lays out top to bottom, starting a new page when the next item does not fit.
 class PageCursor {
@@ -57,6 +62,13 @@ class PageCursor {
     const QString elided = QFontMetrics(f, &writer_).elidedText(line, Qt::ElideRight, area_.width() - x);
     painter_.drawText(QRect(x, y_, area_.width() - x, h), Qt::AlignLeft | Qt::AlignVCenter, elided);
     y_ += h;
+  }
+
+  void plot(const ReportPlot& plot) {
+    const int h = static_cast<int>(kPlotHeightMm / kMmPerInch * kDotsPerInch);
+    ensure(h);
+    paintReportPlot(painter_, QRect(0, y_, area_.width(), h), plot, kTextPoints - 1);
+    y_ += h + lineHeight(text_) / 2;
   }
 
   void space(double lines) { y_ += static_cast<int>(lines * lineHeight(text_)); }
@@ -111,7 +123,7 @@ class PageCursor {
     painter_.drawText(QRect(0, area_.bottom() + h, area_.width(), h), Qt::AlignLeft | Qt::AlignVCenter,
                       footer_);
     painter_.drawText(QRect(0, area_.bottom() + h, area_.width(), h), Qt::AlignRight | Qt::AlignVCenter,
-                      QString("page %1").arg(pages_));
+                      ReportText::tr("page %1").arg(pages_));
   }
 
  private:
@@ -144,7 +156,8 @@ Result<int> writeSessionPdf(const QString& title, const std::vector<ReportSectio
     return Error{"cannot write '" + path.toStdString() + "'"};
   }
   PageCursor page(writer, painter,
-                  title + ", printed " + QDateTime::currentDateTimeUtc().toString("yyyy-MM-dd HH:mm 'UTC'"));
+                  ReportText::tr("%1, printed %2")
+                      .arg(title, QDateTime::currentDateTimeUtc().toString("yyyy-MM-dd HH:mm 'UTC'")));
   page.text(title, page.font(kTitlePoints, true));
   page.space(1);
   for (const ReportSection& section : sections) {
@@ -156,6 +169,10 @@ Result<int> writeSessionPdf(const QString& title, const std::vector<ReportSectio
     }
     if (!section.tableHeader.isEmpty()) {
       page.table(section.tableHeader, section.tableRows);
+    }
+    for (const ReportPlot& plot : section.plots) {
+      page.space(0.5);
+      page.plot(plot);
     }
     page.space(1);
   }

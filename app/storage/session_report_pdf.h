@@ -1,7 +1,8 @@
 #pragma once
 // The session report as a PDF (QPdfWriter, A4): the sections of sessionReportSections() laid out as
-// headings, lines and tables, with page breaks and page numbers. Needs a QGuiApplication (fonts);
-// the offscreen platform is enough.
+// headings, lines, tables and plots (report_plot_painter.h, vector curves), with page breaks and page
+// numbers. The progress report (progress_report.h) goes through the same writer. Needs a QGuiApplication
+// (fonts); the offscreen platform is enough.
 
 #include "app/storage/session_report.h"
 

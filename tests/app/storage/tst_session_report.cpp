@@ -82,15 +82,30 @@ class TstSessionReport : public QObject {
     QCOMPARE(sessionReportTitle(report), QString("ReachStim session 2026-03-09, patient P-0042"));
   }
 
+  void everyTrialHasAnglePlotsAndChargePlots() {
+    const SessionReport report = sessionWith(1, "plots.sqlite");
+    const auto plots = sessionReportSections(report)[3].plots;
+    QCOMPARE(plots.size(), 2u);
+    QCOMPARE(plots[0].series.size(), std::size_t(kJointCount));
+    QCOMPARE(plots[1].series.size(), std::size_t(kMuscleCount));
+    const session::TrialRecord trial = storage_test::richTrial(30);
+    QCOMPARE(plots[0].series[2].points.size(), 30u);
+    QCOMPARE(plots[0].series[2].points[7].x(), trial.samples[7].time_s);
+    QCOMPARE(plots[0].series[2].points[7].y(), trial.samples[7].angles[2] * 180.0 / M_PI);
+    QCOMPARE(plots[1].series[0].points[7].y(), trial.samples[7].charge_uC[0]);
+    session::TrialRecord longTrial = storage_test::richTrial(2 * kMaxPlotPoints + 1);
+    QVERIFY(trialPlots(longTrial)[1].series[3].points.size() <= std::size_t(kMaxPlotPoints));
+  }
+
   void pdfIsWrittenAndGrowsWithTheSession() {
     const QString small = dir_.filePath("small.pdf");
     auto pages = writeSessionPdf(sessionWith(1, "small.sqlite"), small);
     QVERIFY2(pages.ok(), pages.error().c_str());
-    QCOMPARE(*pages, 1);
+    QVERIFY(*pages >= 1 && *pages <= 2);  // the trial's two plots may start the second page
     const QByteArray pdf = storage_test::fileBytes(small);
     QVERIFY(pdf.startsWith("%PDF-"));
     QVERIFY(pdf.trimmed().endsWith("%%EOF"));
-    QCOMPARE(pdfPages(pdf), 1);
+    QCOMPARE(pdfPages(pdf), *pages);
 
     const QString big = dir_.filePath("big.pdf");
     auto many = writeSessionPdf(sessionWith(25, "big.sqlite"), big);

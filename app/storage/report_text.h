@@ -1,0 +1,13 @@
+#pragma once
+// The translation context of every text in the PDF reports (session report, progress over sessions):
+// ReportText::tr("..."), which lupdate finds. Qt Core only.
+
+#include <QCoreApplication>
+
+namespace reachstim::storage {
+
+class ReportText {
+  Q_DECLARE_TR_FUNCTIONS(reachstim::storage::ReportText)
+};
+
+}  // namespace reachstim::storage
