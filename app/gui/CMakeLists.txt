@@ -4,6 +4,7 @@ add_library(reachstim_gui_lib STATIC
   device_status.cpp
   fast_runner.cpp
   gaze_link.cpp
+  language.cpp
   results_panel.cpp
   scripted_therapist.cpp
   session_controller.cpp
@@ -26,6 +27,17 @@ target_include_directories(reachstim_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_gui_lib PUBLIC reachstim::engine reachstim::widgets reachstim::settings
                       reachstim_app_session reachstim_trial_lib reachstim_reports reachstim::tasks_io Qt6::Widgets)
 set_target_properties(reachstim_gui_lib PROPERTIES AUTOMOC ON)
+
+# German and Italian, embedded at :/i18n/reachstim_<lang>.qm (app/gui/language.h). The build only runs
+# lrelease; scripts/update-translations.sh (or `ninja update_translations`) refreshes the .ts files.
+file(GLOB_RECURSE reachstim_tr_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp
+     ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h)
+qt_add_translations(reachstim_gui_lib
+  TS_FILES ${PROJECT_SOURCE_DIR}/translations/reachstim_de.ts ${PROJECT_SOURCE_DIR}/translations/reachstim_it.ts
+  SOURCES ${reachstim_tr_sources}
+  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
+  LUPDATE_OPTIONS -no-obsolete -locations none
+  RESOURCE_PREFIX /i18n)
 
 qt_add_executable(reachstim main.cpp)
 target_link_libraries(reachstim PRIVATE reachstim_gui_lib)

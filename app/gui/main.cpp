@@ -1,14 +1,15 @@
 // reachstim: the clinician's application, on the virtual patient.
-//   reachstim [--fast [--factor N]] [--subject S1..S5] [--seed N]
+//   reachstim [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it]
 // Options given here override the stored preferences for this run only.
+#include "app/gui/language.h"
 #include "app/gui/main_window.h"
 #include "app/settings/app_settings.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QLibraryInfo>
 #include <QLocale>
-#include <QTranslator>
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
@@ -25,14 +26,23 @@ int main(int argc, char** argv) {
   const QCommandLineOption subject("subject", QApplication::translate("main", "Virtual patient S1..S5."),
                                    "name");
   const QCommandLineOption seed("seed", QApplication::translate("main", "Virtual patient seed."), "N");
-  parser.addOptions({fast, factor, subject, seed});
+  const QCommandLineOption language(
+      "language",
+      QApplication::translate("main", "User-interface language: system (the system locale), en, de or it."),
+      "language");
+  parser.addOptions({fast, factor, subject, seed, language});
   parser.process(app);
 
-  QTranslator translator;  // English is the source language; others when their .qm files are installed
-  if (settings.language() != "en" &&
-      translator.load(QLocale(settings.language()), "reachstim", "_", QApplication::applicationDirPath())) {
-    QApplication::installTranslator(&translator);
+  // English is the source language; German and Italian are embedded (app/gui/language.h).
+  const QString choice = parser.isSet(language) ? parser.value(language) : settings.language();
+  if (!reachstim::gui::languageChoices().contains(choice)) {
+    std::fprintf(stderr, "%s\n",
+                 qPrintable(QApplication::translate("main", "Unknown language '%1': use %2.")
+                                .arg(choice, reachstim::gui::languageChoices().join(", "))));
+    return 2;
   }
+  reachstim::gui::Translators translators;
+  translators.install(reachstim::gui::resolveLanguage(choice, QLocale::system().uiLanguages()));
 
   reachstim::gui::SessionOptions options;
   options.subject = parser.isSet(subject) ? parser.value(subject) : settings.subject();

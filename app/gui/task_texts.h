@@ -1,7 +1,10 @@
 #pragma once
 // The words the clinician's application shows for the task machine's states, questions and the task
-// files' text keys (resources/tasks/*.json "text"). Unknown keys are shown as they are.
-// GUI thread (tr()).
+// files' texts (resources/tasks/*.json: "text" keys, "title", movement names). Unknown keys are shown as
+// they are. Every text is in translation context "TaskTexts"; the task files' words are listed in
+// task_texts.cpp with QT_TRANSLATE_NOOP so that lupdate sees them (it cannot read JSON), and
+// tests/app/translations checks that the list covers every shipped task file.
+// GUI thread (translations), except the isKnown* queries (any thread).
 
 #include "engine/tasks/task_state_machine.h"
 
@@ -14,7 +17,15 @@ namespace reachstim::gui {
 QString taskStateText(tasks::TaskState state);
 QString questionText(tasks::Question question);
 QString taskTextKey(std::string_view key);
+// A task file's "title" ("Drink from a cup"), translated.
+QString taskTitleText(std::string_view title);
 // The movement names of the task files ("above_object" ...), as a person would say them.
 QString movementText(std::string_view name);
+
+// Whether the lists above hold this text key / title / movement name (for the test that keeps them in
+// step with resources/tasks/*.json).
+bool isKnownTaskTextKey(std::string_view key);
+bool isKnownTaskTitle(std::string_view title);
+bool isKnownMovement(std::string_view name);
 
 }  // namespace reachstim::gui

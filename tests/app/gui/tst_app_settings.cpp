@@ -19,7 +19,7 @@ class TstAppSettings : public QObject {
  private slots:
   void defaultsComeFromTheSchema() {
     AppSettings s(iniFile("defaults.ini"));
-    QCOMPARE(s.language(), QString("en"));
+    QCOMPARE(s.language(), QString("system"));
     QCOMPARE(s.monitorWindowSeconds(), 60.0);
     QCOMPARE(s.gazeDwellSeconds(), 1.0);
     QCOMPARE(s.gazeDispersion(), 0.06);
@@ -42,7 +42,7 @@ class TstAppSettings : public QObject {
     s.setMonitorWindowSeconds(1.0);
     QCOMPARE(s.monitorWindowSeconds(), 10.0);
     s.setLanguage("fr");  // not offered: nothing stored
-    QCOMPARE(s.language(), QString("en"));
+    QCOMPARE(s.language(), QString("system"));
     s.setLanguage("de");
     QCOMPARE(s.language(), QString("de"));
     s.setRunMode(RunMode::Fast);

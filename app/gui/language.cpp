@@ -1,0 +1,70 @@
+#include "app/gui/language.h"
+
+#include <QCoreApplication>
+#include <QLibraryInfo>
+#include <QRegularExpression>
+
+namespace reachstim::gui {
+
+namespace {
+const QStringList kTranslated = {"de", "it"};
+}  // namespace
+
+QStringList languageChoices() {
+  return {"system", "en", "de", "it"};
+}
+
+QString resolveLanguage(const QString& choice, const QStringList& uiLanguages) {
+  if (choice == "en" || kTranslated.contains(choice)) {
+    return choice;
+  }
+  if (choice != "system") {
+    return "en";
+  }
+  for (const QString& tag : uiLanguages) {
+    // "de-DE", "de_CH", "it": the language is the part before the first separator.
+    const QString language = tag.section(QRegularExpression("[-_]"), 0, 0).toLower();
+    if (language == "en" || kTranslated.contains(language)) {
+      return language;
+    }
+  }
+  return "en";
+}
+
+QString translationResource(const QString& language) {
+  return kTranslated.contains(language) ? QString(":/i18n/reachstim_%1.qm").arg(language) : QString();
+}
+
+QString qtTranslationName(const QString& language) {
+  return "qtbase_" + language;
+}
+
+Translators::~Translators() {
+  remove();
+}
+
+bool Translators::install(const QString& language) {
+  remove();
+  const QString resource = translationResource(language);
+  if (resource.isEmpty()) {
+    return language == "en";
+  }
+  language_ = language;
+  hasApp_ = app_.load(resource) && QCoreApplication::installTranslator(&app_);
+  hasQt_ = qt_.load(qtTranslationName(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)) &&
+           QCoreApplication::installTranslator(&qt_);
+  return hasApp_;
+}
+
+void Translators::remove() {
+  if (hasApp_) {
+    QCoreApplication::removeTranslator(&app_);
+  }
+  if (hasQt_) {
+    QCoreApplication::removeTranslator(&qt_);
+  }
+  hasApp_ = hasQt_ = false;
+  language_ = "en";
+}
+
+}  // namespace reachstim::gui

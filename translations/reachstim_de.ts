@@ -1,0 +1,1649 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="de_DE" sourcelanguage="en">
+<context>
+    <name>DeviceStatusPanel</name>
+    <message>
+        <source>Virtual patient</source>
+        <translation>Virtueller Patient</translation>
+    </message>
+    <message>
+        <source>Stimulator</source>
+        <translation>Stimulator</translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation>Exoskelett</translation>
+    </message>
+    <message>
+        <source>Tracker</source>
+        <translation>Tracker</translation>
+    </message>
+    <message>
+        <source>Gaze</source>
+        <translation>Blickerfassung</translation>
+    </message>
+</context>
+<context>
+    <name>EventMarkers</name>
+    <message>
+        <source>info</source>
+        <translation>Info</translation>
+    </message>
+    <message>
+        <source>phase</source>
+        <translation>Phase</translation>
+    </message>
+    <message>
+        <source>answer</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <source>slip</source>
+        <translation>Bremsschlupf</translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>E-STOP</source>
+        <translation>NOT-AUS</translation>
+    </message>
+    <message>
+        <source>overrun</source>
+        <translation>Zeitüberschreitung</translation>
+    </message>
+</context>
+<context>
+    <name>TaskTexts</name>
+    <message>
+        <source>Grasp the cup handle.</source>
+        <translation>Greifen Sie den Henkel der Tasse.</translation>
+    </message>
+    <message>
+        <source>Let go of the cup.</source>
+        <translation>Lassen Sie die Tasse los.</translation>
+    </message>
+    <message>
+        <source>Finished drinking? GO puts the cup back.</source>
+        <translation>Fertig getrunken? WEITER stellt die Tasse zurück.</translation>
+    </message>
+    <message>
+        <source>Grasp the object.</source>
+        <translation>Greifen Sie den Gegenstand.</translation>
+    </message>
+    <message>
+        <source>Let go of the object.</source>
+        <translation>Lassen Sie den Gegenstand los.</translation>
+    </message>
+    <message>
+        <source>Touch the spot now.</source>
+        <translation>Berühren Sie jetzt die Stelle.</translation>
+    </message>
+    <message>
+        <source>Open the hand.</source>
+        <translation>Öffnen Sie die Hand.</translation>
+    </message>
+    <message>
+        <source>Close the hand.</source>
+        <translation>Schließen Sie die Hand.</translation>
+    </message>
+    <message>
+        <source>Drink from a cup</source>
+        <translation>Aus einer Tasse trinken</translation>
+    </message>
+    <message>
+        <source>Move an object on the table</source>
+        <translation>Einen Gegenstand auf dem Tisch versetzen</translation>
+    </message>
+    <message>
+        <source>Push the alarm button</source>
+        <translation>Den Notrufknopf drücken</translation>
+    </message>
+    <message>
+        <source>Touch a spot on the body</source>
+        <translation>Eine Stelle am Körper berühren</translation>
+    </message>
+    <message>
+        <source>above the button</source>
+        <translation>über dem Knopf</translation>
+    </message>
+    <message>
+        <source>above the object</source>
+        <translation>über dem Gegenstand</translation>
+    </message>
+    <message>
+        <source>above the table</source>
+        <translation>über dem Tisch</translation>
+    </message>
+    <message>
+        <source>above the target</source>
+        <translation>über dem Ziel</translation>
+    </message>
+    <message>
+        <source>approach</source>
+        <translation>Annäherung</translation>
+    </message>
+    <message>
+        <source>back up</source>
+        <translation>Zurückziehen</translation>
+    </message>
+    <message>
+        <source>leave</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>lift</source>
+        <translation>Anheben</translation>
+    </message>
+    <message>
+        <source>mouth</source>
+        <translation>Mund</translation>
+    </message>
+    <message>
+        <source>object</source>
+        <translation>Gegenstand</translation>
+    </message>
+    <message>
+        <source>place</source>
+        <translation>Abstellen</translation>
+    </message>
+    <message>
+        <source>press</source>
+        <translation>Drücken</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>Ruhe</translation>
+    </message>
+    <message>
+        <source>retract</source>
+        <translation>Zurücknehmen</translation>
+    </message>
+    <message>
+        <source>touch</source>
+        <translation>Berühren</translation>
+    </message>
+    <message>
+        <source>no task</source>
+        <translation>keine Aufgabe</translation>
+    </message>
+    <message>
+        <source>ready: waiting for START</source>
+        <translation>bereit: wartet auf START</translation>
+    </message>
+    <message>
+        <source>confirming the start</source>
+        <translation>Start wird bestätigt</translation>
+    </message>
+    <message>
+        <source>moving the arm</source>
+        <translation>Arm wird bewegt</translation>
+    </message>
+    <message>
+        <source>waiting for the hand</source>
+        <translation>wartet auf die Hand</translation>
+    </message>
+    <message>
+        <source>waiting for GO or STOP</source>
+        <translation>wartet auf WEITER oder STOPP</translation>
+    </message>
+    <message>
+        <source>completed</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>stopped by the user</source>
+        <translation>vom Anwender gestoppt</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-AUS</translation>
+    </message>
+    <message>
+        <source>nothing (the system is busy)</source>
+        <translation>nichts (das System ist beschäftigt)</translation>
+    </message>
+    <message>
+        <source>select START</source>
+        <translation>START wählen</translation>
+    </message>
+    <message>
+        <source>confirm or cancel the task</source>
+        <translation>die Aufgabe bestätigen oder abbrechen</translation>
+    </message>
+    <message>
+        <source>answer GO or STOP</source>
+        <translation>mit WEITER oder STOPP antworten</translation>
+    </message>
+    <message>
+        <source>do the hand action, then report it done</source>
+        <translation>die Handbewegung ausführen und dann als erledigt melden</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>ReachStim on the virtual patient</source>
+        <translation>ReachStim am virtuellen Patienten</translation>
+    </message>
+    <message>
+        <source>Run faster than real time (virtual clock).</source>
+        <translation>Schneller als Echtzeit laufen (virtuelle Uhr).</translation>
+    </message>
+    <message>
+        <source>Speed of the fast mode.</source>
+        <translation>Geschwindigkeit des Schnellmodus.</translation>
+    </message>
+    <message>
+        <source>Virtual patient S1..S5.</source>
+        <translation>Virtueller Patient S1..S5.</translation>
+    </message>
+    <message>
+        <source>Virtual patient seed.</source>
+        <translation>Startwert (Seed) des virtuellen Patienten.</translation>
+    </message>
+    <message>
+        <source>User-interface language: system (the system locale), en, de or it.</source>
+        <translation>Sprache der Oberfläche: system (Systemsprache), en, de oder it.</translation>
+    </message>
+    <message>
+        <source>Unknown language &apos;%1&apos;: use %2.</source>
+        <translation>Unbekannte Sprache „%1“: verwenden Sie %2.</translation>
+    </message>
+    <message>
+        <source>Record into this SQLite file (default: the stored preference).</source>
+        <translation>In diese SQLite-Datei aufzeichnen (Standard: die gespeicherte Einstellung).</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::ArmView</name>
+    <message>
+        <source>Top view (forward up)</source>
+        <translation>Draufsicht (vorne oben)</translation>
+    </message>
+    <message>
+        <source>Side view (forward right)</source>
+        <translation>Seitenansicht (vorne rechts)</translation>
+    </message>
+    <message>
+        <source>no pose</source>
+        <translation>keine Pose</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::EmergencyStopButton</name>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOT-AUS</translation>
+    </message>
+    <message>
+        <source>Stops all stimulation and locks every brake at once (Space or Esc)</source>
+        <translation>Beendet sofort jede Stimulation und blockiert alle Bremsen (Leertaste oder Esc)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::GazeScreen</name>
+    <message>
+        <source>Cup</source>
+        <translation>Tasse</translation>
+    </message>
+    <message>
+        <source>Object to move</source>
+        <translation>Zu versetzender Gegenstand</translation>
+    </message>
+    <message>
+        <source>Alarm button</source>
+        <translation>Notrufknopf</translation>
+    </message>
+    <message>
+        <source>Touch body spot</source>
+        <translation>Körperstelle berühren</translation>
+    </message>
+    <message>
+        <source>Rest</source>
+        <translation>Ruheposition</translation>
+    </message>
+    <message>
+        <source>EMERGENCY
+STOP</source>
+        <translation>NOT-
+AUS</translation>
+    </message>
+    <message>
+        <source>START</source>
+        <translation>START</translation>
+    </message>
+    <message>
+        <source>CONFIRM</source>
+        <translation>BESTÄTIGEN</translation>
+    </message>
+    <message>
+        <source>BACK</source>
+        <translation>ZURÜCK</translation>
+    </message>
+    <message>
+        <source>CANCEL</source>
+        <translation>ABBRECHEN</translation>
+    </message>
+    <message>
+        <source>GO</source>
+        <translation>WEITER</translation>
+    </message>
+    <message>
+        <source>STOP</source>
+        <translation>STOPP</translation>
+    </message>
+    <message>
+        <source>Look at START to begin.</source>
+        <translation>Schauen Sie auf START, um zu beginnen.</translation>
+    </message>
+    <message>
+        <source>Start? Look at CONFIRM or CANCEL.</source>
+        <translation>Starten? Schauen Sie auf BESTÄTIGEN oder ABBRECHEN.</translation>
+    </message>
+    <message>
+        <source>Look at what you want to reach.</source>
+        <translation>Schauen Sie auf das, was Sie erreichen möchten.</translation>
+    </message>
+    <message>
+        <source>%1? Look at CONFIRM or CANCEL.</source>
+        <translation>%1? Schauen Sie auf BESTÄTIGEN oder ABBRECHEN.</translation>
+    </message>
+    <message>
+        <source>Moving. Look at EMERGENCY STOP to stop everything.</source>
+        <translation>Bewegung läuft. Schauen Sie auf NOT-AUS, um alles anzuhalten.</translation>
+    </message>
+    <message>
+        <source>Continue?</source>
+        <translation>Fortfahren?</translation>
+    </message>
+    <message>
+        <source>Emergency stop: stimulation off, brakes locked.
+The therapist restarts the system.</source>
+        <translation>Not-Aus: Stimulation aus, Bremsen blockiert.
+Der Therapeut startet das System neu.</translation>
+    </message>
+    <message>
+        <source>no camera image: placeholder table</source>
+        <translation>kein Kamerabild: Platzhalter-Tisch</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::MainWindow</name>
+    <message>
+        <source>ReachStim</source>
+        <translation>ReachStim</translation>
+    </message>
+    <message>
+        <source>1  Set-up</source>
+        <translation>1  Einrichtung</translation>
+    </message>
+    <message>
+        <source>2  Task trial</source>
+        <translation>2  Aufgabendurchgang</translation>
+    </message>
+    <message>
+        <source>3  Results</source>
+        <translation>3  Ergebnisse</translation>
+    </message>
+    <message>
+        <source>Safe state reset by the therapist.</source>
+        <translation>Sicherer Zustand vom Therapeuten zurückgesetzt.</translation>
+    </message>
+    <message>
+        <source>Trial %1 %2: %3 movements.</source>
+        <translation>Durchgang %1 %2: %3 Bewegungen.</translation>
+    </message>
+    <message>
+        <source>real time, 25 Hz</source>
+        <translation>Echtzeit, 25 Hz</translation>
+    </message>
+    <message>
+        <source>fast mode, %1× real time</source>
+        <translation>Schnellmodus, %1× Echtzeit</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
+        <translation>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtueller Patient, Seed %2) &amp;nbsp; &lt;b&gt;Sitzung:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Schleife:&lt;/b&gt; %4</translation>
+    </message>
+    <message>
+        <source>Reset safe state (therapist)</source>
+        <translation>Sicheren Zustand zurücksetzen (Therapeut)</translation>
+    </message>
+    <message>
+        <source>ReachStim — gaze screen</source>
+        <translation>ReachStim – Blicksteuerungsbildschirm</translation>
+    </message>
+    <message>
+        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
+        <translation>Not-Aus (%1): Stimulation aus, Bremsen blockiert. Zurücksetzen nur durch den Therapeuten.</translation>
+    </message>
+    <message>
+        <source>No calibration loaded: %1</source>
+        <translation>Keine Kalibrierung geladen: %1</translation>
+    </message>
+    <message>
+        <source>Set-up from the patient&apos;s last good calibration (database).</source>
+        <translation>Einrichtung aus der letzten gültigen Kalibrierung des Patienten (Datenbank).</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::MonitorView</name>
+    <message>
+        <source>shoulder flexion θu</source>
+        <translation>Schulterflexion θu</translation>
+    </message>
+    <message>
+        <source>shoulder rotation φu</source>
+        <translation>Schulterrotation φu</translation>
+    </message>
+    <message>
+        <source>elbow θf</source>
+        <translation>Ellbogen θf</translation>
+    </message>
+    <message>
+        <source>θu</source>
+        <translation>θu</translation>
+    </message>
+    <message>
+        <source>φu</source>
+        <translation>φu</translation>
+    </message>
+    <message>
+        <source>θf</source>
+        <translation>θf</translation>
+    </message>
+    <message>
+        <source>biceps</source>
+        <translation>Bizeps</translation>
+    </message>
+    <message>
+        <source>deltoid ant.</source>
+        <translation>Deltoideus ant.</translation>
+    </message>
+    <message>
+        <source>deltoid post.</source>
+        <translation>Deltoideus post.</translation>
+    </message>
+    <message>
+        <source>deltoid med.</source>
+        <translation>Deltoideus med.</translation>
+    </message>
+    <message>
+        <source>time (min:s)</source>
+        <translation>Zeit (min:s)</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>Winkel (Grad)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <source>charge (norm.)</source>
+        <translation>Ladung (norm.)</translation>
+    </message>
+    <message>
+        <source>brakes (up = locked)</source>
+        <translation>Bremsen (oben = blockiert)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::DeviceStatusPanel</name>
+    <message>
+        <source>idle</source>
+        <translation>inaktiv</translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation>verbunden</translation>
+    </message>
+    <message>
+        <source>fault</source>
+        <translation>Fehler</translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation>nicht verbunden</translation>
+    </message>
+    <message>
+        <source>&lt;b style=&apos;color:#c62828&apos;&gt;SAFE STATE: stimulation off, brakes locked%1&lt;/b&gt;</source>
+        <translation>&lt;b style=&apos;color:#c62828&apos;&gt;SICHERER ZUSTAND: Stimulation aus, Bremsen blockiert%1&lt;/b&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::GazeLink</name>
+    <message>
+        <source>Please wait: the arm is moving.</source>
+        <translation>Bitte warten: Der Arm bewegt sich.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::GuiRecording</name>
+    <message>
+        <source>completed</source>
+        <translation>abgeschlossen</translation>
+    </message>
+    <message>
+        <source>aborted</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>Not-Aus</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n trial(s) of an earlier run was interrupted and kept (marked interrupted).</source>
+        <translation>
+            <numerusform>%n Durchgang eines früheren Laufs wurde unterbrochen und behalten (als unterbrochen markiert).</numerusform>
+            <numerusform>%n Durchgänge eines früheren Laufs wurden unterbrochen und behalten (als unterbrochen markiert).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Session %1 of patient %2 started.</source>
+        <translation>Sitzung %1 von Patient %2 gestartet.</translation>
+    </message>
+    <message>
+        <source>Recording failed: the trial stops at the end of this movement and holds the arm.</source>
+        <translation>Aufzeichnung fehlgeschlagen: Der Durchgang endet nach dieser Bewegung und hält den Arm.</translation>
+    </message>
+    <message>
+        <source>Recording failed: the trial was stopped now.</source>
+        <translation>Aufzeichnung fehlgeschlagen: Der Durchgang wurde sofort angehalten.</translation>
+    </message>
+    <message>
+        <source>Trial %1 stored (%2, %3 samples, %4 records lost).</source>
+        <translation>Durchgang %1 gespeichert (%2, %3 Abtastwerte, %4 Datensätze verloren).</translation>
+    </message>
+    <message>
+        <source>Trial %1 could not be closed: %2. What was written is kept.</source>
+        <translation>Durchgang %1 konnte nicht abgeschlossen werden: %2. Das bereits Geschriebene bleibt erhalten.</translation>
+    </message>
+    <message>
+        <source>Calibration %1 stored with the session.</source>
+        <translation>Kalibrierung %1 mit der Sitzung gespeichert.</translation>
+    </message>
+    <message>
+        <source>The calibration was not stored in the database: %1</source>
+        <translation>Die Kalibrierung wurde nicht in der Datenbank gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Recording failed: %1. What was recorded so far is kept. Stop the trial at the end of this movement or now?</source>
+        <translation>Aufzeichnung fehlgeschlagen: %1. Das bisher Aufgezeichnete bleibt erhalten. Den Durchgang nach dieser Bewegung oder sofort anhalten?</translation>
+    </message>
+    <message>
+        <source>Recording trial %1: %2 samples written, %3 lost.</source>
+        <translation>Aufzeichnung Durchgang %1: %2 Abtastwerte geschrieben, %3 verloren.</translation>
+    </message>
+    <message>
+        <source>Writes are failing and are retried.</source>
+        <translation>Schreibvorgänge schlagen fehl und werden wiederholt.</translation>
+    </message>
+    <message>
+        <source>Recording into %1</source>
+        <translation>Aufzeichnung in %1</translation>
+    </message>
+    <message>
+        <source>Not recording: %1. The file was left untouched.</source>
+        <translation>Keine Aufzeichnung: %1. Die Datei wurde nicht verändert.</translation>
+    </message>
+    <message>
+        <source>Not recording: no database file was chosen.</source>
+        <translation>Keine Aufzeichnung: Es wurde keine Datenbankdatei gewählt.</translation>
+    </message>
+    <message>
+        <source>Patient %1, session %2 of %3%4</source>
+        <translation>Patient %1, Sitzung %2 vom %3%4</translation>
+    </message>
+    <message>
+        <source>, therapist %1</source>
+        <translation>, Therapeut %1</translation>
+    </message>
+    <message>
+        <source>No patient chosen: trials are recorded without a session.</source>
+        <translation>Kein Patient gewählt: Durchgänge werden ohne Sitzung aufgezeichnet.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::RecordingPanel</name>
+    <message>
+        <source>Patient and session…</source>
+        <translation>Patient und Sitzung…</translation>
+    </message>
+    <message>
+        <source>Stop at the end of this movement</source>
+        <translation>Nach dieser Bewegung anhalten</translation>
+    </message>
+    <message>
+        <source>Stop now</source>
+        <translation>Sofort anhalten</translation>
+    </message>
+    <message>
+        <source>The session was not started: %1</source>
+        <translation>Die Sitzung wurde nicht gestartet: %1</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::ResultsPanel</name>
+    <message>
+        <source>Folder…</source>
+        <translation>Ordner…</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>CSV exportieren</translation>
+    </message>
+    <message>
+        <source>Export folder</source>
+        <translation>Exportordner</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exportiert: %1</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Export fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Export folder: %1</source>
+        <translation>Exportordner: %1</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::SessionController</name>
+    <message>
+        <source>Unknown virtual patient &apos;%1&apos;.</source>
+        <translation>Unbekannter virtueller Patient „%1“.</translation>
+    </message>
+    <message>
+        <source>The virtual patient could not be created: %1</source>
+        <translation>Der virtuelle Patient konnte nicht erstellt werden: %1</translation>
+    </message>
+    <message>
+        <source>The 25 Hz loop did not start: %1</source>
+        <translation>Die 25-Hz-Schleife ist nicht gestartet: %1</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::SessionDialog</name>
+    <message>
+        <source>Patient and session</source>
+        <translation>Patient und Sitzung</translation>
+    </message>
+    <message>
+        <source>pseudonymised code, e.g. P-0042 (no name)</source>
+        <translation>pseudonymisierter Code, z. B. P-0042 (kein Name)</translation>
+    </message>
+    <message>
+        <source>optional; stored when the patient is new</source>
+        <translation>optional; wird bei neuen Patienten gespeichert</translation>
+    </message>
+    <message>
+        <source>fit, spring setting, strap positions</source>
+        <translation>Passform, Federeinstellung, Gurtpositionen</translation>
+    </message>
+    <message>
+        <source>electrode sizes and placement</source>
+        <translation>Elektrodengrößen und -platzierung</translation>
+    </message>
+    <message>
+        <source>Patient code</source>
+        <translation>Patientencode</translation>
+    </message>
+    <message>
+        <source>Patient notes</source>
+        <translation>Notizen zum Patienten</translation>
+    </message>
+    <message>
+        <source>Date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>Therapist</source>
+        <translation>Therapeut</translation>
+    </message>
+    <message>
+        <source>Exoskeleton set-up</source>
+        <translation>Einstellung des Exoskeletts</translation>
+    </message>
+    <message>
+        <source>Electrode set-up</source>
+        <translation>Elektrodenanordnung</translation>
+    </message>
+    <message>
+        <source>Start session</source>
+        <translation>Sitzung starten</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::SessionRecords</name>
+    <message>
+        <source>no database file was chosen</source>
+        <translation>es wurde keine Datenbankdatei gewählt</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::SetupSession</name>
+    <message>
+        <source>virtual patient %1 (%2)</source>
+        <translation>virtueller Patient %1 (%2)</translation>
+    </message>
+    <message>
+        <source>real time, 25 Hz</source>
+        <translation>Echtzeit, 25 Hz</translation>
+    </message>
+    <message>
+        <source>fast mode</source>
+        <translation>Schnellmodus</translation>
+    </message>
+    <message>
+        <source>The emergency stop is raised: reset it in the main window first.</source>
+        <translation>Der Not-Aus ist ausgelöst: Setzen Sie ihn zuerst im Hauptfenster zurück.</translation>
+    </message>
+    <message>
+        <source>%1 %2–%3 µC</source>
+        <translation>%1 %2–%3 µC</translation>
+    </message>
+    <message>
+        <source>Thresholds: %1</source>
+        <translation>Schwellen: %1</translation>
+    </message>
+    <message>
+        <source>Kinematics: RMS %1 cm over %2 poses; upper arm %3 cm, forearm %4 cm</source>
+        <translation>Kinematik: RMS %1 cm über %2 Posen; Oberarm %3 cm, Unterarm %4 cm</translation>
+    </message>
+    <message>
+        <source>Shoulder: fit %1 %, delay %2 samples, controller designed</source>
+        <translation>Schulter: Anpassung %1 %, Totzeit %2 Abtastwerte, Regler entworfen</translation>
+    </message>
+    <message>
+        <source>Rest and mouth taught</source>
+        <translation>Ruhe- und Mundposition eingelernt</translation>
+    </message>
+    <message>
+        <source>Bedside time %1 s (simulated), wall-clock %2 s</source>
+        <translation>Zeit am Patientenbett %1 s (simuliert), reale Zeit %2 s</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::SetupTab</name>
+    <message>
+        <source>Load an earlier set-up (calibration.json)…</source>
+        <translation>Frühere Einrichtung laden (calibration.json)…</translation>
+    </message>
+    <message>
+        <source>Run the set-up again</source>
+        <translation>Einrichtung erneut durchführen</translation>
+    </message>
+    <message>
+        <source>Stored as %1</source>
+        <translation>Gespeichert als %1</translation>
+    </message>
+    <message>
+        <source>The set-up was cancelled; the arm is held by the brakes.</source>
+        <translation>Die Einrichtung wurde abgebrochen; die Bremsen halten den Arm.</translation>
+    </message>
+    <message>
+        <source>Load calibration.json</source>
+        <translation>calibration.json laden</translation>
+    </message>
+    <message>
+        <source>Calibration (calibration.json *.json)</source>
+        <translation>Kalibrierung (calibration.json *.json)</translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation>Geladen: %1</translation>
+    </message>
+    <message>
+        <source>Could not load %1: %2</source>
+        <translation>%1 konnte nicht geladen werden: %2</translation>
+    </message>
+    <message>
+        <source>Set-up loaded from %1.</source>
+        <translation>Einrichtung aus %1 geladen.</translation>
+    </message>
+    <message>
+        <source>Use last good calibration</source>
+        <translation>Letzte gültige Kalibrierung verwenden</translation>
+    </message>
+    <message>
+        <source>Skip the wizard: the patient&apos;s newest calibration accepted in an earlier session</source>
+        <translation>Assistenten überspringen: die neueste in einer früheren Sitzung übernommene Kalibrierung des Patienten</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::SetupWizard</name>
+    <message>
+        <source>Set-up</source>
+        <translation>Einrichtung</translation>
+    </message>
+    <message>
+        <source>calibration.json was not written: %1</source>
+        <translation>calibration.json wurde nicht geschrieben: %1</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::TrialPanel</name>
+    <message>
+        <source>Task</source>
+        <translation>Aufgabe</translation>
+    </message>
+    <message>
+        <source>The virtual patient&apos;s user answers by itself</source>
+        <translation>Der Anwender des virtuellen Patienten antwortet selbst</translation>
+    </message>
+    <message>
+        <source>Task:</source>
+        <translation>Aufgabe:</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Ausführen</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Finishes the movement in progress, then holds at the next question with stimulation off and all brakes locked. Abort stops at once.</source>
+        <translation>Beendet die laufende Bewegung und hält dann bei der nächsten Frage an, mit ausgeschalteter Stimulation und allen Bremsen blockiert. Abbrechen hält sofort an.</translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Stops the task at once: stimulation off, all brakes locked.</source>
+        <translation>Hält die Aufgabe sofort an: Stimulation aus, alle Bremsen blockiert.</translation>
+    </message>
+    <message>
+        <source>Pause holds at the next question (the running movement ends first); Abort stops at once.</source>
+        <translation>Pause hält bei der nächsten Frage an (die laufende Bewegung wird zuerst beendet); Abbrechen hält sofort an.</translation>
+    </message>
+    <message>
+        <source>Now</source>
+        <translation>Jetzt</translation>
+    </message>
+    <message>
+        <source>Step:</source>
+        <translation>Schritt:</translation>
+    </message>
+    <message>
+        <source>The user is asked to:</source>
+        <translation>Der Anwender soll:</translation>
+    </message>
+    <message>
+        <source>Answer for the user</source>
+        <translation>Für den Anwender antworten</translation>
+    </message>
+    <message>
+        <source>START</source>
+        <translation>START</translation>
+    </message>
+    <message>
+        <source>GO / confirm</source>
+        <translation>WEITER / bestätigen</translation>
+    </message>
+    <message>
+        <source>STOP / cancel</source>
+        <translation>STOPP / abbrechen</translation>
+    </message>
+    <message>
+        <source>Hand action done</source>
+        <translation>Handbewegung erledigt</translation>
+    </message>
+    <message>
+        <source>Open the gaze screen</source>
+        <translation>Blicksteuerungsbildschirm öffnen</translation>
+    </message>
+    <message>
+        <source>Paused: the trial holds at the next question.</source>
+        <translation>Pausiert: Der Durchgang hält bei der nächsten Frage an.</translation>
+    </message>
+    <message>
+        <source>Resumed.</source>
+        <translation>Fortgesetzt.</translation>
+    </message>
+    <message>
+        <source>Trial aborted: stimulation off, brakes locked.</source>
+        <translation>Durchgang abgebrochen: Stimulation aus, Bremsen blockiert.</translation>
+    </message>
+    <message>
+        <source>Trial started: %1.</source>
+        <translation>Durchgang gestartet: %1.</translation>
+    </message>
+    <message>
+        <source>Not started: %1</source>
+        <translation>Nicht gestartet: %1</translation>
+    </message>
+    <message>
+        <source>Set-up ready (calibration RMS %1 cm, shoulder fit %2 %).</source>
+        <translation>Einrichtung bereit (Kalibrierung RMS %1 cm, Schulteranpassung %2 %).</translation>
+    </message>
+    <message>
+        <source>No set-up yet: run the set-up wizard or load a calibration.json.</source>
+        <translation>Noch keine Einrichtung: Führen Sie den Einrichtungsassistenten aus oder laden Sie eine calibration.json.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::TrialSession</name>
+    <message>
+        <source>No trial yet.</source>
+        <translation>Noch kein Durchgang.</translation>
+    </message>
+    <message>
+        <source> — movement %1: %2</source>
+        <translation> – Bewegung %1: %2</translation>
+    </message>
+    <message>
+        <source> (paused: holds at the next question)</source>
+        <translation> (pausiert: hält bei der nächsten Frage an)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::storage::ReportText</name>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>Joint angles</source>
+        <translation>Gelenkwinkel</translation>
+    </message>
+    <message>
+        <source>time s</source>
+        <translation>Zeit s</translation>
+    </message>
+    <message>
+        <source>angle deg</source>
+        <translation>Winkel Grad</translation>
+    </message>
+    <message>
+        <source>Pulse charges</source>
+        <translation>Pulsladungen</translation>
+    </message>
+    <message>
+        <source>charge uC</source>
+        <translation>Ladung uC</translation>
+    </message>
+    <message>
+        <source>ReachStim session %1, patient %2</source>
+        <translation>ReachStim-Sitzung %1, Patient %2</translation>
+    </message>
+    <message>
+        <source>Patient and session</source>
+        <translation>Patient und Sitzung</translation>
+    </message>
+    <message>
+        <source>Patient: %1</source>
+        <translation>Patient: %1</translation>
+    </message>
+    <message>
+        <source>Session: %1 on %2</source>
+        <translation>Sitzung: %1 am %2</translation>
+    </message>
+    <message>
+        <source>Therapist: %1</source>
+        <translation>Therapeut: %1</translation>
+    </message>
+    <message>
+        <source>Exoskeleton: %1</source>
+        <translation>Exoskelett: %1</translation>
+    </message>
+    <message>
+        <source>Electrodes: %1</source>
+        <translation>Elektroden: %1</translation>
+    </message>
+    <message>
+        <source>Notes: %1</source>
+        <translation>Notizen: %1</translation>
+    </message>
+    <message>
+        <source>Calibration</source>
+        <translation>Kalibrierung</translation>
+    </message>
+    <message>
+        <source>No calibration stored with this session.</source>
+        <translation>Zu dieser Sitzung ist keine Kalibrierung gespeichert.</translation>
+    </message>
+    <message>
+        <source>%1 (format %2, %3, %4)</source>
+        <translation>%1 (Format %2, %3, %4)</translation>
+    </message>
+    <message>
+        <source>accepted</source>
+        <translation>übernommen</translation>
+    </message>
+    <message>
+        <source>rejected</source>
+        <translation>abgelehnt</translation>
+    </message>
+    <message>
+        <source>Trials</source>
+        <translation>Durchgänge</translation>
+    </message>
+    <message>
+        <source>trial</source>
+        <translation>Durchgang</translation>
+    </message>
+    <message>
+        <source>task</source>
+        <translation>Aufgabe</translation>
+    </message>
+    <message>
+        <source>outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>duration s</source>
+        <translation>Dauer s</translation>
+    </message>
+    <message>
+        <source>movements</source>
+        <translation>Bewegungen</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>Abtastwerte</translation>
+    </message>
+    <message>
+        <source>lost</source>
+        <translation>verloren</translation>
+    </message>
+    <message>
+        <source>No trial recorded in this session.</source>
+        <translation>In dieser Sitzung wurde kein Durchgang aufgezeichnet.</translation>
+    </message>
+    <message>
+        <source>Trial %1: %2 (%3)</source>
+        <translation>Durchgang %1: %2 (%3)</translation>
+    </message>
+    <message>
+        <source>movement</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>error exo cm</source>
+        <translation>Fehler Exo cm</translation>
+    </message>
+    <message>
+        <source>error tracker cm</source>
+        <translation>Fehler Tracker cm</translation>
+    </message>
+    <message>
+        <source>slips</source>
+        <translation>Bremsschlupf</translation>
+    </message>
+    <message>
+        <source>No movement finished.</source>
+        <translation>Keine Bewegung abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>page %1</source>
+        <translation>Seite %1</translation>
+    </message>
+    <message>
+        <source>%1, printed %2</source>
+        <translation>%1, gedruckt %2</translation>
+    </message>
+    <message>
+        <source>ReachStim progress, patient %1</source>
+        <translation>ReachStim-Verlauf, Patient %1</translation>
+    </message>
+    <message>
+        <source>Patient</source>
+        <translation>Patient</translation>
+    </message>
+    <message>
+        <source>No session stored for this patient.</source>
+        <translation>Für diesen Patienten ist keine Sitzung gespeichert.</translation>
+    </message>
+    <message>
+        <source>Sessions: %1, from %2 to %3</source>
+        <translation>Sitzungen: %1, vom %2 bis %3</translation>
+    </message>
+    <message>
+        <source>Figures over the completed trials of each session.</source>
+        <translation>Kennzahlen über die abgeschlossenen Durchgänge jeder Sitzung.</translation>
+    </message>
+    <message>
+        <source>Task time: summed active controller time of a trial, mean over trials.</source>
+        <translation>Aufgabenzeit: summierte aktive Reglerzeit eines Durchgangs, gemittelt über die Durchgänge.</translation>
+    </message>
+    <message>
+        <source>Sessions</source>
+        <translation>Sitzungen</translation>
+    </message>
+    <message>
+        <source>date</source>
+        <translation>Datum</translation>
+    </message>
+    <message>
+        <source>trials</source>
+        <translation>Durchgänge</translation>
+    </message>
+    <message>
+        <source>level %</source>
+        <translation>Niveau %</translation>
+    </message>
+    <message>
+        <source>Progress over sessions</source>
+        <translation>Verlauf über die Sitzungen</translation>
+    </message>
+    <message>
+        <source>days since %1</source>
+        <translation>Tage seit %1</translation>
+    </message>
+    <message>
+        <source>Positioning error</source>
+        <translation>Positionierfehler</translation>
+    </message>
+    <message>
+        <source>error cm</source>
+        <translation>Fehler cm</translation>
+    </message>
+    <message>
+        <source>via exoskeleton</source>
+        <translation>über Exoskelett</translation>
+    </message>
+    <message>
+        <source>via tracker</source>
+        <translation>über Tracker</translation>
+    </message>
+    <message>
+        <source>Task time</source>
+        <translation>Aufgabenzeit</translation>
+    </message>
+    <message>
+        <source>active time per trial</source>
+        <translation>aktive Zeit je Durchgang</translation>
+    </message>
+    <message>
+        <source>Stimulation needed</source>
+        <translation>Benötigte Stimulation</translation>
+    </message>
+    <message>
+        <source>level % of range</source>
+        <translation>Niveau % des Bereichs</translation>
+    </message>
+    <message>
+        <source>mean charge in the calibrated range</source>
+        <translation>mittlere Ladung im kalibrierten Bereich</translation>
+    </message>
+    <message>
+        <source>Positioning error: mean distance between reached and target hand position, per movement.</source>
+        <translation>Positionierfehler: mittlerer Abstand zwischen erreichter und Ziel-Handposition, je Bewegung.</translation>
+    </message>
+    <message>
+        <source>Stimulation level: mean pulse charge during the movements, in percent of the</source>
+        <translation>Stimulationsniveau: mittlere Pulsladung während der Bewegungen, in Prozent des</translation>
+    </message>
+    <message>
+        <source>    muscle&apos;s calibrated range (0 = motor threshold, 100 = tolerance limit).</source>
+        <translation>    kalibrierten Bereichs jedes Muskels (0 = motorische Schwelle, 100 = Toleranzgrenze).</translation>
+    </message>
+    <message>
+        <source>Dose: pulse charge times 0.04 s, summed over the muscles and samples of a movement.</source>
+        <translation>Dosis: Pulsladung mal 0,04 s, summiert über die Muskeln und Abtastwerte einer Bewegung.</translation>
+    </message>
+    <message>
+        <source>done</source>
+        <translation>erledigt</translation>
+    </message>
+    <message>
+        <source>exo cm</source>
+        <translation>Exo cm</translation>
+    </message>
+    <message>
+        <source>tracker cm</source>
+        <translation>Tracker cm</translation>
+    </message>
+    <message>
+        <source>dose uC*s</source>
+        <translation>Dosis uC*s</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::PoseCoverageView</name>
+    <message>
+        <source>from above</source>
+        <translation>von oben</translation>
+    </message>
+    <message>
+        <source>from the side</source>
+        <translation>von der Seite</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::PosePage</name>
+    <message>
+        <source>to do</source>
+        <translation>offen</translation>
+    </message>
+    <message>
+        <source>recording…</source>
+        <translation>wird aufgezeichnet…</translation>
+    </message>
+    <message>
+        <source>recorded</source>
+        <translation>aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>failed: redo</source>
+        <translation>fehlgeschlagen: wiederholen</translation>
+    </message>
+    <message>
+        <source>Kinematic calibration</source>
+        <translation>Kinematische Kalibrierung</translation>
+    </message>
+    <message>
+        <source>Place the unlocked arm at each suggested pose and hold it still while it records. Twelve poses fit the arm lengths and the camera&apos;s position (nine parameters).</source>
+        <translation>Bringen Sie den entriegelten Arm in jede vorgeschlagene Pose und halten Sie ihn während der Aufzeichnung ruhig. Aus zwölf Posen werden die Armlängen und die Kameraposition bestimmt (neun Parameter).</translation>
+    </message>
+    <message>
+        <source>θu</source>
+        <translation>θu</translation>
+    </message>
+    <message>
+        <source>φu</source>
+        <translation>φu</translation>
+    </message>
+    <message>
+        <source>θf</source>
+        <translation>θf</translation>
+    </message>
+    <message>
+        <source>State</source>
+        <translation>Status</translation>
+    </message>
+    <message>
+        <source>Move the arm there (simulated hands)</source>
+        <translation>Arm dorthin bewegen (simulierte Hände)</translation>
+    </message>
+    <message>
+        <source>Record pose</source>
+        <translation>Pose aufzeichnen</translation>
+    </message>
+    <message>
+        <source>%1°</source>
+        <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Redo pose %1</source>
+        <translation>Pose %1 wiederholen</translation>
+    </message>
+    <message>
+        <source>Record pose %1</source>
+        <translation>Pose %1 aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Safety stop: every brake is locked. Reset in the main window.</source>
+        <translation>Sicherheitsstopp: Alle Bremsen sind blockiert. Zurücksetzen im Hauptfenster.</translation>
+    </message>
+    <message>
+        <source>Recording pose %1: hold the arm still…</source>
+        <translation>Pose %1 wird aufgezeichnet: Arm ruhig halten…</translation>
+    </message>
+    <message>
+        <source>Next: pose %1 of %2 — shoulder elevation %3°, rotation %4°, elbow %5°.</source>
+        <translation>Nächste: Pose %1 von %2 – Schulterelevation %3°, Rotation %4°, Ellbogen %5°.</translation>
+    </message>
+    <message>
+        <source>Fit refused: %1</source>
+        <translation>Anpassung abgelehnt: %1</translation>
+    </message>
+    <message>
+        <source>Fit: RMS %1 cm%2 — upper arm %3 cm, forearm %4 cm, humeral rotation %5°.</source>
+        <translation>Anpassung: RMS %1 cm%2 – Oberarm %3 cm, Unterarm %4 cm, Humerusrotation %5°.</translation>
+    </message>
+    <message>
+        <source> (above %1 cm: check the tracker and redo the worst poses)</source>
+        <translation> (über %1 cm: Tracker prüfen und die schlechtesten Posen wiederholen)</translation>
+    </message>
+    <message>
+        <source>The fit runs once every pose is recorded.</source>
+        <translation>Die Anpassung läuft, sobald alle Posen aufgezeichnet sind.</translation>
+    </message>
+    <message>
+        <source>Kinematic calibration: RMS %1 cm over %2 poses</source>
+        <translation>Kinematische Kalibrierung: RMS %1 cm über %2 Posen</translation>
+    </message>
+    <message>
+        <source>Kinematic calibration: not complete</source>
+        <translation>Kinematische Kalibrierung: nicht abgeschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::PreflightPage</name>
+    <message>
+        <source>Before the set-up</source>
+        <translation>Vor der Einrichtung</translation>
+    </message>
+    <message>
+        <source>The exoskeleton is strapped on, the electrodes are on biceps and anterior, medial and posterior deltoid, the camera sees the hand marker.</source>
+        <translation>Das Exoskelett ist angelegt, die Elektroden sitzen auf Bizeps sowie vorderem, mittlerem und hinterem Deltoideus, die Kamera sieht den Handmarker.</translation>
+    </message>
+    <message>
+        <source>Backend: %1.</source>
+        <translation>Backend: %1.</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>keines</translation>
+    </message>
+    <message>
+        <source>Preflight: no problems found. Next starts the threshold search.</source>
+        <translation>Vorabprüfung: keine Probleme gefunden. Weiter startet die Schwellensuche.</translation>
+    </message>
+    <message>
+        <source>Preflight found problems; fix them first:&lt;ul&gt;&lt;li&gt;%1&lt;/li&gt;&lt;/ul&gt;</source>
+        <translation>Die Vorabprüfung hat Probleme gefunden; beheben Sie diese zuerst:&lt;ul&gt;&lt;li&gt;%1&lt;/li&gt;&lt;/ul&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::ShoulderPage</name>
+    <message>
+        <source>Shoulder identification</source>
+        <translation>Identifikation der Schulter</translation>
+    </message>
+    <message>
+        <source>The medial deltoid steps from 20 % to 80 % of its range with the elevation brake released. The identified model&apos;s response is drawn over the recording; the controller is designed from it.</source>
+        <translation>Der mittlere Deltoideus springt bei gelöster Elevationsbremse von 20 % auf 80 % seines Bereichs. Die Antwort des identifizierten Modells wird über die Aufzeichnung gezeichnet; daraus wird der Regler entworfen.</translation>
+    </message>
+    <message>
+        <source>measured θu</source>
+        <translation>θu gemessen</translation>
+    </message>
+    <message>
+        <source>identified model</source>
+        <translation>identifiziertes Modell</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>shoulder elevation (°)</source>
+        <translation>Schulterelevation (°)</translation>
+    </message>
+    <message>
+        <source>Move the arm to the rest pose (simulated hands)</source>
+        <translation>Arm in die Ruheposition bewegen (simulierte Hände)</translation>
+    </message>
+    <message>
+        <source>Record step response</source>
+        <translation>Sprungantwort aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <source>Accept model and controller</source>
+        <translation>Modell und Regler übernehmen</translation>
+    </message>
+    <message>
+        <source>Record again</source>
+        <translation>Erneut aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Safety stop: stimulation is off and every brake is locked. Reset in the main window.</source>
+        <translation>Sicherheitsstopp: Die Stimulation ist aus und alle Bremsen sind blockiert. Zurücksetzen im Hauptfenster.</translation>
+    </message>
+    <message>
+        <source>Recording: charge %1 → %2 µC…</source>
+        <translation>Aufzeichnung: Ladung %1 → %2 µC…</translation>
+    </message>
+    <message>
+        <source>Identification failed: %1. Record again.</source>
+        <translation>Identifikation fehlgeschlagen: %1. Erneut aufzeichnen.</translation>
+    </message>
+    <message>
+        <source>Fit %1 %, delay %2 samples (%3 ms); b0 = %4 rad/µC, a1 = %5, a2 = %6.%7</source>
+        <translation>Anpassung %1 %, Totzeit %2 Abtastwerte (%3 ms); b0 = %4 rad/µC, a1 = %5, a2 = %6.%7</translation>
+    </message>
+    <message>
+        <source> Accepted.</source>
+        <translation> Übernommen.</translation>
+    </message>
+    <message>
+        <source>Place the arm at rest, then record the step response.</source>
+        <translation>Bringen Sie den Arm in Ruheposition und zeichnen Sie dann die Sprungantwort auf.</translation>
+    </message>
+    <message>
+        <source>%1 %2 %3i</source>
+        <translation>%1 %2 %3i</translation>
+    </message>
+    <message>
+        <source>Closed-loop poles (z): %1, and %2 at the origin</source>
+        <translation>Pole des geschlossenen Regelkreises (z): %1, und %2 im Ursprung</translation>
+    </message>
+    <message>
+        <source>Shoulder model: fit %1 %, delay %2 samples</source>
+        <translation>Schultermodell: Anpassung %1 %, Totzeit %2 Abtastwerte</translation>
+    </message>
+    <message>
+        <source>Shoulder model: not accepted</source>
+        <translation>Schultermodell: nicht übernommen</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::SummaryPage</name>
+    <message>
+        <source>Set-up complete</source>
+        <translation>Einrichtung abgeschlossen</translation>
+    </message>
+    <message>
+        <source>These results are used by every trial of this session.</source>
+        <translation>Diese Ergebnisse gelten für alle Durchgänge dieser Sitzung.</translation>
+    </message>
+    <message>
+        <source>Stored as %1</source>
+        <translation>Gespeichert als %1</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::TeachInPage</name>
+    <message>
+        <source>Teach-in</source>
+        <translation>Posen einlernen</translation>
+    </message>
+    <message>
+        <source>Put the arm where the hand reaches the mouth, and where it rests on the table; each is recorded with the brakes holding the arm.</source>
+        <translation>Bringen Sie den Arm dorthin, wo die Hand den Mund erreicht, und dorthin, wo er auf dem Tisch ruht; jede Position wird aufgezeichnet, während die Bremsen den Arm halten.</translation>
+    </message>
+    <message>
+        <source>rest</source>
+        <translation>Ruhe</translation>
+    </message>
+    <message>
+        <source>mouth</source>
+        <translation>Mund</translation>
+    </message>
+    <message>
+        <source>Move the arm to the %1 pose (simulated hands)</source>
+        <translation>Arm in die Position „%1“ bewegen (simulierte Hände)</translation>
+    </message>
+    <message>
+        <source>Teach %1 here</source>
+        <translation>„%1“ hier einlernen</translation>
+    </message>
+    <message>
+        <source>recording…</source>
+        <translation>wird aufgezeichnet…</translation>
+    </message>
+    <message>
+        <source>θu %1°, φu %2°, θf %3°</source>
+        <translation>θu %1°, φu %2°, θf %3°</translation>
+    </message>
+    <message>
+        <source>not taught</source>
+        <translation>nicht eingelernt</translation>
+    </message>
+    <message>
+        <source>Rest and mouth poses taught</source>
+        <translation>Ruhe- und Mundposition eingelernt</translation>
+    </message>
+    <message>
+        <source>Teach-in: not complete</source>
+        <translation>Einlernen: nicht abgeschlossen</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::ThresholdPage</name>
+    <message>
+        <source>Biceps</source>
+        <translation>Bizeps</translation>
+    </message>
+    <message>
+        <source>Deltoid, anterior</source>
+        <translation>Deltoideus, anterior</translation>
+    </message>
+    <message>
+        <source>Deltoid, posterior</source>
+        <translation>Deltoideus, posterior</translation>
+    </message>
+    <message>
+        <source>Deltoid, medial</source>
+        <translation>Deltoideus, medial</translation>
+    </message>
+    <message>
+        <source>elbow flexion</source>
+        <translation>Ellbogenflexion</translation>
+    </message>
+    <message>
+        <source>rotation inwards</source>
+        <translation>Innenrotation</translation>
+    </message>
+    <message>
+        <source>rotation outwards</source>
+        <translation>Außenrotation</translation>
+    </message>
+    <message>
+        <source>shoulder elevation</source>
+        <translation>Schulterelevation</translation>
+    </message>
+    <message>
+        <source>%1 µC</source>
+        <translation>%1 µC</translation>
+    </message>
+    <message>
+        <source>Stimulation thresholds</source>
+        <translation>Stimulationsschwellen</translation>
+    </message>
+    <message>
+        <source>For each muscle: place the arm, start the slow ramp, press &quot;Motion visible&quot; at the first visible contraction and &quot;Maximum tolerated&quot; when the patient says it is enough.</source>
+        <translation>Für jeden Muskel: Arm positionieren, langsame Rampe starten, bei der ersten sichtbaren Kontraktion „Bewegung sichtbar“ drücken und „Maximum toleriert“, wenn der Patient sagt, dass es genug ist.</translation>
+    </message>
+    <message>
+        <source>Muscle</source>
+        <translation>Muskel</translation>
+    </message>
+    <message>
+        <source>Moves</source>
+        <translation>Bewegung</translation>
+    </message>
+    <message>
+        <source>Onset</source>
+        <translation>Schwelle</translation>
+    </message>
+    <message>
+        <source>Maximum</source>
+        <translation>Maximum</translation>
+    </message>
+    <message>
+        <source>—</source>
+        <translation>—</translation>
+    </message>
+    <message>
+        <source>%v / 400 (0.1 µC)</source>
+        <translation>%v / 400 (0,1 µC)</translation>
+    </message>
+    <message>
+        <source>Charge:</source>
+        <translation>Ladung:</translation>
+    </message>
+    <message>
+        <source>Move the arm into position (simulated hands)</source>
+        <translation>Arm in Position bringen (simulierte Hände)</translation>
+    </message>
+    <message>
+        <source>Start ramp</source>
+        <translation>Rampe starten</translation>
+    </message>
+    <message>
+        <source>Motion visible</source>
+        <translation>Bewegung sichtbar</translation>
+    </message>
+    <message>
+        <source>Maximum tolerated</source>
+        <translation>Maximum toleriert</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stopp</translation>
+    </message>
+    <message>
+        <source>no stimulation</source>
+        <translation>keine Stimulation</translation>
+    </message>
+    <message>
+        <source>Joint moved %1° in the muscle&apos;s direction</source>
+        <translation>Gelenk hat sich um %1° in Richtung des Muskels bewegt</translation>
+    </message>
+    <message>
+        <source>The patient says: &quot;That is enough.&quot;</source>
+        <translation>Der Patient sagt: „Das reicht.“</translation>
+    </message>
+    <message>
+        <source>Safety stop: stimulation is off and every brake is locked. Reset in the main window.</source>
+        <translation>Sicherheitsstopp: Die Stimulation ist aus und alle Bremsen sind blockiert. Zurücksetzen im Hauptfenster.</translation>
+    </message>
+    <message>
+        <source>The therapist is moving the arm…</source>
+        <translation>Der Therapeut bewegt den Arm…</translation>
+    </message>
+    <message>
+        <source>The search limit is reached: press &quot;Maximum tolerated&quot; or Stop.</source>
+        <translation>Die Suchgrenze ist erreicht: „Maximum toleriert“ oder Stopp drücken.</translation>
+    </message>
+    <message>
+        <source>All muscles done. Redo one by selecting it, or go on.</source>
+        <translation>Alle Muskeln erledigt. Zum Wiederholen einen auswählen oder weitermachen.</translation>
+    </message>
+    <message>
+        <source>Selected: %1.</source>
+        <translation>Ausgewählt: %1.</translation>
+    </message>
+    <message>
+        <source>Thresholds: not complete</source>
+        <translation>Schwellen: nicht abgeschlossen</translation>
+    </message>
+    <message>
+        <source>%1 %2–%3 µC</source>
+        <translation>%1 %2–%3 µC</translation>
+    </message>
+    <message>
+        <source>Thresholds: %1</source>
+        <translation>Schwellen: %1</translation>
+    </message>
+</context>
+</TS>
