@@ -1,4 +1,5 @@
-# reachstim-cli: the engine's computations and headless trials. Qt Core only (JSON, files); no Widgets.
+# reachstim-cli: the engine's computations and headless trials. Qt Core (JSON, files), plus Qt Gui for the two PDF
+# commands (report, progress; see the end of this file); no Widgets.
 add_library(reachstim_cli_lib STATIC
   cli_args.cpp
   cli_output.cpp
@@ -34,3 +35,8 @@ target_link_libraries(reachstim_trial_lib PUBLIC reachstim_cli_lib reachstim_app
 # Recorded trials in the database (app/storage): export and db check.
 target_sources(reachstim-cli PRIVATE export_command.cpp db_command.cpp)
 target_link_libraries(reachstim-cli PRIVATE reachstim_storage reachstim_reports)
+
+# The PDF session report and progress over sessions. They link Qt Gui (QPdfWriter and its fonts; no
+# Widgets) and run under a QGuiApplication on the offscreen platform that main() makes for them only.
+target_sources(reachstim-cli PRIVATE report_command.cpp progress_command.cpp stored_database.cpp)
+target_link_libraries(reachstim-cli PRIVATE reachstim_storage_pdf)

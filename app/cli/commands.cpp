@@ -12,6 +12,8 @@ int runTrialCommand(const QStringList& args);
 int runStudyCommand(const QStringList& args);
 int runExportCommand(const QStringList& args);
 int runDbCommand(const QStringList& args);
+int runReportCommand(const QStringList& args);
+int runProgressCommand(const QStringList& args);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -35,6 +37,12 @@ constexpr Command kCommands[] = {
      runExportCommand},
     {"db", "db check --db FILE       schema version and integrity of a database (exit 1 if damaged)",
      runDbCommand},
+    {"report",
+     "report --db FILE --session ID|last --out FILE.pdf   PDF session report (tables, angle/charge plots)",
+     runReportCommand, true},
+    {"progress",
+     "progress --db FILE --patient CODE --out DIR   progress.csv and progress.pdf across sessions",
+     runProgressCommand, true},
 };
 }  // namespace
 

@@ -12,6 +12,8 @@ struct Command {
   const char* name;
   const char* usage;  // one line, shown by "reachstim-cli help"
   int (*run)(const QStringList& args);
+  // Writes PDFs: main() makes a QGuiApplication (QPdfWriter needs fonts) instead of a QCoreApplication.
+  bool needs_gui = false;
 };
 
 std::span<const Command> commands();

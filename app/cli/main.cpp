@@ -3,8 +3,10 @@
 #include "app/cli/commands.h"
 
 #include <QCoreApplication>
+#include <QGuiApplication>
 
 #include <cstdio>
+#include <memory>
 
 namespace {
 
@@ -16,13 +18,44 @@ int printHelp() {
   return reachstim::cli::kExitOk;
 }
 
+// The PDF commands (report, progress) need a QGuiApplication, because QPdfWriter lays text out with
+// QFont. They never open a window, so the platform is "offscreen" unless the caller chose one: it needs
+// no display server and cannot fail on a missing or stale DISPLAY. Every other command keeps a plain
+// QCoreApplication, so they start as before and load no platform plugin. Qt sees no options (argc 1):
+// QGuiApplication would take some for itself (e.g. --session, X11 session management).
+std::unique_ptr<QCoreApplication> makeApplication(int& qtArgc, char** argv, const QString& command) {
+  bool gui = false;
+  for (const auto& c : reachstim::cli::commands()) {
+    gui = gui || (c.needs_gui && command == c.name);
+  }
+  if (!gui) {
+    return std::make_unique<QCoreApplication>(qtArgc, argv);
+  }
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+  }
+  // Qt's own notices (a missing XDG_RUNTIME_DIR at start, "QPainter::begin(): Returned false" beside our
+  // error for an unwritable file) would break the one-line answer on stderr, so these commands drop
+  // Qt's debug, info and warning messages; what went wrong is said by the command's error. Critical and
+  // fatal messages still go out.
+  qInstallMessageHandler([](QtMsgType type, const QMessageLogContext& context, const QString& message) {
+    if (type == QtCriticalMsg || type == QtFatalMsg) {
+      std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, message)));
+    }
+  });
+  return std::make_unique<QGuiApplication>(qtArgc, argv);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
+  QStringList args;
+  for (int i = 1; i < argc; ++i) {
+    args << QString::fromLocal8Bit(argv[i]);
+  }
+  int qtArgc = 1;
+  const auto app = makeApplication(qtArgc, argv, args.value(0));
   QCoreApplication::setApplicationName("reachstim-cli");
-  QStringList args = QCoreApplication::arguments();
-  args.removeFirst();
   if (args.isEmpty()) {
     printHelp();
     return reachstim::cli::kExitBadInput;

@@ -2,6 +2,8 @@
 # thread that drains the tick's queues into it, and the export of a stored trial as report files.
 add_library(reachstim_storage STATIC
   database_file.cpp
+  patient_progress.cpp
+  progress_report.cpp
   recorder.cpp
   recording_lock.cpp
   schema.cpp

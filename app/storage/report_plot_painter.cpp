@@ -59,7 +59,8 @@ std::vector<double> niceTicks(double low, double high, int count) {
     }
   }
   std::vector<double> ticks;
-  for (double t = std::ceil(low / step - 1e-9) * step; t <= high + step * 1e-9; t += step) {
+  const double last = std::ceil(high / step - 1e-9) * step;
+  for (double t = std::floor(low / step + 1e-9) * step; t <= last + step * 1e-6; t += step) {
     ticks.push_back(t);
   }
   return ticks;
@@ -78,8 +79,8 @@ void paintReportPlot(QPainter& painter, const QRect& area, const ReportPlot& plo
   const Range x = xs.padded();
   Range y = ys.padded();
   const std::vector<double> yTicks = niceTicks(y.low, y.high, kTickCount);
-  y.low = std::min(y.low, yTicks.front());
-  y.high = std::max(y.high, yTicks.back());
+  y.low = yTicks.front();  // the y axis ends on ticks; the x axis is the data's span
+  y.high = yTicks.back();
   const std::vector<double> xTicks = niceTicks(x.low, x.high, kTickCount + 2);
 
   painter.save();
@@ -101,8 +102,10 @@ void paintReportPlot(QPainter& painter, const QRect& area, const ReportPlot& plo
   // Title and legend on top, y label and ticks left, x ticks and label below.
   const QRect frame(area.left() + line + yTickWidth + line / 2, area.top() + 2 * line,
                     area.width() - line - yTickWidth - line, area.height() - 4 * line - line / 2);
-  const auto px = [&](double v) { return frame.left() + (v - x.low) / (x.high - x.low) * frame.width(); };
-  const auto py = [&](double v) { return frame.bottom() - (v - y.low) / (y.high - y.low) * frame.height(); };
+  // Data keep a small distance from the frame, so points on the edges stay visible.
+  const QRectF inner = QRectF(frame).adjusted(line / 3.0, line / 3.0, -line / 3.0, -line / 3.0);
+  const auto px = [&](double v) { return inner.left() + (v - x.low) / (x.high - x.low) * inner.width(); };
+  const auto py = [&](double v) { return inner.bottom() - (v - y.low) / (y.high - y.low) * inner.height(); };
 
   painter.setFont(title);
   painter.setPen(Qt::black);
@@ -112,7 +115,7 @@ void paintReportPlot(QPainter& painter, const QRect& area, const ReportPlot& plo
   int legendX = area.left();
   for (std::size_t i = 0; i < plot.series.size(); ++i) {
     const QColor colour(kColours[i % kColours.size()]);
-    painter.fillRect(QRect(legendX, area.top() + line + line / 3, line, line / 3), colour);
+    painter.fillRect(QRect(legendX, area.top() + line + line / 2 - line / 8, line, line / 4), colour);
     legendX += line + line / 3;
     painter.drawText(QRect(legendX, area.top() + line, area.width(), line), Qt::AlignLeft | Qt::AlignVCenter,
                      plot.series[i].name);

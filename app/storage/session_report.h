@@ -27,6 +27,7 @@ struct ReportPlot {
   QString yLabel;
   std::vector<PlotSeries> series;
   bool markers = false;  // dots at the points (few points, e.g. one per session)
+  double height_mm = 0;  // on the page; 0: the writer's default
 };
 
 struct ReportSection {

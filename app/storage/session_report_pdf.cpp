@@ -65,7 +65,8 @@ class PageCursor {
   }
 
   void plot(const ReportPlot& plot) {
-    const int h = static_cast<int>(kPlotHeightMm / kMmPerInch * kDotsPerInch);
+    const double mm = plot.height_mm > 0 ? plot.height_mm : kPlotHeightMm;
+    const int h = static_cast<int>(mm / kMmPerInch * kDotsPerInch);
     ensure(h);
     paintReportPlot(painter_, QRect(0, y_, area_.width(), h), plot, kTextPoints - 1);
     y_ += h + lineHeight(text_) / 2;

@@ -1,0 +1,4 @@
+# Progress over sessions (app/storage/patient_progress) and the PDF commands of reachstim-cli (report,
+# progress), which the tests run as the engineers do and check with poppler-utils (pdfinfo, pdftoppm).
+reachstim_add_test(NAME tst_progress SOURCES tst_progress.cpp LIBRARIES reachstim_storage Qt6::Gui LABELS unit)
+add_dependencies(tst_progress reachstim-cli)
