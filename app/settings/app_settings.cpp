@@ -21,6 +21,7 @@ constexpr const char* kFastFactor = "session/fast_factor";
 constexpr const char* kSubject = "session/subject";
 constexpr const char* kSeed = "session/seed";
 constexpr const char* kExportDir = "reports/export_dir";
+constexpr const char* kDatabase = "storage/database";
 
 QString defaultExportDirectory() {
   const QString docs = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
@@ -148,6 +149,14 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        {},
        "",
        "folder for trial reports and calibration.json"},
+      {kDatabase,
+       SettingType::String,
+       QString(),
+       {},
+       {},
+       {},
+       "",
+       "SQLite file the trials are recorded into (empty: reachstim.sqlite in the user's data folder)"},
   };
   return kSchema;
 }
@@ -253,6 +262,13 @@ QString AppSettings::exportDirectory() const {
 }
 void AppSettings::setExportDirectory(const QString& dir) {
   setValue(kExportDir, dir);
+}
+
+QString AppSettings::databasePath() const {
+  return value(kDatabase).toString();
+}
+void AppSettings::setDatabasePath(const QString& path) {
+  setValue(kDatabase, path);
 }
 
 void AppSettings::sync() {

@@ -78,6 +78,8 @@ class AppSettings {
   void setSeed(int seed);
   QString exportDirectory() const;  // where trial reports and calibration.json go
   void setExportDirectory(const QString& dir);
+  QString databasePath() const;  // the recording database; empty = the default file
+  void setDatabasePath(const QString& path);
 
   // GUI thread. Writes pending changes (QSettings also does this on destruction).
   void sync();
