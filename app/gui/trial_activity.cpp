@@ -2,6 +2,8 @@
 
 #include "app/session/simulated_trial.h"
 
+#include <algorithm>
+
 namespace reachstim::gui {
 
 namespace {
@@ -19,6 +21,7 @@ Result<std::unique_ptr<TrialActivity>> TrialActivity::create(sim::VirtualPatient
                                                              const tasks::TaskDefinition& task,
                                                              const TrialActivityOptions& options) {
   session::ArmSystemSetup systemSetup = session::armSystemSetup(setup, options.slip_correction);
+  systemSetup.recording = options.recording;
   if (options.intensities[0] > 0.0) {
     systemSetup.shoulder_intensity_uC = options.intensities[0];
     systemSetup.elbow_intensity_uC = options.intensities[1];
@@ -48,6 +51,7 @@ void TrialActivity::afterAdvance(const TickContext& local) noexcept {
   started_ = started_ || state != tasks::TaskState::Standby;
   if (started_ && finished(state) && finishedTick_ < 0) {
     finishedTick_ = static_cast<std::int64_t>(local.index);
+    finishedTime_s_.store(local.now_s, std::memory_order_release);
   }
 
   ActivityStatus status;
@@ -68,7 +72,11 @@ void TrialActivity::afterAdvance(const TickContext& local) noexcept {
 }
 
 std::size_t TrialActivity::backlog() const noexcept {
-  return system_->telemetry().sizeApprox();
+  const std::size_t display = system_->telemetry().sizeApprox();
+  if (!options_.recording || finishedTime_s() >= 0.0 || !recorderAttached_.load(std::memory_order_acquire)) {
+    return display;  // nobody drains the recorder's ring (any more)
+  }
+  return std::max(display, system_->recordTelemetry().sizeApprox());  // the fast mode waits for the disk too
 }
 
 std::size_t TrialActivity::drainTelemetry(TelemetryRecord* out, std::size_t max) noexcept {

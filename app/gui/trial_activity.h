@@ -29,6 +29,7 @@ struct TrialActivityOptions {
   std::uint64_t seed = 1;                   // where the objects stand (taskContextFor)
   bool simulated_user = true;               // the virtual patient's user answers by itself
   std::array<double, 2> intensities{0, 0};  // stored intensities of the previous trial (0 = from set-up)
+  bool recording = false;                   // also fill the recorder's rings (ArmSystemSetup::recording)
 };
 
 class TrialActivity final : public Activity {
@@ -59,6 +60,19 @@ class TrialActivity final : public Activity {
   const session::ArmSystem& system() const { return *system_; }
   const tasks::TaskDefinition& task() const { return task_; }
   const TrialActivityOptions& options() const { return options_; }
+  // Any thread; real-time safe. The activity-clock time of the tick after which the task had ended (its
+  // last record), -1 while it runs. Stored by that tick before it pushes any later record, so a consumer
+  // that popped a later record sees it.
+  double finishedTime_s() const { return finishedTime_s_.load(std::memory_order_acquire); }
+  // Consumer side of the recorder's rings (filled with TrialActivityOptions::recording): the recorder
+  // thread only, between Recorder::beginTrial() and finishTrial().
+  SpscQueue<TelemetryRecord, session::ArmSystem::kRecordCapacity>& recordTelemetry() {
+    return system_->recordTelemetry();
+  }
+  SpscQueue<Event, session::ArmSystem::kEventCapacity>& recordEvents() { return system_->recordEvents(); }
+  // Any thread; real-time safe. Nobody drains the recorder's rings any more (the recording could not start,
+  // its writes fail, or it ended): the fast runner stops waiting for them and a full ring counts its drops.
+  void detachRecorder() { recorderAttached_.store(false, std::memory_order_release); }
 
  private:
   TrialActivity(std::unique_ptr<session::ArmSystem> system, const tasks::TaskDefinition& task,
@@ -72,6 +86,8 @@ class TrialActivity final : public Activity {
   std::atomic<bool> paused_{false};
   bool started_ = false;
   std::int64_t finishedTick_ = -1;
+  std::atomic<double> finishedTime_s_{-1.0};
+  std::atomic<bool> recorderAttached_{true};
 };
 
 }  // namespace reachstim::gui

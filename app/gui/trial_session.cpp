@@ -65,6 +65,7 @@ Result<bool> TrialSession::run(const QString& taskName, bool simulatedUser, std:
   options.seed = seed;
   options.simulated_user = simulatedUser;
   options.intensities = intensities_;
+  options.recording = recording_;
   auto created =
       TrialActivity::create(controller_.patient(), controller_.emergencyStopFlag(), *setup_, *task, options);
   if (!created) {

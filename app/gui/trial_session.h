@@ -33,6 +33,10 @@ class TrialSession : public QObject {
   // GUI thread. A new trial may start: a set-up exists, none runs, the emergency stop is not raised.
   bool canRun() const { return hasSetup() && !running() && !controller_.emergencyStopRaised(); }
   const session::SetupResult& setup() const { return *setup_; }
+  // GUI thread. Whether the next trials also fill the recorder's rings (GuiRecording turns it on when the
+  // database is open); the recording itself is GuiRecording's.
+  void setRecording(bool on) { recording_ = on; }
+  bool recording() const { return recording_; }
 
   // GUI thread. The shipped tasks.
   static QStringList taskNames();
@@ -77,6 +81,7 @@ class TrialSession : public QObject {
   std::vector<session::MovementResult> movements_;
   std::vector<session::TrialRecord> trials_;
   bool finished_ = false;
+  bool recording_ = false;
   std::array<double, 2> intensities_{0, 0};
 };
 
