@@ -4,11 +4,15 @@ add_library(reachstim_gui_lib STATIC
   device_status.cpp
   fast_runner.cpp
   gaze_link.cpp
+  gui_recording.cpp
   language.cpp
+  recording_panel.cpp
   results_panel.cpp
   scripted_therapist.cpp
   session_controller.cpp
+  session_dialog.cpp
   session_loop.cpp
+  session_records.cpp
   setup_activities.cpp
   setup_page_models.cpp
   setup_session.cpp
@@ -20,6 +24,7 @@ add_library(reachstim_gui_lib STATIC
   task_texts.cpp
   trial_activity.cpp
   trial_panel.cpp
+  trial_recording.cpp
   trial_session.cpp
   main_window.cpp
 )

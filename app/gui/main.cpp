@@ -4,6 +4,7 @@
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
 #include "app/settings/app_settings.h"
+#include "app/storage/database_file.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -26,11 +27,14 @@ int main(int argc, char** argv) {
   const QCommandLineOption subject("subject", QApplication::translate("main", "Virtual patient S1..S5."),
                                    "name");
   const QCommandLineOption seed("seed", QApplication::translate("main", "Virtual patient seed."), "N");
+  const QCommandLineOption db(
+      "db", QApplication::translate("main", "Record into this SQLite file (default: the stored preference)."),
+      "file");
   const QCommandLineOption language(
       "language",
       QApplication::translate("main", "User-interface language: system (the system locale), en, de or it."),
       "language");
-  parser.addOptions({fast, factor, subject, seed, language});
+  parser.addOptions({fast, factor, subject, seed, db, language});
   parser.process(app);
 
   // English is the source language; German and Italian are embedded (app/gui/language.h).
@@ -50,6 +54,11 @@ int main(int argc, char** argv) {
       parser.isSet(seed) ? parser.value(seed).toULongLong() : static_cast<std::uint64_t>(settings.seed());
   options.mode = parser.isSet(fast) ? reachstim::settings::RunMode::Fast : settings.runMode();
   options.fast_factor = parser.isSet(factor) ? parser.value(factor).toDouble() : settings.fastSpeedFactor();
+  // The recording database: --db, else the preference, else reachstim.sqlite in the user's data folder.
+  options.database = parser.isSet(db) ? parser.value(db) : settings.databasePath();
+  if (options.database.isEmpty()) {
+    options.database = reachstim::storage::defaultDatabasePath();
+  }
 
   reachstim::MainWindow window(settings, options);
   window.show();

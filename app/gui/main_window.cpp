@@ -3,6 +3,8 @@
 #include "app/gui/activity.h"
 #include "app/gui/device_status.h"
 #include "app/gui/gaze_link.h"
+#include "app/gui/gui_recording.h"
+#include "app/gui/recording_panel.h"
 #include "app/gui/results_panel.h"
 #include "app/gui/setup_session.h"
 #include "app/gui/setup_tab.h"
@@ -34,6 +36,8 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   setWindowTitle(tr("ReachStim"));
   setup_ = new gui::SetupSession(*controller_, this);
   trials_ = new gui::TrialSession(*controller_, this);
+  records_ = new gui::SessionRecords(options.database, this);
+  recording_ = new gui::GuiRecording(*records_, *controller_, *trials_, *setup_, this);
 
   auto* central = new QWidget(this);
   auto* layout = new QVBoxLayout(central);
@@ -74,6 +78,17 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   connect(setupTab_, &gui::SetupTab::message, this, show);
   connect(trialPanel_, &gui::TrialPanel::message, this, show);
   connect(results_, &gui::ResultsPanel::message, this, show);
+  connect(recording_, &gui::GuiRecording::message, this, show);
+  connect(recording_, &gui::GuiRecording::viewChanged, this,
+          [this] { setupTab_->setLastGoodAvailable(recording_->view().lastGoodAvailable); });
+  connect(setupTab_, &gui::SetupTab::lastGoodCalibrationRequested, this, [this, show] {
+    auto setup = records_->loadLastGoodCalibration();
+    if (!setup) {
+      show(tr("No calibration loaded: %1").arg(QString::fromStdString(setup.error())));
+      return;
+    }
+    setupTab_->useSetup(*setup, tr("Set-up from the patient's last good calibration (database)."));
+  });
   connect(setupTab_, &gui::SetupTab::setupReady, this, [this] {
     armView_->setArmGeometry(trials_->setup().kinematics.params.arm);
     trialPanel_->refresh();
@@ -107,6 +122,7 @@ MainWindow::~MainWindow() {
   // lets the patient and the activities go (members are destroyed before Qt deletes the children).
   gazeScreen_.reset();
   delete centralWidget();
+  delete recording_;  // an open trial is closed as interrupted while its activity still exists
   delete trials_;
   delete setup_;
 }
@@ -131,6 +147,8 @@ QWidget* MainWindow::buildHeader() {
   devices_ = new gui::DeviceStatusPanel(header);
   info->addWidget(session_);
   info->addWidget(devices_);
+  recordingPanel_ = new gui::RecordingPanel(*recording_, header);
+  info->addWidget(recordingPanel_);
   row->addLayout(info, 1);
   auto* stopColumn = new QVBoxLayout;
   emergencyStop_ = new EmergencyStopButton(header);

@@ -27,6 +27,9 @@ class MonitorView;
 namespace gui {
 struct ActivityLog;
 class DeviceStatusPanel;
+class GuiRecording;
+class RecordingPanel;
+class SessionRecords;
 class GazeLink;
 class ResultsPanel;
 class SetupSession;
@@ -48,6 +51,8 @@ class MainWindow : public QMainWindow {
   gui::SessionController& controller() { return *controller_; }
   gui::SetupSession& setupSession() { return *setup_; }
   gui::TrialSession& trialSession() { return *trials_; }
+  gui::GuiRecording& recording() { return *recording_; }
+  gui::RecordingPanel* recordingPanel() const { return recordingPanel_; }
   gui::SetupTab* setupTab() const { return setupTab_; }
   gui::TrialPanel* trialPanel() const { return trialPanel_; }
   gui::ResultsPanel* resultsPanel() const { return results_; }
@@ -77,6 +82,9 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<gui::SessionController> controller_;
   gui::SetupSession* setup_ = nullptr;
   gui::TrialSession* trials_ = nullptr;
+  gui::SessionRecords* records_ = nullptr;
+  gui::GuiRecording* recording_ = nullptr;
+  gui::RecordingPanel* recordingPanel_ = nullptr;
   EmergencyStopButton* emergencyStop_ = nullptr;
   QPushButton* reset_ = nullptr;
   gui::DeviceStatusPanel* devices_ = nullptr;

@@ -38,6 +38,7 @@ struct SessionOptions {
   std::uint64_t seed = 1;  // its noise; also the default object placement of trials
   settings::RunMode mode = settings::RunMode::RealTime;
   double fast_factor = 20.0;  // fast mode: times faster than real time (<= 0: as fast as possible)
+  QString database;           // the SQLite file trials are recorded into (empty: nothing is recorded)
 };
 
 class SessionController : public QObject {

@@ -16,7 +16,14 @@ SetupTab::SetupTab(SetupSession& setup, TrialSession& trials, const QString& exp
   auto* load = new QPushButton(tr("Load an earlier set-up (calibration.json)…"), this);
   load->setObjectName("loadCalibration");
   load->setAutoDefault(false);
+  lastGood_ = new QPushButton(tr("Use last good calibration"), this);
+  lastGood_->setObjectName("lastGoodCalibration");
+  lastGood_->setAutoDefault(false);
+  lastGood_->setEnabled(false);
+  lastGood_->setToolTip(
+      tr("Skip the wizard: the patient's newest calibration accepted in an earlier session"));
   bar->addStretch();
+  bar->addWidget(lastGood_);
   bar->addWidget(load);
   layout->addLayout(bar);
 
@@ -50,6 +57,7 @@ SetupTab::SetupTab(SetupSession& setup, TrialSession& trials, const QString& exp
     stack_->setCurrentWidget(wizard_);
     wizard_->show();
   });
+  connect(lastGood_, &QPushButton::clicked, this, &SetupTab::lastGoodCalibrationRequested);
   connect(load, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Load calibration.json"), QString(),
                                                       tr("Calibration (calibration.json *.json)"));
@@ -68,6 +76,16 @@ Result<bool> SetupTab::loadCalibration(const QString& path) {
     emit setupReady();
   }
   return loaded;
+}
+
+void SetupTab::useSetup(const session::SetupResult& setup, const QString& description) {
+  trials_.setSetup(setup);
+  showDone(description.toHtmlEscaped());
+  emit setupReady();
+}
+
+void SetupTab::setLastGoodAvailable(bool available) {
+  lastGood_->setEnabled(available);
 }
 
 void SetupTab::showDone(const QString& text) {

@@ -24,11 +24,19 @@ class SetupTab : public QWidget {
   SetupWizard* wizard() const { return wizard_; }
   // GUI thread. Reads calibration.json into the trials' set-up.
   Result<bool> loadCalibration(const QString& path);
+  // GUI thread. Uses `setup` (e.g. the patient's last good calibration from the database) instead of the
+  // wizard; `description` says where it came from.
+  void useSetup(const session::SetupResult& setup, const QString& description);
+  // GUI thread. Whether "Use last good calibration" can be offered (the patient has one).
+  void setLastGoodAvailable(bool available);
+  QPushButton* lastGoodButton() const { return lastGood_; }
 
  signals:
   void message(const QString& text);
   // The set-up (from the wizard or a file) is ready for trials.
   void setupReady();
+  // The therapist asked for the patient's last good calibration instead of the wizard.
+  void lastGoodCalibrationRequested();
 
  private:
   void showDone(const QString& text);
@@ -38,6 +46,7 @@ class SetupTab : public QWidget {
   SetupWizard* wizard_ = nullptr;
   QStackedWidget* stack_ = nullptr;
   QLabel* done_ = nullptr;
+  QPushButton* lastGood_ = nullptr;
 };
 
 }  // namespace reachstim::gui
