@@ -5,3 +5,5 @@ reachstim_add_test(NAME tst_session_controller SOURCES tst_session_controller.cp
 reachstim_add_test(NAME tst_setup_wizard SOURCES tst_setup_wizard.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)
 reachstim_add_test(NAME tst_gui_trial SOURCES tst_gui_trial.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)
 reachstim_add_test(NAME tst_gui_plumbing SOURCES tst_gui_plumbing.cpp LIBRARIES reachstim_gui_lib LABELS unit)
+reachstim_add_test(NAME tst_gui_recording SOURCES tst_gui_recording.cpp LIBRARIES reachstim_gui_lib
+                   LABELS gui sim TIMEOUT 300)
