@@ -3,6 +3,7 @@ add_library(reachstim_widgets STATIC
   indicators/emergency_stop_button.cpp
   plots/monitor_view.cpp
   plots/event_markers.cpp
+  plots/progress_view.cpp
   arm_view/arm_view.cpp
   gaze/gaze_screen.cpp
   gaze/gaze_screen_paint.cpp
