@@ -27,7 +27,8 @@ for ts in "${ts_files[@]}"; do
       # The source text of each unfinished message, with its context.
       awk '/<name>/ { gsub(/.*<name>|<\/name>.*/, ""); ctx = $0 }
            /<source>/ { src = $0; sub(/.*<source>/, "", src); sub(/<\/source>.*/, "", src) }
-           /type="unfinished"/ { print "  [" ctx "] " src }' "$ts"
+           /type="unfinished"/ { gsub(/&apos;/, "\047", src); gsub(/&quot;/, "\"", src); gsub(/&lt;/, "<", src)
+                                 gsub(/&gt;/, ">", src); gsub(/&amp;/, "\\&", src); print "  [" ctx "] " src }' "$ts"
     fi
   fi
 done

@@ -225,6 +225,10 @@
         <source>do the hand action, then report it done</source>
         <translation>die Handbewegung ausführen und dann als erledigt melden</translation>
     </message>
+    <message>
+        <source>Return the arm to rest</source>
+        <translation>Den Arm in die Ruheposition zurückführen</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -525,6 +529,10 @@ Der Therapeut startet das System neu.</translation>
         <source>Please wait: the arm is moving.</source>
         <translation>Bitte warten: Der Arm bewegt sich.</translation>
     </message>
+    <message>
+        <source>Gaze choice &apos;%1&apos; starts no task.</source>
+        <translation>Die Blickauswahl „%1“ startet keine Aufgabe.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::GuiRecording</name>
@@ -614,6 +622,67 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Kein Patient gewählt: Durchgänge werden ohne Sitzung aufgezeichnet.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::ProgressPanel</name>
+    <message>
+        <source>Reload</source>
+        <translation>Neu laden</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>CSV exportieren</translation>
+    </message>
+    <message>
+        <source>PDF report</source>
+        <translation>PDF-Bericht</translation>
+    </message>
+    <message>
+        <source>Cannot load the progress: %1</source>
+        <translation>Der Verlauf kann nicht geladen werden: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s)</source>
+        <translation>
+            <numerusform>%n Sitzung</numerusform>
+            <numerusform>%n Sitzungen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Export fehlgeschlagen: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %1 (%n page(s))</source>
+        <translation>
+            <numerusform>Gespeichert: %1 (%n Seite)</numerusform>
+            <numerusform>Gespeichert: %1 (%n Seiten)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>PDF report failed: %1</source>
+        <translation>PDF-Bericht fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Export progress</source>
+        <translation>Verlauf exportieren</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>CSV-Dateien (*.csv)</translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation>Verlaufsbericht</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>PDF-Dateien (*.pdf)</translation>
     </message>
 </context>
 <context>
@@ -938,6 +1007,10 @@ Der Therapeut startet das System neu.</translation>
         <source>No set-up yet: run the set-up wizard or load a calibration.json.</source>
         <translation>Noch keine Einrichtung: Führen Sie den Einrichtungsassistenten aus oder laden Sie eine calibration.json.</translation>
     </message>
+    <message>
+        <source>Not started: no task %1.</source>
+        <translation>Nicht gestartet: keine Aufgabe %1.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::TrialSession</name>
@@ -952,6 +1025,45 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source> (paused: holds at the next question)</source>
         <translation> (pausiert: hält bei der nächsten Frage an)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::plots::ProgressView</name>
+    <message>
+        <source>positioning error (cm)</source>
+        <translation>Positionierfehler (cm)</translation>
+    </message>
+    <message>
+        <source>task time (s)</source>
+        <translation>Aufgabenzeit (s)</translation>
+    </message>
+    <message>
+        <source>stimulation (% of range)</source>
+        <translation>Stimulation (% des Bereichs)</translation>
+    </message>
+    <message>
+        <source>via exoskeleton</source>
+        <translation>über Exoskelett</translation>
+    </message>
+    <message>
+        <source>via tracker</source>
+        <translation>über Tracker</translation>
+    </message>
+    <message>
+        <source>active time per trial</source>
+        <translation>aktive Zeit je Durchgang</translation>
+    </message>
+    <message>
+        <source>mean charge in the calibrated range</source>
+        <translation>mittlere Ladung im kalibrierten Bereich</translation>
+    </message>
+    <message>
+        <source>Progress over sessions</source>
+        <translation>Verlauf über die Sitzungen</translation>
+    </message>
+    <message>
+        <source>Progress over sessions: patient %1</source>
+        <translation>Verlauf über die Sitzungen: Patient %1</translation>
     </message>
 </context>
 <context>

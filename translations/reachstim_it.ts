@@ -225,6 +225,10 @@
         <source>do the hand action, then report it done</source>
         <translation>eseguire l&apos;azione della mano, poi segnalarla come fatta</translation>
     </message>
+    <message>
+        <source>Return the arm to rest</source>
+        <translation>Riportare il braccio a riposo</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -525,6 +529,10 @@ Il terapista riavvia il sistema.</translation>
         <source>Please wait: the arm is moving.</source>
         <translation>Attenda: il braccio si sta muovendo.</translation>
     </message>
+    <message>
+        <source>Gaze choice &apos;%1&apos; starts no task.</source>
+        <translation>La scelta con lo sguardo «%1» non avvia alcuna attività.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::GuiRecording</name>
@@ -614,6 +622,67 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Nessun paziente scelto: le prove vengono registrate senza sessione.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::ProgressPanel</name>
+    <message>
+        <source>Reload</source>
+        <translation>Ricarica</translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation>Esporta CSV</translation>
+    </message>
+    <message>
+        <source>PDF report</source>
+        <translation>Rapporto PDF</translation>
+    </message>
+    <message>
+        <source>Cannot load the progress: %1</source>
+        <translation>Impossibile caricare l&apos;andamento: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n session(s)</source>
+        <translation>
+            <numerusform>%n sessione</numerusform>
+            <numerusform>%n sessioni</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Salvato: %1</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Esportazione non riuscita: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %1 (%n page(s))</source>
+        <translation>
+            <numerusform>Salvato: %1 (%n pagina)</numerusform>
+            <numerusform>Salvato: %1 (%n pagine)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>PDF report failed: %1</source>
+        <translation>Rapporto PDF non riuscito: %1</translation>
+    </message>
+    <message>
+        <source>Export progress</source>
+        <translation>Esporta andamento</translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv)</source>
+        <translation>File CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Progress report</source>
+        <translation>Rapporto sull&apos;andamento</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>File PDF (*.pdf)</translation>
     </message>
 </context>
 <context>
@@ -938,6 +1007,10 @@ Il terapista riavvia il sistema.</translation>
         <source>No set-up yet: run the set-up wizard or load a calibration.json.</source>
         <translation>Nessuna configurazione: esegua la procedura guidata o carichi un calibration.json.</translation>
     </message>
+    <message>
+        <source>Not started: no task %1.</source>
+        <translation>Non avviata: nessuna attività %1.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::TrialSession</name>
@@ -952,6 +1025,45 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source> (paused: holds at the next question)</source>
         <translation> (in pausa: si ferma alla domanda successiva)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::plots::ProgressView</name>
+    <message>
+        <source>positioning error (cm)</source>
+        <translation>errore di posizionamento (cm)</translation>
+    </message>
+    <message>
+        <source>task time (s)</source>
+        <translation>tempo dell&apos;attività (s)</translation>
+    </message>
+    <message>
+        <source>stimulation (% of range)</source>
+        <translation>stimolazione (% dell&apos;intervallo)</translation>
+    </message>
+    <message>
+        <source>via exoskeleton</source>
+        <translation>da esoscheletro</translation>
+    </message>
+    <message>
+        <source>via tracker</source>
+        <translation>da tracker</translation>
+    </message>
+    <message>
+        <source>active time per trial</source>
+        <translation>tempo attivo per prova</translation>
+    </message>
+    <message>
+        <source>mean charge in the calibrated range</source>
+        <translation>carica media nell&apos;intervallo calibrato</translation>
+    </message>
+    <message>
+        <source>Progress over sessions</source>
+        <translation>Andamento nelle sessioni</translation>
+    </message>
+    <message>
+        <source>Progress over sessions: patient %1</source>
+        <translation>Andamento nelle sessioni: paziente %1</translation>
     </message>
 </context>
 <context>

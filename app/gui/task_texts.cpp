@@ -35,6 +35,7 @@ constexpr const char* kTitles[] = {
     QT_TRANSLATE_NOOP("TaskTexts", "Move an object on the table"),
     QT_TRANSLATE_NOOP("TaskTexts", "Push the alarm button"),
     QT_TRANSLATE_NOOP("TaskTexts", "Touch a spot on the body"),
+    QT_TRANSLATE_NOOP("TaskTexts", "Return the arm to rest"),
 };
 
 // The task files' movement names. The names themselves are a contract (trial report column); only
