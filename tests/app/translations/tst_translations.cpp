@@ -1,8 +1,9 @@
 // German and Italian are complete and stay complete: every message of translations/reachstim_{de,it}.ts
 // is translated with the source's placeholders; lupdate over today's sources adds no unfinished message
 // (so a new tr() text fails here until it is translated: run scripts/update-translations.sh); the
-// embedded .qm files load through app/gui/language.h and translate the real classes' texts; the task
-// texts list in app/gui/task_texts.cpp covers every text of the shipped task files.
+// embedded .qm files load through app/gui/language.h and translate the real classes' texts; every
+// context is one tr() looks up at run time; the task texts list in app/gui/task_texts.cpp covers every
+// text of the shipped task files.
 #include "app/gui/device_status.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
@@ -10,6 +11,7 @@
 #include "widgets/wizard/threshold_page.h"
 
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -247,6 +249,46 @@ class TstTranslations : public QObject {
       qInfo("no %s.qm in %s", qPrintable(qtTranslationName("it")),
             qPrintable(QLibraryInfo::path(QLibraryInfo::TranslationsPath)));
     }
+  }
+
+  // tr() looks a text up under its class's qualified name; a context lupdate made up (it cannot always
+  // resolve a class or namespace) is never looked up, so its translations would silently not show.
+  // Every namespaced context must name a class of app/ or widgets/, every other one must be spelled out
+  // in the sources (translate("X", ...), QT_TRANSLATE_NOOP("X", ...), Q_DECLARE_TR_FUNCTIONS(X)).
+  void everyContextIsOneThatTrLooksUp() {
+    QString sources;
+    for (const char* dir : {"app", "widgets"}) {
+      QDirIterator it(kSourceDir + "/" + dir, {"*.h", "*.cpp"}, QDir::Files, QDirIterator::Subdirectories);
+      while (it.hasNext()) {
+        QFile f(it.next());
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        sources += QString::fromUtf8(f.readAll());
+      }
+    }
+    QSet<QString> contexts;
+    for (const Message& m : readTs(tsPath("de")).messages) {
+      contexts.insert(m.context);
+    }
+    QStringList unknown;
+    for (const QString& c : contexts) {
+      const QString e = QRegularExpression::escape(c);
+      const QString pattern =
+          c.contains("::")
+              ? QString("\\b(class|struct)\\s+%1\\b").arg(QRegularExpression::escape(c.section("::", -1)))
+              : QString("(translate|QT_TRANSLATE_NOOP3?)\\(\\s*\"%1\"|Q_DECLARE_TR_FUNCTIONS\\(%1\\)").arg(e);
+      if (!sources.contains(QRegularExpression(pattern))) {
+        unknown << c;
+      }
+    }
+    // Known: lupdate 6.4 files device_status.cpp's deviceName() under "DeviceStatusPanel" (see above).
+    const bool deviceStatusMisfiled = unknown.removeAll("DeviceStatusPanel") > 0;
+    unknown.sort();
+    QVERIFY2(unknown.isEmpty(),
+             qPrintable("contexts tr() never looks up (lupdate could not resolve the class "
+                        "or namespace; is the header included with its full path?): " +
+                        unknown.join(", ")));
+    QEXPECT_FAIL("", "device_status.cpp: move kTrackerWindow below the helper functions", Continue);
+    QVERIFY(!deviceStatusMisfiled);
   }
 
   void englishInstallsNothing() {
