@@ -50,7 +50,6 @@ target_link_libraries(reachstim PRIVATE reachstim_gui_lib)
 # PNGs of every screen for the README (docs/screenshots/), with a scripted therapist on the virtual patient.
 qt_add_executable(reachstim-screenshots screenshots_main.cpp)
 target_link_libraries(reachstim-screenshots PRIVATE reachstim_gui_lib)
-target_link_libraries(reachstim-screenshots PRIVATE reachstim_gui_lib)
 
 # Progress over sessions: the patient's figures from the database, their plots, CSV and PDF export.
 target_sources(reachstim_gui_lib PRIVATE progress_panel.cpp)
