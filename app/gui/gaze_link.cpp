@@ -1,6 +1,7 @@
 #include "app/gui/gaze_link.h"
 
 #include "app/gui/task_texts.h"
+#include "app/tasks/task_library.h"
 #include "widgets/gaze/gaze_screen.h"
 
 namespace reachstim::gui {
@@ -18,11 +19,8 @@ GazeLink::GazeLink(GazeScreen& screen, TrialSession& trials, SessionController& 
   selection.dispersion = settings.gazeDispersion();
   screen_.setSettings(selection);
   using session::TaskCommand;
-  connect(&screen_, &GazeScreen::startRequested, this, [this] {
-    // The screen's own confirm step is the task's ConfirmCancel answer.
-    trials_.answer(TaskCommand::Start);
-    trials_.answer(TaskCommand::AnswerGo);
-  });
+  connect(&screen_, &GazeScreen::startRequested, this, &GazeLink::onStart);
+  connect(&screen_, &GazeScreen::targetChosen, this, &GazeLink::onTargetChosen);
   connect(&screen_, &GazeScreen::answered, this, [this](bool go) {
     const tasks::Question q = trials_.status().question;
     if (q == tasks::Question::HandAction) {
@@ -35,7 +33,40 @@ GazeLink::GazeLink(GazeScreen& screen, TrialSession& trials, SessionController& 
   sync();
 }
 
+void GazeLink::onStart() {
+  if (!trials_.running()) {
+    return;  // the screen now shows the workspace: the choice there says which task
+  }
+  // The screen's own confirm step is the task's ConfirmCancel answer.
+  trials_.answer(session::TaskCommand::Start);
+  trials_.answer(session::TaskCommand::AnswerGo);
+}
+
+void GazeLink::onTargetChosen(const QString& id) {
+  const QString task = trials_.running() ? QString() : tasks::taskForGazeTarget(id);
+  if (task.isEmpty()) {
+    emit message(tr("Gaze choice '%1' starts no task.").arg(id));
+    shown_ = -1;
+    sync();
+    return;
+  }
+  startedByGaze_ = true;
+  emit taskRequested(task);
+  if (!trials_.running()) {
+    startedByGaze_ = false;  // not started (no set-up yet, ...): the owner said why
+    shown_ = -1;
+  }
+  sync();
+}
+
 void GazeLink::sync() {
+  if (startedByGaze_ && trials_.running() && trials_.status().question == tasks::Question::Start) {
+    startedByGaze_ = false;  // the user already selected START and confirmed the object
+    onStart();
+  }
+  if (!trials_.running()) {
+    startedByGaze_ = false;
+  }
   int want = kIdle;
   if (controller_.emergencyStopRaised() || trials_.status().task == tasks::TaskState::EmergencyStopped) {
     want = kEmergency;

@@ -2,6 +2,9 @@
 // Wires the gaze screen (widgets/gaze, the mouse as the gaze until a tracker exists) to the trial and the
 // emergency stop: what the task asks becomes what the screen offers (START, GO/STOP for questions and hand
 // actions, busy while the arm moves, emergency-stopped), and the user's selections become task commands.
+// With no trial running, START opens the workspace and the confirmed choice there starts the task that
+// goes to it (tasks::taskForGazeTarget: the cup starts drinking), as in Klauer et al. 2014, 2.1; the
+// user has then already said START, so the task's own START question is answered for them.
 // The emergency icon is not handled here: the main window raises the stop from it (EStopSource::GazeIcon)
 // like from its button and keys, directly, never through the task.
 //
@@ -29,11 +32,21 @@ class GazeLink : public QObject {
   // GUI thread. Brings the screen in line with the task's current question.
   void sync();
 
+ signals:
+  // GUI thread. The user chose a workspace target that starts `task` (the owner runs it).
+  void taskRequested(const QString& task);
+  // GUI thread. A message for the therapist's status bar.
+  void message(const QString& text);
+
  private:
+  void onStart();
+  void onTargetChosen(const QString& id);
+
   GazeScreen& screen_;
   TrialSession& trials_;
   SessionController& controller_;
-  int shown_ = -1;  // what the screen shows now (a tasks::Question, or kEmergency)
+  int shown_ = -1;              // what the screen shows now (a tasks::Question, or kEmergency)
+  bool startedByGaze_ = false;  // the running task was chosen on the screen: answer its START question
 };
 
 }  // namespace reachstim::gui

@@ -167,6 +167,9 @@ void MainWindow::showGazeScreen() {
     gazeScreen_ = std::make_unique<GazeScreen>();
     gazeScreen_->setWindowTitle(tr("ReachStim — gaze screen"));
     gazeLink_ = new gui::GazeLink(*gazeScreen_, *trials_, *controller_, settings_, gazeScreen_.get());
+    connect(gazeLink_, &gui::GazeLink::taskRequested, trialPanel_, &gui::TrialPanel::runFromGaze);
+    connect(gazeLink_, &gui::GazeLink::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text); });
     connect(gazeScreen_.get(), &GazeScreen::emergencyStopRequested, this,
             [this] { onEmergencyStop(EStopSource::GazeIcon); });
   }

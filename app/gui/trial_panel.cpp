@@ -121,6 +121,19 @@ void TrialPanel::onRun() {
   refresh();
 }
 
+void TrialPanel::runFromGaze(const QString& task) {
+  if (trials_.running()) {
+    return;
+  }
+  task_->setCurrentText(task);
+  if (task_->currentText() != task) {
+    emit message(tr("Not started: no task %1.").arg(task));
+    return;
+  }
+  simulatedUser_->setChecked(false);
+  onRun();
+}
+
 void TrialPanel::refresh() {
   const bool running = trials_.running();
   setup_->setText(trials_.hasSetup()

@@ -23,6 +23,9 @@ class TrialPanel : public QWidget {
 
   // GUI thread. Refreshes every label and button from the session.
   void refresh();
+  // GUI thread. The user chose `task` on the gaze screen: run it with the user answering (no simulated
+  // user), as Run would.
+  void runFromGaze(const QString& task);
   // GUI thread. For tests and the screenshot tool.
   QComboBox* taskCombo() const { return task_; }
   QCheckBox* simulatedUserBox() const { return simulatedUser_; }

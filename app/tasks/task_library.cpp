@@ -54,4 +54,24 @@ Result<TaskDefinition> loadTask(const QString& name, const QStringList& override
   return loadTaskResource(name);
 }
 
+QString taskForGazeTarget(const QString& targetId) {
+  const std::string id = targetId.toStdString();
+  for (const QString& name : builtInTaskNames()) {
+    const auto task = loadTaskResource(name);
+    if (!task) {
+      continue;  // a broken built-in task is the shipped-task test's business, not the user's
+    }
+    for (const TaskStep& step : task->steps) {
+      if (step.kind == StepKind::Move) {
+        const bool named = step.target.kind == TargetKind::Object || step.target.kind == TargetKind::Pose;
+        if (named && step.target.name == id) {
+          return name;
+        }
+        break;  // only the first movement says what the task is about
+      }
+    }
+  }
+  return {};
+}
+
 }  // namespace reachstim::tasks

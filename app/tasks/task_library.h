@@ -23,4 +23,10 @@ Result<TaskDefinition> loadTaskResource(const QString& name);
 // built-in task. Its "name" field must equal `name`. Any thread; file I/O (not for the real-time tick).
 Result<TaskDefinition> loadTask(const QString& name, const QStringList& overrideDirs);
 
+// The built-in task a gaze-screen choice starts (Klauer et al. 2014, 2.1: the user fixates the object
+// to interact with): the first task, in name order, whose first movement goes to the object or taught
+// pose `targetId` ("cup" -> "drinking", "rest" -> "return_to_rest"). Empty when no task goes there.
+// Any thread; allocates.
+QString taskForGazeTarget(const QString& targetId);
+
 }  // namespace reachstim::tasks

@@ -7,3 +7,4 @@ reachstim_add_test(NAME tst_gui_trial SOURCES tst_gui_trial.cpp LIBRARIES reachs
 reachstim_add_test(NAME tst_gui_plumbing SOURCES tst_gui_plumbing.cpp LIBRARIES reachstim_gui_lib LABELS unit)
 reachstim_add_test(NAME tst_gui_recording SOURCES tst_gui_recording.cpp LIBRARIES reachstim_gui_lib
                    LABELS gui sim TIMEOUT 300)
+reachstim_add_test(NAME tst_gaze_tasks SOURCES tst_gaze_tasks.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)

@@ -89,7 +89,8 @@ class TstShippedTasks : public QObject {
 
  private slots:
   void theFourTasksAreBuiltIn() {
-    QCOMPARE(builtInTaskNames(), (QStringList{"alarm_button", "drinking", "move_object", "touch_body_spot"}));
+    QCOMPARE(builtInTaskNames(),
+             (QStringList{"alarm_button", "drinking", "move_object", "return_to_rest", "touch_body_spot"}));
   }
 
   void eachTaskLoadsAndRunsToTheEnd_data() {

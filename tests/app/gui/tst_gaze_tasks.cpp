@@ -1,0 +1,146 @@
+// The gaze screen chooses the task (Klauer et al. 2014, 2.1): with no trial running, START opens the
+// workspace, and the confirmed object there starts the task that goes to it, with the user's START
+// already given. Gaze is fed as a tracker backend would (normalised samples at 50 Hz).
+#include "app/cli/calibration_json.h"
+#include "app/gui/main_window.h"
+#include "app/gui/setup_tab.h"
+#include "app/gui/trial_session.h"
+#include "app/session/simulated_setup.h"
+#include "app/tasks/task_library.h"
+#include "engine/gaze/gaze_layout.h"
+#include "widgets/gaze/gaze_screen.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QStatusBar>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace reachstim;
+
+class TstGazeTasks : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  QString calibration_;
+  double now_ = 0.0;
+
+  // Looks at the middle of `rect` (normalised) for `seconds`, 50 Hz.
+  void look(GazeScreen& screen, const QRectF& rect, double seconds) {
+    const QPointF centre = rect.center();
+    for (int i = 0; i < qRound(seconds / 0.02); ++i) {
+      now_ += 0.02;
+      screen.feedGaze(now_, centre, true);
+    }
+  }
+  static QRectF rectOf(const gaze::Rect& r) { return {r.x, r.y, r.w, r.h}; }
+  static QRectF workspaceRect(const QString& id) {
+    for (const auto& item : GazeScreen::placeholderWorkspace()) {
+      if (item.id == id) {
+        return item.rect;
+      }
+    }
+    return {};
+  }
+
+  // START, confirm, the target, confirm: the whole choice by gaze.
+  void choose(GazeScreen& screen, const QString& target, double dwell_s) {
+    look(screen, rectOf(gaze::kStartRect), dwell_s + 0.3);
+    QCOMPARE(screen.state(), gaze::SelectionState::ConfirmingStart);
+    look(screen, rectOf(gaze::kConfirmRect), dwell_s + 0.3);
+    QCOMPARE(screen.state(), gaze::SelectionState::Workspace);
+    look(screen, workspaceRect(target), dwell_s + 0.3);
+    QCOMPARE(screen.state(), gaze::SelectionState::ConfirmingTarget);
+    look(screen, rectOf(gaze::kConfirmRect), dwell_s + 0.3);
+  }
+
+ private slots:
+  void initTestCase() {
+    sim::SubjectParams subject = *sim::subjectPreset("S1");
+    auto patient = sim::VirtualPatient::create(subject);
+    QVERIFY(patient.ok());
+    auto setup = session::runSimulatedSetup(**patient);
+    QVERIFY(setup.ok());
+    calibration_ = dir_.filePath("calibration.json");
+    QFile file(calibration_);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(QJsonDocument(cli::calibrationToJson(*setup)).toJson());
+  }
+
+  void everyWorkspaceChoiceStartsATask() {
+    QCOMPARE(tasks::taskForGazeTarget("cup"), QString("drinking"));
+    QCOMPARE(tasks::taskForGazeTarget("item"), QString("move_object"));
+    QCOMPARE(tasks::taskForGazeTarget("alarm_button"), QString("alarm_button"));
+    QCOMPARE(tasks::taskForGazeTarget("body_spot"), QString("touch_body_spot"));
+    QCOMPARE(tasks::taskForGazeTarget("rest"), QString("return_to_rest"));
+    QCOMPARE(tasks::taskForGazeTarget("mouth"), QString());  // drinking goes there, but not first
+    QCOMPARE(tasks::taskForGazeTarget("nothing"), QString());
+    for (const auto& item : GazeScreen::placeholderWorkspace()) {
+      QVERIFY2(!tasks::taskForGazeTarget(item.id).isEmpty(), qPrintable(item.id));
+    }
+  }
+
+  void theCupChosenByGazeRunsDrinking() {
+    settings::AppSettings settings(
+        std::make_unique<QSettings>(dir_.filePath("cup.ini"), QSettings::IniFormat));
+    gui::SessionOptions options;
+    options.mode = settings::RunMode::Fast;
+    options.fast_factor = 10.0;
+    MainWindow window(settings, options);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    window.showGazeScreen();
+    GazeScreen& screen = *window.gazeScreen();
+    screen.setPointerAsGaze(false);
+    auto& trials = window.trialSession();
+    QVERIFY(!trials.running());
+
+    choose(screen, "cup", settings.gazeDwellSeconds());
+    QVERIFY(trials.running());
+    QVERIFY(!trials.status().simulated_user);
+    // The task's START question is answered for the user: the first movement (above the cup) begins.
+    QVERIFY(QTest::qWaitFor([&] { return trials.status().movement == 0; }, 20000));
+    QCOMPARE(trials.status().task, tasks::TaskState::WaitingForMover);
+    trials.abort();
+    QVERIFY(QTest::qWaitFor([&] { return !trials.running(); }, 20000));
+  }
+
+  void restChosenByGazeReturnsTheArm() {
+    settings::AppSettings settings(
+        std::make_unique<QSettings>(dir_.filePath("rest.ini"), QSettings::IniFormat));
+    gui::SessionOptions options;
+    options.mode = settings::RunMode::Fast;
+    options.fast_factor = 0.0;
+    MainWindow window(settings, options);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    window.showGazeScreen();
+    window.gazeScreen()->setPointerAsGaze(false);
+    auto& trials = window.trialSession();
+    choose(*window.gazeScreen(), "rest", settings.gazeDwellSeconds());
+    QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 30000));
+    QCOMPARE(int(trials.trials().front().outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(trials.trials().front().task, std::string("return_to_rest"));
+    QCOMPARE(trials.trials().front().movements.size(), std::size_t(1));
+  }
+
+  void withoutASetUpTheChoiceSaysWhy() {
+    settings::AppSettings settings(
+        std::make_unique<QSettings>(dir_.filePath("none.ini"), QSettings::IniFormat));
+    gui::SessionOptions options;
+    options.mode = settings::RunMode::Fast;
+    MainWindow window(settings, options);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    window.showGazeScreen();
+    window.gazeScreen()->setPointerAsGaze(false);
+    choose(*window.gazeScreen(), "cup", settings.gazeDwellSeconds());
+    QVERIFY(!window.trialSession().running());
+    QVERIFY(window.statusBar()->currentMessage().startsWith("Not started"));
+    QCOMPARE(window.gazeScreen()->state(), gaze::SelectionState::Standby);  // back to START
+  }
+};
+
+QTEST_MAIN(TstGazeTasks)
+#include "tst_gaze_tasks.moc"
