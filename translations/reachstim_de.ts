@@ -40,7 +40,7 @@
     </message>
     <message>
         <source>slip</source>
-        <translation>Bremsschlupf</translation>
+        <translation>Schlupf</translation>
     </message>
     <message>
         <source>fault</source>
@@ -497,7 +497,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
     <message>
         <source>brakes (up = locked)</source>
-        <translation>Bremsen (oben = blockiert)</translation>
+        <translation>Bremsen (oben = fest)</translation>
     </message>
 </context>
 <context>
@@ -1478,7 +1478,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
     <message>
         <source>The medial deltoid steps from 20 % to 80 % of its range with the elevation brake released. The identified model&apos;s response is drawn over the recording; the controller is designed from it.</source>
-        <translation>Der mittlere Deltoideus springt bei gelöster Elevationsbremse von 20 % auf 80 % seines Bereichs. Die Antwort des identifizierten Modells wird über die Aufzeichnung gezeichnet; daraus wird der Regler entworfen.</translation>
+        <translation>Der mittlere Deltoideus wird bei gelöster Elevationsbremse sprunghaft von 20 % auf 80 % seines Bereichs stimuliert. Die Antwort des identifizierten Modells wird über die Aufzeichnung gezeichnet; daraus wird der Regler entworfen.</translation>
     </message>
     <message>
         <source>measured θu</source>

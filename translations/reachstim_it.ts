@@ -40,7 +40,7 @@
     </message>
     <message>
         <source>slip</source>
-        <translation>slittamento freno</translation>
+        <translation>slittam.</translation>
     </message>
     <message>
         <source>fault</source>
@@ -497,7 +497,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>brakes (up = locked)</source>
-        <translation>freni (alto = bloccati)</translation>
+        <translation>freni (su = bloccati)</translation>
     </message>
 </context>
 <context>
@@ -1478,7 +1478,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>The medial deltoid steps from 20 % to 80 % of its range with the elevation brake released. The identified model&apos;s response is drawn over the recording; the controller is designed from it.</source>
-        <translation>Il deltoide medio passa a gradino dal 20 % all&apos;80 % del suo intervallo con il freno di elevazione sbloccato. La risposta del modello identificato è tracciata sopra la registrazione; da essa si progetta il controllore.</translation>
+        <translation>Il deltoide medio viene stimolato con un gradino dal 20 % all&apos;80 % del suo intervallo, con il freno di elevazione sbloccato. La risposta del modello identificato è tracciata sopra la registrazione; da essa si progetta il controllore.</translation>
     </message>
     <message>
         <source>measured θu</source>
