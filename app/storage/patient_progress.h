@@ -21,7 +21,8 @@
 //                                 re-calibrated thresholds (electrode placement, skin) comparable. The
 //                                 range is the session's newest good calibration with a "stimulation"
 //                                 object ({muscle: {threshold_uC, max_uC}}, as calibration.json), else
-//                                 the one an earlier session of the patient used; NaN when there is none;
+//                                 the one an earlier session of the patient used; NaN when there is none.
+//                                 It can be below 0: ramps start under the threshold and count too;
 //   charge_per_movement_uCs       the stimulation dose: sum over samples and muscles of q * 0.04 s while a
 //                                 movement ran, divided by the number of movements.
 // NaN marks a figure with no data (e.g. no completed trial).

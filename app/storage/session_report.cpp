@@ -12,7 +12,7 @@ namespace reachstim::storage {
 
 namespace {
 
-constexpr int kMaxCalibrationValues = 12;  // a summary, not the whole JSON
+constexpr int kMaxCalibrationValues = 16;  // a summary, not the whole JSON
 constexpr int kMaxArrayItems = 8;
 
 QString number(double value, int decimals) {
@@ -23,29 +23,57 @@ QString cm(double metres) {
   return number(100.0 * metres, 1);
 }
 
-// Top-level numbers, strings, booleans and short numeric arrays of a calibration result.
+// A number, string, boolean or short numeric array as text; "{...}" for anything deeper.
+QString valueText(const QJsonValue& v) {
+  if (v.isDouble()) {
+    return QString::number(v.toDouble(), 'g', 6);
+  }
+  if (v.isString()) {
+    return v.toString();
+  }
+  if (v.isBool()) {
+    return v.toBool() ? ReportText::tr("yes") : ReportText::tr("no");
+  }
+  if (v.isArray()) {
+    QStringList items;
+    const QJsonArray a = v.toArray();
+    for (int i = 0; i < a.size() && i < kMaxArrayItems; ++i) {
+      items << (a[i].isDouble() ? QString::number(a[i].toDouble(), 'g', 4) : QString("..."));
+    }
+    return "[" + items.join(", ") + (a.size() > kMaxArrayItems ? ", ...]" : "]");
+  }
+  return "{...}";
+}
+
+// "k v, k v" of an object's members (nested objects as "{...}").
+QString membersText(const QJsonObject& o) {
+  QStringList parts;
+  for (auto it = o.begin(); it != o.end(); ++it) {
+    parts << it.key() + " " + valueText(it.value());
+  }
+  return parts.join(", ");
+}
+
+// The values of a calibration result, one line each: top-level values as "key = value", an object as
+// "key: k v, ..." and an object of objects (e.g. the stimulation ranges per muscle) as one line per
+// member, "key.member: k v, ...".
 QStringList calibrationValues(const QJsonObject& result) {
   QStringList out;
   for (auto it = result.begin(); it != result.end() && out.size() < kMaxCalibrationValues; ++it) {
-    const QJsonValue v = it.value();
-    QString text;
-    if (v.isDouble()) {
-      text = QString::number(v.toDouble(), 'g', 6);
-    } else if (v.isString()) {
-      text = v.toString();
-    } else if (v.isBool()) {
-      text = v.toBool() ? ReportText::tr("yes") : ReportText::tr("no");
-    } else if (v.isArray()) {
-      QStringList items;
-      const QJsonArray a = v.toArray();
-      for (int i = 0; i < a.size() && i < kMaxArrayItems; ++i) {
-        items << (a[i].isDouble() ? QString::number(a[i].toDouble(), 'g', 4) : QString("..."));
-      }
-      text = "[" + items.join(", ") + (a.size() > kMaxArrayItems ? ", ...]" : "]");
-    } else {
-      text = "{...}";
+    if (!it.value().isObject()) {
+      out << it.key() + " = " + valueText(it.value());
+      continue;
     }
-    out << it.key() + " = " + text;
+    const QJsonObject o = it.value().toObject();
+    const bool ofObjects =
+        !o.isEmpty() && std::all_of(o.begin(), o.end(), [](const QJsonValue& v) { return v.isObject(); });
+    if (!ofObjects) {
+      out << it.key() + ": " + membersText(o);
+      continue;
+    }
+    for (auto m = o.begin(); m != o.end() && out.size() < kMaxCalibrationValues; ++m) {
+      out << it.key() + "." + m.key() + ": " + membersText(m.value().toObject());
+    }
   }
   return out;
 }

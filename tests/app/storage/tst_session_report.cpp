@@ -40,7 +40,12 @@ class TstSessionReport : public QObject {
     good.kind = "setup";
     good.good = true;
     good.format_version = 2;
-    good.result = QJsonObject{{"l_u", 0.3}, {"thresholds_uC", QJsonArray{1.5, 2.5}}, {"kinect", "K2"}};
+    good.result = QJsonObject{
+        {"l_u", 0.3},
+        {"thresholds_uC", QJsonArray{1.5, 2.5}},
+        {"kinect", "K2"},
+        {"stimulation", QJsonObject{{"biceps", QJsonObject{{"threshold_uC", 2.5}, {"max_uC", 6.5}}}}},
+        {"shoulder_model", QJsonObject{{"b0", 0.02}, {"delay", 5}}}};
     (*store)->addCalibration(good);
     Calibration rejected = good;
     rejected.good = false;
@@ -70,6 +75,9 @@ class TstSessionReport : public QObject {
     QVERIFY(calibration.contains("rejected"));
     QVERIFY(calibration.contains("l_u = 0.3"));
     QVERIFY(calibration.contains("thresholds_uC = [1.5, 2.5]"));
+    QVERIFY2(calibration.contains("stimulation.biceps: max_uC 6.5, threshold_uC 2.5"),
+             qPrintable(calibration));
+    QVERIFY(calibration.contains("shoulder_model: b0 0.02, delay 5"));
     QCOMPARE(sections[2].tableRows.size(), 2u);
     QCOMPARE(sections[2].tableRows[0][2], QString("emergency_stop"));
     QCOMPARE(sections[2].tableRows[1][4], QString("8"));  // movements
