@@ -4,8 +4,8 @@
 //   - an emergency stop during a trial is stored as `emergency_stop`;
 //   - the wizard's result is stored as a calibration of the session, and a later run of the application
 //     starts the set-up from it ("Use last good calibration");
-//   - a corrupt file is left byte-identical and the GUI runs, saying it does not record; a trial an earlier
-//     run left open is reported once;
+//   - a corrupt or read-only file is left byte-identical and the GUI runs, saying it does not record; a
+//     trial an earlier run left open is reported once;
 //   - a failed write mid-trial shows the therapist's choice (non-modal): "Stop now" ends the trial at once
 //     with nothing stimulated, "Stop at the end of this movement" holds the arm at the next question.
 #include "app/cli/calibration_json.h"
@@ -304,6 +304,23 @@ class TstGuiRecording : public QObject {
     }
     QCOMPARE(contents(db), bytes);
     QVERIFY(!QFileInfo::exists(db + "-wal"));
+  }
+
+  void aReadOnlyFileIsNotWritten() {
+    const QString db = dir_.filePath("archived.sqlite");
+    { QVERIFY(storage::SqliteTrialStore::open(db).ok()); }
+    QFile::setPermissions(db, QFileDevice::ReadOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther);
+    const QByteArray bytes = contents(db);
+    {
+      auto s = settings();
+      MainWindow window(*s, options(db, 0.0));
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      const QString text = window.recordingPanel()->databaseLabel()->text();
+      QVERIFY2(text.startsWith("Not recording") && text.contains("read-only"), qPrintable(text));
+      QVERIFY(!window.trialSession().recording());
+    }
+    QCOMPARE(contents(db), bytes);
   }
 
   void anInterruptedTrialOfAnEarlierRunIsReportedOnce() {
