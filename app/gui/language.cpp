@@ -49,11 +49,14 @@ bool Translators::install(const QString& language) {
   if (resource.isEmpty()) {
     return language == "en";
   }
-  language_ = language;
   hasApp_ = app_.load(resource) && QCoreApplication::installTranslator(&app_);
+  if (!hasApp_) {
+    return false;  // English throughout rather than Qt's dialogs in one language and ours in another
+  }
+  language_ = language;
   hasQt_ = qt_.load(qtTranslationName(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)) &&
            QCoreApplication::installTranslator(&qt_);
-  return hasApp_;
+  return true;
 }
 
 void Translators::remove() {

@@ -38,7 +38,8 @@ class Translators {
   Translators& operator=(const Translators&) = delete;
 
   // Installs the translations of `language` ("en", "de", "it"), replacing earlier ones. English installs
-  // none. Returns false when the application's translation of a non-English language failed to load.
+  // none. Returns false (and installs nothing, so all texts stay English) when the application's
+  // translation of a non-English language failed to load. Qt's own translation is optional.
   bool install(const QString& language);
   // Removes every installed translator (the source texts show again).
   void remove();
