@@ -5,7 +5,8 @@
 //   - the wizard's result is stored as a calibration of the session, and a later run of the application
 //     starts the set-up from it ("Use last good calibration");
 //   - a corrupt or read-only file is left byte-identical and the GUI runs, saying it does not record; a
-//     trial an earlier run left open is reported once;
+//     trial an earlier run left open is reported once, and so is a GUI process killed (SIGKILL) mid-trial,
+//     with every committed sample kept;
 //   - a failed write mid-trial shows the therapist's choice (non-modal): "Stop now" ends the trial at once
 //     with nothing stimulated, "Stop at the end of this movement" holds the arm at the next question.
 #include "app/cli/calibration_json.h"
@@ -29,6 +30,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
+#include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -352,6 +354,62 @@ class TstGuiRecording : public QObject {
     QVERIFY(!notice->isVisible());
     window.trialSession().abort();
     QVERIFY(QTest::qWaitFor([&] { return !window.trialSession().trials().empty(); }, 20000));
+  }
+
+  // The child of killedDuringATrial...: records a drinking trial until the parent kills it.
+  void childRecordsUntilKilled() {
+    const QString db = qEnvironmentVariable("REACHSTIM_TEST_CHILD_DB");
+    if (db.isEmpty()) {
+      QSKIP("run by killedDuringATrialIsFoundInterruptedAtTheNextStart only");
+    }
+    auto s = settings();
+    MainWindow window(*s, options(db, 1.0));
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    QVERIFY(runDrinking(window));
+    QVERIFY(QTest::qWaitFor([&] { return window.recording().current()->samplesWritten() > 0; }, 10000));
+    std::printf("RECORDING %llu\n",
+                static_cast<unsigned long long>(window.recording().current()->samplesWritten()));
+    std::fflush(stdout);
+    QTest::qWait(60000);  // killed long before
+  }
+
+  void killedDuringATrialIsFoundInterruptedAtTheNextStart() {
+    const QString db = dir_.filePath("killed.sqlite");
+    QProcess child;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("REACHSTIM_TEST_CHILD_DB", db);
+    env.insert("QT_QPA_PLATFORM", "offscreen");
+    child.setProcessEnvironment(env);
+    child.start(QCoreApplication::applicationFilePath(), {"childRecordsUntilKilled"});
+    QVERIFY(child.waitForStarted());
+    QByteArray out;
+    QVERIFY(QTest::qWaitFor(
+        [&] {
+          out += child.readAllStandardOutput();
+          return out.contains("RECORDING ");
+        },
+        60000));
+    const qint64 committedBefore = out.mid(out.indexOf("RECORDING ") + 10).trimmed().toLongLong();
+    QTest::qWait(1000);  // a few more batches committed
+    child.kill();        // SIGKILL: no destructor runs, the trial stays "running" in the file
+    QVERIFY(child.waitForFinished());
+
+    auto s = settings();
+    MainWindow window(*s, options(db, 0.0));
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCOMPARE(window.recording().records().interruptedTrials(), 1);
+    QVERIFY(window.recordingPanel()->noticeLabel()->isVisible());
+    auto trials = window.recording().records().store()->trials();
+    QVERIFY(trials.ok() && trials->size() == 1);
+    auto info = window.recording().records().store()->trialInfo(trials->front().id);
+    QVERIFY(info.ok());
+    QCOMPARE(int(info->outcome), int(session::TrialOutcome::Interrupted));
+    QVERIFY(!info->running);
+    QVERIFY(committedBefore > 0 && info->samples > committedBefore);
+    qInfo("killed after %lld samples were committed; all kept", static_cast<long long>(info->samples));
   }
 
   void writeFailureStopNowEndsTheTrialAtOnce() {
