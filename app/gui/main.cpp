@@ -1,5 +1,5 @@
 // reachstim: the clinician's application, on the virtual patient.
-//   reachstim [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it]
+//   reachstim [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it] [--db FILE]
 // Options given here override the stored preferences for this run only.
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
