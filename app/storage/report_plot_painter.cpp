@@ -59,9 +59,10 @@ std::vector<double> niceTicks(double low, double high, int count) {
     }
   }
   std::vector<double> ticks;
-  const double last = std::ceil(high / step - 1e-9) * step;
-  for (double t = std::floor(low / step + 1e-9) * step; t <= last + step * 1e-6; t += step) {
-    ticks.push_back(t);
+  const auto first = static_cast<long long>(std::floor(low / step + 1e-9));
+  const auto last = static_cast<long long>(std::ceil(high / step - 1e-9));
+  for (long long k = first; k <= last; ++k) {  // multiples of the step, so no drift from adding
+    ticks.push_back(static_cast<double>(k) * step);
   }
   return ticks;
 }

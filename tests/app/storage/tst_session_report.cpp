@@ -2,6 +2,7 @@
 // cm) checked as text, then the PDF written from it: a valid file whose page count grows with the
 // session, and a clear error for a folder that does not exist. QTEST_MAIN, not GUILESS: QPdfWriter
 // needs a QGuiApplication for its fonts (the offscreen platform is set by reachstim_add_test).
+#include "app/storage/report_plot_painter.h"
 #include "app/storage/session_report_pdf.h"
 #include "app/storage/sqlite_trial_store.h"
 #include "app/storage/trial_record_io.h"
@@ -120,6 +121,18 @@ class TstSessionReport : public QObject {
     QVERIFY2(many.ok(), many.error().c_str());
     QVERIFY(*many > 2);
     QCOMPARE(pdfPages(storage_test::fileBytes(big)), *many);
+  }
+
+  void plotTicksAreRoundAndCoverTheData() {
+    // (11.4 - 0.3) / 5 = 2.22: the next step of 1, 2, 5 x 10^k is 5.
+    QCOMPARE(niceTicks(0.3, 11.4, 5), (std::vector<double>{0.0, 5.0, 10.0, 15.0}));
+    const std::vector<double> small = niceTicks(-0.04, 0.13, 5);
+    const std::vector<double> expected{-0.05, 0.0, 0.05, 0.1, 0.15};
+    QCOMPARE(small.size(), expected.size());
+    for (std::size_t i = 0; i < small.size(); ++i) {
+      QVERIFY(std::abs(small[i] - expected[i]) < 1e-12);
+    }
+    QCOMPARE(niceTicks(2.0, 2.0, 5), std::vector<double>{2.0});  // empty span: no steps
   }
 
   void missingFolderIsAnError() {
