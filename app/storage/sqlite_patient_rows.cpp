@@ -67,6 +67,12 @@ Status selectById(QSqlQuery& query, const QString& sql, std::int64_t id) {
   return exec(query);
 }
 
+// The text columns are NOT NULL DEFAULT '': a null QString (an unset field) binds as SQL NULL, which the
+// default does not catch, so unset texts are stored as ''.
+QString textOrEmpty(const QString& text) {
+  return text.isNull() ? QString("") : text;
+}
+
 }  // namespace
 
 Result<std::int64_t> SqliteTrialStore::addPatient(const Patient& patient) {
@@ -79,7 +85,7 @@ Result<std::int64_t> SqliteTrialStore::addPatient(const Patient& patient) {
     return Error{prepared.error()};
   }
   query.addBindValue(patient.code.trimmed());
-  query.addBindValue(patient.notes);
+  query.addBindValue(textOrEmpty(patient.notes));
   query.addBindValue(
       isoText(patient.created_at.isValid() ? patient.created_at : QDateTime::currentDateTimeUtc()));
   if (auto done = exec(query); !done) {
@@ -124,9 +130,9 @@ Result<std::int64_t> SqliteTrialStore::addSession(const SessionInfo& session) {
   }
   query.addBindValue(idOrNull(session.patient_id));
   query.addBindValue((session.date.isValid() ? session.date : QDate::currentDate()).toString(Qt::ISODate));
-  query.addBindValue(session.therapist);
-  query.addBindValue(session.exoskeleton_notes);
-  query.addBindValue(session.electrode_notes);
+  query.addBindValue(textOrEmpty(session.therapist));
+  query.addBindValue(textOrEmpty(session.exoskeleton_notes));
+  query.addBindValue(textOrEmpty(session.electrode_notes));
   if (auto done = exec(query); !done) {
     return Error{"cannot add the session: " + done.error()};
   }

@@ -146,6 +146,17 @@ class TstStorageRoundTrip : public QObject {
     QVERIFY(found.ok() && found->has_value());
     QCOMPARE((*found)->notes, p.notes);
     QVERIFY(!(*store)->patientByCode("P-9999")->has_value());
+    // Only the code is required: unset notes and session texts are stored (and read back) empty.
+    Patient bare;
+    bare.code = "P-0043";
+    auto bareId = (*store)->addPatient(bare);
+    QVERIFY2(bareId.ok(), bareId.ok() ? "" : bareId.error().c_str());
+    QCOMPARE((*store)->patientByCode("P-0043")->value().notes, QString(""));
+    SessionInfo bareSession;
+    bareSession.patient_id = *bareId;
+    auto bareSessionId = (*store)->addSession(bareSession);
+    QVERIFY2(bareSessionId.ok(), bareSessionId.ok() ? "" : bareSessionId.error().c_str());
+    QCOMPARE((*store)->sessionById(*bareSessionId)->therapist, QString(""));
 
     SessionInfo s1{0, *pid, QDate(2026, 3, 2), "A. Therapist", "spring 3, cuff M", "5x5 cm biceps"};
     SessionInfo s2{0, *pid, QDate(2026, 3, 9), "B. Therapist", "spring 2", "5x9 cm deltoid"};
