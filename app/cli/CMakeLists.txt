@@ -28,6 +28,7 @@ add_library(reachstim_trial_lib STATIC
   trial_runner.cpp
   calibration_json.cpp
   database_recording.cpp
+  database_session.cpp
 )
 target_link_libraries(reachstim_trial_lib PUBLIC reachstim_cli_lib reachstim_app_session reachstim_reports
                       reachstim::tasks_io reachstim_storage)

@@ -131,4 +131,14 @@ Result<session::SetupResult> readCalibrationFile(const QString& path) {
   return setup;
 }
 
+storage::Calibration storedCalibration(std::int64_t sessionId, const session::SetupResult& setup) {
+  storage::Calibration calibration;
+  calibration.session_id = sessionId;
+  calibration.kind = kStoredCalibrationKind;
+  calibration.format_version = kStoredCalibrationFormat;
+  calibration.good = true;
+  calibration.result = calibrationToJson(setup);
+  return calibration;
+}
+
 }  // namespace reachstim::cli

@@ -5,6 +5,7 @@
 // (biceps, deltoid_ant, deltoid_med, deltoid_post) with threshold_uC and max_uC.
 
 #include "app/session/setup_result.h"
+#include "app/storage/storage_types.h"
 
 #include <QJsonObject>
 
@@ -17,5 +18,11 @@ QJsonObject calibrationToJson(const session::SetupResult& setup);
 // The recorded poses and step response are not part of the file and stay empty.
 Result<session::SetupResult> calibrationFromJson(const QJsonObject& object);
 Result<session::SetupResult> readCalibrationFile(const QString& path);
+
+// How a set-up result is kept in the database (storage::Calibration): calibration.json's content under
+// kind "setup", format 1, marked good. The GUI's wizard and `trial --db --patient` both store it so.
+inline constexpr const char* kStoredCalibrationKind = "setup";
+inline constexpr int kStoredCalibrationFormat = 1;
+storage::Calibration storedCalibration(std::int64_t sessionId, const session::SetupResult& setup);
 
 }  // namespace reachstim::cli

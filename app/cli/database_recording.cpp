@@ -7,6 +7,7 @@ Result<bool> DatabaseRecording::started(session::ArmSystem& system, const sessio
                                                   system.recordEvents());
   recorder_->onWriteFailure([&system](const std::string&) { system.post(session::TaskCommand::Abort); });
   storage::TrialStart start;
+  start.session_id = sessionId_;
   start.subject = QString::fromStdString(header.subject);
   start.trial_number = header.trial;
   start.task = QString::fromStdString(header.task);

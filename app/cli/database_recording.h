@@ -14,7 +14,9 @@ namespace reachstim::cli {
 
 class DatabaseRecording final : public session::TrialObserver {
  public:
-  explicit DatabaseRecording(QString path) : path_(std::move(path)) {}
+  // sessionId 0: the trials belong to no stored session.
+  explicit DatabaseRecording(QString path, std::int64_t sessionId = 0)
+      : path_(std::move(path)), sessionId_(sessionId) {}
 
   Result<bool> started(session::ArmSystem& system, const session::TrialRecord& header) override;
   Result<bool> finished(const session::TrialRecord& record) override;
@@ -23,6 +25,7 @@ class DatabaseRecording final : public session::TrialObserver {
 
  private:
   QString path_;
+  std::int64_t sessionId_ = 0;
   std::unique_ptr<storage::Recorder> recorder_;
   std::int64_t lastTrialId_ = 0;
 };

@@ -1,6 +1,7 @@
 // reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
 // [--realtime]
-//                    [--calibration calibration.json] [--db FILE] --out DIR
+//                    [--calibration calibration.json] [--db FILE [--patient CODE [--date YYYY-MM-DD]]]
+//                    --out DIR
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
 #include "app/cli/calibration_json.h"
@@ -22,7 +23,7 @@ int runTrialCommand(const QStringList& arguments) {
     return fail(command, args.error());
   }
   if (const QStringList unknown = args->unknown({"subject", "task", "repeat", "seed", "no-slip-correction",
-                                                 "realtime", "calibration", "db", "out"});
+                                                 "realtime", "calibration", "db", "patient", "date", "out"});
       !unknown.isEmpty()) {
     return fail(command, "unknown option " + unknown.join(", ").toStdString());
   }
@@ -52,6 +53,23 @@ int runTrialCommand(const QStringList& arguments) {
   options.slip_correction = !args->has("no-slip-correction");
   options.realtime = args->has("realtime");
   options.database = args->value("db");
+  options.patient = args->value("patient").trimmed();
+  if ((args->has("patient") || args->has("date")) && options.database.isEmpty()) {
+    return fail(command, "--patient and --date need --db FILE");
+  }
+  if (args->has("date") && options.patient.isEmpty()) {
+    return fail(command, "--date needs --patient CODE (it dates the patient's session)");
+  }
+  if (args->has("patient") && options.patient.isEmpty()) {
+    return fail(command, "--patient needs a (pseudonymised) code");
+  }
+  if (args->has("date")) {
+    options.session_date = QDate::fromString(args->value("date"), Qt::ISODate);
+    if (!options.session_date.isValid()) {
+      return fail(command,
+                  "--date must be a date YYYY-MM-DD, not '" + args->value("date").toStdString() + "'");
+    }
+  }
   if (args->has("calibration")) {
     auto calibration = readCalibrationFile(args->value("calibration"));
     if (!calibration) {

@@ -2,6 +2,7 @@
 
 #include "app/cli/calibration_json.h"
 #include "app/cli/database_recording.h"
+#include "app/cli/database_session.h"
 #include "app/reports/csv_writer.h"
 #include "app/reports/trial_files.h"
 #include "app/reports/trial_summary.h"
@@ -98,7 +99,17 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
   std::array<double, 2> intensities{0.0, 0.0};
   std::optional<DatabaseRecording> recording;
   if (!options.database.isEmpty()) {
-    recording.emplace(options.database);
+    std::int64_t sessionId = 0;
+    if (!options.patient.isEmpty()) {
+      auto stored =
+          storeCliSession(options.database,
+                          {options.patient, options.session_date, QString::fromStdString(s.name)}, run.setup);
+      if (!stored) {
+        return Error{stored.error()};
+      }
+      sessionId = *stored;
+    }
+    recording.emplace(options.database, sessionId);
   }
   for (int t = 1; t <= options.repeat; ++t) {
     if (t > 1) {

@@ -7,6 +7,7 @@
 #include "engine/session/trial_record.h"
 #include "engine/tasks/task_definition.h"
 
+#include <QDate>
 #include <QJsonObject>
 #include <QString>
 
@@ -22,7 +23,9 @@ struct TrialRunOptions {
   double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
   bool realtime = false;  // trials at 25 Hz wall clock (the set-up still runs on the virtual clock)
   std::optional<session::SetupResult> calibration;  // start from an earlier set-up instead of a new one
-  QString database;  // record every trial into this SQLite file while it runs (empty: no recording)
+  QString database;    // record every trial into this SQLite file while it runs (empty: no recording)
+  QString patient;     // with database: the run is one stored session of this patient (empty: none)
+  QDate session_date;  // that session's date (invalid: today)
 };
 
 struct SubjectRun {

@@ -72,13 +72,8 @@ Result<std::int64_t> SessionRecords::storeCalibration(const session::SetupResult
   if (!session_) {
     return Error{"no session is open: choose the patient and start a session first"};
   }
-  storage::Calibration calibration;
-  calibration.session_id = session_->id;
-  calibration.kind = kCalibrationKind;
-  calibration.format_version = kCalibrationFormat;
-  calibration.good = true;  // the therapist finished the wizard with it
-  calibration.result = cli::calibrationToJson(setup);
-  auto id = store_->addCalibration(calibration);
+  // Stored as good: the therapist finished the wizard with it.
+  auto id = store_->addCalibration(cli::storedCalibration(session_->id, setup));
   if (id) {
     emit changed();
   }

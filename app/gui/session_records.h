@@ -12,6 +12,7 @@
 // Threading: GUI thread only (the store's Qt SQL connection belongs to it). The recorder opens its own
 // connection on its own thread through recorderStore().
 
+#include "app/cli/calibration_json.h"
 #include "app/session/setup_result.h"
 #include "app/storage/recorder.h"
 #include "app/storage/sqlite_trial_store.h"
@@ -36,8 +37,8 @@ struct SessionForm {
 class SessionRecords : public QObject {
   Q_OBJECT
  public:
-  static constexpr const char* kCalibrationKind = "setup";  // the set-up result as calibration.json
-  static constexpr int kCalibrationFormat = 1;
+  static constexpr const char* kCalibrationKind = cli::kStoredCalibrationKind;
+  static constexpr int kCalibrationFormat = cli::kStoredCalibrationFormat;
 
   // GUI thread; not RT-safe. Opens `path` read-write; an empty path means no database (nothing recorded).
   explicit SessionRecords(const QString& path, QObject* parent = nullptr);

@@ -139,6 +139,58 @@ class TstCliTrial : public QObject {
     QCOMPARE(jsonFile(QDir(exported).filePath("trial.json"))["samples_dropped"].toInt(), 0);
   }
 
+  void aPatientsRunsAreStoredSessionsThatReportAndProgressRead() {
+    // Two runs of one patient on two dates, the second from the first's calibration: two sessions, each
+    // with its calibration and trial, read by report and progress.
+    const QString db = dir_.filePath("patient.db");
+    const QString first = dir_.filePath("p7-first");
+    Run run = runCli(
+        {"trial", "--subject", "S1", "--db", db, "--patient", "P-7", "--date", "2026-03-02", "--out", first},
+        240000);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    run =
+        runCli({"trial", "--subject", "S1", "--calibration", QDir(first).filePath("calibration.json"), "--db",
+                db, "--patient", "P-7", "--date", "2026-03-09", "--out", dir_.filePath("p7-second")},
+               240000);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+
+    const Run report = runCli({"report", "--db", db, "--session", "last", "--out", dir_.filePath("p7.pdf")});
+    QVERIFY2(report.exitCode == 0, report.err.constData());
+    QVERIFY(QFileInfo(dir_.filePath("p7.pdf")).size() > 1000);
+    const QString progress = dir_.filePath("p7-progress");
+    const Run progressRun = runCli({"progress", "--db", db, "--patient", "P-7", "--out", progress});
+    QVERIFY2(progressRun.exitCode == 0, progressRun.err.constData());
+    const QStringList rows = lines(QDir(progress).filePath("progress.csv"));
+    QCOMPARE(rows.size(), 3);  // header + one row per session
+    QVERIFY2(rows[1].contains("2026-03-02") && rows[2].contains("2026-03-09"), qPrintable(rows.join('|')));
+
+    // The report is of that patient's second session (pdftotext: poppler-utils, as the PDF tests use).
+    QProcess text;
+    text.start("pdftotext", {dir_.filePath("p7.pdf"), "-"});
+    if (text.waitForFinished(30000) && text.exitCode() == 0) {
+      const QString content = QString::fromUtf8(text.readAllStandardOutput());
+      QVERIFY2(content.contains("P-7") && content.contains("2026-03-09"), qPrintable(content.left(400)));
+    } else {
+      QSKIP("pdftotext is not installed");
+    }
+  }
+
+  void patientOptionsNeedTheDatabase() {
+    for (const QStringList& args : {QStringList{"trial", "--patient", "P-1", "--out", dir_.filePath("x")},
+                                    QStringList{"trial", "--db", dir_.filePath("x.db"), "--date",
+                                                "2026-03-02", "--out", dir_.filePath("x")},
+                                    QStringList{"trial", "--db", dir_.filePath("x.db"), "--patient", "P-1",
+                                                "--date", "2nd March", "--out", dir_.filePath("x")},
+                                    QStringList{"trial", "--db", dir_.filePath("x.db"), "--patient", " ",
+                                                "--out", dir_.filePath("x")}}) {
+      const Run run = runCli(args);
+      QCOMPARE(run.exitCode, 2);
+      QVERIFY(run.out.isEmpty());
+      QCOMPARE(run.err.count('\n'), 1);
+      QVERIFY(!QFileInfo::exists(dir_.filePath("x.db")));  // refused before anything is created
+    }
+  }
+
   void refusesBadInput() {
     for (const QStringList& args :
          {QStringList{"trial", "--subject", "S9", "--out", dir_.filePath("x")},

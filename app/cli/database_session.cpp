@@ -1,0 +1,48 @@
+#include "app/cli/database_session.h"
+
+#include "app/cli/calibration_json.h"
+#include "app/storage/sqlite_trial_store.h"
+
+namespace reachstim::cli {
+
+Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,
+                                     const session::SetupResult& setup) {
+  const auto fail = [&](const std::string& what) {
+    return Error{"database '" + databasePath.toStdString() + "': " + what};
+  };
+  auto store = storage::SqliteTrialStore::open(databasePath);
+  if (!store) {
+    return fail(store.error());
+  }
+  auto found = (*store)->patientByCode(session.patient_code);
+  if (!found) {
+    return fail(found.error());
+  }
+  std::int64_t patientId = 0;
+  if (found->has_value()) {
+    patientId = (*found)->id;
+  } else {
+    storage::Patient patient;
+    patient.code = session.patient_code;
+    auto added = (*store)->addPatient(patient);
+    if (!added) {
+      return fail(added.error());
+    }
+    patientId = *added;
+  }
+  storage::SessionInfo info;
+  info.patient_id = patientId;
+  info.date = session.date.isValid() ? session.date : QDate::currentDate();
+  info.therapist = "reachstim-cli";
+  info.exoskeleton_notes = "virtual patient " + session.subject;
+  auto sessionId = (*store)->addSession(info);
+  if (!sessionId) {
+    return fail(sessionId.error());
+  }
+  if (auto calibration = (*store)->addCalibration(storedCalibration(*sessionId, setup)); !calibration) {
+    return fail(calibration.error());
+  }
+  return *sessionId;
+}
+
+}  // namespace reachstim::cli

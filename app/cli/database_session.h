@@ -1,0 +1,27 @@
+#pragma once
+// `reachstim-cli trial --db FILE --patient CODE`: the run becomes one stored session of that patient, as a
+// session in the application is: the patient is found by code (or added), a session of `date` is added,
+// and the set-up result is stored as its calibration, so `report --session last` and `progress` read
+// headless runs too.
+
+#include "app/session/setup_result.h"
+#include "engine/common/result.h"
+
+#include <QDate>
+#include <QString>
+
+#include <cstdint>
+
+namespace reachstim::cli {
+
+struct CliSession {
+  QString patient_code;
+  QDate date;       // invalid: today
+  QString subject;  // the virtual patient, noted in the session's exoskeleton notes
+};
+
+// Main thread; file I/O. Returns the new session's id; an error names the file and what failed.
+Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,
+                                     const session::SetupResult& setup);
+
+}  // namespace reachstim::cli
