@@ -436,6 +436,10 @@ Der Therapeut startet das System neu.</translation>
         <source>Set-up from the patient&apos;s last good calibration (database).</source>
         <translation>Einrichtung aus der letzten gültigen Kalibrierung des Patienten (Datenbank).</translation>
     </message>
+    <message>
+        <source>4  Progress</source>
+        <translation>4  Verlauf</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::MonitorView</name>
@@ -683,6 +687,48 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>PDF files (*.pdf)</source>
         <translation>PDF-Dateien (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::ProgressTab</name>
+    <message>
+        <source>Session report (PDF)…</source>
+        <translation>Sitzungsbericht (PDF)…</translation>
+    </message>
+    <message>
+        <source>Patient, calibration summary, every trial&apos;s movements and plots of angles and charges.</source>
+        <translation>Patient, Zusammenfassung der Kalibrierung, die Bewegungen jedes Versuchs und Verläufe der Winkel und Ladungen.</translation>
+    </message>
+    <message>
+        <source>Not recording: there is no progress to show.</source>
+        <translation>Keine Aufzeichnung: Es gibt keinen Verlauf anzuzeigen.</translation>
+    </message>
+    <message>
+        <source>Choose the patient and start a session (header) to see the progress.</source>
+        <translation>Wählen Sie den Patienten und beginnen Sie eine Sitzung (Kopfzeile), um den Verlauf zu sehen.</translation>
+    </message>
+    <message>
+        <source>Patient %1: progress over the recorded sessions.</source>
+        <translation>Patient %1: Verlauf über die aufgezeichneten Sitzungen.</translation>
+    </message>
+    <message>
+        <source>Session report</source>
+        <translation>Sitzungsbericht</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>PDF-Dateien (*.pdf)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Session report written: %1 (%n page(s)).</source>
+        <translation>
+            <numerusform>Sitzungsbericht geschrieben: %1 (%n Seite).</numerusform>
+            <numerusform>Sitzungsbericht geschrieben: %1 (%n Seiten).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Session report not written: %1</source>
+        <translation>Sitzungsbericht nicht geschrieben: %1</translation>
     </message>
 </context>
 <context>

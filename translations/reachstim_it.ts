@@ -436,6 +436,10 @@ Il terapista riavvia il sistema.</translation>
         <source>Set-up from the patient&apos;s last good calibration (database).</source>
         <translation>Configurazione dall&apos;ultima calibrazione valida del paziente (database).</translation>
     </message>
+    <message>
+        <source>4  Progress</source>
+        <translation>4  Andamento</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::MonitorView</name>
@@ -683,6 +687,48 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>PDF files (*.pdf)</source>
         <translation>File PDF (*.pdf)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::ProgressTab</name>
+    <message>
+        <source>Session report (PDF)…</source>
+        <translation>Rapporto della seduta (PDF)…</translation>
+    </message>
+    <message>
+        <source>Patient, calibration summary, every trial&apos;s movements and plots of angles and charges.</source>
+        <translation>Paziente, riepilogo della calibrazione, i movimenti di ogni prova e i grafici di angoli e cariche.</translation>
+    </message>
+    <message>
+        <source>Not recording: there is no progress to show.</source>
+        <translation>Nessuna registrazione: non c&apos;è alcun andamento da mostrare.</translation>
+    </message>
+    <message>
+        <source>Choose the patient and start a session (header) to see the progress.</source>
+        <translation>Scegliere il paziente e avviare una seduta (intestazione) per vedere l&apos;andamento.</translation>
+    </message>
+    <message>
+        <source>Patient %1: progress over the recorded sessions.</source>
+        <translation>Paziente %1: andamento nelle sedute registrate.</translation>
+    </message>
+    <message>
+        <source>Session report</source>
+        <translation>Rapporto della seduta</translation>
+    </message>
+    <message>
+        <source>PDF files (*.pdf)</source>
+        <translation>File PDF (*.pdf)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Session report written: %1 (%n page(s)).</source>
+        <translation>
+            <numerusform>Rapporto della seduta scritto: %1 (%n pagina).</numerusform>
+            <numerusform>Rapporto della seduta scritto: %1 (%n pagine).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Session report not written: %1</source>
+        <translation>Rapporto della seduta non scritto: %1</translation>
     </message>
 </context>
 <context>

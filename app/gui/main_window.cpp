@@ -4,6 +4,7 @@
 #include "app/gui/device_status.h"
 #include "app/gui/gaze_link.h"
 #include "app/gui/gui_recording.h"
+#include "app/gui/progress_tab.h"
 #include "app/gui/recording_panel.h"
 #include "app/gui/results_panel.h"
 #include "app/gui/setup_session.h"
@@ -52,6 +53,13 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   tabs_->addTab(setupTab_, tr("1  Set-up"));
   tabs_->addTab(trialPanel_, tr("2  Task trial"));
   tabs_->addTab(results_, tr("3  Results"));
+  progress_ = new gui::ProgressTab(*records_, tabs_);
+  tabs_->addTab(progress_, tr("4  Progress"));
+  connect(tabs_, &QTabWidget::currentChanged, this, [this](int index) {
+    if (index == kProgressTab) {
+      progress_->refresh();  // the trials recorded since it was last shown
+    }
+  });
   auto* live = new QSplitter(Qt::Vertical, splitter);
   monitor_ = new MonitorView(live);
   monitor_->setWindowSeconds(settings_.monitorWindowSeconds());
@@ -78,6 +86,7 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   connect(setupTab_, &gui::SetupTab::message, this, show);
   connect(trialPanel_, &gui::TrialPanel::message, this, show);
   connect(results_, &gui::ResultsPanel::message, this, show);
+  connect(progress_, &gui::ProgressTab::message, this, show);
   connect(recording_, &gui::GuiRecording::message, this, show);
   connect(recording_, &gui::GuiRecording::viewChanged, this,
           [this] { setupTab_->setLastGoodAvailable(recording_->view().lastGoodAvailable); });

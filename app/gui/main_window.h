@@ -31,6 +31,7 @@ class GuiRecording;
 class RecordingPanel;
 class SessionRecords;
 class GazeLink;
+class ProgressTab;
 class ResultsPanel;
 class SetupSession;
 class SetupTab;
@@ -41,7 +42,7 @@ class TrialSession;
 class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
-  enum Tab { kSetupTab, kTrialTab, kResultsTab };
+  enum Tab { kSetupTab, kTrialTab, kResultsTab, kProgressTab };
 
   // GUI thread. `settings` must outlive the window; geometry is restored from it and saved on close.
   MainWindow(settings::AppSettings& settings, const gui::SessionOptions& options, QWidget* parent = nullptr);
@@ -56,6 +57,7 @@ class MainWindow : public QMainWindow {
   gui::SetupTab* setupTab() const { return setupTab_; }
   gui::TrialPanel* trialPanel() const { return trialPanel_; }
   gui::ResultsPanel* resultsPanel() const { return results_; }
+  gui::ProgressTab* progressTab() const { return progress_; }
   QTabWidget* tabs() const { return tabs_; }
   MonitorView* monitor() const { return monitor_; }
   ArmView* armView() const { return armView_; }
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   gui::SessionRecords* records_ = nullptr;
   gui::GuiRecording* recording_ = nullptr;
   gui::RecordingPanel* recordingPanel_ = nullptr;
+  gui::ProgressTab* progress_ = nullptr;
   EmergencyStopButton* emergencyStop_ = nullptr;
   QPushButton* reset_ = nullptr;
   gui::DeviceStatusPanel* devices_ = nullptr;

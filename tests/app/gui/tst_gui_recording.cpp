@@ -12,6 +12,8 @@
 #include "app/cli/calibration_json.h"
 #include "app/gui/gui_recording.h"
 #include "app/gui/main_window.h"
+#include "app/gui/progress_panel.h"
+#include "app/gui/progress_tab.h"
 #include "app/gui/recording_panel.h"
 #include "app/gui/scripted_therapist.h"
 #include "app/gui/session_dialog.h"
@@ -203,6 +205,42 @@ class TstGuiRecording : public QObject {
     qInfo("database after one GUI drinking trial: %lld bytes (file + WAL), %lld samples, %lld events",
           static_cast<long long>(size), static_cast<long long>(info.samples),
           static_cast<long long>(info.events));
+  }
+
+  // The progress tab follows the header's patient: one point per recorded session (two sessions of one
+  // patient, a drinking trial each), and the current session's PDF report is written from the GUI.
+  void progressTabShowsThePatientsSessionsAndWritesTheSessionReport() {
+    const QString db = dir_.filePath("progress.sqlite");
+    for (int session = 0; session < 2; ++session) {
+      auto s = settings();
+      MainWindow window(*s, options(db, 0.0));
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      QVERIFY(window.progressTab()->status().startsWith("Choose the patient"));
+      QVERIFY(!window.progressTab()->sessionReportButton()->isEnabled());
+      QVERIFY(startSession(window, "P-0100"));
+      QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+      QSignalSpy finished(&window.trialSession(), &gui::TrialSession::trialFinished);
+      QVERIFY(runDrinking(window));
+      QVERIFY(finished.wait(60000));
+      QVERIFY(QTest::qWaitFor(
+          [&] { return !window.recording().current() || !window.recording().current()->recording(); },
+          20000));
+
+      window.tabs()->setCurrentIndex(MainWindow::kProgressTab);
+      gui::ProgressPanel* panel = window.progressTab()->panel();
+      QVERIFY(panel);
+      QCOMPARE(panel->rows().size(), std::size_t(session + 1));
+      QCOMPARE(panel->rows().back().completed, 1);
+      QVERIFY(window.progressTab()->sessionReportButton()->isEnabled());
+      const QString pdf = dir_.filePath(QString("session%1.pdf").arg(session));
+      auto pages = window.progressTab()->writeSessionReport(pdf);
+      QVERIFY2(pages.ok(), pages.ok() ? "" : pages.error().c_str());
+      QVERIFY(*pages >= 1);
+      QFile file(pdf);
+      QVERIFY(file.open(QIODevice::ReadOnly));
+      QVERIFY(file.read(5) == "%PDF-");
+    }
   }
 
   void emergencyStopIsStored() {
