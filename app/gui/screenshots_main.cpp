@@ -1,20 +1,28 @@
 // reachstim-screenshots DIR: takes a PNG of each screen of the clinician's application on the virtual
 // patient (fast mode), with a scripted therapist going through the set-up and a drinking trial, for the
-// README. Run it on a real display server for real fonts:
+// README. Two earlier sessions of the patient are recorded headless first (a week apart) so that the
+// progress tab has a history. Run it on a real display server for real fonts:
 //   xvfb-run -s "-screen 0 1600x1000x24" build/bin/reachstim-screenshots docs/screenshots
+#include "app/cli/trial_runner.h"
 #include "app/gui/main_window.h"
+#include "app/gui/progress_tab.h"
+#include "app/gui/recording_panel.h"
 #include "app/gui/results_panel.h"
 #include "app/gui/scripted_therapist.h"
+#include "app/gui/session_dialog.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/trial_panel.h"
 #include "app/gui/trial_session.h"
+#include "app/tasks/task_library.h"
 #include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/emergency_stop_button.h"
 
 #include <QApplication>
 #include <QComboBox>
 #include <QDir>
+#include <QLineEdit>
 #include <QPixmap>
+#include <QPlainTextEdit>
 #include <QPushButton>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -37,6 +45,27 @@ bool save(QWidget& widget, const QDir& dir, const QString& name) {
   return ok;
 }
 
+// Two sessions of `code`, 14 and 7 days ago, a drinking trial each, as `reachstim-cli trial --db --patient`
+// records them.
+reachstim::Result<bool> recordEarlierSessions(const QString& database, const QString& code) {
+  auto subject = reachstim::sim::subjectPreset("S1");
+  auto task = reachstim::tasks::loadTaskResource("drinking");
+  if (!subject || !task) {
+    return reachstim::Error{!subject ? subject.error() : task.error()};
+  }
+  for (int daysAgo : {14, 7}) {
+    reachstim::cli::TrialRunOptions run;
+    run.seed = static_cast<std::uint64_t>(daysAgo);
+    run.database = database;
+    run.patient = code;
+    run.session_date = QDate::currentDate().addDays(-daysAgo);
+    if (auto done = reachstim::cli::runSubject(*subject, *task, run); !done) {
+      return reachstim::Error{done.error()};
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,11 +86,27 @@ int main(int argc, char** argv) {
   reachstim::gui::SessionOptions options;
   options.mode = reachstim::settings::RunMode::Fast;
   options.fast_factor = 10.0;
+  options.database = scratch.filePath("reachstim.sqlite");
+  const QString patientCode = "P-0042";
+  if (auto earlier = recordEarlierSessions(options.database, patientCode); !earlier) {
+    std::fprintf(stderr, "earlier sessions: %s\n", earlier.error().c_str());
+    return 1;
+  }
   MainWindow window(settings, options);
   window.resize(1600, 1000);
   window.show();
   ScriptedTherapist::waitFor([] { return false; }, 0.5);
   save(window, out, "01_main_window");
+
+  reachstim::gui::RecordingPanel* recording = window.recordingPanel();
+  recording->sessionButton()->click();
+  reachstim::gui::SessionDialog* dialog = recording->sessionDialog();
+  dialog->codeEdit()->setText(patientCode);
+  dialog->therapistEdit()->setText("A. Therapist");
+  dialog->exoskeletonEdit()->setPlainText("spring 3, forearm strap 2");
+  dialog->electrodeEdit()->setPlainText("5x5 cm; anterior deltoid on the motor point");
+  save(*dialog, out, "12_session_dialog");
+  dialog->findChild<QPushButton*>("startSession")->click();
 
   std::set<std::string> taken;
   const std::pair<const char*, const char*> moments[] = {
@@ -91,6 +136,9 @@ int main(int argc, char** argv) {
   ScriptedTherapist::waitFor([&] { return !trials.trials().empty(); }, 120.0);
   window.tabs()->setCurrentIndex(MainWindow::kResultsTab);
   save(window, out, "09_results");
+
+  window.tabs()->setCurrentIndex(MainWindow::kProgressTab);
+  save(window, out, "13_progress");
 
   window.showGazeScreen();
   window.gazeScreen()->resize(1024, 640);
