@@ -697,7 +697,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
     <message>
         <source>Patient, calibration summary, every trial&apos;s movements and plots of angles and charges.</source>
-        <translation>Patient, Zusammenfassung der Kalibrierung, die Bewegungen jedes Versuchs und Verläufe der Winkel und Ladungen.</translation>
+        <translation>Patient, Zusammenfassung der Kalibrierung, die Bewegungen jedes Durchgangs und Verläufe der Winkel und Ladungen.</translation>
     </message>
     <message>
         <source>Not recording: there is no progress to show.</source>
@@ -1802,6 +1802,10 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>Thresholds: %1</source>
         <translation>Schwellen: %1</translation>
+    </message>
+    <message>
+        <source>%1; the muscle visibly contracts.</source>
+        <translation>%1; der Muskel kontrahiert sichtbar.</translation>
     </message>
 </context>
 </TS>
