@@ -697,7 +697,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
     <message>
         <source>Patient, calibration summary, every trial&apos;s movements and plots of angles and charges.</source>
-        <translation>Patient, Zusammenfassung der Kalibrierung, die Bewegungen jedes Durchgangs und Verläufe der Winkel und Ladungen.</translation>
+        <translation>Patient, Zusammenfassung der Kalibrierung, die Bewegungen jedes Versuchs und Verläufe der Winkel und Ladungen.</translation>
     </message>
     <message>
         <source>Not recording: there is no progress to show.</source>

@@ -414,7 +414,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
-        <translation>&lt;b&gt;Paziente:&lt;/b&gt; %1 (paziente virtuale, seed %2) &amp;nbsp; &lt;b&gt;Seduta:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Ciclo:&lt;/b&gt; %4</translation>
+        <translation>&lt;b&gt;Paziente:&lt;/b&gt; %1 (paziente virtuale, seed %2) &amp;nbsp; &lt;b&gt;Sessione:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Ciclo:&lt;/b&gt; %4</translation>
     </message>
     <message>
         <source>Reset safe state (therapist)</source>
@@ -565,7 +565,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Session %1 of patient %2 started.</source>
-        <translation>Seduta %1 del paziente %2 avviata.</translation>
+        <translation>Sessione %1 del paziente %2 avviata.</translation>
     </message>
     <message>
         <source>Recording failed: the trial stops at the end of this movement and holds the arm.</source>
@@ -585,7 +585,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Calibration %1 stored with the session.</source>
-        <translation>Calibrazione %1 salvata con la seduta.</translation>
+        <translation>Calibrazione %1 salvata con la sessione.</translation>
     </message>
     <message>
         <source>The calibration was not stored in the database: %1</source>
@@ -617,7 +617,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Patient %1, session %2 of %3%4</source>
-        <translation>Paziente %1, seduta %2 del %3%4</translation>
+        <translation>Paziente %1, sessione %2 del %3%4</translation>
     </message>
     <message>
         <source>, therapist %1</source>
@@ -625,7 +625,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>No patient chosen: trials are recorded without a session.</source>
-        <translation>Nessun paziente scelto: le prove vengono registrate senza seduta.</translation>
+        <translation>Nessun paziente scelto: le prove vengono registrate senza sessione.</translation>
     </message>
 </context>
 <context>
@@ -649,8 +649,8 @@ Il terapista riavvia il sistema.</translation>
     <message numerus="yes">
         <source>%n session(s)</source>
         <translation>
-            <numerusform>%n seduta</numerusform>
-            <numerusform>%n sedute</numerusform>
+            <numerusform>%n sessione</numerusform>
+            <numerusform>%n sessioni</numerusform>
         </translation>
     </message>
     <message>
@@ -735,7 +735,7 @@ Il terapista riavvia il sistema.</translation>
     <name>reachstim::gui::RecordingPanel</name>
     <message>
         <source>Patient and session…</source>
-        <translation>Paziente e seduta…</translation>
+        <translation>Paziente e sessione…</translation>
     </message>
     <message>
         <source>Stop at the end of this movement</source>
@@ -747,7 +747,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>The session was not started: %1</source>
-        <translation>La seduta non è stata avviata: %1</translation>
+        <translation>La sessione non è stata avviata: %1</translation>
     </message>
 </context>
 <context>
@@ -796,7 +796,7 @@ Il terapista riavvia il sistema.</translation>
     <name>reachstim::gui::SessionDialog</name>
     <message>
         <source>Patient and session</source>
-        <translation>Paziente e seduta</translation>
+        <translation>Paziente e sessione</translation>
     </message>
     <message>
         <source>pseudonymised code, e.g. P-0042 (no name)</source>
@@ -840,7 +840,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Start session</source>
-        <translation>Avvia seduta</translation>
+        <translation>Avvia sessione</translation>
     </message>
 </context>
 <context>
@@ -937,7 +937,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Skip the wizard: the patient&apos;s newest calibration accepted in an earlier session</source>
-        <translation>Salta la procedura guidata: la calibrazione più recente del paziente accettata in una seduta precedente</translation>
+        <translation>Salta la procedura guidata: la calibrazione più recente del paziente accettata in una sessione precedente</translation>
     </message>
 </context>
 <context>
@@ -1105,11 +1105,11 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Progress over sessions</source>
-        <translation>Andamento nelle sedute</translation>
+        <translation>Andamento nelle sessioni</translation>
     </message>
     <message>
         <source>Progress over sessions: patient %1</source>
-        <translation>Andamento nelle sedute: paziente %1</translation>
+        <translation>Andamento nelle sessioni: paziente %1</translation>
     </message>
 </context>
 <context>
@@ -1144,11 +1144,11 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>ReachStim session %1, patient %2</source>
-        <translation>Seduta ReachStim %1, paziente %2</translation>
+        <translation>Sessione ReachStim %1, paziente %2</translation>
     </message>
     <message>
         <source>Patient and session</source>
-        <translation>Paziente e seduta</translation>
+        <translation>Paziente e sessione</translation>
     </message>
     <message>
         <source>Patient: %1</source>
@@ -1156,7 +1156,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Session: %1 on %2</source>
-        <translation>Seduta: %1 del %2</translation>
+        <translation>Sessione: %1 del %2</translation>
     </message>
     <message>
         <source>Therapist: %1</source>
@@ -1180,7 +1180,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>No calibration stored with this session.</source>
-        <translation>Nessuna calibrazione salvata con questa seduta.</translation>
+        <translation>Nessuna calibrazione salvata con questa sessione.</translation>
     </message>
     <message>
         <source>%1 (format %2, %3, %4)</source>
@@ -1228,7 +1228,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>No trial recorded in this session.</source>
-        <translation>Nessuna prova registrata in questa seduta.</translation>
+        <translation>Nessuna prova registrata in questa sessione.</translation>
     </message>
     <message>
         <source>Trial %1: %2 (%3)</source>
@@ -1272,15 +1272,15 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>No session stored for this patient.</source>
-        <translation>Nessuna seduta salvata per questo paziente.</translation>
+        <translation>Nessuna sessione salvata per questo paziente.</translation>
     </message>
     <message>
         <source>Sessions: %1, from %2 to %3</source>
-        <translation>Sedute: %1, dal %2 al %3</translation>
+        <translation>Sessioni: %1, dal %2 al %3</translation>
     </message>
     <message>
         <source>Figures over the completed trials of each session.</source>
-        <translation>Valori calcolati sulle prove completate di ogni seduta.</translation>
+        <translation>Valori calcolati sulle prove completate di ogni sessione.</translation>
     </message>
     <message>
         <source>Task time: summed active controller time of a trial, mean over trials.</source>
@@ -1288,7 +1288,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Sessions</source>
-        <translation>Sedute</translation>
+        <translation>Sessioni</translation>
     </message>
     <message>
         <source>date</source>
@@ -1304,7 +1304,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>Progress over sessions</source>
-        <translation>Andamento nelle sedute</translation>
+        <translation>Andamento nelle sessioni</translation>
     </message>
     <message>
         <source>days since %1</source>
@@ -1611,7 +1611,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
     <message>
         <source>These results are used by every trial of this session.</source>
-        <translation>Questi risultati valgono per tutte le prove di questa seduta.</translation>
+        <translation>Questi risultati valgono per tutte le prove di questa sessione.</translation>
     </message>
     <message>
         <source>Stored as %1</source>

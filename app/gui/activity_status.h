@@ -23,8 +23,9 @@ struct ThresholdStatus {
   int state = 0;    // setup::ThresholdProcedure::State
   int muscle = -1;  // index(Muscle) being ramped (or last ramped)
   double charge_uC = 0.0;
-  double moved_rad = 0.0;         // joint motion since the ramp started, in the muscle's direction
-  bool patient_says_max = false;  // the virtual patient says "that's enough" (its tolerance)
+  double moved_rad = 0.0;            // joint motion since the ramp started, in the muscle's direction
+  bool patient_says_max = false;     // the virtual patient says "that's enough" (its tolerance)
+  bool contraction_visible = false;  // the ramped muscle visibly contracts (what the therapist sees)
   bool at_search_limit = false;
   std::array<bool, kMuscleCount> threshold_found{};
   std::array<bool, kMuscleCount> maximum_found{};

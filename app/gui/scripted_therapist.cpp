@@ -86,8 +86,13 @@ Result<bool> ScriptedTherapist::thresholds() {
     if (!waitFor([&] { return page->model().rampingMuscle == muscle; }, kStepTimeout_s)) {
       return Error{"the ramp did not start"};
     }
-    if (!waitFor([&] { return page->model().moved_deg > 2.0 || page->model().patientSaysMax; },
-                 kStepTimeout_s)) {
+    // As the headless set-up's therapist: the contraction seen, or 2 deg of motion, whichever first.
+    if (!waitFor(
+            [&] {
+              const auto& model = page->model();
+              return model.contractionVisible || model.moved_deg > 2.0 || model.patientSaysMax;
+            },
+            kStepTimeout_s)) {
       return Error{"no motion and no complaint"};
     }
     if (!page->model().patientSaysMax) {

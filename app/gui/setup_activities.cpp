@@ -1,5 +1,7 @@
 #include "app/gui/setup_activities.h"
 
+#include "app/session/simulated_setup.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -94,6 +96,10 @@ void ThresholdActivity::fill(ActivityStatus& status) const noexcept {
   t.muscle = static_cast<int>(index(m));
   t.charge_uC = procedure_.charge();
   t.moved_rad = motionDirection(m) * (lastAngle_ - startAngle_);
+  // The cue the headless set-up's therapist uses too (session::findThresholds): the contraction is seen
+  // under the skin, often before the joint moves (paper 2.3, "onset of a visible muscle contraction").
+  t.contraction_visible = procedure_.state() == setup::ThresholdProcedure::State::Ramping &&
+                          patient_.activation(m) > session::SimulatedSetupOptions{}.visible_activation;
   t.patient_says_max = procedure_.state() == setup::ThresholdProcedure::State::Ramping &&
                        procedure_.charge() >= tolerated_uC_[index(m)];
   t.at_search_limit = procedure_.charge() >= config_.search_limit_uC - 1e-9;

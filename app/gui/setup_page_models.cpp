@@ -40,6 +40,7 @@ wizard::ThresholdModel thresholdModel(const ActivityStatus& status, double searc
   model.searchLimit_uC = searchLimit_uC;
   model.moved_deg = t.moved_rad * kToDeg;
   model.patientSaysMax = t.patient_says_max;
+  model.contractionVisible = t.contraction_visible;
   model.atSearchLimit = t.at_search_limit;
   model.hands = toHands(status.hands);
   model.complete = t.complete;

@@ -28,8 +28,9 @@ struct ThresholdModel {
   int rampingMuscle = -1;  // index(Muscle) being ramped, -1 when none
   double charge_uC = 0.0;
   double searchLimit_uC = 40.0;
-  double moved_deg = 0.0;       // joint motion in the muscle's direction since the ramp started
-  bool patientSaysMax = false;  // the (virtual) patient reports the limit of tolerance
+  double moved_deg = 0.0;           // joint motion in the muscle's direction since the ramp started
+  bool patientSaysMax = false;      // the (virtual) patient reports the limit of tolerance
+  bool contractionVisible = false;  // the (virtual) muscle visibly contracts under the skin
   bool atSearchLimit = false;
   Hands hands = Hands::Off;
   bool complete = false;  // every maximum and the medial deltoid's onset found

@@ -166,8 +166,10 @@ void ThresholdPage::refresh() {
   charge_->setRange(0, static_cast<int>(model_.searchLimit_uC * 10));
   charge_->setValue(ramping ? static_cast<int>(model_.charge_uC * 10) : 0);
   charge_->setFormat(ramping ? charge(model_.charge_uC) : tr("no stimulation"));
-  moved_->setText(ramping ? tr("Joint moved %1° in the muscle's direction").arg(model_.moved_deg, 0, 'f', 1)
-                          : QString());
+  const QString moved = tr("Joint moved %1° in the muscle's direction").arg(model_.moved_deg, 0, 'f', 1);
+  moved_->setText(!ramping                    ? QString()
+                  : model_.contractionVisible ? tr("%1; the muscle visibly contracts.").arg(moved)
+                                              : moved);
   patient_->setText(model_.patientSaysMax ? tr("The patient says: \"That is enough.\"") : QString());
   patient_->setStyleSheet(model_.patientSaysMax ? "color: #b00000; font-weight: bold;" : QString());
   if (model_.latched) {
