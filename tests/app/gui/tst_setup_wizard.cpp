@@ -5,6 +5,7 @@
 #include "app/gui/session_controller.h"
 #include "app/gui/setup_session.h"
 #include "app/gui/setup_wizard.h"
+#include "app/session/simulated_setup.h"
 #include "widgets/wizard/intro_pages.h"
 #include "widgets/wizard/pose_page.h"
 #include "widgets/wizard/shoulder_page.h"
@@ -78,7 +79,10 @@ class TstSetupWizard : public QObject {
                               .arg(thresholds->model().pending)
                               .arg(thresholds->model().latched)));
       QVERIFY(QTest::qWaitFor(
-          [&] { return thresholds->model().moved_deg > 2.0 || thresholds->model().patientSaysMax; },
+          [&] {
+            const auto& model = thresholds->model();
+            return model.contractionVisible || model.moved_deg > 2.0 || model.patientSaysMax;
+          },
           kWaitMs));
       if (!thresholds->model().patientSaysMax) {
         QVERIFY(press(named(thresholds, "visibleButton")));
@@ -149,6 +153,23 @@ class TstSetupWizard : public QObject {
     for (Muscle m : kAllMuscles) {
       QCOMPARE(muscle(reread->stimulation, m).max_uC, muscle(result.stimulation, m).max_uC);
       QVERIFY(muscle(result.stimulation, m).max_uC > 0.0);
+    }
+    // The onsets agree with the headless bedside procedure's on the same subject (which sees the
+    // contraction in the same tick): the GUI's only extra is the therapist's reaction through the queues.
+    sim::SubjectParams subject = *sim::subjectPreset(options.subject.toStdString());
+    subject.seed = options.seed;
+    auto bedsidePatient = sim::VirtualPatient::create(subject);
+    QVERIFY(bedsidePatient.ok());
+    auto bedside = session::runSimulatedSetup(**bedsidePatient);
+    QVERIFY(bedside.ok());
+    for (Muscle m : kAllMuscles) {
+      const double gui = muscle(result.stimulation, m).threshold_uC;
+      const double headless = muscle(bedside->stimulation, m).threshold_uC;
+      QVERIFY2(gui >= headless - 0.1 && gui <= headless + 0.8,
+               qPrintable(QString("%1: onset %2 uC in the wizard, %3 uC at the headless bedside")
+                              .arg(QString::fromUtf8(name(m).data(), static_cast<qsizetype>(name(m).size())))
+                              .arg(gui)
+                              .arg(headless)));
     }
     const auto& dm = muscle(result.stimulation, Muscle::DeltoidMedial);
     QVERIFY(dm.threshold_uC > 0.0 && dm.threshold_uC < dm.max_uC);
