@@ -15,9 +15,10 @@ struct CliRun {
   QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
 };
 
-inline CliRun runCli(const QStringList& args, int timeout_ms = 60000) {
+// Any program (pdfinfo, pdftoppm, ...), with its output captured.
+inline CliRun runProgram(const QString& program, const QStringList& args, int timeout_ms = 60000) {
   QProcess process;
-  process.start(REACHSTIM_BINARY_DIR "/reachstim-cli", args);
+  process.start(program, args);
   CliRun run;
   if (!process.waitForFinished(timeout_ms)) {
     process.kill();
@@ -28,6 +29,10 @@ inline CliRun runCli(const QStringList& args, int timeout_ms = 60000) {
   run.out = process.readAllStandardOutput();
   run.err = process.readAllStandardError();
   return run;
+}
+
+inline CliRun runCli(const QStringList& args, int timeout_ms = 60000) {
+  return runProgram(REACHSTIM_BINARY_DIR "/reachstim-cli", args, timeout_ms);
 }
 
 }  // namespace reachstim::testing

@@ -53,6 +53,30 @@ class TstGazeTasks : public QObject {
     look(screen, rectOf(gaze::kConfirmRect), dwell_s + 0.3);
   }
 
+  // The main window on the virtual patient (fast mode), its gaze screen open and fed by samples, with
+  // the headless set-up loaded or none.
+  struct Screen {
+    std::unique_ptr<settings::AppSettings> settings;
+    std::unique_ptr<MainWindow> window;
+  };
+  Screen open(const QString& name, double factor, bool withSetUp) {
+    Screen s;
+    s.settings = std::make_unique<settings::AppSettings>(
+        std::make_unique<QSettings>(dir_.filePath(name + ".ini"), QSettings::IniFormat));
+    gui::SessionOptions options;
+    options.mode = settings::RunMode::Fast;
+    options.fast_factor = factor;
+    s.window = std::make_unique<MainWindow>(*s.settings, options);
+    s.window->show();
+    if (!QTest::qWaitForWindowExposed(s.window.get()) ||
+        (withSetUp && !s.window->setupTab()->loadCalibration(calibration_).ok())) {
+      return {};
+    }
+    s.window->showGazeScreen();
+    s.window->gazeScreen()->setPointerAsGaze(false);
+    return s;
+  }
+
  private slots:
   void initTestCase() {
     sim::SubjectParams subject = *sim::subjectPreset("S1");
@@ -80,22 +104,14 @@ class TstGazeTasks : public QObject {
   }
 
   void theCupChosenByGazeRunsDrinking() {
-    settings::AppSettings settings(
-        std::make_unique<QSettings>(dir_.filePath("cup.ini"), QSettings::IniFormat));
-    gui::SessionOptions options;
-    options.mode = settings::RunMode::Fast;
-    options.fast_factor = 10.0;
-    MainWindow window(settings, options);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
-    window.showGazeScreen();
+    Screen s = open("cup", 10.0, true);
+    QVERIFY(s.window);
+    MainWindow& window = *s.window;
     GazeScreen& screen = *window.gazeScreen();
-    screen.setPointerAsGaze(false);
     auto& trials = window.trialSession();
     QVERIFY(!trials.running());
 
-    choose(screen, "cup", settings.gazeDwellSeconds());
+    choose(screen, "cup", s.settings->gazeDwellSeconds());
     QVERIFY(trials.running());
     QVERIFY(!trials.status().simulated_user);
     // The task's START question is answered for the user: the first movement (above the cup) begins.
@@ -106,19 +122,11 @@ class TstGazeTasks : public QObject {
   }
 
   void restChosenByGazeReturnsTheArm() {
-    settings::AppSettings settings(
-        std::make_unique<QSettings>(dir_.filePath("rest.ini"), QSettings::IniFormat));
-    gui::SessionOptions options;
-    options.mode = settings::RunMode::Fast;
-    options.fast_factor = 0.0;
-    MainWindow window(settings, options);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
-    window.showGazeScreen();
-    window.gazeScreen()->setPointerAsGaze(false);
+    Screen s = open("rest", 0.0, true);
+    QVERIFY(s.window);
+    MainWindow& window = *s.window;
     auto& trials = window.trialSession();
-    choose(*window.gazeScreen(), "rest", settings.gazeDwellSeconds());
+    choose(*window.gazeScreen(), "rest", s.settings->gazeDwellSeconds());
     QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 30000));
     QCOMPARE(int(trials.trials().front().outcome), int(session::TrialOutcome::Completed));
     QCOMPARE(trials.trials().front().task, std::string("return_to_rest"));
@@ -126,16 +134,10 @@ class TstGazeTasks : public QObject {
   }
 
   void withoutASetUpTheChoiceSaysWhy() {
-    settings::AppSettings settings(
-        std::make_unique<QSettings>(dir_.filePath("none.ini"), QSettings::IniFormat));
-    gui::SessionOptions options;
-    options.mode = settings::RunMode::Fast;
-    MainWindow window(settings, options);
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    window.showGazeScreen();
-    window.gazeScreen()->setPointerAsGaze(false);
-    choose(*window.gazeScreen(), "cup", settings.gazeDwellSeconds());
+    Screen s = open("none", 20.0, false);
+    QVERIFY(s.window);
+    MainWindow& window = *s.window;
+    choose(*window.gazeScreen(), "cup", s.settings->gazeDwellSeconds());
     QVERIFY(!window.trialSession().running());
     QVERIFY(window.statusBar()->currentMessage().startsWith("Not started"));
     QCOMPARE(window.gazeScreen()->state(), gaze::SelectionState::Standby);  // back to START

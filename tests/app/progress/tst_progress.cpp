@@ -7,6 +7,7 @@
 // never changed.
 #include "app/storage/patient_progress.h"
 #include "progress_test_data.h"
+#include "tests/support/cli_process.h"
 
 #include <QDir>
 #include <QImage>
@@ -20,28 +21,15 @@ using namespace progress_test;
 
 namespace {
 
-struct Run {
-  int exitCode = -1;
-  QByteArray out, err;
-  QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
+using Run = reachstim::testing::CliRun;
+using reachstim::testing::runProgram;
 
 Run run(const QString& program, const QStringList& args) {
-  QProcess process;
-  process.start(program, args);
-  Run r;
-  if (!process.waitForFinished(60000)) {
-    process.kill();
-    return r;
-  }
-  r.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  r.out = process.readAllStandardOutput();
-  r.err = process.readAllStandardError();
-  return r;
+  return runProgram(program, args);
 }
 
 Run cli(const QStringList& args) {
-  return run(REACHSTIM_BINARY_DIR "/reachstim-cli", args);
+  return reachstim::testing::runCli(args);
 }
 
 QByteArray bytes(const QString& path) {

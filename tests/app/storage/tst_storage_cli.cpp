@@ -5,6 +5,7 @@
 #include "app/storage/sqlite_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "storage_test_support.h"
+#include "tests/support/cli_process.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -18,25 +19,8 @@ using namespace reachstim::storage;
 
 namespace {
 
-struct Run {
-  int exitCode = -1;
-  QByteArray out, err;
-  QJsonObject json() const { return QJsonDocument::fromJson(out).object(); }
-};
-
-Run runCli(const QStringList& args) {
-  QProcess process;
-  process.start(REACHSTIM_BINARY_DIR "/reachstim-cli", args);
-  Run run;
-  if (!process.waitForFinished(60000)) {
-    process.kill();
-    return run;
-  }
-  run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-  run.out = process.readAllStandardOutput();
-  run.err = process.readAllStandardError();
-  return run;
-}
+using Run = reachstim::testing::CliRun;
+using reachstim::testing::runCli;
 
 }  // namespace
 
