@@ -2,29 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE" sourcelanguage="en">
 <context>
-    <name>DeviceStatusPanel</name>
-    <message>
-        <source>Virtual patient</source>
-        <translation>Virtueller Patient</translation>
-    </message>
-    <message>
-        <source>Stimulator</source>
-        <translation>Stimulator</translation>
-    </message>
-    <message>
-        <source>Exoskeleton</source>
-        <translation>Exoskelett</translation>
-    </message>
-    <message>
-        <source>Tracker</source>
-        <translation>Tracker</translation>
-    </message>
-    <message>
-        <source>Gaze</source>
-        <translation>Blickerfassung</translation>
-    </message>
-</context>
-<context>
     <name>EventMarkers</name>
     <message>
         <source>info</source>
@@ -525,6 +502,26 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>&lt;b style=&apos;color:#c62828&apos;&gt;SAFE STATE: stimulation off, brakes locked%1&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c62828&apos;&gt;SICHERER ZUSTAND: Stimulation aus, Bremsen blockiert%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Virtual patient</source>
+        <translation>Virtueller Patient</translation>
+    </message>
+    <message>
+        <source>Stimulator</source>
+        <translation>Stimulator</translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation>Exoskelett</translation>
+    </message>
+    <message>
+        <source>Tracker</source>
+        <translation>Tracker</translation>
+    </message>
+    <message>
+        <source>Gaze</source>
+        <translation>Blick</translation>
     </message>
 </context>
 <context>

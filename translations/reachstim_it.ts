@@ -2,29 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT" sourcelanguage="en">
 <context>
-    <name>DeviceStatusPanel</name>
-    <message>
-        <source>Virtual patient</source>
-        <translation>Paziente virtuale</translation>
-    </message>
-    <message>
-        <source>Stimulator</source>
-        <translation>Stimolatore</translation>
-    </message>
-    <message>
-        <source>Exoskeleton</source>
-        <translation>Esoscheletro</translation>
-    </message>
-    <message>
-        <source>Tracker</source>
-        <translation>Tracker</translation>
-    </message>
-    <message>
-        <source>Gaze</source>
-        <translation>Tracciamento oculare</translation>
-    </message>
-</context>
-<context>
     <name>EventMarkers</name>
     <message>
         <source>info</source>
@@ -525,6 +502,26 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>&lt;b style=&apos;color:#c62828&apos;&gt;SAFE STATE: stimulation off, brakes locked%1&lt;/b&gt;</source>
         <translation>&lt;b style=&apos;color:#c62828&apos;&gt;STATO SICURO: stimolazione disattivata, freni bloccati%1&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>Virtual patient</source>
+        <translation>Paziente virtuale</translation>
+    </message>
+    <message>
+        <source>Stimulator</source>
+        <translation>Stimolatore</translation>
+    </message>
+    <message>
+        <source>Exoskeleton</source>
+        <translation>Esoscheletro</translation>
+    </message>
+    <message>
+        <source>Tracker</source>
+        <translation>Tracker</translation>
+    </message>
+    <message>
+        <source>Gaze</source>
+        <translation>Sguardo</translation>
     </message>
 </context>
 <context>

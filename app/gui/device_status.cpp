@@ -10,8 +10,6 @@ namespace reachstim::gui {
 
 namespace {
 
-constexpr std::size_t kTrackerWindow = 10;  // 0.4 s: longer than the tracker's usual dropouts
-
 QString deviceName(int device) {
   switch (device) {
     case DeviceHealth::Patient:
@@ -54,6 +52,10 @@ QString colour(Health h) {
   }
   return "#757575";
 }
+
+// Below the helpers on purpose: lupdate 6.4 loses the namespace of the tr() calls that follow a
+// `constexpr std::size_t` line, and files their texts under the wrong context.
+constexpr std::size_t kTrackerWindow = 10;  // 0.4 s: longer than the tracker's usual dropouts
 
 }  // namespace
 

@@ -226,10 +226,8 @@ class TstTranslations : public QObject {
     QCOMPARE(movementText("above_object"), QString("über dem Gegenstand"));
     QCOMPARE(taskTitleText("Drink from a cup"), QString("Aus einer Tasse trinken"));
     QCOMPARE(reachstim::gui::DeviceStatusPanel::tr("connected"), QString("verbunden"));
-    // lupdate 6.4 files the first helper function of device_status.cpp under "DeviceStatusPanel"
-    // (it stumbles over the `constexpr std::size_t` line before it); the runtime context is
-    // "reachstim::gui::DeviceStatusPanel". Fixed by moving that constant below the helpers.
-    QEXPECT_FAIL("", "lupdate misfiles device_status.cpp's deviceName() texts; see the comment", Continue);
+    // The device names: lupdate 6.4 once filed them under "DeviceStatusPanel" (a `constexpr std::size_t`
+    // line before them lost the namespace); device_status.cpp keeps that constant below the helpers.
     QCOMPARE(reachstim::gui::DeviceStatusPanel::tr("Exoskeleton"), QString("Exoskelett"));
 
     translators.remove();
@@ -287,7 +285,6 @@ class TstTranslations : public QObject {
              qPrintable("contexts tr() never looks up (lupdate could not resolve the class "
                         "or namespace; is the header included with its full path?): " +
                         unknown.join(", ")));
-    QEXPECT_FAIL("", "device_status.cpp: move kTrackerWindow below the helper functions", Continue);
     QVERIFY(!deviceStatusMisfiled);
   }
 
