@@ -218,7 +218,7 @@ int main(int argc, char** argv) {
                   : qPrintable(QString("fast mode %1x").arg(options.fast_factor)),
               qPrintable(QGuiApplication::platformName()), gaze ? "shown" : "hidden");
   std::printf("trial: %.1f s wall, outcome %s, %zu movements, telemetry dropped for the display: %llu\n",
-              trial_s, trials.empty() ? "none" : session::toString(trials.front().outcome),
+              trial_s, trials.empty() ? "none" : session::name(trials.front().outcome),
               trials.empty() ? std::size_t(0) : trials.front().movements.size(),
               static_cast<unsigned long long>(window.trialSession().activity()->telemetryDropped()));
   std::printf("probe every %d ms: %zu probes; lateness median %.2f ms, p99 %.2f ms, p99.9 %.2f ms\n",

@@ -138,7 +138,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
                  .arg(QString::fromStdString(s.name))
                  .arg(t)
                  .arg(options.repeat)
-                 .arg(session::toString(trial->outcome))
+                 .arg(session::name(trial->outcome))
                  .arg(trial->movements.size())
                  .arg(total, 0, 'f', 1));
     run.trials.push_back(std::move(*trial));

@@ -106,7 +106,7 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   connect(trials_, &gui::TrialSession::trialFinished, this, [this](const session::TrialRecord& record) {
     statusBar()->showMessage(tr("Trial %1 %2: %3 movements.")
                                  .arg(record.trial)
-                                 .arg(QString::fromUtf8(session::toString(record.outcome)))
+                                 .arg(QString::fromUtf8(session::name(record.outcome)))
                                  .arg(record.movements.size()));
   });
   connect(trialPanel_, &gui::TrialPanel::gazeScreenRequested, this, &MainWindow::showGazeScreen);
@@ -191,7 +191,7 @@ void MainWindow::onEmergencyStop(EStopSource source) {
   lastStopTick_ = controller_->emergencyStop(source);
   statusBar()->showMessage(
       tr("Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.")
-          .arg(QString::fromUtf8(toString(source))));
+          .arg(QString::fromUtf8(name(source))));
   if (gazeLink_) {
     gazeLink_->sync();
   }

@@ -65,7 +65,7 @@ bool writeMovementsCsv(const QString& path, const std::vector<session::TrialReco
       row << QString::number(m.slips) << CsvWriter::number((m.exo_g - m.target_g).norm(), kPositionDecimals)
           << (m.tracker_valid ? CsvWriter::number((m.tracker_g - m.target_g).norm(), kPositionDecimals)
                               : QString())
-          << session::toString(m.outcome) << QString::number(m.corrections);
+          << session::name(m.outcome) << QString::number(m.corrections);
       csv.writeRow(row);
     }
   }
@@ -112,7 +112,7 @@ bool writeEventsCsv(const QString& path, const std::vector<session::TrialRecord>
   for (const auto& trial : trials) {
     for (const auto& e : trial.events) {
       csv.writeRow({str(trial.subject), QString::number(trial.trial),
-                    CsvWriter::number(e.time_s, kTimeDecimals), toString(e.kind),
+                    CsvWriter::number(e.time_s, kTimeDecimals), name(e.kind),
                     QString::fromUtf8(e.detail.data())});
     }
   }

@@ -52,7 +52,7 @@ QJsonObject summaryJson(const std::vector<session::TrialRecord>& trials) {
   summary["completed"] = completed;
   QJsonArray outcomes;
   for (const auto& t : trials) {
-    outcomes.append(session::toString(t.outcome));
+    outcomes.append(session::name(t.outcome));
   }
   summary["outcomes"] = outcomes;
   summary["via_exo"] = figuresJson(positionFigures(trials, session::ErrorSource::Exoskeleton));

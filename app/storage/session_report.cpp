@@ -155,7 +155,7 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
                   ReportText::tr("duration s"), ReportText::tr("movements"), ReportText::tr("samples"),
                   ReportText::tr("lost")};
   for (const TrialInfo& t : report.trials) {
-    trials.tableRows.push_back({QString::number(t.trial_number), t.task, session::toString(t.outcome),
+    trials.tableRows.push_back({QString::number(t.trial_number), t.task, session::name(t.outcome),
                                 number(t.end_s, 1), QString::number(t.movements), QString::number(t.samples),
                                 QString::number(t.samples_dropped + t.events_dropped)});
   }
@@ -169,7 +169,7 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
     ReportSection movements;
     movements.heading = ReportText::tr("Trial %1: %2 (%3)")
                             .arg(r.trial)
-                            .arg(QString::fromStdString(r.task), session::toString(r.outcome));
+                            .arg(QString::fromStdString(r.task), session::name(r.outcome));
     movements.tableHeader = QStringList{ReportText::tr("movement"),     ReportText::tr("duration s"),
                                         ReportText::tr("error exo cm"), ReportText::tr("error tracker cm"),
                                         ReportText::tr("slips"),        ReportText::tr("outcome")};
@@ -177,7 +177,7 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
       movements.tableRows.push_back({QString::fromStdString(m.name), number(m.active_s, 2),
                                      cm((m.exo_g - m.target_g).norm()),
                                      m.tracker_valid ? cm((m.tracker_g - m.target_g).norm()) : QString("-"),
-                                     QString::number(m.slips), session::toString(m.outcome)});
+                                     QString::number(m.slips), session::name(m.outcome)});
     }
     if (r.movements.empty()) {
       movements.lines << ReportText::tr("No movement finished.");

@@ -290,7 +290,7 @@ Status SqliteTrialStore::finishTrial(std::int64_t trialId, const TrialEnd& end) 
   if (!prepared) {
     return prepared;
   }
-  query.addBindValue(QString::fromUtf8(session::toString(end.outcome)));
+  query.addBindValue(QString::fromUtf8(session::name(end.outcome)));
   query.addBindValue(isoText(end.ended_at));
   query.addBindValue(QVariant::fromValue(trialId));
   query.addBindValue(QVariant::fromValue(static_cast<qulonglong>(end.samples_dropped)));

@@ -24,7 +24,7 @@ QJsonObject trialJson(const TrialInfo& info) {
   o["subject"] = info.subject;
   o["trial"] = info.trial_number;
   o["task"] = info.task;
-  o["outcome"] = QString::fromUtf8(session::toString(info.outcome));
+  o["outcome"] = QString::fromUtf8(session::name(info.outcome));
   o["running"] = info.running;  // true only while a recorder still writes it
   o["started_at"] = timeOrNull(info.started_at);
   o["ended_at"] = timeOrNull(info.ended_at);

@@ -85,7 +85,7 @@ void bindEvent(QSqlQuery& query, std::int64_t trialId, std::int64_t seq, const E
   query.addBindValue(QVariant::fromValue(trialId));
   query.addBindValue(QVariant::fromValue(seq));
   query.addBindValue(e.time_s);
-  query.addBindValue(QString::fromUtf8(toString(e.kind)));
+  query.addBindValue(QString::fromUtf8(name(e.kind)));
   const std::size_t length = strnlen(e.detail.data(), e.detail.size());
   query.addBindValue(QString::fromUtf8(e.detail.data(), static_cast<qsizetype>(length)));
 }
@@ -120,7 +120,7 @@ void bindMovement(QSqlQuery& query, std::int64_t trialId, int ordinal, const ses
   query.addBindValue(m.tracker_valid ? 1 : 0);
   query.addBindValue(m.slips);
   query.addBindValue(m.corrections);
-  query.addBindValue(QString::fromUtf8(session::toString(m.outcome)));
+  query.addBindValue(QString::fromUtf8(session::name(m.outcome)));
 }
 
 Result<session::MovementResult> readMovement(const QSqlQuery& query) {
@@ -151,7 +151,7 @@ std::optional<session::TrialOutcome> trialOutcomeFromText(const QString& text) {
   using session::TrialOutcome;
   for (TrialOutcome o : {TrialOutcome::Completed, TrialOutcome::Aborted, TrialOutcome::EmergencyStop,
                          TrialOutcome::Interrupted}) {
-    if (text == QLatin1String(session::toString(o))) {
+    if (text == QLatin1String(session::name(o))) {
       return o;
     }
   }
@@ -163,7 +163,7 @@ std::optional<motion::MovementOutcome> movementOutcomeFromText(const QString& te
   for (MovementOutcome o :
        {MovementOutcome::Reached, MovementOutcome::Saturated, MovementOutcome::TimedOut,
         MovementOutcome::OffTarget, MovementOutcome::Unreachable, MovementOutcome::Aborted}) {
-    if (text == QLatin1String(session::toString(o))) {
+    if (text == QLatin1String(session::name(o))) {
       return o;
     }
   }
@@ -173,7 +173,7 @@ std::optional<motion::MovementOutcome> movementOutcomeFromText(const QString& te
 std::optional<EventKind> eventKindFromText(const QString& text) {
   for (EventKind k : {EventKind::Info, EventKind::PhaseChange, EventKind::Confirmation, EventKind::BrakeSlip,
                       EventKind::SafetyFault, EventKind::EmergencyStop, EventKind::Overrun}) {
-    if (text == QLatin1String(toString(k))) {
+    if (text == QLatin1String(name(k))) {
       return k;
     }
   }

@@ -29,7 +29,7 @@ TelemetryRecord readSample(const QSqlQuery& query);
 Result<Event> readEvent(const QSqlQuery& query);
 Result<session::MovementResult> readMovement(const QSqlQuery& query);
 
-// Any thread; not RT-safe. The inverse of the toString() functions of the engine's enums.
+// Any thread; not RT-safe. The inverse of the name() functions of the engine's enums.
 std::optional<session::TrialOutcome> trialOutcomeFromText(const QString& text);
 std::optional<motion::MovementOutcome> movementOutcomeFromText(const QString& text);
 std::optional<EventKind> eventKindFromText(const QString& text);

@@ -36,7 +36,7 @@ enum class EventKind : std::uint8_t {
   Overrun,        // the real-time loop missed a deadline
 };
 
-const char* toString(EventKind kind);
+const char* name(EventKind kind);
 
 struct Event {
   double time_s = 0.0;
@@ -58,7 +58,7 @@ struct Event {
   }
 };
 
-inline const char* toString(EventKind kind) {
+inline const char* name(EventKind kind) {
   switch (kind) {
     case EventKind::Info:
       return "info";

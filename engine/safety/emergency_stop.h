@@ -20,7 +20,7 @@ enum class EStopSource : std::uint8_t {
 inline constexpr std::uint8_t kEStopSourceCount = 5;
 
 // Any thread; real-time safe.
-constexpr const char* toString(EStopSource source) {
+constexpr const char* name(EStopSource source) {
   switch (source) {
     case EStopSource::Button:
       return "button";

@@ -38,7 +38,7 @@ bool SafetySupervisor::findFault(const SensorFrame& frame, const ActuatorCommand
   const double t = context.now_s;
   if (emergencyStop_.raised()) {
     *event = Event::make(t, EventKind::EmergencyStop, "emergency stop from %s",
-                         toString(emergencyStop_.firstSource()));
+                         name(emergencyStop_.firstSource()));
     return true;
   }
   if (consecutiveOverruns_ > limits_.max_consecutive_overruns) {

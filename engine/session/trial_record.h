@@ -38,7 +38,9 @@ struct TrialRecord {
   TrialOutcome outcome = TrialOutcome::Completed;
 };
 
-inline const char* toString(TrialOutcome outcome) {
+// File and report names of the enums. Named name(), never toString(): QTest finds a free toString() by
+// ADL for its failure messages and would delete[] the literal. Any thread; real-time safe.
+inline const char* name(TrialOutcome outcome) {
   switch (outcome) {
     case TrialOutcome::Completed:
       return "completed";
@@ -52,7 +54,7 @@ inline const char* toString(TrialOutcome outcome) {
   return "unknown";
 }
 
-inline const char* toString(motion::MovementOutcome outcome) {
+inline const char* name(motion::MovementOutcome outcome) {
   switch (outcome) {
     case motion::MovementOutcome::Reached:
       return "reached";

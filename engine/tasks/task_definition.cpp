@@ -68,7 +68,7 @@ TaskStep TaskStep::confirm(std::string text_key, std::string stop_goes_to) {
   return s;
 }
 
-const char* toString(TargetKind kind) {
+const char* name(TargetKind kind) {
   switch (kind) {
     case TargetKind::Object:
       return "object";
@@ -84,7 +84,7 @@ const char* toString(TargetKind kind) {
   return "unknown";
 }
 
-const char* toString(StepKind kind) {
+const char* name(StepKind kind) {
   switch (kind) {
     case StepKind::Move:
       return "move";
@@ -96,7 +96,7 @@ const char* toString(StepKind kind) {
   return "unknown";
 }
 
-const char* toString(HandAction action) {
+const char* name(HandAction action) {
   return action == HandAction::Open ? "open" : "close";
 }
 

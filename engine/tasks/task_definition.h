@@ -77,8 +77,8 @@ inline constexpr const char* kDefaultOpenHandText = "hand.open";
 inline constexpr const char* kDefaultCloseHandText = "hand.close";
 
 // File/report names of the enums ("object", "hand", "open", ...). Any thread; real-time safe.
-const char* toString(TargetKind kind);
-const char* toString(StepKind kind);
-const char* toString(HandAction action);
+const char* name(TargetKind kind);
+const char* name(StepKind kind);
+const char* name(HandAction action);
 
 }  // namespace reachstim::tasks

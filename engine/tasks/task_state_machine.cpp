@@ -50,8 +50,7 @@ TaskStateMachine::TaskStateMachine(TaskEventSink& events) : events_(events) {}
 
 Result<Valid> TaskStateMachine::load(const TaskDefinition& task, const TaskContext& context) {
   if (running() || state_ == TaskState::EmergencyStopped) {
-    return Error{std::string("cannot load task '") + task.name + "' while the machine is " +
-                 toString(state_)};
+    return Error{std::string("cannot load task '") + task.name + "' while the machine is " + name(state_)};
   }
   Result<Valid> valid = validate(task);
   if (!valid) {
@@ -186,7 +185,7 @@ std::optional<motion::MovementCommand> TaskStateMachine::takeMovement(double now
                              command.target_g.z()));
   } else {
     events_.push(Event::make(now_s, EventKind::PhaseChange, "movement %s started: %s", step.movement.c_str(),
-                             toString(step.target.kind)));
+                             name(step.target.kind)));
   }
   return command;
 }
@@ -220,7 +219,7 @@ bool TaskStateMachine::handActionDone(double now_s) {
     return false;
   }
   events_.push(Event::make(now_s, EventKind::Info, "hand %s done",
-                           toString(task_.steps[static_cast<std::size_t>(step_)].hand)));
+                           name(task_.steps[static_cast<std::size_t>(step_)].hand)));
   enterStep(now_s, step_ + 1);
   return true;
 }
@@ -231,8 +230,8 @@ void TaskStateMachine::emergencyStop(double now_s) {
   }
   const TaskStep* step = currentStep();
   events_.push(Event::make(now_s, EventKind::EmergencyStop, "emergency stop in %s (steps[%d] %s)",
-                           toString(state_), step != nullptr ? step_ : -1,
-                           step != nullptr ? toString(step->kind) : "none"));
+                           name(state_), step != nullptr ? step_ : -1,
+                           step != nullptr ? name(step->kind) : "none"));
   command_out_ = false;
   setState(now_s, TaskState::EmergencyStopped);
 }
@@ -241,7 +240,7 @@ bool TaskStateMachine::abort(double now_s) {
   if (!running()) {
     return false;
   }
-  abortWith(now_s, AbortReason::Requested, "aborted by request in '", toString(state_), "'");
+  abortWith(now_s, AbortReason::Requested, "aborted by request in '", name(state_), "'");
   return true;
 }
 
@@ -347,13 +346,12 @@ void TaskStateMachine::setState(double now_s, TaskState next) {
   last_time_s_ = now_s;
   const TaskStep* step = currentStep();
   if (step == nullptr) {
-    events_.push(
-        Event::make(now_s, EventKind::PhaseChange, "task %s: %s", task_.name.c_str(), toString(next)));
+    events_.push(Event::make(now_s, EventKind::PhaseChange, "task %s: %s", task_.name.c_str(), name(next)));
     return;
   }
   const char* label = step->kind == StepKind::Move ? step->movement.c_str() : step->text_key.c_str();
   events_.push(Event::make(now_s, EventKind::PhaseChange, "task %s: %s steps[%d] %s %s", task_.name.c_str(),
-                           toString(next), step_, toString(step->kind), label));
+                           name(next), step_, name(step->kind), label));
 }
 
 void TaskStateMachine::abortWith(double now_s, AbortReason reason, const char* prefix, const char* name,

@@ -173,8 +173,8 @@ class TaskStateMachine {
 };
 
 // Report/event names ("waiting_for_mover", "go_stop", ...). Any thread; real-time safe.
-const char* toString(TaskState state);
-const char* toString(Question question);
-const char* toString(AbortReason reason);
+const char* name(TaskState state);
+const char* name(Question question);
+const char* name(AbortReason reason);
 
 }  // namespace reachstim::tasks

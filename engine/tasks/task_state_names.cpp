@@ -3,7 +3,7 @@
 
 namespace reachstim::tasks {
 
-const char* toString(TaskState state) {
+const char* name(TaskState state) {
   switch (state) {
     case TaskState::Unloaded:
       return "unloaded";
@@ -29,7 +29,7 @@ const char* toString(TaskState state) {
   return "unknown";
 }
 
-const char* toString(Question question) {
+const char* name(Question question) {
   switch (question) {
     case Question::None:
       return "none";
@@ -45,7 +45,7 @@ const char* toString(Question question) {
   return "unknown";
 }
 
-const char* toString(AbortReason reason) {
+const char* name(AbortReason reason) {
   switch (reason) {
     case AbortReason::None:
       return "none";

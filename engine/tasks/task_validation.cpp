@@ -8,7 +8,7 @@ namespace {
 
 std::string stepLabel(const TaskDefinition& task, std::size_t i) {
   const TaskStep& s = task.steps[i];
-  std::string label = "steps[" + std::to_string(i) + "] (" + toString(s.kind);
+  std::string label = "steps[" + std::to_string(i) + "] (" + name(s.kind);
   if (s.kind == StepKind::Move) {
     label += " '" + s.movement + "'";
   }
@@ -42,7 +42,7 @@ void checkMove(const TaskDefinition& task, std::size_t i, std::vector<std::strin
     case TargetKind::Object:
     case TargetKind::Pose:
       if (!isValidName(t.name)) {
-        problems.push_back(label + ": " + toString(t.kind) + " name '" + t.name + "' is empty or invalid");
+        problems.push_back(label + ": " + name(t.kind) + " name '" + t.name + "' is empty or invalid");
       }
       break;
     case TargetKind::RelativeTo: {

@@ -11,8 +11,8 @@
 #include "engine/runtime/virtual_clock_runner.h"
 
 #include <QtTest>
-// (task enums are compared as int: tasks::toString() returns literals, which QTest's ADL-found toString
-// would delete[] in a failure message)
+// (task enums are compared as int, as before their names became name(): a free toString() returning a
+// literal is what QTest's ADL lookup would delete[] in a failure message)
 
 #include <cmath>
 #include <cstring>

@@ -251,7 +251,7 @@ class TstSupervisor : public QObject {
   void emergencyStopFromEachSource_data() {
     QTest::addColumn<int>("source");
     for (std::uint8_t src = 0; src < kEStopSourceCount; ++src) {
-      QTest::newRow(toString(static_cast<EStopSource>(src))) << int(src);
+      QTest::newRow(name(static_cast<EStopSource>(src))) << int(src);
     }
   }
   void emergencyStopFromEachSource() {
@@ -265,7 +265,7 @@ class TstSupervisor : public QObject {
     QVERIFY(estop.raisedBy(src));
     QVERIFY(isSafe(s.supervise(cleanFrame(0.04), proposed(), at(1), &e)));
     QCOMPARE(e.kind, EventKind::EmergencyStop);
-    QVERIFY2(QByteArray(e.detail.data()).contains(toString(src)), e.detail.data());
+    QVERIFY2(QByteArray(e.detail.data()).contains(name(src)), e.detail.data());
     QVERIFY(isSafe(s.supervise(cleanFrame(0.08), proposed(), at(2), &e)));
     s.therapistReset();
     QVERIFY(!estop.raised());  // the reset also releases the stop request

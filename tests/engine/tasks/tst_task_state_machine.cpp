@@ -71,7 +71,7 @@ Run drive(TaskStateMachine& m, FakeMover& mover, Answer answer = Answer::Go, int
         break;
       }
       case TaskState::WaitingForHandAction:
-        run.waits.push_back(std::string("hand:") + toString(m.currentStep()->hand));
+        run.waits.push_back(std::string("hand:") + name(m.currentStep()->hand));
         m.handActionDone(t);
         break;
       case TaskState::WaitingForConfirmation:
