@@ -206,6 +206,14 @@
         <source>Return the arm to rest</source>
         <translation>Den Arm in die Ruheposition zurückführen</translation>
     </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>Not-Aus</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>unterbrochen</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -537,22 +545,6 @@ Der Therapeut startet das System neu.</translation>
 </context>
 <context>
     <name>reachstim::gui::GuiRecording</name>
-    <message>
-        <source>completed</source>
-        <translation>abgeschlossen</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>abgebrochen</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>Not-Aus</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>unterbrochen</translation>
-    </message>
     <message numerus="yes">
         <source>%n trial(s) of an earlier run was interrupted and kept (marked interrupted).</source>
         <translation>

@@ -206,6 +206,14 @@
         <source>Return the arm to rest</source>
         <translation>Riportare il braccio a riposo</translation>
     </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>arresto di emergenza</translation>
+    </message>
+    <message>
+        <source>interrupted</source>
+        <translation>interrotta</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -537,22 +545,6 @@ Il terapista riavvia il sistema.</translation>
 </context>
 <context>
     <name>reachstim::gui::GuiRecording</name>
-    <message>
-        <source>completed</source>
-        <translation>completata</translation>
-    </message>
-    <message>
-        <source>aborted</source>
-        <translation>annullata</translation>
-    </message>
-    <message>
-        <source>emergency stop</source>
-        <translation>arresto di emergenza</translation>
-    </message>
-    <message>
-        <source>interrupted</source>
-        <translation>interrotta</translation>
-    </message>
     <message numerus="yes">
         <source>%n trial(s) of an earlier run was interrupted and kept (marked interrupted).</source>
         <translation>

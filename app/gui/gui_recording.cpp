@@ -1,26 +1,10 @@
 #include "app/gui/gui_recording.h"
 
+#include "app/gui/task_texts.h"
+
 #include <QFileInfo>
 
 namespace reachstim::gui {
-
-namespace {
-
-QString outcomeText(session::TrialOutcome outcome) {
-  switch (outcome) {
-    case session::TrialOutcome::Completed:
-      return GuiRecording::tr("completed");
-    case session::TrialOutcome::Aborted:
-      return GuiRecording::tr("aborted");
-    case session::TrialOutcome::EmergencyStop:
-      return GuiRecording::tr("emergency stop");
-    case session::TrialOutcome::Interrupted:
-      return GuiRecording::tr("interrupted");
-  }
-  return {};
-}
-
-}  // namespace
 
 GuiRecording::GuiRecording(SessionRecords& records, SessionController& controller, TrialSession& trials,
                            SetupSession& setup, QObject* parent)
@@ -104,7 +88,7 @@ void GuiRecording::onTrialFinished(const session::TrialRecord& record) {
   if (finished) {
     lastStored_ = tr("Trial %1 stored (%2, %3 samples, %4 records lost).")
                       .arg(recording_->trialId())
-                      .arg(outcomeText(record.outcome))
+                      .arg(trialOutcomeText(record.outcome))
                       .arg(recording_->samplesWritten())
                       .arg(lost);
     emit message(lastStored_);

@@ -9,6 +9,7 @@
 #include "app/gui/results_panel.h"
 #include "app/gui/setup_session.h"
 #include "app/gui/setup_tab.h"
+#include "app/gui/task_texts.h"
 #include "app/gui/trial_panel.h"
 #include "app/gui/trial_session.h"
 #include "engine/kinematics/arm_geometry.h"
@@ -106,7 +107,7 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
   connect(trials_, &gui::TrialSession::trialFinished, this, [this](const session::TrialRecord& record) {
     statusBar()->showMessage(tr("Trial %1 %2: %3 movements.")
                                  .arg(record.trial)
-                                 .arg(QString::fromUtf8(session::name(record.outcome)))
+                                 .arg(gui::trialOutcomeText(record.outcome))
                                  .arg(record.movements.size()));
   });
   connect(trialPanel_, &gui::TrialPanel::gazeScreenRequested, this, &MainWindow::showGazeScreen);

@@ -101,6 +101,20 @@ QString taskStateText(tasks::TaskState state) {
   return {};
 }
 
+QString trialOutcomeText(session::TrialOutcome outcome) {
+  switch (outcome) {
+    case session::TrialOutcome::Completed:
+      return QCoreApplication::translate("TaskTexts", "completed");
+    case session::TrialOutcome::Aborted:
+      return QCoreApplication::translate("TaskTexts", "aborted");
+    case session::TrialOutcome::EmergencyStop:
+      return QCoreApplication::translate("TaskTexts", "emergency stop");
+    case session::TrialOutcome::Interrupted:
+      return QCoreApplication::translate("TaskTexts", "interrupted");
+  }
+  return QString::fromUtf8(session::name(outcome));
+}
+
 QString questionText(tasks::Question question) {
   using Q = tasks::Question;
   switch (question) {
