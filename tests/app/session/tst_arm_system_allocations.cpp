@@ -12,6 +12,8 @@
 #include "app/tasks/task_library.h"
 #include "engine/runtime/realtime_runner.h"
 
+#include "tests/support/replace_operator_new.h"  // the operators, over allocate() and release()
+
 #include <QtTest>
 
 #include <cxxabi.h>
@@ -75,9 +77,7 @@ void noteFree(void* p, std::atomic<long>& counter) {
 
 void* allocate(std::size_t size, std::size_t alignment) {
   note("operator new", size, g_news);
-  return alignment <= alignof(std::max_align_t)
-             ? std::malloc(size == 0 ? 1 : size)
-             : std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+  return reachstim::testing::rawAllocate(size, alignment);
 }
 
 void release(void* p) noexcept {
@@ -122,23 +122,6 @@ void free(void* p) {
   __libc_free(p);
 }
 }
-
-// clang-format off
-void* operator new(std::size_t n) { if (void* p = allocate(n, 0)) return p; throw std::bad_alloc(); }
-void* operator new[](std::size_t n) { if (void* p = allocate(n, 0)) return p; throw std::bad_alloc(); }
-void* operator new(std::size_t n, std::align_val_t a) { if (void* p = allocate(n, std::size_t(a))) return p; throw std::bad_alloc(); }
-void* operator new[](std::size_t n, std::align_val_t a) { if (void* p = allocate(n, std::size_t(a))) return p; throw std::bad_alloc(); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return allocate(n, 0); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return allocate(n, 0); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-// clang-format on
 
 using namespace reachstim;
 using tasks::Question;

@@ -10,6 +10,8 @@
 #include "engine/runtime/spsc_queue.h"
 #include "engine/safety/supervisor.h"
 
+#include "tests/support/replace_operator_new.h"  // the operators, over allocate() and release()
+
 #include <QtTest>
 
 #include <atomic>
@@ -28,10 +30,7 @@ void* allocate(std::size_t size, std::size_t alignment) {
   if (t_countHere) {
     g_rtAllocations.fetch_add(1, std::memory_order_relaxed);
   }
-  void* p = alignment <= alignof(std::max_align_t)
-                ? std::malloc(size == 0 ? 1 : size)
-                : std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
-  return p;
+  return reachstim::testing::rawAllocate(size, alignment);
 }
 
 void release(void* p) noexcept {
@@ -42,23 +41,6 @@ void release(void* p) noexcept {
 }
 
 }  // namespace
-
-// clang-format off
-void* operator new(std::size_t n) { if (void* p = allocate(n, 0)) return p; throw std::bad_alloc(); }
-void* operator new[](std::size_t n) { if (void* p = allocate(n, 0)) return p; throw std::bad_alloc(); }
-void* operator new(std::size_t n, std::align_val_t a) { if (void* p = allocate(n, std::size_t(a))) return p; throw std::bad_alloc(); }
-void* operator new[](std::size_t n, std::align_val_t a) { if (void* p = allocate(n, std::size_t(a))) return p; throw std::bad_alloc(); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return allocate(n, 0); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return allocate(n, 0); }
-void operator delete(void* p) noexcept { release(p); }
-void operator delete[](void* p) noexcept { release(p); }
-void operator delete(void* p, std::size_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t) noexcept { release(p); }
-void operator delete(void* p, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
-// clang-format on
 
 using namespace reachstim;
 
