@@ -135,6 +135,21 @@ class TstGuiRecording : public QObject {
     return !dialog->isVisible() && window.recording().records().session().has_value();
   }
 
+  // The trial recorder's store becomes `db` behind a FailingStore: its writes fail once the returned flag
+  // is set (the disk "fills up" mid-trial).
+  static std::shared_ptr<std::atomic<bool>> failWritesWhenAsked(MainWindow& window, const QString& db) {
+    auto fail = std::make_shared<std::atomic<bool>>(false);
+    window.recording().records().setRecorderStore(
+        [db, fail]() -> Result<std::unique_ptr<storage::TrialStore>> {
+          auto inner = storage::sqliteStore(db)();
+          if (!inner) {
+            return Error{inner.error()};
+          }
+          return std::unique_ptr<storage::TrialStore>(new FailingStore(std::move(inner.value()), fail));
+        });
+    return fail;
+  }
+
   static bool runDrinking(MainWindow& window) {
     if (!window.trialSession().hasSetup()) {
       return false;
@@ -454,15 +469,7 @@ class TstGuiRecording : public QObject {
     const QString db = dir_.filePath("fail-now.sqlite");
     auto s = settings();
     MainWindow window(*s, options(db, 10.0));
-    auto fail = std::make_shared<std::atomic<bool>>(false);
-    window.recording().records().setRecorderStore(
-        [db, fail]() -> Result<std::unique_ptr<storage::TrialStore>> {
-          auto inner = storage::sqliteStore(db)();
-          if (!inner) {
-            return Error{inner.error()};
-          }
-          return std::unique_ptr<storage::TrialStore>(new FailingStore(std::move(inner.value()), fail));
-        });
+    const auto fail = failWritesWhenAsked(window, db);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
@@ -512,15 +519,7 @@ class TstGuiRecording : public QObject {
     const QString db = dir_.filePath("fail-end.sqlite");
     auto s = settings();
     MainWindow window(*s, options(db, 10.0));
-    auto fail = std::make_shared<std::atomic<bool>>(false);
-    window.recording().records().setRecorderStore(
-        [db, fail]() -> Result<std::unique_ptr<storage::TrialStore>> {
-          auto inner = storage::sqliteStore(db)();
-          if (!inner) {
-            return Error{inner.error()};
-          }
-          return std::unique_ptr<storage::TrialStore>(new FailingStore(std::move(inner.value()), fail));
-        });
+    const auto fail = failWritesWhenAsked(window, db);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
