@@ -5,7 +5,6 @@
 #include "app/gui/setup_page_models.h"
 #include "app/session/simulated_setup.h"
 #include "engine/kinematics/calibration_poses.h"
-#include "engine/kinematics/joint_limits.h"
 #include "engine/kinematics/pose_calibration.h"
 
 #include <QDir>
@@ -17,18 +16,6 @@
 namespace reachstim::gui {
 
 namespace {
-
-// The exoskeleton's joint ranges with 5 deg of slack, and one charge ceiling for every muscle.
-SafetyLimits setupLimits(double maxCharge_uC) {
-  SafetyLimits limits;
-  const JointLimits joints;
-  for (std::size_t j = 0; j < kJointCount; ++j) {
-    limits.angle_min[j] = joints.lower[static_cast<Eigen::Index>(j)] - 5 * kDegree;
-    limits.angle_max[j] = joints.upper[static_cast<Eigen::Index>(j)] + 5 * kDegree;
-  }
-  limits.max_charge_uC.fill(maxCharge_uC);
-  return limits;
-}
 
 JointArray teachTarget(int which) {
   const session::SimulatedSetupOptions bedside;  // the poses the headless set-up teaches
@@ -50,7 +37,7 @@ wizard::PreflightModel SetupSession::preflight() const {
   if (!controller_.ok()) {
     model.problems << controller_.error();
   }
-  for (const auto& problem : SafetySupervisor::preflight(setupLimits(kSearchLimit_uC))) {
+  for (const auto& problem : SafetySupervisor::preflight(session::setupSafetyLimits(kSearchLimit_uC))) {
     model.problems << QString::fromStdString(problem);
   }
   if (controller_.emergencyStopRaised()) {
@@ -60,11 +47,7 @@ wizard::PreflightModel SetupSession::preflight() const {
 }
 
 SafetyLimits SetupSession::calibratedLimits() const {
-  SafetyLimits limits = setupLimits(0.0);
-  for (Muscle m : kAllMuscles) {
-    limits.max_charge_uC[index(m)] = muscle(result_.stimulation, m).max_uC;
-  }
-  return limits;
+  return session::setupSafetyLimits(result_.stimulation);
 }
 
 void SetupSession::startActivity(std::shared_ptr<Activity> activity) {
@@ -91,7 +74,7 @@ void SetupSession::enterThresholds() {
     wall_.start();
   }
   startActivity(std::make_shared<ThresholdActivity>(controller_.patient(), controller_.emergencyStopFlag(),
-                                                    setupLimits(kSearchLimit_uC)));
+                                                    session::setupSafetyLimits(kSearchLimit_uC)));
 }
 
 void SetupSession::enterPoses() {
@@ -120,9 +103,9 @@ void SetupSession::hold() {
     return;
   }
   const bool calibrated = thresholdsDone_;
-  startActivity(
-      std::make_shared<HoldActivity>(controller_.patient(), controller_.emergencyStopFlag(),
-                                     calibrated ? calibratedLimits() : setupLimits(kSearchLimit_uC)));
+  startActivity(std::make_shared<HoldActivity>(
+      controller_.patient(), controller_.emergencyStopFlag(),
+      calibrated ? calibratedLimits() : session::setupSafetyLimits(kSearchLimit_uC)));
 }
 
 // --- clicks ---

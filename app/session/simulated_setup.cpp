@@ -32,17 +32,6 @@ constexpr ThresholdPose kThresholdPoses[] = {
     {Muscle::Biceps, {30 * kDeg, 0.0, 20 * kDeg}, +1.0},
 };
 
-SafetyLimits setupLimits(double maxCharge_uC) {
-  SafetyLimits limits;
-  const JointLimits joints;
-  for (std::size_t j = 0; j < kJointCount; ++j) {
-    limits.angle_min[j] = joints.lower[static_cast<Eigen::Index>(j)] - 5 * kDeg;
-    limits.angle_max[j] = joints.upper[static_cast<Eigen::Index>(j)] + 5 * kDeg;
-  }
-  limits.max_charge_uC.fill(maxCharge_uC);
-  return limits;
-}
-
 Result<StimulationCalibration> findThresholds(Bedside& bedside, const SimulatedSetupOptions& options) {
   setup::ThresholdProcedure procedure;
   const auto& truth = bedside.patient().subject();
@@ -145,20 +134,35 @@ Result<JointArray> teach(Bedside& bedside, const JointArray& pose, const Simulat
 
 }  // namespace
 
+SafetyLimits setupSafetyLimits(double maxCharge_uC) {
+  SafetyLimits limits;
+  const JointLimits joints;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    limits.angle_min[j] = joints.lower[static_cast<Eigen::Index>(j)] - 5 * kDeg;
+    limits.angle_max[j] = joints.upper[static_cast<Eigen::Index>(j)] + 5 * kDeg;
+  }
+  limits.max_charge_uC.fill(maxCharge_uC);
+  return limits;
+}
+
+SafetyLimits setupSafetyLimits(const StimulationCalibration& stimulation) {
+  SafetyLimits limits = setupSafetyLimits(0.0);
+  for (Muscle m : kAllMuscles) {
+    limits.max_charge_uC[index(m)] = muscle(stimulation, m).max_uC;
+  }
+  return limits;
+}
+
 Result<SetupResult> runSimulatedSetup(sim::VirtualPatient& patient, const SimulatedSetupOptions& options) {
   SetupResult result;
-  Bedside bedside(patient, setupLimits(40.0));
+  Bedside bedside(patient, setupSafetyLimits(40.0));
 
   auto thresholds = findThresholds(bedside, options);
   if (!thresholds) {
     return Error{thresholds.error()};
   }
   result.stimulation = *thresholds;
-  SafetyLimits calibrated = setupLimits(0.0);
-  for (Muscle m : kAllMuscles) {
-    calibrated.max_charge_uC[index(m)] = muscle(result.stimulation, m).max_uC;
-  }
-  bedside.setLimits(calibrated);
+  bedside.setLimits(setupSafetyLimits(result.stimulation));
 
   auto kinematics = calibratePoses(bedside, options, result.poses);
   if (!kinematics) {

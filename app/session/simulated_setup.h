@@ -8,6 +8,7 @@
 #include "app/session/setup_result.h"
 #include "devices/sim/virtual_patient.h"
 #include "engine/common/result.h"
+#include "engine/safety/supervisor.h"
 
 namespace reachstim::session {
 
@@ -18,6 +19,13 @@ struct SimulatedSetupOptions {
   JointArray rest{0.26, 0.0, 1.2};    // where the therapist teaches the rest pose (hand on the table)
   JointArray mouth{0.61, 0.87, 2.2};  // in front of the mouth (inward rotation, elbow flexed)
 };
+
+// The set-up's safety limits, for the headless bedside and the GUI wizard alike: the exoskeleton's joint
+// ranges with 5 deg of slack, and one charge ceiling for every muscle (the search limit while thresholds
+// are searched). Any thread.
+SafetyLimits setupSafetyLimits(double maxCharge_uC);
+// The same joint ranges, each muscle bounded by its calibrated maximum tolerated charge. Any thread.
+SafetyLimits setupSafetyLimits(const StimulationCalibration& stimulation);
 
 Result<SetupResult> runSimulatedSetup(sim::VirtualPatient& patient,
                                       const SimulatedSetupOptions& options = {});
