@@ -21,7 +21,6 @@
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QJsonDocument>
 #include <QMetaEnum>
 #include <QPushButton>
 #include <QSettings>
@@ -146,13 +145,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   const QString calibration = dir.filePath("calibration.json");
-  QFile file(calibration);
-  if (!file.open(QIODevice::WriteOnly) ||
-      file.write(QJsonDocument(cli::calibrationToJson(*setup)).toJson()) <= 0) {
-    std::fprintf(stderr, "cannot write %s\n", qPrintable(calibration));
+  if (auto written = cli::writeCalibrationFile(calibration, *setup); !written) {
+    std::fprintf(stderr, "%s\n", written.error().c_str());
     return 1;
   }
-  file.close();
 
   settings::AppSettings settings(std::make_unique<QSettings>(dir.filePath("gui.ini"), QSettings::IniFormat));
   settings.setExportDirectory(dir.filePath("export"));

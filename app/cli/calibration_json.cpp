@@ -3,7 +3,9 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/kinematics_json.h"
 
+#include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 
 #include <cmath>
 
@@ -129,6 +131,16 @@ Result<session::SetupResult> readCalibrationFile(const QString& path) {
     return Error{"'" + path.toStdString() + "': " + setup.error()};
   }
   return setup;
+}
+
+Result<bool> writeCalibrationFile(const QString& path, const session::SetupResult& setup) {
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+      file.write(QJsonDocument(calibrationToJson(setup)).toJson(QJsonDocument::Indented)) < 0 ||
+      !file.flush()) {
+    return Error{"cannot write '" + path.toStdString() + "': " + file.errorString().toStdString()};
+  }
+  return true;
 }
 
 storage::Calibration storedCalibration(std::int64_t sessionId, const session::SetupResult& setup) {

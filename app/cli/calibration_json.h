@@ -18,6 +18,8 @@ QJsonObject calibrationToJson(const session::SetupResult& setup);
 // The recorded poses and step response are not part of the file and stay empty.
 Result<session::SetupResult> calibrationFromJson(const QJsonObject& object);
 Result<session::SetupResult> readCalibrationFile(const QString& path);
+// Writes calibrationToJson(setup) to `path` (indented); the error names the file.
+Result<bool> writeCalibrationFile(const QString& path, const session::SetupResult& setup);
 
 // How a set-up result is kept in the database (storage::Calibration): calibration.json's content under
 // kind "setup", format 1, marked good. The GUI's wizard and `trial --db --patient` both store it so.

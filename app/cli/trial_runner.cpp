@@ -158,8 +158,7 @@ Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& ru
     return Error{error.toStdString()};
   }
   // poses.csv and step_response.csv are what this session recorded: none when it started from a file.
-  std::vector<Result<bool>> written{
-      writeJson(out.filePath("calibration.json"), calibrationToJson(run.setup))};
+  std::vector<Result<bool>> written{writeCalibrationFile(out.filePath("calibration.json"), run.setup)};
   if (!run.setup.poses.empty()) {
     written.push_back(writePoses(out.filePath("poses.csv"), run.setup));
     written.push_back(writeStepResponse(out.filePath("step_response.csv"), run.setup));

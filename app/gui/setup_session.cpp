@@ -8,8 +8,6 @@
 #include "engine/kinematics/pose_calibration.h"
 
 #include <QDir>
-#include <QFile>
-#include <QJsonDocument>
 
 #include <cmath>
 
@@ -252,11 +250,8 @@ Result<QString> SetupSession::store(const QString& dir) {
     return Error{"cannot create '" + dir.toStdString() + "'"};
   }
   const QString path = QDir(dir).filePath("calibration.json");
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
-      file.write(QJsonDocument(cli::calibrationToJson(result_)).toJson(QJsonDocument::Indented)) < 0 ||
-      !file.flush()) {
-    return Error{"cannot write '" + path.toStdString() + "': " + file.errorString().toStdString()};
+  if (auto written = cli::writeCalibrationFile(path, result_); !written) {
+    return Error{written.error()};
   }
   return path;
 }

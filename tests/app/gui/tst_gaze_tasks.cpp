@@ -10,8 +10,6 @@
 #include "engine/gaze/gaze_layout.h"
 #include "widgets/gaze/gaze_screen.h"
 
-#include <QFile>
-#include <QJsonDocument>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -85,9 +83,7 @@ class TstGazeTasks : public QObject {
     auto setup = session::runSimulatedSetup(**patient);
     QVERIFY(setup.ok());
     calibration_ = dir_.filePath("calibration.json");
-    QFile file(calibration_);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QJsonDocument(cli::calibrationToJson(*setup)).toJson());
+    QVERIFY(cli::writeCalibrationFile(calibration_, *setup).ok());
   }
 
   void everyWorkspaceChoiceStartsATask() {

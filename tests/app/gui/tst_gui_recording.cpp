@@ -28,7 +28,6 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QFrame>
-#include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPlainTextEdit>
@@ -168,9 +167,7 @@ class TstGuiRecording : public QObject {
     auto setup = session::runSimulatedSetup(**patient);
     QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
     calibration_ = dir_.filePath("calibration.json");
-    QFile file(calibration_);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QJsonDocument(cli::calibrationToJson(*setup)).toJson());
+    QVERIFY(cli::writeCalibrationFile(calibration_, *setup).ok());
   }
 
   void drinkingTrialIsStoredAndExportsTheSameFiles() {

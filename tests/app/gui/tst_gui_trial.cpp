@@ -24,7 +24,6 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFile>
-#include <QJsonDocument>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -65,9 +64,7 @@ class TstGuiTrial : public QObject {
     auto setup = session::runSimulatedSetup(*patient);
     QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
     calibration_ = dir_.filePath("calibration.json");
-    QFile file(calibration_);
-    QVERIFY(file.open(QIODevice::WriteOnly));
-    file.write(QJsonDocument(cli::calibrationToJson(*setup)).toJson());
+    QVERIFY(cli::writeCalibrationFile(calibration_, *setup).ok());
   }
 
   void drinkingFromTheGuiMatchesTheHeadlessTrial() {
