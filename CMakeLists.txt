@@ -23,6 +23,10 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Sql Seria
 find_package(QCustomPlotQt6 REQUIRED)
 qt_standard_project_setup()
 
+# Tests, benchmarks and the demo tools (tools/) are built on request: ./test.sh and CI turn this on; the
+# clinical build (./run.sh on a fresh machine) leaves them out.
+option(REACHSTIM_BUILD_TESTS "Build the tests, the benchmarks and the tools (screenshots, scripted therapist)" OFF)
+
 include(cmake/ReachStimTest.cmake)
 enable_testing()
 
@@ -30,5 +34,8 @@ add_subdirectory(engine)
 add_subdirectory(devices)
 add_subdirectory(widgets)
 add_subdirectory(app)
-add_subdirectory(benchmarks)
-add_subdirectory(tests)
+if(REACHSTIM_BUILD_TESTS)
+  add_subdirectory(tools)
+  add_subdirectory(benchmarks)
+  add_subdirectory(tests)
+endif()

@@ -1,6 +1,7 @@
 # The executables: the clinician's GUI (reachstim) and the headless engineer's tool (reachstim-cli).
 add_subdirectory(tasks)
-add_subdirectory(session)
+add_subdirectory(bedside)
+add_subdirectory(backends)
 add_subdirectory(reports)
 add_subdirectory(settings)
 add_subdirectory(storage)

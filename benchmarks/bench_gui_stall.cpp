@@ -8,13 +8,15 @@
 //   bench_gui_stall [--fast F] [--subject S1..S5] [--probe-ms 5] [--no-gaze] [--task drinking]
 // --fast F runs the trial on the virtual clock F times faster than real time (more telemetry per GUI
 // tick: a heavier load on the event loop than a clinic ever sees).
-#include "app/cli/calibration_json.h"
+#include "app/backends/simulated_backends.h"
+#include "app/bedside/files/calibration_json.h"
+#include "app/bedside/simulated_setup.h"
+#include "app/gui/bedside_controller.h"
 #include "app/gui/main_window.h"
-#include "app/gui/session_controller.h"
 #include "app/gui/setup_tab.h"
+#include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
-#include "app/gui/trial_session.h"
-#include "app/session/simulated_setup.h"
+#include "tests/support/simulated_bedside.h"
 #include "widgets/gaze/gaze_screen.h"
 
 #include <QApplication>
@@ -103,7 +105,7 @@ int main(int argc, char** argv) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   }
   TimedApplication app(argc, argv);
-  gui::SessionOptions options;
+  gui::BedsideOptions options;
   int probe_ms = 5;
   bool gaze = true;
   QString task = "drinking";
@@ -139,20 +141,20 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", patient.error().c_str());
     return 1;
   }
-  auto setup = session::runSimulatedSetup(**patient);
+  auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(**patient));
   if (!setup) {
     std::fprintf(stderr, "set-up failed: %s\n", setup.error().c_str());
     return 1;
   }
   const QString calibration = dir.filePath("calibration.json");
-  if (auto written = cli::writeCalibrationFile(calibration, *setup); !written) {
+  if (auto written = bedside::writeCalibrationFile(calibration, *setup); !written) {
     std::fprintf(stderr, "%s\n", written.error().c_str());
     return 1;
   }
 
   settings::AppSettings settings(std::make_unique<QSettings>(dir.filePath("gui.ini"), QSettings::IniFormat));
   settings.setExportDirectory(dir.filePath("export"));
-  MainWindow window(settings, options);
+  MainWindow window(settings, options, support::simulatedFor(options));
   window.show();
   if (!QTest::qWaitForWindowExposed(&window)) {
     std::fprintf(stderr, "window not exposed\n");
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
   });
 
   bool done = false;
-  QObject::connect(&window.trialSession(), &gui::TrialSession::trialFinished, [&] { done = true; });
+  QObject::connect(&window.trialSession(), &gui::TrialController::trialFinished, [&] { done = true; });
   QElapsedTimer wall;
   wall.start();
   app.startMeasuring();
@@ -214,7 +216,7 @@ int main(int argc, char** argv) {
                   : qPrintable(QString("fast mode %1x").arg(options.fast_factor)),
               qPrintable(QGuiApplication::platformName()), gaze ? "shown" : "hidden");
   std::printf("trial: %.1f s wall, outcome %s, %zu movements, telemetry dropped for the display: %llu\n",
-              trial_s, trials.empty() ? "none" : session::name(trials.front().outcome),
+              trial_s, trials.empty() ? "none" : trials::name(trials.front().outcome),
               trials.empty() ? std::size_t(0) : trials.front().movements.size(),
               static_cast<unsigned long long>(window.trialSession().activity()->telemetryDropped()));
   std::printf("probe every %d ms: %zu probes; lateness median %.2f ms, p99 %.2f ms, p99.9 %.2f ms\n",

@@ -2,8 +2,9 @@
 // controllers, safety supervisor, telemetry) for drinking trials under the virtual clock.
 //   bench_headless_trial [--subject S1] [--trials 20]
 // Prints the simulated trial time, the wall time of the trials alone (set-up excluded) and their ratio.
-#include "app/session/simulated_setup.h"
-#include "app/session/simulated_trial.h"
+#include "app/backends/simulated_backends.h"
+#include "app/bedside/simulated_setup.h"
+#include "app/bedside/simulated_trial.h"
 #include "app/tasks/task_library.h"
 
 #include <chrono>
@@ -36,7 +37,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const auto setupStart = std::chrono::steady_clock::now();
-  auto setup = session::runSimulatedSetup(**patient);
+  auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(**patient));
   const double setupWall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - setupStart).count();
   if (!setup) {
@@ -48,16 +49,17 @@ int main(int argc, char** argv) {
   std::array<double, 2> intensities{0, 0};
   const auto start = std::chrono::steady_clock::now();
   for (int t = 1; t <= trials; ++t) {
-    session::SimulatedTrialOptions options;
+    bedside::SimulatedTrialOptions options;
     options.subject = subjectName;
     options.trial = t;
     options.seed = static_cast<std::uint64_t>(t);
-    auto trial = session::runSimulatedTrial(**patient, *setup, *task, options, intensities);
+    auto trial = bedside::runSimulatedTrial(backends::simulatedBackends(**patient), *setup, *task, options,
+                                            intensities);
     if (!trial) {
       std::fprintf(stderr, "bench_headless_trial: %s\n", trial.error().c_str());
       return 1;
     }
-    completed += trial->outcome == session::TrialOutcome::Completed ? 1 : 0;
+    completed += trial->outcome == trials::TrialOutcome::Completed ? 1 : 0;
     simulated += trial->samples.empty() ? 0.0 : trial->samples.back().time_s + kSamplePeriod;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -115,7 +115,7 @@ void recorderRate(const QString& dir, std::int64_t total) {
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
   }
-  auto finished = recorder.finishTrial(session::TrialOutcome::Completed, {});
+  auto finished = recorder.finishTrial(trials::TrialOutcome::Completed, {});
   const double elapsed = seconds(Clock::now() - t0);
   std::printf(
       "recorder, queue %6zu:     %8.0f records/s  (%llu written in %.2f s; queue-full pushes retried: %llu, "

@@ -6,10 +6,11 @@
 //
 //   bench_wizard_time [--fast] [--no-pace] [--subject S1..S5]
 // --fast runs on the virtual clock at 20x (a quick check of the script, not the figure).
-#include "app/gui/scripted_therapist.h"
-#include "app/gui/session_controller.h"
-#include "app/gui/setup_session.h"
+#include "app/gui/bedside_controller.h"
+#include "app/gui/setup_controller.h"
 #include "app/gui/setup_wizard.h"
+#include "tests/support/simulated_bedside.h"
+#include "tools/scripted_therapist/scripted_therapist.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -25,8 +26,8 @@ int main(int argc, char** argv) {
     qputenv("QT_QPA_PLATFORM", "offscreen");
   }
   QApplication app(argc, argv);
-  gui::SessionOptions options;
-  gui::TherapistPace pace{3.0, 1.5, 0.7};
+  gui::BedsideOptions options;
+  tools::TherapistPace pace{3.0, 1.5, 0.7};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--fast")) {
       options.mode = settings::RunMode::Fast;
@@ -37,12 +38,12 @@ int main(int argc, char** argv) {
       options.subject = argv[++i];
     }
   }
-  gui::SessionController controller(options);
+  gui::BedsideController controller(support::simulatedFor(options), options);
   if (!controller.ok()) {
     std::fprintf(stderr, "%s\n", qPrintable(controller.error()));
     return 1;
   }
-  gui::SetupSession session(controller);
+  gui::SetupController session(controller);
   QTemporaryDir out;
   gui::SetupWizard wizard(session, out.path());
   wizard.resize(1000, 760);
@@ -51,7 +52,7 @@ int main(int argc, char** argv) {
   QElapsedTimer wall;
   wall.start();
   double thresholdsDone = 0, posesDone = 0, shoulderDone = 0;
-  gui::ScriptedTherapist therapist(wizard, pace, [&](const char* moment) {
+  tools::ScriptedTherapist therapist(wizard, pace, [&](const char* moment) {
     const double t = wall.elapsed() / 1000.0;
     if (!std::strcmp(moment, "thresholds_done")) {
       thresholdsDone = t;

@@ -27,7 +27,7 @@ target_include_directories(reachstim_engine_common INTERFACE ${PROJECT_SOURCE_DI
 target_link_libraries(reachstim_engine_common INTERFACE Eigen3::Eigen)
 
 # Concerns are added in dependency order; a folder joins the build once it has a CMakeLists.txt.
-foreach(concern kinematics stimulation identification control safety runtime motion tasks setup session gaze)
+foreach(concern kinematics stimulation identification control safety runtime motion tasks setup trials gaze)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${concern}/CMakeLists.txt)
     add_subdirectory(${concern})
   endif()

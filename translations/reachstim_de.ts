@@ -767,7 +767,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::gui::SessionController</name>
+    <name>reachstim::gui::BedsideController</name>
     <message>
         <source>Unknown virtual patient &apos;%1&apos;.</source>
         <translation>Unbekannter virtueller Patient „%1“.</translation>
@@ -840,7 +840,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::gui::SetupSession</name>
+    <name>reachstim::gui::SetupController</name>
     <message>
         <source>virtual patient %1 (%2)</source>
         <translation>virtueller Patient %1 (%2)</translation>
@@ -1048,7 +1048,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::gui::TrialSession</name>
+    <name>reachstim::gui::TrialController</name>
     <message>
         <source>No trial yet.</source>
         <translation>Noch kein Durchgang.</translation>

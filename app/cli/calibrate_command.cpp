@@ -1,10 +1,10 @@
 // reachstim-cli calibrate --poses POSES.csv
 // The 9-parameter kinematic calibration (Klauer et al. 2014, section 2.4.1) from a CSV with the header
 // theta_u,phi_u,theta_f,x_k,y_k,z_k (rad, and the tracker's hand position in m), one pose per row.
+#include "app/bedside/files/kinematics_json.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/csv_table.h"
-#include "app/cli/kinematics_json.h"
 #include "engine/kinematics/pose_calibration.h"
 
 namespace reachstim::cli {
@@ -35,7 +35,7 @@ int runCalibrateCommand(const QStringList& arguments) {
   if (!result) {
     return fail(command, "'" + path->toStdString() + "': " + result.error());
   }
-  return printJson(kinematicsToJson(*result));
+  return printJson(bedside::kinematicsToJson(*result));
 }
 
 }  // namespace reachstim::cli

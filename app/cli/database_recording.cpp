@@ -2,10 +2,10 @@
 
 namespace reachstim::cli {
 
-Result<bool> DatabaseRecording::started(session::ArmSystem& system, const session::TrialRecord& header) {
+Result<bool> DatabaseRecording::started(bedside::ArmSystem& system, const trials::TrialRecord& header) {
   recorder_ = std::make_unique<storage::Recorder>(storage::sqliteStore(path_), system.recordTelemetry(),
                                                   system.recordEvents());
-  recorder_->onWriteFailure([&system](const std::string&) { system.post(session::TaskCommand::Abort); });
+  recorder_->onWriteFailure([&system](const std::string&) { system.post(bedside::TaskCommand::Abort); });
   storage::TrialStart start;
   start.session_id = sessionId_;
   start.subject = QString::fromStdString(header.subject);
@@ -20,7 +20,7 @@ Result<bool> DatabaseRecording::started(session::ArmSystem& system, const sessio
   return true;
 }
 
-Result<bool> DatabaseRecording::finished(const session::TrialRecord& record) {
+Result<bool> DatabaseRecording::finished(const trials::TrialRecord& record) {
   if (!recorder_) {
     return Error{"no recording was started"};
   }

@@ -3,7 +3,7 @@
 // same Recorder and queues the application uses. A failed write aborts the task at once (headless, nobody
 // is there to decide otherwise); what was recorded stays in the file.
 
-#include "app/session/simulated_trial.h"
+#include "app/bedside/simulated_trial.h"
 #include "app/storage/recorder.h"
 
 #include <QString>
@@ -12,14 +12,14 @@
 
 namespace reachstim::cli {
 
-class DatabaseRecording final : public session::TrialObserver {
+class DatabaseRecording final : public bedside::TrialObserver {
  public:
   // sessionId 0: the trials belong to no stored session.
   explicit DatabaseRecording(QString path, std::int64_t sessionId = 0)
       : path_(std::move(path)), sessionId_(sessionId) {}
 
-  Result<bool> started(session::ArmSystem& system, const session::TrialRecord& header) override;
-  Result<bool> finished(const session::TrialRecord& record) override;
+  Result<bool> started(bedside::ArmSystem& system, const trials::TrialRecord& header) override;
+  Result<bool> finished(const trials::TrialRecord& record) override;
 
   std::int64_t lastTrialId() const { return lastTrialId_; }
 

@@ -1,12 +1,12 @@
 #include "app/cli/database_session.h"
 
-#include "app/cli/calibration_json.h"
+#include "app/bedside/files/calibration_json.h"
 #include "app/storage/sqlite_trial_store.h"
 
 namespace reachstim::cli {
 
 Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,
-                                     const session::SetupResult& setup) {
+                                     const bedside::SetupResult& setup) {
   const auto fail = [&](const std::string& what) {
     return Error{"database '" + databasePath.toStdString() + "': " + what};
   };
@@ -39,7 +39,8 @@ Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSessi
   if (!sessionId) {
     return fail(sessionId.error());
   }
-  if (auto calibration = (*store)->addCalibration(storedCalibration(*sessionId, setup)); !calibration) {
+  if (auto calibration = (*store)->addCalibration(bedside::storedCalibration(*sessionId, setup));
+      !calibration) {
     return fail(calibration.error());
   }
   return *sessionId;

@@ -4,7 +4,7 @@
 // and the set-up result is stored as its calibration, so `report --session last` and `progress` read
 // headless runs too.
 
-#include "app/session/setup_result.h"
+#include "app/bedside/setup_result.h"
 #include "engine/common/result.h"
 
 #include <QDate>
@@ -22,6 +22,6 @@ struct CliSession {
 
 // Main thread; file I/O. Returns the new session's id; an error names the file and what failed.
 Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,
-                                     const session::SetupResult& setup);
+                                     const bedside::SetupResult& setup);
 
 }  // namespace reachstim::cli

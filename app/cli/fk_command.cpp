@@ -1,8 +1,8 @@
 // reachstim-cli fk --params P.json --angles TU,PU,TF
 // The hand position (global frame, m) of equation (1) for exoskeleton angles in rad.
+#include "app/bedside/files/kinematics_json.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
-#include "app/cli/kinematics_json.h"
 #include "engine/kinematics/arm_geometry.h"
 
 namespace reachstim::cli {
@@ -24,7 +24,7 @@ int runFkCommand(const QStringList& arguments) {
   if (!angles) {
     return fail(command, angles.error());
   }
-  auto params = readKinematicsFile(*path);
+  auto params = bedside::readKinematicsFile(*path);
   if (!params) {
     return fail(command, params.error());
   }

@@ -1,8 +1,8 @@
 // reachstim-cli ik --params P.json --target X,Y,Z
 // The exoskeleton angles (rad) that put the hand at a global target (m), inside the default joint limits.
+#include "app/bedside/files/kinematics_json.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
-#include "app/cli/kinematics_json.h"
 #include "engine/kinematics/inverse_kinematics.h"
 
 namespace reachstim::cli {
@@ -24,7 +24,7 @@ int runIkCommand(const QStringList& arguments) {
   if (!target) {
     return fail(command, target.error());
   }
-  auto params = readKinematicsFile(*path);
+  auto params = bedside::readKinematicsFile(*path);
   if (!params) {
     return fail(command, params.error());
   }

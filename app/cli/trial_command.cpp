@@ -4,7 +4,7 @@
 //                    --out DIR
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
-#include "app/cli/calibration_json.h"
+#include "app/bedside/files/calibration_json.h"
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/trial_runner.h"
@@ -71,7 +71,7 @@ int runTrialCommand(const QStringList& arguments) {
     }
   }
   if (args->has("calibration")) {
-    auto calibration = readCalibrationFile(args->value("calibration"));
+    auto calibration = bedside::readCalibrationFile(args->value("calibration"));
     if (!calibration) {
       return fail(command, calibration.error());
     }

@@ -1,14 +1,15 @@
 #include "app/cli/trial_runner.h"
 
-#include "app/cli/calibration_json.h"
+#include "app/backends/simulated_backends.h"
+#include "app/bedside/files/calibration_json.h"
+#include "app/bedside/headless_bedside.h"
+#include "app/bedside/simulated_setup.h"
+#include "app/bedside/simulated_trial.h"
 #include "app/cli/database_recording.h"
 #include "app/cli/database_session.h"
 #include "app/reports/csv_writer.h"
 #include "app/reports/trial_files.h"
 #include "app/reports/trial_summary.h"
-#include "app/session/simulated_setup.h"
-#include "app/session/simulated_trial.h"
-#include "devices/sim/virtual_patient.h"
 
 #include <QDir>
 #include <QFile>
@@ -34,7 +35,7 @@ Result<bool> writeJson(const QString& path, const QJsonObject& object) {
   return true;
 }
 
-Result<bool> writePoses(const QString& path, const session::SetupResult& setup) {
+Result<bool> writePoses(const QString& path, const bedside::SetupResult& setup) {
   reports::CsvWriter csv(path);
   csv.writeRow({"theta_u", "phi_u", "theta_f", "x_k", "y_k", "z_k"});
   for (const auto& pose : setup.poses) {
@@ -53,7 +54,7 @@ Result<bool> writePoses(const QString& path, const session::SetupResult& setup) 
   return true;
 }
 
-Result<bool> writeStepResponse(const QString& path, const session::SetupResult& setup) {
+Result<bool> writeStepResponse(const QString& path, const bedside::SetupResult& setup) {
   reports::CsvWriter csv(path);
   csv.writeRow({"charge_uC", "theta_u_rad"});
   for (std::size_t i = 0; i < setup.step_charges.size(); ++i) {
@@ -76,7 +77,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
   if (!created) {
     return Error{"virtual patient " + s.name + ": " + created.error()};
   }
-  sim::VirtualPatient& patient = **created;
+  const bedside::Backends backends = backends::simulatedBackends(**created);
   SubjectRun run;
   if (options.calibration) {
     run.setup = *options.calibration;
@@ -84,7 +85,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
   } else {
     progress(QString("%1: set-up (thresholds, 12 poses, step response, teach-in)")
                  .arg(QString::fromStdString(s.name)));
-    auto setup = session::runSimulatedSetup(patient);
+    auto setup = bedside::runSimulatedSetup(backends);
     if (!setup) {
       return Error{"set-up of " + s.name + " failed: " + setup.error()};
     }
@@ -113,20 +114,18 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
   }
   for (int t = 1; t <= options.repeat; ++t) {
     if (t > 1) {
-      patient.setBrakes({true, true, true});
-      patient.send({0, 0, 0, 0});
-      for (double r = 0; r < options.rest_between_trials_s; r += kSamplePeriod) {
-        patient.advance(kSamplePeriod);
-      }
+      // The user rests with every brake locked and nothing stimulated, through the supervised step.
+      bedside::HeadlessBedside(backends, bedside::setupSafetyLimits(run.setup.stimulation))
+          .wait(options.rest_between_trials_s);
     }
-    session::SimulatedTrialOptions trialOptions;
+    bedside::SimulatedTrialOptions trialOptions;
     trialOptions.subject = s.name;
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
     trialOptions.realtime = options.realtime;
     trialOptions.observer = recording ? &*recording : nullptr;
     trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);
-    auto trial = session::runSimulatedTrial(patient, run.setup, task, trialOptions, intensities);
+    auto trial = bedside::runSimulatedTrial(backends, run.setup, task, trialOptions, intensities);
     if (!trial) {
       return Error{trial.error()};
     }
@@ -138,7 +137,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
                  .arg(QString::fromStdString(s.name))
                  .arg(t)
                  .arg(options.repeat)
-                 .arg(session::name(trial->outcome))
+                 .arg(trials::name(trial->outcome))
                  .arg(trial->movements.size())
                  .arg(total, 0, 'f', 1));
     run.trials.push_back(std::move(*trial));
@@ -158,7 +157,8 @@ Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& ru
     return Error{error.toStdString()};
   }
   // poses.csv and step_response.csv are what this session recorded: none when it started from a file.
-  std::vector<Result<bool>> written{writeCalibrationFile(out.filePath("calibration.json"), run.setup)};
+  std::vector<Result<bool>> written{
+      bedside::writeCalibrationFile(out.filePath("calibration.json"), run.setup)};
   if (!run.setup.poses.empty()) {
     written.push_back(writePoses(out.filePath("poses.csv"), run.setup));
     written.push_back(writeStepResponse(out.filePath("step_response.csv"), run.setup));

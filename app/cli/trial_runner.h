@@ -2,10 +2,10 @@
 // What `reachstim-cli trial` and `study` share: one subject on the virtual patient, set up once, then the
 // task repeated, with a rest between trials as in a clinical session. Progress lines go to stderr.
 
-#include "app/session/setup_result.h"
+#include "app/bedside/setup_result.h"
 #include "devices/sim/subject.h"
-#include "engine/session/trial_record.h"
 #include "engine/tasks/task_definition.h"
+#include "engine/trials/trial_record.h"
 
 #include <QDate>
 #include <QJsonObject>
@@ -22,15 +22,15 @@ struct TrialRunOptions {
   bool slip_correction = true;
   double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
   bool realtime = false;  // trials at 25 Hz wall clock (the set-up still runs on the virtual clock)
-  std::optional<session::SetupResult> calibration;  // start from an earlier set-up instead of a new one
+  std::optional<bedside::SetupResult> calibration;  // start from an earlier set-up instead of a new one
   QString database;    // record every trial into this SQLite file while it runs (empty: no recording)
   QString patient;     // with database: the run is one stored session of this patient (empty: none)
   QDate session_date;  // that session's date (invalid: today)
 };
 
 struct SubjectRun {
-  session::SetupResult setup;
-  std::vector<session::TrialRecord> trials;
+  bedside::SetupResult setup;
+  std::vector<trials::TrialRecord> trials;
 };
 
 Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,

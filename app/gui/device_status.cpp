@@ -59,7 +59,7 @@ constexpr std::size_t kTrackerWindow = 10;  // 0.4 s: longer than the tracker's 
 
 }  // namespace
 
-DeviceHealth deriveHealth(bool patientCreated, const ActivityLog* log, bool gazeScreenOpen) {
+DeviceHealth deriveHealth(bool patientCreated, const bedside::ActivityLog* log, bool gazeScreenOpen) {
   DeviceHealth h;
   h.state[DeviceHealth::Patient] = patientCreated ? Health::Ok : Health::Fault;
   h.state[DeviceHealth::Gaze] = gazeScreenOpen ? Health::Ok : Health::NotConnected;
@@ -69,7 +69,7 @@ DeviceHealth deriveHealth(bool patientCreated, const ActivityLog* log, bool gaze
   const TelemetryRecord& last = log->telemetry.back();
   const bool anglesOk =
       std::all_of(last.angles.begin(), last.angles.end(), [](double a) { return std::isfinite(a); }) &&
-      (!log->hasStatus || log->status.kind == ActivityKind::Trial || log->status.angles_valid);
+      (!log->hasStatus || log->status.kind == bedside::ActivityKind::Trial || log->status.angles_valid);
   h.state[DeviceHealth::Exoskeleton] = anglesOk ? Health::Ok : Health::Fault;
   h.state[DeviceHealth::Stimulator] =
       !log->hasStatus || log->status.stimulator_ack ? Health::Ok : Health::Fault;

@@ -4,7 +4,7 @@
 //
 // Threading: GUI thread only.
 
-#include "app/gui/activity.h"
+#include "app/bedside/activity.h"
 
 #include <QWidget>
 
@@ -25,7 +25,7 @@ struct DeviceHealth {
 };
 
 // GUI thread. `log`: the current activity's log (null when nothing runs yet).
-DeviceHealth deriveHealth(bool patientCreated, const ActivityLog* log, bool gazeScreenOpen);
+DeviceHealth deriveHealth(bool patientCreated, const bedside::ActivityLog* log, bool gazeScreenOpen);
 
 class DeviceStatusPanel : public QWidget {
   Q_OBJECT

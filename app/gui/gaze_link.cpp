@@ -11,14 +11,14 @@ constexpr int kEmergency = 100;
 constexpr int kIdle = 101;
 }  // namespace
 
-GazeLink::GazeLink(GazeScreen& screen, TrialSession& trials, SessionController& controller,
+GazeLink::GazeLink(GazeScreen& screen, TrialController& trials, BedsideController& controller,
                    const settings::AppSettings& settings, QObject* parent)
     : QObject(parent), screen_(screen), trials_(trials), controller_(controller) {
   gaze::SelectionSettings selection;
   selection.dwell_s = settings.gazeDwellSeconds();
   selection.dispersion = settings.gazeDispersion();
   screen_.setSettings(selection);
-  using session::TaskCommand;
+  using bedside::TaskCommand;
   connect(&screen_, &GazeScreen::startRequested, this, &GazeLink::onStart);
   connect(&screen_, &GazeScreen::targetChosen, this, &GazeLink::onTargetChosen);
   connect(&screen_, &GazeScreen::answered, this, [this](bool go) {
@@ -29,7 +29,7 @@ GazeLink::GazeLink(GazeScreen& screen, TrialSession& trials, SessionController& 
       trials_.answer(go ? TaskCommand::AnswerGo : TaskCommand::AnswerStop);
     }
   });
-  connect(&trials_, &TrialSession::statusChanged, this, &GazeLink::sync);
+  connect(&trials_, &TrialController::statusChanged, this, &GazeLink::sync);
   sync();
 }
 
@@ -38,8 +38,8 @@ void GazeLink::onStart() {
     return;  // the screen now shows the workspace: the choice there says which task
   }
   // The screen's own confirm step is the task's ConfirmCancel answer.
-  trials_.answer(session::TaskCommand::Start);
-  trials_.answer(session::TaskCommand::AnswerGo);
+  trials_.answer(bedside::TaskCommand::Start);
+  trials_.answer(bedside::TaskCommand::AnswerGo);
 }
 
 void GazeLink::onTargetChosen(const QString& id) {

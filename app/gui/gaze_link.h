@@ -10,8 +10,8 @@
 //
 // Threading: GUI thread only.
 
-#include "app/gui/session_controller.h"
-#include "app/gui/trial_session.h"
+#include "app/gui/bedside_controller.h"
+#include "app/gui/trial_controller.h"
 #include "app/settings/app_settings.h"
 
 #include <QObject>
@@ -26,7 +26,7 @@ class GazeLink : public QObject {
   Q_OBJECT
  public:
   // GUI thread. All three must outlive the link.
-  GazeLink(GazeScreen& screen, TrialSession& trials, SessionController& controller,
+  GazeLink(GazeScreen& screen, TrialController& trials, BedsideController& controller,
            const settings::AppSettings& settings, QObject* parent = nullptr);
 
   // GUI thread. Brings the screen in line with the task's current question.
@@ -43,8 +43,8 @@ class GazeLink : public QObject {
   void onTargetChosen(const QString& id);
 
   GazeScreen& screen_;
-  TrialSession& trials_;
-  SessionController& controller_;
+  TrialController& trials_;
+  BedsideController& controller_;
   int shown_ = -1;              // what the screen shows now (a tasks::Question, or kEmergency)
   bool startedByGaze_ = false;  // the running task was chosen on the screen: answer its START question
 };

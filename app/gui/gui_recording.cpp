@@ -6,23 +6,23 @@
 
 namespace reachstim::gui {
 
-GuiRecording::GuiRecording(SessionRecords& records, SessionController& controller, TrialSession& trials,
-                           SetupSession& setup, QObject* parent)
+GuiRecording::GuiRecording(SessionRecords& records, BedsideController& controller, TrialController& trials,
+                           SetupController& setup, QObject* parent)
     : QObject(parent), records_(records), controller_(controller), trials_(trials) {
   trials_.setRecording(records_.isOpen());
   if (records_.interruptedTrials() > 0) {
     notice_ = tr("%n trial(s) of an earlier run was interrupted and kept (marked interrupted).", "",
                  records_.interruptedTrials());
   }
-  connect(&trials_, &TrialSession::trialStarted, this, &GuiRecording::onTrialStarted);
-  connect(&trials_, &TrialSession::trialFinished, this, &GuiRecording::onTrialFinished);
-  connect(&setup, &SetupSession::finished, this, &GuiRecording::onSetupFinished);
+  connect(&trials_, &TrialController::trialStarted, this, &GuiRecording::onTrialStarted);
+  connect(&trials_, &TrialController::trialFinished, this, &GuiRecording::onTrialFinished);
+  connect(&setup, &SetupController::finished, this, &GuiRecording::onSetupFinished);
   connect(&records_, &SessionRecords::changed, this, [this] {
     auto last = records_.lastGoodCalibration();
     lastGood_ = last && last->has_value();
     refresh();
   });
-  connect(&controller_, &SessionController::drained, this, [this] {
+  connect(&controller_, &BedsideController::drained, this, [this] {
     if (recording_ && recording_->recording()) {
       refresh();  // the written and lost counts
     }
@@ -78,7 +78,7 @@ void GuiRecording::onTrialStarted() {
   refresh();
 }
 
-void GuiRecording::onTrialFinished(const session::TrialRecord& record) {
+void GuiRecording::onTrialFinished(const trials::TrialRecord& record) {
   if (!recording_ || !recording_->recording()) {
     refresh();
     return;
@@ -102,7 +102,7 @@ void GuiRecording::onTrialFinished(const session::TrialRecord& record) {
   refresh();
 }
 
-void GuiRecording::onSetupFinished(const session::SetupResult& setup) {
+void GuiRecording::onSetupFinished(const bedside::SetupResult& setup) {
   if (!records_.isOpen()) {
     return;
   }

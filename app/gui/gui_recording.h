@@ -1,18 +1,18 @@
 #pragma once
 // What the GUI records, and when (app/gui/README.md "Recording"): it ties the session's trials and set-up
-// to the database. Each trial TrialSession starts is recorded while it runs (TrialRecording) and closed with
-// its movements and outcome when it ends; the wizard's result is stored as a calibration of the current
+// to the database. Each trial TrialController starts is recorded while it runs (TrialRecording) and closed
+// with its movements and outcome when it ends; the wizard's result is stored as a calibration of the current
 // session; the patient's last good calibration can start a set-up. When a write fails mid-trial it asks the
 // therapist (through writeFailed(); the panel shows the choice, non-modal, so the emergency stop stays in
 // reach) to stop at the end of the movement (pause: the trial holds at the next question) or now (abort).
 //
 // Threading: GUI thread only.
 
-#include "app/gui/session_controller.h"
+#include "app/gui/bedside_controller.h"
 #include "app/gui/session_records.h"
-#include "app/gui/setup_session.h"
+#include "app/gui/setup_controller.h"
+#include "app/gui/trial_controller.h"
 #include "app/gui/trial_recording.h"
-#include "app/gui/trial_session.h"
 
 #include <QObject>
 #include <QString>
@@ -37,8 +37,8 @@ class GuiRecording : public QObject {
   Q_OBJECT
  public:
   // GUI thread. The references must outlive this object; `records` decides whether trials are recorded.
-  GuiRecording(SessionRecords& records, SessionController& controller, TrialSession& trials,
-               SetupSession& setup, QObject* parent = nullptr);
+  GuiRecording(SessionRecords& records, BedsideController& controller, TrialController& trials,
+               SetupController& setup, QObject* parent = nullptr);
   ~GuiRecording() override;
 
   // GUI thread.
@@ -63,15 +63,15 @@ class GuiRecording : public QObject {
 
  private:
   void onTrialStarted();
-  void onTrialFinished(const session::TrialRecord& record);
-  void onSetupFinished(const session::SetupResult& setup);
+  void onTrialFinished(const trials::TrialRecord& record);
+  void onSetupFinished(const bedside::SetupResult& setup);
   void onWriteFailed(const QString& message);
   void refresh();
   QString liveTrialText() const;
 
   SessionRecords& records_;
-  SessionController& controller_;
-  TrialSession& trials_;
+  BedsideController& controller_;
+  TrialController& trials_;
   std::unique_ptr<TrialRecording> recording_;
   QString lastStored_;
   bool lastGood_ = false;

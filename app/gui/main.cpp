@@ -1,6 +1,8 @@
-// reachstim: the clinician's application, on the virtual patient.
-//   reachstim [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it] [--db FILE]
+// reachstim: the clinician's application, on the virtual patient (--backend sim, the default).
+//   reachstim [--backend sim] [--fast [--factor N]] [--subject S1..S5] [--seed N]
+//             [--language system|en|de|it] [--db FILE]
 // Options given here override the stored preferences for this run only.
+#include "app/backends/backend_factory.h"
 #include "app/gui/language.h"
 #include "app/gui/main_window.h"
 #include "app/settings/app_settings.h"
@@ -34,7 +36,10 @@ int main(int argc, char** argv) {
       "language",
       QApplication::translate("main", "User-interface language: system (the system locale), en, de or it."),
       "language");
-  parser.addOptions({fast, factor, subject, seed, db, language});
+  const QCommandLineOption backend(
+      "backend", QApplication::translate("main", "The devices: sim (the virtual patient, the default)."),
+      "spec");
+  parser.addOptions({backend, fast, factor, subject, seed, db, language});
   parser.process(app);
 
   // English is the source language; German and Italian are embedded (app/gui/language.h).
@@ -48,7 +53,7 @@ int main(int argc, char** argv) {
   reachstim::gui::Translators translators;
   translators.install(reachstim::gui::resolveLanguage(choice, QLocale::system().uiLanguages()));
 
-  reachstim::gui::SessionOptions options;
+  reachstim::gui::BedsideOptions options;
   options.subject = parser.isSet(subject) ? parser.value(subject) : settings.subject();
   options.seed =
       parser.isSet(seed) ? parser.value(seed).toULongLong() : static_cast<std::uint64_t>(settings.seed());
@@ -60,7 +65,19 @@ int main(int argc, char** argv) {
     options.database = reachstim::storage::defaultDatabasePath();
   }
 
-  reachstim::MainWindow window(settings, options);
+  reachstim::backends::BackendOptions devices;
+  devices.backend = parser.isSet(backend) ? parser.value(backend).toStdString() : "sim";
+  devices.subject = options.subject.toStdString();
+  devices.seed = options.seed;
+  auto backends = reachstim::backends::makeBackends(devices);
+  if (!backends) {
+    std::fprintf(stderr, "%s\n",
+                 qPrintable(QApplication::translate("main", "The devices could not be opened: %1")
+                                .arg(QString::fromStdString(backends.error()))));
+    return 2;
+  }
+
+  reachstim::MainWindow window(settings, options, std::move(backends.value()));
   window.show();
   return QApplication::exec();
 }

@@ -1,17 +1,17 @@
 #include "app/gui/main_window.h"
 
-#include "app/gui/activity.h"
+#include "app/bedside/activity.h"
 #include "app/gui/device_status.h"
 #include "app/gui/gaze_link.h"
 #include "app/gui/gui_recording.h"
 #include "app/gui/progress_tab.h"
 #include "app/gui/recording_panel.h"
 #include "app/gui/results_panel.h"
-#include "app/gui/setup_session.h"
+#include "app/gui/setup_controller.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/task_texts.h"
+#include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
-#include "app/gui/trial_session.h"
 #include "engine/kinematics/arm_geometry.h"
 #include "widgets/arm_view/arm_view.h"
 #include "widgets/gaze/gaze_screen.h"
@@ -31,13 +31,14 @@
 
 namespace reachstim {
 
-MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOptions& options, QWidget* parent)
+MainWindow::MainWindow(settings::AppSettings& settings, const gui::BedsideOptions& options,
+                       bedside::Backends backends, QWidget* parent)
     : QMainWindow(parent),
       settings_(settings),
-      controller_(std::make_unique<gui::SessionController>(options)) {
+      controller_(std::make_unique<gui::BedsideController>(std::move(backends), options)) {
   setWindowTitle(tr("ReachStim"));
-  setup_ = new gui::SetupSession(*controller_, this);
-  trials_ = new gui::TrialSession(*controller_, this);
+  setup_ = new gui::SetupController(*controller_, this);
+  trials_ = new gui::TrialController(*controller_, this);
   records_ = new gui::SessionRecords(options.database, this);
   recording_ = new gui::GuiRecording(*records_, *controller_, *trials_, *setup_, this);
 
@@ -104,18 +105,18 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::SessionOption
     trialPanel_->refresh();
     tabs_->setCurrentIndex(kTrialTab);
   });
-  connect(trials_, &gui::TrialSession::trialFinished, this, [this](const session::TrialRecord& record) {
+  connect(trials_, &gui::TrialController::trialFinished, this, [this](const trials::TrialRecord& record) {
     statusBar()->showMessage(tr("Trial %1 %2: %3 movements.")
                                  .arg(record.trial)
                                  .arg(gui::trialOutcomeText(record.outcome))
                                  .arg(record.movements.size()));
   });
   connect(trialPanel_, &gui::TrialPanel::gazeScreenRequested, this, &MainWindow::showGazeScreen);
-  connect(controller_.get(), &gui::SessionController::telemetryAppended, this, &MainWindow::onTelemetry);
-  connect(controller_.get(), &gui::SessionController::eventsAppended, this, &MainWindow::onEvents);
-  connect(controller_.get(), &gui::SessionController::statusChanged, this, &MainWindow::onStatus);
-  connect(controller_.get(), &gui::SessionController::activityStarted, this, &MainWindow::onActivityStarted);
-  connect(controller_.get(), &gui::SessionController::drained, monitor_, &MonitorView::refresh);
+  connect(controller_.get(), &gui::BedsideController::telemetryAppended, this, &MainWindow::onTelemetry);
+  connect(controller_.get(), &gui::BedsideController::eventsAppended, this, &MainWindow::onEvents);
+  connect(controller_.get(), &gui::BedsideController::statusChanged, this, &MainWindow::onStatus);
+  connect(controller_.get(), &gui::BedsideController::activityStarted, this, &MainWindow::onActivityStarted);
+  connect(controller_.get(), &gui::BedsideController::drained, monitor_, &MonitorView::refresh);
 
   resize(1400, 900);
   if (const QByteArray geometry = settings_.windowGeometry(); !geometry.isEmpty()) {
@@ -216,7 +217,7 @@ void MainWindow::onActivityStarted() {
     ranges = trials_->setup().stimulation;
   } else {
     for (auto& m : ranges) {
-      m = {0.0, gui::SetupSession::kSearchLimit_uC};
+      m = {0.0, gui::SetupController::kSearchLimit_uC};
     }
   }
   monitor_->setCalibration(ranges);
@@ -230,8 +231,8 @@ void MainWindow::onStatus() {
   showMovementTarget(current ? &current->log() : nullptr);
 }
 
-void MainWindow::showMovementTarget(const gui::ActivityLog* log) {
-  const bool moving = log && log->hasStatus && log->status.kind == gui::ActivityKind::Trial &&
+void MainWindow::showMovementTarget(const bedside::ActivityLog* log) {
+  const bool moving = log && log->hasStatus && log->status.kind == bedside::ActivityKind::Trial &&
                       log->status.trial.moving && trials_->hasSetup();
   if (!moving) {
     armView_->clearTarget();

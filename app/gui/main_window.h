@@ -6,7 +6,7 @@
 //
 // Threading: GUI thread only.
 
-#include "app/gui/session_controller.h"
+#include "app/gui/bedside_controller.h"
 #include "app/settings/app_settings.h"
 
 #include <QMainWindow>
@@ -25,7 +25,7 @@ class GazeScreen;
 class MonitorView;
 
 namespace gui {
-struct ActivityLog;
+struct bedside::ActivityLog;
 class DeviceStatusPanel;
 class GuiRecording;
 class RecordingPanel;
@@ -33,10 +33,10 @@ class SessionRecords;
 class GazeLink;
 class ProgressTab;
 class ResultsPanel;
-class SetupSession;
+class SetupController;
 class SetupTab;
 class TrialPanel;
-class TrialSession;
+class TrialController;
 }  // namespace gui
 
 class MainWindow : public QMainWindow {
@@ -45,13 +45,15 @@ class MainWindow : public QMainWindow {
   enum Tab { kSetupTab, kTrialTab, kResultsTab, kProgressTab };
 
   // GUI thread. `settings` must outlive the window; geometry is restored from it and saved on close.
-  MainWindow(settings::AppSettings& settings, const gui::SessionOptions& options, QWidget* parent = nullptr);
+  // `backends`: the devices (backends::makeBackends), taken over by the window's BedsideController.
+  MainWindow(settings::AppSettings& settings, const gui::BedsideOptions& options, bedside::Backends backends,
+             QWidget* parent = nullptr);
   ~MainWindow() override;
 
   // GUI thread. The parts, for tests and the screenshot tool.
-  gui::SessionController& controller() { return *controller_; }
-  gui::SetupSession& setupSession() { return *setup_; }
-  gui::TrialSession& trialSession() { return *trials_; }
+  gui::BedsideController& controller() { return *controller_; }
+  gui::SetupController& setupSession() { return *setup_; }
+  gui::TrialController& trialSession() { return *trials_; }
   gui::GuiRecording& recording() { return *recording_; }
   gui::RecordingPanel* recordingPanel() const { return recordingPanel_; }
   gui::SetupTab* setupTab() const { return setupTab_; }
@@ -77,13 +79,13 @@ class MainWindow : public QMainWindow {
   void onEvents(int first, int count);
   void onStatus();
   // The arm view's target: where the running movement takes the hand (none between movements).
-  void showMovementTarget(const gui::ActivityLog* log);
+  void showMovementTarget(const bedside::ActivityLog* log);
   void onActivityStarted();
 
   settings::AppSettings& settings_;
-  std::unique_ptr<gui::SessionController> controller_;
-  gui::SetupSession* setup_ = nullptr;
-  gui::TrialSession* trials_ = nullptr;
+  std::unique_ptr<gui::BedsideController> controller_;
+  gui::SetupController* setup_ = nullptr;
+  gui::TrialController* trials_ = nullptr;
   gui::SessionRecords* records_ = nullptr;
   gui::GuiRecording* recording_ = nullptr;
   gui::RecordingPanel* recordingPanel_ = nullptr;

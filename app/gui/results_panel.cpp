@@ -43,7 +43,7 @@ QStringList splitCsv(const QString& line) {
 
 }  // namespace
 
-QList<QStringList> movementRows(const std::vector<session::TrialRecord>& trials) {
+QList<QStringList> movementRows(const std::vector<trials::TrialRecord>& trials) {
   QList<QStringList> rows;
   QTemporaryDir dir;
   const QString path = dir.filePath("movements.csv");
@@ -64,7 +64,7 @@ QList<QStringList> movementRows(const std::vector<session::TrialRecord>& trials)
   return rows;
 }
 
-ResultsPanel::ResultsPanel(TrialSession& trials, settings::AppSettings& settings, QWidget* parent)
+ResultsPanel::ResultsPanel(TrialController& trials, settings::AppSettings& settings, QWidget* parent)
     : QWidget(parent), trials_(trials), settings_(settings) {
   setObjectName("resultsPanel");
   auto* layout = new QVBoxLayout(this);
@@ -96,7 +96,7 @@ ResultsPanel::ResultsPanel(TrialSession& trials, settings::AppSettings& settings
     emit message(written ? tr("Exported %1").arg(written->join(", "))
                          : tr("Export failed: %1").arg(QString::fromStdString(written.error())));
   });
-  connect(&trials_, &TrialSession::trialFinished, this, &ResultsPanel::refresh);
+  connect(&trials_, &TrialController::trialFinished, this, &ResultsPanel::refresh);
   refresh();
 }
 

@@ -4,7 +4,7 @@
 //
 // Threading: GUI thread only.
 
-#include "app/gui/trial_session.h"
+#include "app/gui/trial_controller.h"
 #include "app/settings/app_settings.h"
 
 #include <QWidget>
@@ -16,13 +16,13 @@ class QTableWidget;
 namespace reachstim::gui {
 
 // GUI thread. The rows of movements.csv for `trials` (header first), as the CSV writer writes them.
-QList<QStringList> movementRows(const std::vector<session::TrialRecord>& trials);
+QList<QStringList> movementRows(const std::vector<trials::TrialRecord>& trials);
 
 class ResultsPanel : public QWidget {
   Q_OBJECT
  public:
   // GUI thread.
-  ResultsPanel(TrialSession& trials, settings::AppSettings& settings, QWidget* parent = nullptr);
+  ResultsPanel(TrialController& trials, settings::AppSettings& settings, QWidget* parent = nullptr);
 
   // GUI thread. Rebuilds the table from the session's trials.
   void refresh();
@@ -36,7 +36,7 @@ class ResultsPanel : public QWidget {
   void message(const QString& text);
 
  private:
-  TrialSession& trials_;
+  TrialController& trials_;
   settings::AppSettings& settings_;
   QTableWidget* table_ = nullptr;
   QLabel* folder_ = nullptr;

@@ -1,6 +1,6 @@
 #include "app/gui/session_records.h"
 
-#include "app/cli/calibration_json.h"
+#include "app/bedside/files/calibration_json.h"
 
 namespace reachstim::gui {
 
@@ -65,7 +65,7 @@ Result<bool> SessionRecords::startSession(const SessionForm& form) {
   return true;
 }
 
-Result<std::int64_t> SessionRecords::storeCalibration(const session::SetupResult& setup) {
+Result<std::int64_t> SessionRecords::storeCalibration(const bedside::SetupResult& setup) {
   if (!store_) {
     return Error{"the database is not open"};
   }
@@ -73,7 +73,7 @@ Result<std::int64_t> SessionRecords::storeCalibration(const session::SetupResult
     return Error{"no session is open: choose the patient and start a session first"};
   }
   // Stored as good: the therapist finished the wizard with it.
-  auto id = store_->addCalibration(cli::storedCalibration(session_->id, setup));
+  auto id = store_->addCalibration(bedside::storedCalibration(session_->id, setup));
   if (id) {
     emit changed();
   }
@@ -87,7 +87,7 @@ Result<std::optional<storage::Calibration>> SessionRecords::lastGoodCalibration(
   return store_->lastGoodCalibration(patient_->id, kCalibrationKind);
 }
 
-Result<session::SetupResult> SessionRecords::loadLastGoodCalibration() {
+Result<bedside::SetupResult> SessionRecords::loadLastGoodCalibration() {
   auto last = lastGoodCalibration();
   if (!last) {
     return Error{last.error()};
@@ -100,7 +100,7 @@ Result<session::SetupResult> SessionRecords::loadLastGoodCalibration() {
                  std::to_string((*last)->format_version) + ", this ReachStim reads " +
                  std::to_string(kCalibrationFormat)};
   }
-  auto setup = cli::calibrationFromJson((*last)->result);
+  auto setup = bedside::calibrationFromJson((*last)->result);
   if (!setup) {
     return Error{"calibration " + std::to_string((*last)->id) + ": " + setup.error()};
   }

@@ -3,8 +3,8 @@
 // run, trials of a dead earlier run are marked interrupted), and the TrialStore calls the header, the
 // session dialog and the set-up need are wrapped here: pick or create a patient by pseudonymised code,
 // start a session, store the wizard's result as a versioned calibration (the calibration.json content,
-// app/cli/calibration_json.h) and read the patient's last good one back. No widget here, so tests drive it
-// directly.
+// app/bedside/files/calibration_json.h) and read the patient's last good one back. No widget here, so tests
+// drive it directly.
 //
 // A file that cannot be opened (damaged, foreign, read-only, from a newer ReachStim) is never written:
 // the records stay closed, problem() says why, and the application runs without recording.
@@ -12,8 +12,8 @@
 // Threading: GUI thread only (the store's Qt SQL connection belongs to it). The recorder opens its own
 // connection on its own thread through recorderStore().
 
-#include "app/cli/calibration_json.h"
-#include "app/session/setup_result.h"
+#include "app/bedside/files/calibration_json.h"
+#include "app/bedside/setup_result.h"
 #include "app/storage/recorder.h"
 #include "app/storage/sqlite_trial_store.h"
 
@@ -37,8 +37,8 @@ struct SessionForm {
 class SessionRecords : public QObject {
   Q_OBJECT
  public:
-  static constexpr const char* kCalibrationKind = cli::kStoredCalibrationKind;
-  static constexpr int kCalibrationFormat = cli::kStoredCalibrationFormat;
+  static constexpr const char* kCalibrationKind = bedside::kStoredCalibrationKind;
+  static constexpr int kCalibrationFormat = bedside::kStoredCalibrationFormat;
 
   // GUI thread; not RT-safe. Opens `path` read-write; an empty path means no database (nothing recorded).
   explicit SessionRecords(const QString& path, QObject* parent = nullptr);
@@ -61,11 +61,11 @@ class SessionRecords : public QObject {
 
   // GUI thread; not RT-safe. Stores the set-up as a good calibration of the current session; returns its
   // id. An error when no session is open.
-  Result<std::int64_t> storeCalibration(const session::SetupResult& setup);
+  Result<std::int64_t> storeCalibration(const bedside::SetupResult& setup);
   // GUI thread; not RT-safe. The current patient's newest good calibration (over all sessions), read back
   // as `trial --calibration` reads calibration.json; std::nullopt when there is none.
   Result<std::optional<storage::Calibration>> lastGoodCalibration();
-  Result<session::SetupResult> loadLastGoodCalibration();
+  Result<bedside::SetupResult> loadLastGoodCalibration();
 
   // GUI thread. What the recorder opens on its own thread (by default this file, read-write).
   storage::StoreFactory recorderStore() const;

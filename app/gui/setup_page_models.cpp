@@ -14,22 +14,22 @@ namespace {
 constexpr double kToDeg = 180.0 / M_PI;
 }  // namespace
 
-wizard::Hands toHands(HandsState state) {
+wizard::Hands toHands(bedside::HandsState state) {
   switch (state) {
-    case HandsState::Off:
+    case bedside::HandsState::Off:
       return wizard::Hands::Off;
-    case HandsState::Guiding:
+    case bedside::HandsState::Guiding:
       return wizard::Hands::Guiding;
-    case HandsState::Holding:
+    case bedside::HandsState::Holding:
       return wizard::Hands::Holding;
-    case HandsState::Locking:
+    case bedside::HandsState::Locking:
       return wizard::Hands::Locking;
   }
   return wizard::Hands::Off;
 }
 
-wizard::ThresholdModel thresholdModel(const ActivityStatus& status, double searchLimit_uC) {
-  const ThresholdStatus& t = status.thresholds;
+wizard::ThresholdModel thresholdModel(const bedside::ActivityStatus& status, double searchLimit_uC) {
+  const bedside::ThresholdStatus& t = status.thresholds;
   wizard::ThresholdModel model;
   model.onsetFound = t.threshold_found;
   model.maximumFound = t.maximum_found;
@@ -48,7 +48,7 @@ wizard::ThresholdModel thresholdModel(const ActivityStatus& status, double searc
   return model;
 }
 
-wizard::TeachInModel teachInModel(const ActivityStatus& status) {
+wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status) {
   wizard::TeachInModel model;
   model.taught = status.teach.taught;
   for (std::size_t i = 0; i < 2; ++i) {
@@ -62,7 +62,8 @@ wizard::TeachInModel teachInModel(const ActivityStatus& status) {
   return model;
 }
 
-QVector<wizard::PoseRow> poseRows(const PoseStatus& poses, const std::vector<Eigen::Vector3d>& suggested) {
+QVector<wizard::PoseRow> poseRows(const bedside::PoseStatus& poses,
+                                  const std::vector<Eigen::Vector3d>& suggested) {
   QVector<wizard::PoseRow> rows;
   const ArmGeometry nominal = PoseCalibrationOptions{}.nominal;
   for (int i = 0; i < poses.count && i < static_cast<int>(suggested.size()); ++i) {
@@ -77,11 +78,11 @@ QVector<wizard::PoseRow> poseRows(const PoseStatus& poses, const std::vector<Eig
   return rows;
 }
 
-std::vector<CalibrationPose> recordedPoses(const PoseStatus& poses) {
+std::vector<CalibrationPose> recordedPoses(const bedside::PoseStatus& poses) {
   using PoseState = setup::PoseCalibrationProcedure::PoseState;
   std::vector<CalibrationPose> recorded;
   for (int i = 0; i < poses.count; ++i) {
-    const PoseSlot& slot = poses.poses[static_cast<std::size_t>(i)];
+    const bedside::PoseSlot& slot = poses.poses[static_cast<std::size_t>(i)];
     if (slot.state == static_cast<std::uint8_t>(PoseState::Recorded)) {
       recorded.push_back({Eigen::Vector3d(slot.angles.data()), Eigen::Vector3d(slot.hand_k.data())});
     }

@@ -3,7 +3,7 @@
 // unit conversion (rad -> deg), the nominal hand positions of the suggested poses for the coverage view,
 // the identified model's simulated step response. Pure functions, GUI thread (they allocate).
 
-#include "app/gui/activity_status.h"
+#include "app/bedside/activity_status.h"
 #include "engine/kinematics/calibration_model.h"
 #include "engine/setup/step_response_procedure.h"
 #include "widgets/wizard/setup_models.h"
@@ -14,13 +14,14 @@
 
 namespace reachstim::gui {
 
-wizard::Hands toHands(HandsState state);
-wizard::ThresholdModel thresholdModel(const ActivityStatus& status, double searchLimit_uC);
-wizard::TeachInModel teachInModel(const ActivityStatus& status);
+wizard::Hands toHands(bedside::HandsState state);
+wizard::ThresholdModel thresholdModel(const bedside::ActivityStatus& status, double searchLimit_uC);
+wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status);
 // One row per suggested pose: its angles, its state, where the hand is with the nominal geometry.
-QVector<wizard::PoseRow> poseRows(const PoseStatus& poses, const std::vector<Eigen::Vector3d>& suggested);
+QVector<wizard::PoseRow> poseRows(const bedside::PoseStatus& poses,
+                                  const std::vector<Eigen::Vector3d>& suggested);
 // The poses recorded so far, in order (what PoseCalibrationProcedure::fit() would use).
-std::vector<CalibrationPose> recordedPoses(const PoseStatus& poses);
+std::vector<CalibrationPose> recordedPoses(const bedside::PoseStatus& poses);
 // The recording, the model's noise-free response from the same operating point, the fit and the poles.
 void showIdentification(wizard::ShoulderModel& model, const std::vector<double>& charges_uC,
                         const std::vector<double>& angles_rad,

@@ -9,7 +9,7 @@
 
 namespace reachstim::gui {
 
-SetupTab::SetupTab(SetupSession& setup, TrialSession& trials, const QString& exportDir, QWidget* parent)
+SetupTab::SetupTab(SetupController& setup, TrialController& trials, const QString& exportDir, QWidget* parent)
     : QWidget(parent), setup_(setup), trials_(trials) {
   auto* layout = new QVBoxLayout(this);
   auto* bar = new QHBoxLayout;
@@ -44,7 +44,7 @@ SetupTab::SetupTab(SetupSession& setup, TrialSession& trials, const QString& exp
   stack_->addWidget(donePage);
   layout->addWidget(stack_, 1);
 
-  connect(&setup_, &SetupSession::finished, this, [this](const session::SetupResult& result) {
+  connect(&setup_, &SetupController::finished, this, [this](const bedside::SetupResult& result) {
     trials_.setSetup(result);
     showDone(setup_.summary().lines.join("<br>") + "<br><br>" +
              tr("Stored as %1").arg(wizard_->storedPath().toHtmlEscaped()));
@@ -78,7 +78,7 @@ Result<bool> SetupTab::loadCalibration(const QString& path) {
   return loaded;
 }
 
-void SetupTab::useSetup(const session::SetupResult& setup, const QString& description) {
+void SetupTab::useSetup(const bedside::SetupResult& setup, const QString& description) {
   trials_.setSetup(setup);
   showDone(description.toHtmlEscaped());
   emit setupReady();

@@ -6,7 +6,7 @@
 // Threading: GUI thread only.
 
 #include "app/gui/setup_wizard.h"
-#include "app/gui/trial_session.h"
+#include "app/gui/trial_controller.h"
 
 #include <QWidget>
 
@@ -20,13 +20,14 @@ class SetupTab : public QWidget {
   Q_OBJECT
  public:
   // GUI thread.
-  SetupTab(SetupSession& setup, TrialSession& trials, const QString& exportDir, QWidget* parent = nullptr);
+  SetupTab(SetupController& setup, TrialController& trials, const QString& exportDir,
+           QWidget* parent = nullptr);
   SetupWizard* wizard() const { return wizard_; }
   // GUI thread. Reads calibration.json into the trials' set-up.
   Result<bool> loadCalibration(const QString& path);
   // GUI thread. Uses `setup` (e.g. the patient's last good calibration from the database) instead of the
   // wizard; `description` says where it came from.
-  void useSetup(const session::SetupResult& setup, const QString& description);
+  void useSetup(const bedside::SetupResult& setup, const QString& description);
   // GUI thread. Whether "Use last good calibration" can be offered (the patient has one).
   void setLastGoodAvailable(bool available);
   QPushButton* lastGoodButton() const { return lastGood_; }
@@ -41,8 +42,8 @@ class SetupTab : public QWidget {
  private:
   void showDone(const QString& text);
 
-  SetupSession& setup_;
-  TrialSession& trials_;
+  SetupController& setup_;
+  TrialController& trials_;
   SetupWizard* wizard_ = nullptr;
   QStackedWidget* stack_ = nullptr;
   QLabel* done_ = nullptr;

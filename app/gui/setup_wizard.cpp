@@ -11,7 +11,7 @@
 
 namespace reachstim::gui {
 
-SetupWizard::SetupWizard(SetupSession& session, const QString& exportDir, QWidget* parent)
+SetupWizard::SetupWizard(SetupController& session, const QString& exportDir, QWidget* parent)
     : QWizard(parent), session_(session), exportDir_(exportDir) {
   setObjectName("setupWizard");
   setWindowTitle(tr("Set-up"));
@@ -32,28 +32,29 @@ SetupWizard::SetupWizard(SetupSession& session, const QString& exportDir, QWidge
   setPage(kSummary, summary_);
 
   using wizard::PosePage, wizard::ShoulderPage, wizard::TeachInPage, wizard::ThresholdPage;
-  connect(thresholds_, &ThresholdPage::placeArmRequested, &session_, &SetupSession::placeArmForMuscle);
-  connect(thresholds_, &ThresholdPage::startRequested, &session_, &SetupSession::startRamp);
-  connect(thresholds_, &ThresholdPage::motionVisibleRequested, &session_, &SetupSession::motionVisible);
-  connect(thresholds_, &ThresholdPage::maximumToleratedRequested, &session_, &SetupSession::maximumTolerated);
-  connect(thresholds_, &ThresholdPage::stopRequested, &session_, &SetupSession::stopRamp);
-  connect(thresholds_, &ThresholdPage::acceptRequested, &session_, &SetupSession::acceptThresholds);
-  connect(poses_, &PosePage::guideRequested, &session_, &SetupSession::guideToPose);
-  connect(poses_, &PosePage::recordRequested, &session_, &SetupSession::recordPose);
-  connect(poses_, &PosePage::acceptRequested, &session_, &SetupSession::acceptPoses);
-  connect(shoulder_, &ShoulderPage::placeArmRequested, &session_, &SetupSession::placeArmForStep);
-  connect(shoulder_, &ShoulderPage::recordRequested, &session_, &SetupSession::startStep);
-  connect(shoulder_, &ShoulderPage::stopRequested, &session_, &SetupSession::stopStep);
-  connect(shoulder_, &ShoulderPage::acceptRequestedByTherapist, &session_, &SetupSession::acceptShoulder);
-  connect(teachIn_, &TeachInPage::guideRequested, &session_, &SetupSession::guideToTeachPose);
-  connect(teachIn_, &TeachInPage::teachRequested, &session_, &SetupSession::teach);
-  connect(teachIn_, &TeachInPage::acceptRequested, &session_, &SetupSession::acceptTeachIn);
+  connect(thresholds_, &ThresholdPage::placeArmRequested, &session_, &SetupController::placeArmForMuscle);
+  connect(thresholds_, &ThresholdPage::startRequested, &session_, &SetupController::startRamp);
+  connect(thresholds_, &ThresholdPage::motionVisibleRequested, &session_, &SetupController::motionVisible);
+  connect(thresholds_, &ThresholdPage::maximumToleratedRequested, &session_,
+          &SetupController::maximumTolerated);
+  connect(thresholds_, &ThresholdPage::stopRequested, &session_, &SetupController::stopRamp);
+  connect(thresholds_, &ThresholdPage::acceptRequested, &session_, &SetupController::acceptThresholds);
+  connect(poses_, &PosePage::guideRequested, &session_, &SetupController::guideToPose);
+  connect(poses_, &PosePage::recordRequested, &session_, &SetupController::recordPose);
+  connect(poses_, &PosePage::acceptRequested, &session_, &SetupController::acceptPoses);
+  connect(shoulder_, &ShoulderPage::placeArmRequested, &session_, &SetupController::placeArmForStep);
+  connect(shoulder_, &ShoulderPage::recordRequested, &session_, &SetupController::startStep);
+  connect(shoulder_, &ShoulderPage::stopRequested, &session_, &SetupController::stopStep);
+  connect(shoulder_, &ShoulderPage::acceptRequestedByTherapist, &session_, &SetupController::acceptShoulder);
+  connect(teachIn_, &TeachInPage::guideRequested, &session_, &SetupController::guideToTeachPose);
+  connect(teachIn_, &TeachInPage::teachRequested, &session_, &SetupController::teach);
+  connect(teachIn_, &TeachInPage::acceptRequested, &session_, &SetupController::acceptTeachIn);
 
-  connect(&session_, &SetupSession::thresholdsChanged, thresholds_, &ThresholdPage::setModel);
-  connect(&session_, &SetupSession::posesChanged, poses_, &PosePage::setModel);
-  connect(&session_, &SetupSession::shoulderChanged, shoulder_, &ShoulderPage::setModel);
-  connect(&session_, &SetupSession::teachInChanged, teachIn_, &TeachInPage::setModel);
-  connect(&session_, &SetupSession::stimulatingChanged, this, [this](bool on) {
+  connect(&session_, &SetupController::thresholdsChanged, thresholds_, &ThresholdPage::setModel);
+  connect(&session_, &SetupController::posesChanged, poses_, &PosePage::setModel);
+  connect(&session_, &SetupController::shoulderChanged, shoulder_, &ShoulderPage::setModel);
+  connect(&session_, &SetupController::teachInChanged, teachIn_, &TeachInPage::setModel);
+  connect(&session_, &SetupController::stimulatingChanged, this, [this](bool on) {
     for (int id : pageIds()) {
       static_cast<wizard::SetupPage*>(page(id))->setStimulating(on);
     }

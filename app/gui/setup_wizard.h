@@ -1,12 +1,12 @@
 #pragma once
 // The calibration wizard (QWizard): one page per set-up procedure (widgets/wizard/), wired to the
-// SetupSession -- page intents become session calls, session models become page contents, entering a page
+// SetupController -- page intents become session calls, session models become page contents, entering a page
 // starts its engine activity, leaving it forwards stores the step's result. The pages never compute.
 // calibration.json is written when the summary page is reached, into <exportDir>/<subject>-<time>/.
 //
 // Threading: GUI thread only, every method.
 
-#include "app/gui/setup_session.h"
+#include "app/gui/setup_controller.h"
 
 #include <QWizard>
 
@@ -27,7 +27,7 @@ class SetupWizard : public QWizard {
   enum PageId { kPreflight, kThresholds, kPoses, kShoulder, kTeachIn, kSummary };
 
   // GUI thread. `exportDir`: where the set-up's folder with calibration.json is created.
-  SetupWizard(SetupSession& session, const QString& exportDir, QWidget* parent = nullptr);
+  SetupWizard(SetupController& session, const QString& exportDir, QWidget* parent = nullptr);
 
   // GUI thread. Pages, for the main window and tests.
   wizard::ThresholdPage* thresholdPage() const { return thresholds_; }
@@ -47,7 +47,7 @@ class SetupWizard : public QWizard {
  private:
   void onPageChanged(int id);
 
-  SetupSession& session_;
+  SetupController& session_;
   QString exportDir_;
   QString storedPath_;
   wizard::PreflightPage* preflight_ = nullptr;

@@ -101,18 +101,18 @@ QString taskStateText(tasks::TaskState state) {
   return {};
 }
 
-QString trialOutcomeText(session::TrialOutcome outcome) {
+QString trialOutcomeText(trials::TrialOutcome outcome) {
   switch (outcome) {
-    case session::TrialOutcome::Completed:
+    case trials::TrialOutcome::Completed:
       return QCoreApplication::translate("TaskTexts", "completed");
-    case session::TrialOutcome::Aborted:
+    case trials::TrialOutcome::Aborted:
       return QCoreApplication::translate("TaskTexts", "aborted");
-    case session::TrialOutcome::EmergencyStop:
+    case trials::TrialOutcome::EmergencyStop:
       return QCoreApplication::translate("TaskTexts", "emergency stop");
-    case session::TrialOutcome::Interrupted:
+    case trials::TrialOutcome::Interrupted:
       return QCoreApplication::translate("TaskTexts", "interrupted");
   }
-  return QString::fromUtf8(session::name(outcome));
+  return QString::fromUtf8(trials::name(outcome));
 }
 
 QString questionText(tasks::Question question) {

@@ -6,8 +6,8 @@
 // tests/app/translations checks that the list covers every shipped task file.
 // GUI thread (translations), except the isKnown* queries (any thread).
 
-#include "engine/session/trial_record.h"
 #include "engine/tasks/task_state_machine.h"
+#include "engine/trials/trial_record.h"
 
 #include <QString>
 
@@ -18,7 +18,7 @@ namespace reachstim::gui {
 QString taskStateText(tasks::TaskState state);
 QString questionText(tasks::Question question);
 // A trial's outcome as the status line and the header say it ("emergency stop").
-QString trialOutcomeText(session::TrialOutcome outcome);
+QString trialOutcomeText(trials::TrialOutcome outcome);
 QString taskTextKey(std::string_view key);
 // A task file's "title" ("Drink from a cup"), translated.
 QString taskTitleText(std::string_view title);

@@ -11,7 +11,7 @@
 
 namespace reachstim::gui {
 
-TrialPanel::TrialPanel(TrialSession& trials, std::uint64_t seed, QWidget* parent)
+TrialPanel::TrialPanel(TrialController& trials, std::uint64_t seed, QWidget* parent)
     : QWidget(parent), trials_(trials), seed_(seed) {
   setObjectName("trialPanel");
   auto* layout = new QVBoxLayout(this);
@@ -24,7 +24,7 @@ TrialPanel::TrialPanel(TrialSession& trials, std::uint64_t seed, QWidget* parent
   auto* form = new QFormLayout(choose);
   task_ = new QComboBox(choose);
   task_->setObjectName("taskCombo");
-  task_->addItems(TrialSession::taskNames());
+  task_->addItems(TrialController::taskNames());
   task_->setCurrentText("drinking");
   simulatedUser_ = new QCheckBox(tr("The virtual patient's user answers by itself"), choose);
   simulatedUser_->setObjectName("simulatedUserBox");
@@ -101,13 +101,13 @@ TrialPanel::TrialPanel(TrialSession& trials, std::uint64_t seed, QWidget* parent
     trials_.abort();
     emit message(tr("Trial aborted: stimulation off, brakes locked."));
   });
-  using session::TaskCommand;
+  using bedside::TaskCommand;
   connect(startAnswer_, &QPushButton::clicked, this, [this] { trials_.answer(TaskCommand::Start); });
   connect(go_, &QPushButton::clicked, this, [this] { trials_.answer(TaskCommand::AnswerGo); });
   connect(stop_, &QPushButton::clicked, this, [this] { trials_.answer(TaskCommand::AnswerStop); });
   connect(hand_, &QPushButton::clicked, this, [this] { trials_.answer(TaskCommand::HandActionDone); });
   connect(gaze_, &QPushButton::clicked, this, &TrialPanel::gazeScreenRequested);
-  connect(&trials_, &TrialSession::statusChanged, this, &TrialPanel::refresh);
+  connect(&trials_, &TrialController::statusChanged, this, &TrialPanel::refresh);
   refresh();
 }
 
@@ -148,7 +148,7 @@ void TrialPanel::refresh() {
   abort_->setEnabled(running);
   state_->setText(trials_.stateText());
   asked_->setText(running ? trials_.askedText() : QString());
-  const TrialStatus s = trials_.status();
+  const bedside::TrialStatus s = trials_.status();
   const bool manual = running && !s.simulated_user && !s.paused;
   using Q = tasks::Question;
   startAnswer_->setEnabled(manual && s.question == Q::Start);

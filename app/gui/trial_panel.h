@@ -4,7 +4,7 @@
 //
 // Threading: GUI thread only.
 
-#include "app/gui/trial_session.h"
+#include "app/gui/trial_controller.h"
 
 #include <QWidget>
 
@@ -19,7 +19,7 @@ class TrialPanel : public QWidget {
   Q_OBJECT
  public:
   // GUI thread. `seed` places the objects of every trial started here.
-  TrialPanel(TrialSession& trials, std::uint64_t seed, QWidget* parent = nullptr);
+  TrialPanel(TrialController& trials, std::uint64_t seed, QWidget* parent = nullptr);
 
   // GUI thread. Refreshes every label and button from the session.
   void refresh();
@@ -42,7 +42,7 @@ class TrialPanel : public QWidget {
  private:
   void onRun();
 
-  TrialSession& trials_;
+  TrialController& trials_;
   std::uint64_t seed_;
   QComboBox* task_ = nullptr;
   QCheckBox* simulatedUser_ = nullptr;

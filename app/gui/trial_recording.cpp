@@ -12,7 +12,7 @@ namespace {
 template <typename T, std::size_t Capacity>
 class UntilTrialEnd final : public storage::RecordSource<T> {
  public:
-  UntilTrialEnd(SpscQueue<T, Capacity>& queue, const TrialActivity& activity)
+  UntilTrialEnd(SpscQueue<T, Capacity>& queue, const bedside::TrialActivity& activity)
       : queue_(queue), activity_(activity) {}
 
   std::size_t popBatch(T* out, std::size_t max) noexcept override {
@@ -32,17 +32,17 @@ class UntilTrialEnd final : public storage::RecordSource<T> {
 
  private:
   SpscQueue<T, Capacity>& queue_;
-  const TrialActivity& activity_;
+  const bedside::TrialActivity& activity_;
 };
 
 }  // namespace
 
-TrialRecording::TrialRecording(storage::StoreFactory store, std::shared_ptr<TrialActivity> activity,
+TrialRecording::TrialRecording(storage::StoreFactory store, std::shared_ptr<bedside::TrialActivity> activity,
                                QObject* parent)
     : QObject(parent), activity_(std::move(activity)) {
-  auto samples = std::make_unique<UntilTrialEnd<TelemetryRecord, session::ArmSystem::kRecordCapacity>>(
+  auto samples = std::make_unique<UntilTrialEnd<TelemetryRecord, bedside::ArmSystem::kRecordCapacity>>(
       activity_->recordTelemetry(), *activity_);
-  auto events = std::make_unique<UntilTrialEnd<Event, session::ArmSystem::kEventCapacity>>(
+  auto events = std::make_unique<UntilTrialEnd<Event, bedside::ArmSystem::kEventCapacity>>(
       activity_->recordEvents(), *activity_);
   recorder_ = std::make_unique<storage::Recorder>(std::move(store), std::move(samples), std::move(events));
   // Recorder thread: never blocks; the signal is emitted on the GUI thread. The recorder is joined in the
@@ -67,8 +67,8 @@ Result<std::int64_t> TrialRecording::begin(const storage::TrialStart& start) {
   return id;
 }
 
-storage::Status TrialRecording::finish(session::TrialOutcome outcome,
-                                       const std::vector<session::MovementResult>& movements) {
+storage::Status TrialRecording::finish(trials::TrialOutcome outcome,
+                                       const std::vector<trials::MovementResult>& movements) {
   auto status = recorder_->finishTrial(outcome, movements);
   activity_->detachRecorder();
   return status;

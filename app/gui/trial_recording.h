@@ -1,7 +1,7 @@
 #pragma once
 // One GUI trial recorded into the database while it runs: the storage Recorder (its own thread) drains
 // the TrialActivity's recorder rings (ArmSystem fills them beside the display ring), in batches, and the
-// trial is closed with its movements and outcome when TrialSession reports the end. What the database
+// trial is closed with its movements and outcome when TrialController reports the end. What the database
 // holds is what the trial's report files hold: the samples and events up to the tick after which the task
 // had ended (TrialActivity::finishedTime_s); the arm held afterwards is not part of the trial.
 //
@@ -13,7 +13,7 @@
 // thread. begin() and finish() block the GUI thread until the recorder thread has stored the trial row /
 // written the last batch (milliseconds).
 
-#include "app/gui/trial_activity.h"
+#include "app/bedside/trial_activity.h"
 #include "app/storage/recorder.h"
 
 #include <QObject>
@@ -27,7 +27,7 @@ class TrialRecording : public QObject {
   Q_OBJECT
  public:
   // GUI thread. Keeps the activity (and so its rings) alive while the recorder drains them.
-  TrialRecording(storage::StoreFactory store, std::shared_ptr<TrialActivity> activity,
+  TrialRecording(storage::StoreFactory store, std::shared_ptr<bedside::TrialActivity> activity,
                  QObject* parent = nullptr);
   // GUI thread. A trial still open is closed as interrupted (the recorder's destructor), then the
   // recorder thread is joined.
@@ -36,8 +36,7 @@ class TrialRecording : public QObject {
   // GUI thread; not RT-safe. The trial row exists, marked running, when this returns an id.
   Result<std::int64_t> begin(const storage::TrialStart& start);
   // GUI thread; not RT-safe. Writes what is left and closes the trial.
-  storage::Status finish(session::TrialOutcome outcome,
-                         const std::vector<session::MovementResult>& movements);
+  storage::Status finish(trials::TrialOutcome outcome, const std::vector<trials::MovementResult>& movements);
 
   // Any thread.
   bool recording() const { return recorder_->recording(); }
@@ -54,7 +53,7 @@ class TrialRecording : public QObject {
   void writeFailed(const QString& message);
 
  private:
-  std::shared_ptr<TrialActivity> activity_;  // declared first: destroyed after the recorder
+  std::shared_ptr<bedside::TrialActivity> activity_;  // declared first: destroyed after the recorder
   std::unique_ptr<storage::Recorder> recorder_;
 };
 

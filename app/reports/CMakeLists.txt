@@ -6,4 +6,4 @@ add_library(reachstim_reports STATIC
   study_tables.cpp
 )
 target_include_directories(reachstim_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(reachstim_reports PUBLIC reachstim::session Qt6::Core)
+target_link_libraries(reachstim_reports PUBLIC reachstim::trials Qt6::Core)

@@ -49,11 +49,11 @@ struct Row3 {
   std::array<double, 6> distance{};  // m, mean per-movement distance
 };
 
-Row3 table3Row(const std::vector<session::TrialRecord>& trials) {
-  const PositionFigures exo = positionFigures(trials, session::ErrorSource::Exoskeleton);
-  const PositionFigures trk = positionFigures(trials, session::ErrorSource::Tracker);
-  const std::array<const session::ErrorSummary*, 6> cols{&exo.all,   &trk.all,    &exo.mouth,
-                                                         &trk.mouth, &exo.object, &trk.object};
+Row3 table3Row(const std::vector<trials::TrialRecord>& trials) {
+  const PositionFigures exo = positionFigures(trials, trials::ErrorSource::Exoskeleton);
+  const PositionFigures trk = positionFigures(trials, trials::ErrorSource::Tracker);
+  const std::array<const trials::ErrorSummary*, 6> cols{&exo.all,   &trk.all,    &exo.mouth,
+                                                        &trk.mouth, &exo.object, &trk.object};
   Row3 row;
   for (std::size_t i = 0; i < 6; ++i) {
     row.norm[i] = cols[i]->mean_norm_m;
@@ -67,10 +67,10 @@ Row3 table3Row(const std::vector<session::TrialRecord>& trials) {
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
                       QString* error) {
   std::vector<Row3> rows;
-  std::vector<session::DurationSummary> durations;
+  std::vector<trials::DurationSummary> durations;
   for (const auto& s : subjects) {
     rows.push_back(table3Row(s.trials));
-    durations.push_back(session::summarizeDurations(s.trials));
+    durations.push_back(trials::summarizeDurations(s.trials));
   }
   const double n = std::max<double>(1.0, static_cast<double>(subjects.size()));
   Row3 mean;
@@ -131,7 +131,7 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
       << "| subject | calibration RMS | x | y | z | paper subject | paper RMS "
          "|\n|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < subjects.size(); ++k) {
-    const auto e = session::summarizeErrors(subjects[k].trials, session::ErrorSource::Exoskeleton);
+    const auto e = trials::summarizeErrors(subjects[k].trials, trials::ErrorSource::Exoskeleton);
     out << "| " << subjects[k].subject << " | " << cm(subjects[k].calibration_rms_m);
     for (int i = 0; i < 3; ++i) {
       out << " | " << cm(e.mean[i]) << " (" << cm(e.sd[i]) << ")";

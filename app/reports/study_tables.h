@@ -3,7 +3,7 @@
 // paper's Tables 2, 3 and 4 (Klauer et al. 2014), with the paper's values beside them. Our S1-S5 are
 // simulated subjects, not the paper's A-E; the rows stand side by side for comparison only.
 
-#include "engine/session/trial_record.h"
+#include "engine/trials/trial_record.h"
 
 #include <QString>
 
@@ -14,7 +14,7 @@ namespace reachstim::reports {
 struct SubjectStudy {
   QString subject;
   double calibration_rms_m = 0.0;
-  std::vector<session::TrialRecord> trials;
+  std::vector<trials::TrialRecord> trials;
 };
 
 // Both files into `dir`; false and *error on failure.

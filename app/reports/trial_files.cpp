@@ -43,7 +43,7 @@ QString phaseText(int activeJoint, int phase) {
       .arg(QString::fromUtf8(name(static_cast<Joint>(activeJoint)).data()));
 }
 
-bool writeMovementsCsv(const QString& path, const std::vector<session::TrialRecord>& trials, QString* error) {
+bool writeMovementsCsv(const QString& path, const std::vector<trials::TrialRecord>& trials, QString* error) {
   CsvWriter csv(path);
   csv.writeRow(header(kMovementsHeader));
   for (const auto& trial : trials) {
@@ -65,15 +65,14 @@ bool writeMovementsCsv(const QString& path, const std::vector<session::TrialReco
       row << QString::number(m.slips) << CsvWriter::number((m.exo_g - m.target_g).norm(), kPositionDecimals)
           << (m.tracker_valid ? CsvWriter::number((m.tracker_g - m.target_g).norm(), kPositionDecimals)
                               : QString())
-          << session::name(m.outcome) << QString::number(m.corrections);
+          << trials::name(m.outcome) << QString::number(m.corrections);
       csv.writeRow(row);
     }
   }
   return finish(csv, error);
 }
 
-bool writeTimeseriesCsv(const QString& path, const std::vector<session::TrialRecord>& trials,
-                        QString* error) {
+bool writeTimeseriesCsv(const QString& path, const std::vector<trials::TrialRecord>& trials, QString* error) {
   CsvWriter csv(path);
   csv.writeRow(header(kTimeseriesHeader));
   for (const auto& trial : trials) {
@@ -106,7 +105,7 @@ bool writeTimeseriesCsv(const QString& path, const std::vector<session::TrialRec
   return finish(csv, error);
 }
 
-bool writeEventsCsv(const QString& path, const std::vector<session::TrialRecord>& trials, QString* error) {
+bool writeEventsCsv(const QString& path, const std::vector<trials::TrialRecord>& trials, QString* error) {
   CsvWriter csv(path);
   csv.writeRow(header(kEventsHeader));
   for (const auto& trial : trials) {

@@ -2,7 +2,7 @@
 // The trial report files that `reachstim-cli trial`, `reachstim-cli export` and the GUI write. Their
 // headers are contracts read by other programs: columns are only ever added at the end.
 
-#include "engine/session/trial_record.h"
+#include "engine/trials/trial_record.h"
 
 #include <QString>
 
@@ -23,8 +23,8 @@ inline constexpr const char* kEventsHeader = "subject,trial,time_s,kind,detail";
 QString phaseText(int activeJoint, int phase);
 
 // Each writes all given trials into one file; false and *error on failure (nothing is thrown).
-bool writeMovementsCsv(const QString& path, const std::vector<session::TrialRecord>& trials, QString* error);
-bool writeTimeseriesCsv(const QString& path, const std::vector<session::TrialRecord>& trials, QString* error);
-bool writeEventsCsv(const QString& path, const std::vector<session::TrialRecord>& trials, QString* error);
+bool writeMovementsCsv(const QString& path, const std::vector<trials::TrialRecord>& trials, QString* error);
+bool writeTimeseriesCsv(const QString& path, const std::vector<trials::TrialRecord>& trials, QString* error);
+bool writeEventsCsv(const QString& path, const std::vector<trials::TrialRecord>& trials, QString* error);
 
 }  // namespace reachstim::reports

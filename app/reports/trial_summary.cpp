@@ -10,7 +10,7 @@ QJsonArray vec(const Eigen::Vector3d& v) {
   return {v.x(), v.y(), v.z()};
 }
 
-QJsonObject errorJson(const session::ErrorSummary& e) {
+QJsonObject errorJson(const trials::ErrorSummary& e) {
   return QJsonObject{{"count", e.count},
                      {"mean_error_m", vec(e.mean)},
                      {"sd_m", vec(e.sd)},
@@ -25,20 +25,19 @@ QJsonObject figuresJson(const PositionFigures& f) {
 
 }  // namespace
 
-PositionFigures positionFigures(const std::vector<session::TrialRecord>& trials,
-                                session::ErrorSource source) {
-  return PositionFigures{session::summarizeErrors(trials, source),
-                         session::summarizeErrors(trials, source, {kMouthMovement}),
-                         session::summarizeErrors(trials, source, {kObjectMovement})};
+PositionFigures positionFigures(const std::vector<trials::TrialRecord>& trials, trials::ErrorSource source) {
+  return PositionFigures{trials::summarizeErrors(trials, source),
+                         trials::summarizeErrors(trials, source, {kMouthMovement}),
+                         trials::summarizeErrors(trials, source, {kObjectMovement})};
 }
 
-QJsonObject summaryJson(const std::vector<session::TrialRecord>& trials) {
+QJsonObject summaryJson(const std::vector<trials::TrialRecord>& trials) {
   QJsonObject summary;
   int completed = 0;
   int slips = 0;
   int corrections = 0;
   for (const auto& t : trials) {
-    completed += t.outcome == session::TrialOutcome::Completed ? 1 : 0;
+    completed += t.outcome == trials::TrialOutcome::Completed ? 1 : 0;
     for (const auto& m : t.movements) {
       slips += m.slips;
       corrections += m.corrections;
@@ -52,13 +51,13 @@ QJsonObject summaryJson(const std::vector<session::TrialRecord>& trials) {
   summary["completed"] = completed;
   QJsonArray outcomes;
   for (const auto& t : trials) {
-    outcomes.append(session::name(t.outcome));
+    outcomes.append(trials::name(t.outcome));
   }
   summary["outcomes"] = outcomes;
-  summary["via_exo"] = figuresJson(positionFigures(trials, session::ErrorSource::Exoskeleton));
-  summary["via_tracker"] = figuresJson(positionFigures(trials, session::ErrorSource::Tracker));
+  summary["via_exo"] = figuresJson(positionFigures(trials, trials::ErrorSource::Exoskeleton));
+  summary["via_tracker"] = figuresJson(positionFigures(trials, trials::ErrorSource::Tracker));
 
-  const session::DurationSummary d = session::summarizeDurations(trials);
+  const trials::DurationSummary d = trials::summarizeDurations(trials);
   QJsonArray movements;
   for (std::size_t i = 0; i < d.movements.size(); ++i) {
     movements.append(QJsonObject{

@@ -17,7 +17,7 @@ add_library(reachstim_storage STATIC
   trial_rows.cpp
 )
 target_include_directories(reachstim_storage PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(reachstim_storage PUBLIC reachstim::session reachstim::runtime reachstim_reports
+target_link_libraries(reachstim_storage PUBLIC reachstim::trials reachstim::runtime reachstim_reports
                       Qt6::Core Qt6::Sql)
 
 # The PDF session report needs Qt Gui (QPdfWriter, fonts): its own small library, so the storage library

@@ -41,33 +41,31 @@ std::optional<StimulationCalibration> stimulationRanges(const QJsonObject& calib
   return ranges;
 }
 
-SessionProgress sessionProgress(const SessionInfo& session, const std::vector<session::TrialRecord>& trials,
+SessionProgress sessionProgress(const SessionInfo& session, const std::vector<trials::TrialRecord>& trials,
                                 const std::optional<StimulationCalibration>& ranges) {
   SessionProgress p;
   p.session_id = session.id;
   p.date = session.date;
   p.trials = static_cast<int>(trials.size());
-  std::vector<session::TrialRecord> completed;
-  for (const session::TrialRecord& t : trials) {
-    if (t.outcome == session::TrialOutcome::Completed) {
+  std::vector<trials::TrialRecord> completed;
+  for (const trials::TrialRecord& t : trials) {
+    if (t.outcome == trials::TrialOutcome::Completed) {
       completed.push_back(t);
       p.movements += static_cast<int>(t.movements.size());
     }
   }
   p.completed = static_cast<int>(completed.size());
-  const session::ErrorSummary exo =
-      reports::positionFigures(completed, session::ErrorSource::Exoskeleton).all;
-  const session::ErrorSummary tracker =
-      reports::positionFigures(completed, session::ErrorSource::Tracker).all;
+  const trials::ErrorSummary exo = reports::positionFigures(completed, trials::ErrorSource::Exoskeleton).all;
+  const trials::ErrorSummary tracker = reports::positionFigures(completed, trials::ErrorSource::Tracker).all;
   p.exo_error_m = orNaN(exo.mean_distance_m, exo.count);
   p.tracker_error_m = orNaN(tracker.mean_distance_m, tracker.count);
-  p.task_time_s = orNaN(session::summarizeDurations(completed).total_mean_s, p.completed);
+  p.task_time_s = orNaN(trials::summarizeDurations(completed).total_mean_s, p.completed);
 
   double charge = 0.0;
   double level = 0.0;
   double dose = 0.0;
   int stimulated = 0;
-  for (const session::TrialRecord& t : completed) {
+  for (const trials::TrialRecord& t : completed) {
     for (const TelemetryRecord& s : t.samples) {
       if (s.movement < 0) {
         continue;
@@ -117,7 +115,7 @@ Result<std::vector<SessionProgress>> patientProgress(TrialStore& store, const QS
     if (auto own = sessionRanges(*calibrations)) {
       ranges = own;
     }
-    std::vector<session::TrialRecord> records;
+    std::vector<trials::TrialRecord> records;
     for (const TrialInfo& t : *trials) {
       auto record = store.loadTrial(t.id);
       if (!record) {

@@ -1,7 +1,7 @@
 #pragma once
 // Progress over sessions for one patient: per session, how well and how fast the task went and how much
 // stimulation it needed. Qt Core; the figures reuse the trial statistics of the study tables
-// (engine/session/trial_statistics via app/reports/trial_summary), so a session's errors and task time
+// (engine/trials/trial_statistics via app/reports/trial_summary), so a session's errors and task time
 // are the same numbers summary.json gives for those trials.
 //
 // Definitions (every figure over the session's *completed* trials only: an aborted trial's partial task
@@ -52,7 +52,7 @@ struct SessionProgress {
 
 // Any thread; not RT-safe. The figures of one session from its trials (all of them; only the completed
 // ones enter the figures) and the calibrated ranges (std::nullopt: no stimulation_level).
-SessionProgress sessionProgress(const SessionInfo& session, const std::vector<session::TrialRecord>& trials,
+SessionProgress sessionProgress(const SessionInfo& session, const std::vector<trials::TrialRecord>& trials,
                                 const std::optional<StimulationCalibration>& ranges);
 
 // Any thread; not RT-safe. The stimulation ranges of a calibration result; std::nullopt when it has no

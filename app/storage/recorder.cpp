@@ -34,7 +34,7 @@ Recorder::Recorder(StoreFactory store, std::unique_ptr<RecordSource<TelemetryRec
 
 Recorder::~Recorder() {
   if (thread_.joinable()) {
-    finishTrial(session::TrialOutcome::Interrupted, {});
+    finishTrial(trials::TrialOutcome::Interrupted, {});
   }
 }
 
@@ -68,8 +68,8 @@ Result<std::int64_t> Recorder::beginTrial(const TrialStart& start) {
   return id;
 }
 
-Status Recorder::finishTrial(session::TrialOutcome outcome,
-                             const std::vector<session::MovementResult>& movements) {
+Status Recorder::finishTrial(trials::TrialOutcome outcome,
+                             const std::vector<trials::MovementResult>& movements) {
   if (!thread_.joinable()) {
     return Error{"the recorder has no trial open"};
   }

@@ -74,7 +74,7 @@ class Recorder {
   Result<std::int64_t> beginTrial(const TrialStart& start);
   // Control thread, after the producer stopped pushing; not RT-safe; blocks until everything queued is
   // written and the trial closed. An error leaves the trial running in the file (read as interrupted).
-  Status finishTrial(session::TrialOutcome outcome, const std::vector<session::MovementResult>& movements);
+  Status finishTrial(trials::TrialOutcome outcome, const std::vector<trials::MovementResult>& movements);
 
   // Any thread; real-time safe.
   bool recording() const { return recording_.load(std::memory_order_acquire); }

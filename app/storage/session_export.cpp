@@ -33,7 +33,7 @@ Result<SessionReport> loadSessionReport(TrialStore& store, std::int64_t sessionI
   }
   for (const TrialInfo& listed : *trials) {
     auto info = store.trialInfo(listed.id);
-    auto record = info ? store.loadTrial(listed.id) : Result<session::TrialRecord>(Error{info.error()});
+    auto record = info ? store.loadTrial(listed.id) : Result<trials::TrialRecord>(Error{info.error()});
     if (!record) {
       return Error{record.error()};
     }

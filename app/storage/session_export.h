@@ -12,9 +12,9 @@ namespace reachstim::storage {
 struct SessionReport {
   Patient patient;
   SessionInfo session;
-  std::vector<Calibration> calibrations;      // oldest first
-  std::vector<TrialInfo> trials;              // in id order, with counts
-  std::vector<session::TrialRecord> records;  // the same trials, same order
+  std::vector<Calibration> calibrations;     // oldest first
+  std::vector<TrialInfo> trials;             // in id order, with counts
+  std::vector<trials::TrialRecord> records;  // the same trials, same order
 };
 
 // Owning thread of the store; not RT-safe. Loads everything (samples too).

@@ -80,7 +80,7 @@ QStringList calibrationValues(const QJsonObject& result) {
 
 }  // namespace
 
-std::vector<ReportPlot> trialPlots(const session::TrialRecord& record) {
+std::vector<ReportPlot> trialPlots(const trials::TrialRecord& record) {
   constexpr double kDeg = 180.0 / std::numbers::pi;
   const std::size_t n = record.samples.size();
   const std::size_t stride = std::max<std::size_t>(1, (n + kMaxPlotPoints - 1) / kMaxPlotPoints);
@@ -155,7 +155,7 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
                   ReportText::tr("duration s"), ReportText::tr("movements"), ReportText::tr("samples"),
                   ReportText::tr("lost")};
   for (const TrialInfo& t : report.trials) {
-    trials.tableRows.push_back({QString::number(t.trial_number), t.task, session::name(t.outcome),
+    trials.tableRows.push_back({QString::number(t.trial_number), t.task, trials::name(t.outcome),
                                 number(t.end_s, 1), QString::number(t.movements), QString::number(t.samples),
                                 QString::number(t.samples_dropped + t.events_dropped)});
   }
@@ -165,19 +165,19 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
   sections.push_back(trials);
 
   for (std::size_t i = 0; i < report.records.size(); ++i) {
-    const session::TrialRecord& r = report.records[i];
+    const trials::TrialRecord& r = report.records[i];
     ReportSection movements;
     movements.heading = ReportText::tr("Trial %1: %2 (%3)")
                             .arg(r.trial)
-                            .arg(QString::fromStdString(r.task), session::name(r.outcome));
+                            .arg(QString::fromStdString(r.task), trials::name(r.outcome));
     movements.tableHeader = QStringList{ReportText::tr("movement"),     ReportText::tr("duration s"),
                                         ReportText::tr("error exo cm"), ReportText::tr("error tracker cm"),
                                         ReportText::tr("slips"),        ReportText::tr("outcome")};
-    for (const session::MovementResult& m : r.movements) {
+    for (const trials::MovementResult& m : r.movements) {
       movements.tableRows.push_back({QString::fromStdString(m.name), number(m.active_s, 2),
                                      cm((m.exo_g - m.target_g).norm()),
                                      m.tracker_valid ? cm((m.tracker_g - m.target_g).norm()) : QString("-"),
-                                     QString::number(m.slips), session::name(m.outcome)});
+                                     QString::number(m.slips), trials::name(m.outcome)});
     }
     if (r.movements.empty()) {
       movements.lines << ReportText::tr("No movement finished.");

@@ -42,7 +42,7 @@ struct ReportSection {
 inline constexpr int kMaxPlotPoints = 500;
 
 // Any thread; not RT-safe. The angle and charge plots of one trial (every n-th sample, see above).
-std::vector<ReportPlot> trialPlots(const session::TrialRecord& record);
+std::vector<ReportPlot> trialPlots(const trials::TrialRecord& record);
 
 // Any thread; not RT-safe. Errors in cm, durations in s, as the paper's Tables 2-4 give them.
 std::vector<ReportSection> sessionReportSections(const SessionReport& report);

@@ -290,7 +290,7 @@ Status SqliteTrialStore::finishTrial(std::int64_t trialId, const TrialEnd& end) 
   if (!prepared) {
     return prepared;
   }
-  query.addBindValue(QString::fromUtf8(session::name(end.outcome)));
+  query.addBindValue(QString::fromUtf8(trials::name(end.outcome)));
   query.addBindValue(isoText(end.ended_at));
   query.addBindValue(QVariant::fromValue(trialId));
   query.addBindValue(QVariant::fromValue(static_cast<qulonglong>(end.samples_dropped)));
@@ -371,12 +371,12 @@ Result<TrialInfo> SqliteTrialStore::trialInfo(std::int64_t trialId) {
   return info;
 }
 
-Result<session::TrialRecord> SqliteTrialStore::loadTrial(std::int64_t trialId) {
+Result<trials::TrialRecord> SqliteTrialStore::loadTrial(std::int64_t trialId) {
   auto info = trialInfo(trialId);
   if (!info) {
     return Error{info.error()};
   }
-  session::TrialRecord record;
+  trials::TrialRecord record;
   record.subject = info->subject.toStdString();
   record.trial = info->trial_number;
   record.task = info->task.toStdString();

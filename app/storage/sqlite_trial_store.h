@@ -63,7 +63,7 @@ class SqliteTrialStore final : public TrialStore {
   Status makeDurable() override;
   Result<std::vector<TrialInfo>> trials(std::int64_t sessionId = 0) override;
   Result<TrialInfo> trialInfo(std::int64_t trialId) override;
-  Result<session::TrialRecord> loadTrial(std::int64_t trialId) override;
+  Result<trials::TrialRecord> loadTrial(std::int64_t trialId) override;
 
   // Owning thread; not RT-safe. The newest trial's id; an error when there is none.
   Result<std::int64_t> lastTrialId();

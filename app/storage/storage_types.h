@@ -3,7 +3,7 @@
 // integer keys; 0 means "none" (e.g. a trial recorded without a session).
 
 #include "engine/common/result.h"
-#include "engine/session/trial_record.h"
+#include "engine/trials/trial_record.h"
 
 #include <QDate>
 #include <QDateTime>
@@ -56,8 +56,8 @@ struct TrialStart {
 };
 
 struct TrialEnd {
-  session::TrialOutcome outcome = session::TrialOutcome::Completed;
-  std::vector<session::MovementResult> movements;
+  trials::TrialOutcome outcome = trials::TrialOutcome::Completed;
+  std::vector<trials::MovementResult> movements;
   std::uint64_t samples_dropped = 0;  // pushes refused by a full telemetry queue during the trial
   std::uint64_t events_dropped = 0;
   QDateTime ended_at = QDateTime::currentDateTimeUtc();
@@ -72,7 +72,7 @@ struct TrialInfo {
   QDateTime started_at;
   QDateTime ended_at;  // invalid while running and for interrupted trials
   bool running = false;
-  session::TrialOutcome outcome = session::TrialOutcome::Interrupted;
+  trials::TrialOutcome outcome = trials::TrialOutcome::Interrupted;
   double end_s = 0.0;  // trial time of the last stored sample
   std::int64_t samples = 0;
   std::int64_t events = 0;

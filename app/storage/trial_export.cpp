@@ -24,7 +24,7 @@ QJsonObject trialJson(const TrialInfo& info) {
   o["subject"] = info.subject;
   o["trial"] = info.trial_number;
   o["task"] = info.task;
-  o["outcome"] = QString::fromUtf8(session::name(info.outcome));
+  o["outcome"] = QString::fromUtf8(trials::name(info.outcome));
   o["running"] = info.running;  // true only while a recorder still writes it
   o["started_at"] = timeOrNull(info.started_at);
   o["ended_at"] = timeOrNull(info.ended_at);
@@ -50,7 +50,7 @@ Result<QJsonObject> exportTrial(TrialStore& store, std::int64_t trialId, const Q
     return Error{"cannot create '" + dir.toStdString() + "'"};
   }
   const QDir out(dir);
-  const std::vector<session::TrialRecord> trials{*record};
+  const std::vector<trials::TrialRecord> trials{*record};
   QString error;
   if (!reports::writeMovementsCsv(out.filePath("movements.csv"), trials, &error) ||
       !reports::writeTimeseriesCsv(out.filePath("timeseries.csv"), trials, &error) ||

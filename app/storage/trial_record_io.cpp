@@ -2,8 +2,7 @@
 
 namespace reachstim::storage {
 
-Result<std::int64_t> saveTrialRecord(TrialStore& store, const session::TrialRecord& record,
-                                     TrialStart start) {
+Result<std::int64_t> saveTrialRecord(TrialStore& store, const trials::TrialRecord& record, TrialStart start) {
   start.subject = QString::fromStdString(record.subject);
   start.trial_number = record.trial;
   start.task = QString::fromStdString(record.task);
@@ -23,7 +22,7 @@ Result<std::int64_t> saveTrialRecord(TrialStore& store, const session::TrialReco
   return id;
 }
 
-Result<session::TrialRecord> loadTrialRecord(TrialStore& store, std::int64_t trialId) {
+Result<trials::TrialRecord> loadTrialRecord(TrialStore& store, std::int64_t trialId) {
   return store.loadTrial(trialId);
 }
 

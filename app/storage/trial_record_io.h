@@ -10,10 +10,10 @@ namespace reachstim::storage {
 // Owning thread of the store; not RT-safe. Stores samples, events, movements and the outcome, with
 // subject, trial number and task taken from the record (`start` supplies the session and the time).
 // Returns the new trial id.
-Result<std::int64_t> saveTrialRecord(TrialStore& store, const session::TrialRecord& record,
+Result<std::int64_t> saveTrialRecord(TrialStore& store, const trials::TrialRecord& record,
                                      TrialStart start = {});
 
 // Owning thread of the store; not RT-safe. Same as store.loadTrial(id).
-Result<session::TrialRecord> loadTrialRecord(TrialStore& store, std::int64_t trialId);
+Result<trials::TrialRecord> loadTrialRecord(TrialStore& store, std::int64_t trialId);
 
 }  // namespace reachstim::storage

@@ -105,7 +105,7 @@ Result<Event> readEvent(const QSqlQuery& query) {
   return e;
 }
 
-void bindMovement(QSqlQuery& query, std::int64_t trialId, int ordinal, const session::MovementResult& m) {
+void bindMovement(QSqlQuery& query, std::int64_t trialId, int ordinal, const trials::MovementResult& m) {
   query.addBindValue(QVariant::fromValue(trialId));
   query.addBindValue(ordinal);
   query.addBindValue(QString::fromStdString(m.name));
@@ -120,11 +120,11 @@ void bindMovement(QSqlQuery& query, std::int64_t trialId, int ordinal, const ses
   query.addBindValue(m.tracker_valid ? 1 : 0);
   query.addBindValue(m.slips);
   query.addBindValue(m.corrections);
-  query.addBindValue(QString::fromUtf8(session::name(m.outcome)));
+  query.addBindValue(QString::fromUtf8(trials::name(m.outcome)));
 }
 
-Result<session::MovementResult> readMovement(const QSqlQuery& query) {
-  session::MovementResult m;
+Result<trials::MovementResult> readMovement(const QSqlQuery& query) {
+  trials::MovementResult m;
   int c = 0;
   m.name = query.value(c++).toString().toStdString();
   m.start_s = realOrNaN(query.value(c++));
@@ -147,11 +147,11 @@ Result<session::MovementResult> readMovement(const QSqlQuery& query) {
   return m;
 }
 
-std::optional<session::TrialOutcome> trialOutcomeFromText(const QString& text) {
-  using session::TrialOutcome;
+std::optional<trials::TrialOutcome> trialOutcomeFromText(const QString& text) {
+  using trials::TrialOutcome;
   for (TrialOutcome o : {TrialOutcome::Completed, TrialOutcome::Aborted, TrialOutcome::EmergencyStop,
                          TrialOutcome::Interrupted}) {
-    if (text == QLatin1String(session::name(o))) {
+    if (text == QLatin1String(trials::name(o))) {
       return o;
     }
   }
@@ -163,7 +163,7 @@ std::optional<motion::MovementOutcome> movementOutcomeFromText(const QString& te
   for (MovementOutcome o :
        {MovementOutcome::Reached, MovementOutcome::Saturated, MovementOutcome::TimedOut,
         MovementOutcome::OffTarget, MovementOutcome::Unreachable, MovementOutcome::Aborted}) {
-    if (text == QLatin1String(session::name(o))) {
+    if (text == QLatin1String(trials::name(o))) {
       return o;
     }
   }

@@ -21,16 +21,16 @@ extern const char* const kSelectMovementsSql;  // WHERE trial_id = ? ORDER BY or
 // Any thread that owns the query; not RT-safe. Bind all values of one row (positional, in SQL order).
 void bindSample(QSqlQuery& query, std::int64_t trialId, std::int64_t seq, const TelemetryRecord& sample);
 void bindEvent(QSqlQuery& query, std::int64_t trialId, std::int64_t seq, const Event& event);
-void bindMovement(QSqlQuery& query, std::int64_t trialId, int ordinal, const session::MovementResult& m);
+void bindMovement(QSqlQuery& query, std::int64_t trialId, int ordinal, const trials::MovementResult& m);
 
 // Any thread that owns the query; not RT-safe. Read the current row of the matching SELECT; an error
 // names the unknown enum text of a damaged or foreign row.
 TelemetryRecord readSample(const QSqlQuery& query);
 Result<Event> readEvent(const QSqlQuery& query);
-Result<session::MovementResult> readMovement(const QSqlQuery& query);
+Result<trials::MovementResult> readMovement(const QSqlQuery& query);
 
 // Any thread; not RT-safe. The inverse of the name() functions of the engine's enums.
-std::optional<session::TrialOutcome> trialOutcomeFromText(const QString& text);
+std::optional<trials::TrialOutcome> trialOutcomeFromText(const QString& text);
 std::optional<motion::MovementOutcome> movementOutcomeFromText(const QString& text);
 std::optional<EventKind> eventKindFromText(const QString& text);
 

@@ -58,7 +58,7 @@ class TrialStore {
   // Owning thread; not RT-safe. An error names the id when there is no such trial.
   virtual Result<TrialInfo> trialInfo(std::int64_t trialId) = 0;
   // Owning thread; not RT-safe. The whole trial as the report writers take it.
-  virtual Result<session::TrialRecord> loadTrial(std::int64_t trialId) = 0;
+  virtual Result<trials::TrialRecord> loadTrial(std::int64_t trialId) = 0;
 };
 
 }  // namespace reachstim::storage

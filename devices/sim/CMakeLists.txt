@@ -16,6 +16,7 @@ add_library(reachstim_sim STATIC
   hand_kinematics.cpp
   muscle_channel.cpp
   subject.cpp
+  table_objects.cpp
   therapist_guide.cpp
   tracker_model.cpp
   virtual_patient.cpp

@@ -11,8 +11,12 @@
 //
 // Typical tick: read() / latest() -> controller -> send() / setBrakes() -> advance(kSamplePeriod).
 
+#include "devices/interfaces/arm_guide.h"
 #include "devices/interfaces/exoskeleton.h"
 #include "devices/interfaces/hand_tracker.h"
+#include "devices/interfaces/object_locator.h"
+#include "devices/interfaces/patient_cues.h"
+#include "devices/interfaces/simulation_clock.h"
 #include "devices/interfaces/stimulator.h"
 #include "devices/sim/arm_dynamics.h"
 #include "devices/sim/brake.h"
@@ -39,7 +43,15 @@ struct VirtualPatientOptions {
   std::string mjcf_path;                        // empty = the MJCF compiled into the library
 };
 
-class VirtualPatient final : public Stimulator, public Exoskeleton, public HandTracker {
+// Besides the three devices it offers the capabilities only a simulation has (devices/interfaces): its
+// clock, the therapist's hands, the patient's visible cues and the objects on its table.
+class VirtualPatient final : public Stimulator,
+                             public Exoskeleton,
+                             public HandTracker,
+                             public SimulationClock,
+                             public ArmGuide,
+                             public PatientCues,
+                             public ObjectLocator {
  public:
   // Builds the patient. Any thread; not real-time safe.
   static Result<std::unique_ptr<VirtualPatient>> create(const SubjectParams& subject,
@@ -62,17 +74,26 @@ class VirtualPatient final : public Stimulator, public Exoskeleton, public HandT
   TrackerSample latest() override;
 
   // --- Virtual clock (tick thread; real-time safe) ---
-  void advance(double dt_s);  // integrates whole physics steps up to time() + dt_s
-  double time() const { return static_cast<double>(steps_) * options_.step_s; }
+  void advance(double dt_s) override;  // integrates whole physics steps up to time() + dt_s
+  double time() const override { return static_cast<double>(steps_) * options_.step_s; }
 
   // --- The therapist's hands (tick thread; real-time safe) ---
   // Moves the arm to `target` at about speed_rad_s and holds it there until releaseGuide(). Meant for
   // the unlocked arm: against locked brakes the hands push (up to 15 / 8 / 6 Nm) and may slip them.
-  void guideTo(const JointArray& target, double speed_rad_s);
+  void guideTo(const JointArray& target, double speed_rad_s) override;
   // Hands off; the arm is left to brakes, springs and muscles.
-  void releaseGuide();
+  void releaseGuide() override;
   // The guided arm is at the target (within 0.3 deg) and still (below 0.5 deg/s).
-  bool guideSettled() const;
+  bool guideSettled() const override;
+
+  // --- What the therapist sees and hears (PatientCues) ---
+  double activation(Muscle m) const override { return muscles_[index(m)].activation(); }
+  double toleratedCharge_uC(Muscle m) const override { return subject_.max_tolerated_uC[index(m)]; }
+
+  // --- The objects on the table (ObjectLocator; outside the tick) ---
+  // Each put down within +-2 cm of its place on the table, seen with the camera's lateral noise.
+  std::vector<Eigen::Vector3d> locateObjects(const std::vector<std::string>& names,
+                                             std::uint64_t seed) const override;
 
   // --- Truth for tests and benchmarks (tick thread; real-time safe) ---
   JointArray trueAngles() const { return arm_->angles(); }
@@ -82,7 +103,6 @@ class VirtualPatient final : public Stimulator, public Exoskeleton, public HandT
   const SubjectParams& subject() const { return subject_; }
   double muscleTorque(Muscle m) const { return muscles_[index(m)].torque(); }
   double fitness(Muscle m) const { return muscles_[index(m)].fitness(); }
-  double activation(Muscle m) const { return muscles_[index(m)].activation(); }
   MuscleArray appliedCharge() const { return output_uC_; }
   double brakeTorque(Joint j) const { return friction_torque_[index(j)]; }  // friction of the last step
   bool jointStuck(Joint j) const { return friction_.stuck(j); }

@@ -1,10 +1,10 @@
-reachstim_add_test(NAME tst_main_window SOURCES tst_main_window.cpp LIBRARIES reachstim_gui_lib LABELS gui)
+reachstim_add_test(NAME tst_main_window SOURCES tst_main_window.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui)
 reachstim_add_test(NAME tst_app_settings SOURCES tst_app_settings.cpp LIBRARIES reachstim::settings LABELS unit)
-reachstim_add_test(NAME tst_session_controller SOURCES tst_session_controller.cpp LIBRARIES reachstim_gui_lib
+reachstim_add_test(NAME tst_bedside_controller SOURCES tst_bedside_controller.cpp LIBRARIES reachstim_gui_lib reachstim_backends
                    LABELS sim)
-reachstim_add_test(NAME tst_setup_wizard SOURCES tst_setup_wizard.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)
-reachstim_add_test(NAME tst_gui_trial SOURCES tst_gui_trial.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)
-reachstim_add_test(NAME tst_gui_plumbing SOURCES tst_gui_plumbing.cpp LIBRARIES reachstim_gui_lib LABELS unit)
-reachstim_add_test(NAME tst_gui_recording SOURCES tst_gui_recording.cpp LIBRARIES reachstim_gui_lib
+reachstim_add_test(NAME tst_setup_wizard SOURCES tst_setup_wizard.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
+reachstim_add_test(NAME tst_gui_trial SOURCES tst_gui_trial.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
+reachstim_add_test(NAME tst_device_status SOURCES tst_device_status.cpp LIBRARIES reachstim_gui_lib LABELS unit)
+reachstim_add_test(NAME tst_gui_recording SOURCES tst_gui_recording.cpp LIBRARIES reachstim_scripted_therapist reachstim_backends
                    LABELS gui sim TIMEOUT 300)
-reachstim_add_test(NAME tst_gaze_tasks SOURCES tst_gaze_tasks.cpp LIBRARIES reachstim_gui_lib LABELS gui sim)
+reachstim_add_test(NAME tst_gaze_tasks SOURCES tst_gaze_tasks.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)

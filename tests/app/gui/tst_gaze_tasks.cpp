@@ -1,13 +1,15 @@
 // The gaze screen chooses the task (Klauer et al. 2014, 2.1): with no trial running, START opens the
 // workspace, and the confirmed object there starts the task that goes to it, with the user's START
 // already given. Gaze is fed as a tracker backend would (normalised samples at 50 Hz).
-#include "app/cli/calibration_json.h"
+#include "app/backends/simulated_backends.h"
+#include "app/bedside/files/calibration_json.h"
+#include "app/bedside/simulated_setup.h"
 #include "app/gui/main_window.h"
 #include "app/gui/setup_tab.h"
-#include "app/gui/trial_session.h"
-#include "app/session/simulated_setup.h"
+#include "app/gui/trial_controller.h"
 #include "app/tasks/task_library.h"
 #include "engine/gaze/gaze_layout.h"
+#include "tests/support/simulated_bedside.h"
 #include "widgets/gaze/gaze_screen.h"
 
 #include <QStatusBar>
@@ -61,10 +63,10 @@ class TstGazeTasks : public QObject {
     Screen s;
     s.settings = std::make_unique<settings::AppSettings>(
         std::make_unique<QSettings>(dir_.filePath(name + ".ini"), QSettings::IniFormat));
-    gui::SessionOptions options;
+    gui::BedsideOptions options;
     options.mode = settings::RunMode::Fast;
     options.fast_factor = factor;
-    s.window = std::make_unique<MainWindow>(*s.settings, options);
+    s.window = std::make_unique<MainWindow>(*s.settings, options, support::simulatedFor(options));
     s.window->show();
     if (!QTest::qWaitForWindowExposed(s.window.get()) ||
         (withSetUp && !s.window->setupTab()->loadCalibration(calibration_).ok())) {
@@ -80,10 +82,10 @@ class TstGazeTasks : public QObject {
     sim::SubjectParams subject = *sim::subjectPreset("S1");
     auto patient = sim::VirtualPatient::create(subject);
     QVERIFY(patient.ok());
-    auto setup = session::runSimulatedSetup(**patient);
+    auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(**patient));
     QVERIFY(setup.ok());
     calibration_ = dir_.filePath("calibration.json");
-    QVERIFY(cli::writeCalibrationFile(calibration_, *setup).ok());
+    QVERIFY(bedside::writeCalibrationFile(calibration_, *setup).ok());
   }
 
   void everyWorkspaceChoiceStartsATask() {
@@ -124,7 +126,7 @@ class TstGazeTasks : public QObject {
     auto& trials = window.trialSession();
     choose(*window.gazeScreen(), "rest", s.settings->gazeDwellSeconds());
     QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 30000));
-    QCOMPARE(int(trials.trials().front().outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(int(trials.trials().front().outcome), int(trials::TrialOutcome::Completed));
     QCOMPARE(trials.trials().front().task, std::string("return_to_rest"));
     QCOMPARE(trials.trials().front().movements.size(), std::size_t(1));
   }

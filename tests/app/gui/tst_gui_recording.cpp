@@ -9,20 +9,22 @@
 //     with every committed sample kept;
 //   - a failed write mid-trial shows the therapist's choice (non-modal): "Stop now" ends the trial at once
 //     with nothing stimulated, "Stop at the end of this movement" holds the arm at the next question.
-#include "app/cli/calibration_json.h"
+#include "app/backends/simulated_backends.h"
+#include "app/bedside/files/calibration_json.h"
+#include "app/bedside/simulated_setup.h"
 #include "app/gui/gui_recording.h"
 #include "app/gui/main_window.h"
 #include "app/gui/progress_panel.h"
 #include "app/gui/progress_tab.h"
 #include "app/gui/recording_panel.h"
-#include "app/gui/scripted_therapist.h"
 #include "app/gui/session_dialog.h"
 #include "app/gui/session_records.h"
 #include "app/gui/setup_tab.h"
+#include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
-#include "app/gui/trial_session.h"
-#include "app/session/simulated_setup.h"
 #include "app/storage/trial_export.h"
+#include "tests/support/simulated_bedside.h"
+#include "tools/scripted_therapist/scripted_therapist.h"
 
 #include <QComboBox>
 #include <QFile>
@@ -88,7 +90,7 @@ class FailingStore final : public storage::TrialStore {
   storage::Status makeDurable() override { return inner_->makeDurable(); }
   Result<std::vector<storage::TrialInfo>> trials(std::int64_t s) override { return inner_->trials(s); }
   Result<storage::TrialInfo> trialInfo(std::int64_t id) override { return inner_->trialInfo(id); }
-  Result<session::TrialRecord> loadTrial(std::int64_t id) override { return inner_->loadTrial(id); }
+  Result<trials::TrialRecord> loadTrial(std::int64_t id) override { return inner_->loadTrial(id); }
 
  private:
   std::unique_ptr<storage::TrialStore> inner_;
@@ -108,8 +110,8 @@ class TstGuiRecording : public QObject {
         dir_.filePath(QString("gui%1.ini").arg(++windows_)), QSettings::IniFormat));
   }
 
-  static gui::SessionOptions options(const QString& db, double factor) {
-    gui::SessionOptions o;
+  static gui::BedsideOptions options(const QString& db, double factor) {
+    gui::BedsideOptions o;
     o.subject = "S1";
     o.seed = kSeed;
     o.mode = settings::RunMode::Fast;
@@ -164,16 +166,16 @@ class TstGuiRecording : public QObject {
     subject.seed = kSeed;
     auto patient = sim::VirtualPatient::create(subject);
     QVERIFY(patient.ok());
-    auto setup = session::runSimulatedSetup(**patient);
+    auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(**patient));
     QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
     calibration_ = dir_.filePath("calibration.json");
-    QVERIFY(cli::writeCalibrationFile(calibration_, *setup).ok());
+    QVERIFY(bedside::writeCalibrationFile(calibration_, *setup).ok());
   }
 
   void drinkingTrialIsStoredAndExportsTheSameFiles() {
     const QString db = dir_.filePath("drinking.sqlite");
     auto s = settings();
-    MainWindow window(*s, options(db, 0.0));
+    MainWindow window(*s, options(db, 0.0), support::simulatedFor(options(db, 0.0)));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY2(window.recordingPanel()->databaseLabel()->text().startsWith("Recording into"),
@@ -181,12 +183,12 @@ class TstGuiRecording : public QObject {
     QVERIFY(startSession(window, "P-0042"));
     QVERIFY(window.recordingPanel()->patientLabel()->text().contains("P-0042"));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
-    QSignalSpy finished(&window.trialSession(), &gui::TrialSession::trialFinished);
+    QSignalSpy finished(&window.trialSession(), &gui::TrialController::trialFinished);
     QVERIFY(runDrinking(window));
     QVERIFY(window.recording().current() && window.recording().current()->recording());
     QVERIFY(finished.wait(60000));
-    const session::TrialRecord& record = window.trialSession().trials().front();
-    QCOMPARE(int(record.outcome), int(session::TrialOutcome::Completed));
+    const trials::TrialRecord& record = window.trialSession().trials().front();
+    QCOMPARE(int(record.outcome), int(trials::TrialOutcome::Completed));
 
     // The files the GUI writes itself, and the stored trial's export.
     const QString guiDir = dir_.filePath("drinking-gui");
@@ -199,7 +201,7 @@ class TstGuiRecording : public QObject {
     auto stored = store.trialInfo(trials->front().id);  // with the counts
     QVERIFY(stored.ok());
     const storage::TrialInfo& info = *stored;
-    QCOMPARE(int(info.outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(int(info.outcome), int(trials::TrialOutcome::Completed));
     QVERIFY(!info.running);
     QCOMPARE(info.session_id, window.recording().records().sessionId());
     QCOMPARE(info.samples, std::int64_t(record.samples.size()));
@@ -225,14 +227,14 @@ class TstGuiRecording : public QObject {
     const QString db = dir_.filePath("progress.sqlite");
     for (int session = 0; session < 2; ++session) {
       auto s = settings();
-      MainWindow window(*s, options(db, 0.0));
+      MainWindow window(*s, options(db, 0.0), support::simulatedFor(options(db, 0.0)));
       window.show();
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       QVERIFY(window.progressTab()->status().startsWith("Choose the patient"));
       QVERIFY(!window.progressTab()->sessionReportButton()->isEnabled());
       QVERIFY(startSession(window, "P-0100"));
       QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
-      QSignalSpy finished(&window.trialSession(), &gui::TrialSession::trialFinished);
+      QSignalSpy finished(&window.trialSession(), &gui::TrialController::trialFinished);
       QVERIFY(runDrinking(window));
       QVERIFY(finished.wait(60000));
       QVERIFY(QTest::qWaitFor(
@@ -258,7 +260,7 @@ class TstGuiRecording : public QObject {
   void emergencyStopIsStored() {
     const QString db = dir_.filePath("estop.sqlite");
     auto s = settings();
-    MainWindow window(*s, options(db, 10.0));
+    MainWindow window(*s, options(db, 10.0), support::simulatedFor(options(db, 10.0)));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
@@ -267,10 +269,10 @@ class TstGuiRecording : public QObject {
     QVERIFY(QTest::qWaitFor([&] { return trials.status().movement == 0; }, 20000));
     QTest::keyClick(&window, Qt::Key_Space);
     QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 20000));
-    QCOMPARE(int(trials.trials().front().outcome), int(session::TrialOutcome::EmergencyStop));
+    QCOMPARE(int(trials.trials().front().outcome), int(trials::TrialOutcome::EmergencyStop));
     auto stored = window.recording().records().store()->trials();
     QVERIFY(stored.ok() && stored->size() == 1);
-    QCOMPARE(int(stored->front().outcome), int(session::TrialOutcome::EmergencyStop));
+    QCOMPARE(int(stored->front().outcome), int(trials::TrialOutcome::EmergencyStop));
     auto info = window.recording().records().store()->trialInfo(stored->front().id);
     QVERIFY(info.ok());
     QCOMPARE(info->samples, std::int64_t(trials.trials().front().samples.size()));
@@ -283,12 +285,12 @@ class TstGuiRecording : public QObject {
     {
       auto s = settings();
       s->setExportDirectory(dir_.filePath("wizard-export"));
-      MainWindow window(*s, options(db, 20.0));
+      MainWindow window(*s, options(db, 20.0), support::simulatedFor(options(db, 20.0)));
       window.show();
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       QVERIFY(startSession(window, "P-0007"));
       QVERIFY(!window.setupTab()->lastGoodButton()->isEnabled());  // a new patient has none
-      gui::ScriptedTherapist therapist(*window.setupTab()->wizard(), {});
+      tools::ScriptedTherapist therapist(*window.setupTab()->wizard(), {});
       auto done = therapist.runSetup();
       QVERIFY2(done.ok(), done.ok() ? "" : done.error().c_str());
       QVERIFY(QTest::qWaitFor([&] { return window.trialSession().hasSetup(); }, 10000));
@@ -300,13 +302,13 @@ class TstGuiRecording : public QObject {
       QVERIFY(c.good);
       QCOMPARE(c.kind, QString("setup"));
       QCOMPARE(c.format_version, 1);
-      QCOMPARE(c.result, cli::calibrationToJson(window.trialSession().setup()));
+      QCOMPARE(c.result, bedside::calibrationToJson(window.trialSession().setup()));
       stored = c.result;
       QVERIFY(window.setupTab()->lastGoodButton()->isEnabled());
     }
     // The next day: a new run of the application, a new session of the same patient, no wizard.
     auto s = settings();
-    MainWindow window(*s, options(db, 20.0));
+    MainWindow window(*s, options(db, 20.0), support::simulatedFor(options(db, 20.0)));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(!window.trialSession().hasSetup());
@@ -315,11 +317,12 @@ class TstGuiRecording : public QObject {
     QTest::mouseClick(window.setupTab()->lastGoodButton(), Qt::LeftButton);
     QVERIFY(window.trialSession().hasSetup());
     // As `trial --calibration` reads it (the controller design recomputed from the stored model).
-    auto expected = cli::calibrationFromJson(stored);
+    auto expected = bedside::calibrationFromJson(stored);
     QVERIFY(expected.ok());
-    QCOMPARE(cli::calibrationToJson(window.trialSession().setup()), cli::calibrationToJson(*expected));
-    QCOMPARE(cli::calibrationToJson(window.trialSession().setup())["stimulation"], stored["stimulation"]);
-    QCOMPARE(cli::calibrationToJson(window.trialSession().setup())["shoulder_model"],
+    QCOMPARE(bedside::calibrationToJson(window.trialSession().setup()),
+             bedside::calibrationToJson(*expected));
+    QCOMPARE(bedside::calibrationToJson(window.trialSession().setup())["stimulation"], stored["stimulation"]);
+    QCOMPARE(bedside::calibrationToJson(window.trialSession().setup())["shoulder_model"],
              stored["shoulder_model"]);
     QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::kTrialTab));
     auto sessions =
@@ -340,7 +343,7 @@ class TstGuiRecording : public QObject {
     }
     {
       auto s = settings();
-      MainWindow window(*s, options(db, 0.0));
+      MainWindow window(*s, options(db, 0.0), support::simulatedFor(options(db, 0.0)));
       window.show();
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       const QString text = window.recordingPanel()->databaseLabel()->text();
@@ -351,7 +354,7 @@ class TstGuiRecording : public QObject {
       QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
       QVERIFY(runDrinking(window));
       QVERIFY(QTest::qWaitFor([&] { return !window.trialSession().trials().empty(); }, 60000));
-      QCOMPARE(int(window.trialSession().trials().front().outcome), int(session::TrialOutcome::Completed));
+      QCOMPARE(int(window.trialSession().trials().front().outcome), int(trials::TrialOutcome::Completed));
       QVERIFY(!window.recording().current());
     }
     QCOMPARE(contents(db), bytes);
@@ -365,7 +368,7 @@ class TstGuiRecording : public QObject {
     const QByteArray bytes = contents(db);
     {
       auto s = settings();
-      MainWindow window(*s, options(db, 0.0));
+      MainWindow window(*s, options(db, 0.0), support::simulatedFor(options(db, 0.0)));
       window.show();
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       const QString text = window.recordingPanel()->databaseLabel()->text();
@@ -386,7 +389,7 @@ class TstGuiRecording : public QObject {
       QVERIFY((*store)->beginTrial(start).ok());  // never finished: the process "died"
     }
     auto s = settings();
-    MainWindow window(*s, options(db, 0.0));
+    MainWindow window(*s, options(db, 0.0), support::simulatedFor(options(db, 0.0)));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QCOMPARE(window.recording().records().interruptedTrials(), 1);
@@ -396,7 +399,7 @@ class TstGuiRecording : public QObject {
              qPrintable(notice->text()));
     auto trials = window.recording().records().store()->trials();
     QVERIFY(trials.ok() && trials->size() == 1);
-    QCOMPARE(int(trials->front().outcome), int(session::TrialOutcome::Interrupted));
+    QCOMPARE(int(trials->front().outcome), int(trials::TrialOutcome::Interrupted));
     QVERIFY(!trials->front().running);
     // Once: the next trial replaces the notice.
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
@@ -413,7 +416,7 @@ class TstGuiRecording : public QObject {
       QSKIP("run by killedDuringATrialIsFoundInterruptedAtTheNextStart only");
     }
     auto s = settings();
-    MainWindow window(*s, options(db, 1.0));
+    MainWindow window(*s, options(db, 1.0), support::simulatedFor(options(db, 1.0)));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
@@ -447,7 +450,7 @@ class TstGuiRecording : public QObject {
     QVERIFY(child.waitForFinished());
 
     auto s = settings();
-    MainWindow window(*s, options(db, 0.0));
+    MainWindow window(*s, options(db, 0.0), support::simulatedFor(options(db, 0.0)));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QCOMPARE(window.recording().records().interruptedTrials(), 1);
@@ -456,7 +459,7 @@ class TstGuiRecording : public QObject {
     QVERIFY(trials.ok() && trials->size() == 1);
     auto info = window.recording().records().store()->trialInfo(trials->front().id);
     QVERIFY(info.ok());
-    QCOMPARE(int(info->outcome), int(session::TrialOutcome::Interrupted));
+    QCOMPARE(int(info->outcome), int(trials::TrialOutcome::Interrupted));
     QVERIFY(!info->running);
     QVERIFY(committedBefore > 0 && info->samples > committedBefore);
     qInfo("killed after %lld samples were committed; all kept", static_cast<long long>(info->samples));
@@ -465,7 +468,7 @@ class TstGuiRecording : public QObject {
   void writeFailureStopNowEndsTheTrialAtOnce() {
     const QString db = dir_.filePath("fail-now.sqlite");
     auto s = settings();
-    MainWindow window(*s, options(db, 10.0));
+    MainWindow window(*s, options(db, 10.0), support::simulatedFor(options(db, 10.0)));
     const auto fail = failWritesWhenAsked(window, db);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
@@ -489,8 +492,8 @@ class TstGuiRecording : public QObject {
     const std::uint64_t postedBy = trials.activity()->ticksStarted();
     QVERIFY(!panel->failureBox()->isVisible());
     QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 10000));
-    const session::TrialRecord& record = trials.trials().front();
-    QCOMPARE(int(record.outcome), int(session::TrialOutcome::Aborted));
+    const trials::TrialRecord& record = trials.trials().front();
+    QCOMPARE(int(record.outcome), int(trials::TrialOutcome::Aborted));
     // The tick that takes the abort stops the mover and stimulates nothing, nor does any after it.
     QVERIFY(record.samples.size() > postedBy);
     for (std::size_t i = postedBy; i < record.samples.size(); ++i) {
@@ -509,13 +512,13 @@ class TstGuiRecording : public QObject {
     QVERIFY(info.ok());
     QCOMPARE(std::uint64_t(info->samples), written);
     QVERIFY(info->samples > 0);
-    QCOMPARE(int(info->outcome), int(session::TrialOutcome::Interrupted));
+    QCOMPARE(int(info->outcome), int(trials::TrialOutcome::Interrupted));
   }
 
   void writeFailureStopAtTheEndOfTheMovementHolds() {
     const QString db = dir_.filePath("fail-end.sqlite");
     auto s = settings();
-    MainWindow window(*s, options(db, 10.0));
+    MainWindow window(*s, options(db, 10.0), support::simulatedFor(options(db, 10.0)));
     const auto fail = failWritesWhenAsked(window, db);
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));

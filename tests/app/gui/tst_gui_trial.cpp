@@ -8,17 +8,19 @@
 //     exactly as the headless VirtualClockRunner, with the same tick order (ArmSystem tick, patient advance,
 //     then the user's answer) and the same answer timing.
 // Then movements.csv, timeseries.csv and events.csv must be byte-identical.
-#include "app/cli/calibration_json.h"
+#include "app/backends/simulated_backends.h"
+#include "app/bedside/files/calibration_json.h"
+#include "app/bedside/simulated_setup.h"
+#include "app/bedside/simulated_trial.h"
+#include "app/gui/bedside_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/results_panel.h"
-#include "app/gui/session_controller.h"
 #include "app/gui/setup_tab.h"
+#include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
-#include "app/gui/trial_session.h"
 #include "app/reports/trial_files.h"
-#include "app/session/simulated_setup.h"
-#include "app/session/simulated_trial.h"
 #include "app/tasks/task_library.h"
+#include "tests/support/simulated_bedside.h"
 #include "widgets/arm_view/arm_view.h"
 
 #include <QCheckBox>
@@ -61,30 +63,31 @@ class TstGuiTrial : public QObject {
   void initTestCase() {
     auto patient = freshPatient();
     QVERIFY(patient);
-    auto setup = session::runSimulatedSetup(*patient);
+    auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(*patient));
     QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
     calibration_ = dir_.filePath("calibration.json");
-    QVERIFY(cli::writeCalibrationFile(calibration_, *setup).ok());
+    QVERIFY(bedside::writeCalibrationFile(calibration_, *setup).ok());
   }
 
   void drinkingFromTheGuiMatchesTheHeadlessTrial() {
     // Headless reference.
-    auto setup = cli::readCalibrationFile(calibration_);
+    auto setup = bedside::readCalibrationFile(calibration_);
     QVERIFY(setup.ok());
     auto task = tasks::loadTaskResource("drinking");
     QVERIFY(task.ok());
     auto patient = freshPatient();
-    session::SimulatedTrialOptions options;
+    bedside::SimulatedTrialOptions options;
     options.subject = "S1";
     options.trial = 1;
     options.seed = kSeed;
     std::array<double, 2> intensities{0, 0};
-    auto headless = session::runSimulatedTrial(*patient, *setup, *task, options, intensities);
+    auto headless = bedside::runSimulatedTrial(backends::simulatedBackends(*patient), *setup, *task, options,
+                                               intensities);
     QVERIFY(headless.ok());
-    QCOMPARE(int(headless->outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(int(headless->outcome), int(trials::TrialOutcome::Completed));
     const QString reference = dir_.filePath("headless");
     QVERIFY(QDir().mkpath(reference));
-    const std::vector<session::TrialRecord> trials{*headless};
+    const std::vector<trials::TrialRecord> trials{*headless};
     QVERIFY(reports::writeMovementsCsv(reference + "/movements.csv", trials, nullptr));
     QVERIFY(reports::writeTimeseriesCsv(reference + "/timeseries.csv", trials, nullptr));
     QVERIFY(reports::writeEventsCsv(reference + "/events.csv", trials, nullptr));
@@ -93,12 +96,12 @@ class TstGuiTrial : public QObject {
     settings::AppSettings settings(
         std::make_unique<QSettings>(dir_.filePath("gui.ini"), QSettings::IniFormat));
     settings.setExportDirectory(dir_.filePath("gui"));
-    gui::SessionOptions session;
+    gui::BedsideOptions session;
     session.subject = "S1";
     session.seed = kSeed;
     session.mode = settings::RunMode::Fast;
     session.fast_factor = 0.0;  // as fast as the simulation goes (the GUI still drains every record)
-    MainWindow window(settings, session);
+    MainWindow window(settings, session, support::simulatedFor(session));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
@@ -106,7 +109,7 @@ class TstGuiTrial : public QObject {
     gui::TrialPanel* panel = window.trialPanel();
     panel->taskCombo()->setCurrentText("drinking");
     QVERIFY(panel->simulatedUserBox()->isChecked());
-    QSignalSpy finished(&window.trialSession(), &gui::TrialSession::trialFinished);
+    QSignalSpy finished(&window.trialSession(), &gui::TrialController::trialFinished);
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
     finished.wait(60000);
     QVERIFY(!finished.isEmpty());
@@ -115,7 +118,7 @@ class TstGuiTrial : public QObject {
     gui::ResultsPanel* results = window.resultsPanel();
     QCOMPARE(results->table()->rowCount(), 8);
     QCOMPARE(results->table()->item(3, 2)->text(), QString("mouth"));
-    QCOMPARE(int(window.trialSession().trials().front().outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(int(window.trialSession().trials().front().outcome), int(trials::TrialOutcome::Completed));
     QTest::mouseClick(results->exportButton(), Qt::LeftButton);
     QVERIFY(!results->lastExportDir().isEmpty());
     for (const char* file : {"movements.csv", "timeseries.csv", "events.csv"}) {
@@ -130,10 +133,10 @@ class TstGuiTrial : public QObject {
   void pauseHoldsAtTheNextQuestion() {
     settings::AppSettings settings(
         std::make_unique<QSettings>(dir_.filePath("pause.ini"), QSettings::IniFormat));
-    gui::SessionOptions session;
+    gui::BedsideOptions session;
     session.mode = settings::RunMode::Fast;
     session.fast_factor = 10.0;
-    MainWindow window(settings, session);
+    MainWindow window(settings, session, support::simulatedFor(session));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
@@ -158,7 +161,7 @@ class TstGuiTrial : public QObject {
     QTest::mouseClick(panel->pauseButton(), Qt::LeftButton);  // resume
     QVERIFY(!trials.paused());
     QVERIFY(QTest::qWaitFor([&] { return !trials.trials().empty(); }, 60000));
-    QCOMPARE(int(trials.trials().front().outcome), int(session::TrialOutcome::Completed));
+    QCOMPARE(int(trials.trials().front().outcome), int(trials::TrialOutcome::Completed));
     QCOMPARE(trials.trials().front().movements.size(), std::size_t(8));
   }
 
@@ -168,10 +171,10 @@ class TstGuiTrial : public QObject {
   void armViewShowsTheMovementTarget() {
     settings::AppSettings settings(
         std::make_unique<QSettings>(dir_.filePath("target.ini"), QSettings::IniFormat));
-    gui::SessionOptions session;
+    gui::BedsideOptions session;
     session.mode = settings::RunMode::Fast;
     session.fast_factor = 10.0;  // slow enough that every movement spans several 30 Hz status updates
-    MainWindow window(settings, session);
+    MainWindow window(settings, session, support::simulatedFor(session));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
@@ -180,9 +183,9 @@ class TstGuiTrial : public QObject {
     std::map<int, Eigen::Vector3d> shown;  // movement ordinal -> last target drawn while it ran
     int idleWithTarget = 0;
     int idleChecks = 0;
-    QObject::connect(&window.controller(), &gui::SessionController::statusChanged, &window, [&] {
+    QObject::connect(&window.controller(), &gui::BedsideController::statusChanged, &window, [&] {
       const auto& target = window.armView()->target();
-      const gui::TrialStatus status = trials.status();
+      const bedside::TrialStatus status = trials.status();
       if (status.moving && target) {
         shown[status.movement] = *target;
       } else if (!status.moving) {

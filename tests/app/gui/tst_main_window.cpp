@@ -2,11 +2,12 @@
 // within one tick -- every telemetry record from the tick after the press on has zero charge and all brakes
 // locked -- while a muscle is being stimulated, also with the focus on a wizard button. Geometry is restored
 // from the settings.
+#include "app/gui/bedside_controller.h"
 #include "app/gui/main_window.h"
-#include "app/gui/session_controller.h"
-#include "app/gui/setup_session.h"
+#include "app/gui/setup_controller.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/setup_wizard.h"
+#include "tests/support/simulated_bedside.h"
 #include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/emergency_stop_button.h"
 #include "widgets/wizard/threshold_page.h"
@@ -38,8 +39,8 @@ class TstMainWindow : public QObject {
     return s;
   }
 
-  static gui::SessionOptions options(settings::RunMode mode) {
-    gui::SessionOptions o;
+  static gui::BedsideOptions options(settings::RunMode mode) {
+    gui::BedsideOptions o;
     o.mode = mode;
     o.fast_factor = 5.0;
     return o;
@@ -49,7 +50,7 @@ class TstMainWindow : public QObject {
   // records.
   void stopWhileRamping(settings::RunMode mode, const std::function<void(MainWindow&)>& press) {
     auto s = settings(QString("stop%1.ini").arg(int(mode)));
-    MainWindow window(*s, options(mode));
+    MainWindow window(*s, options(mode), support::simulatedFor(options(mode)));
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     gui::SetupWizard* wizard = window.setupTab()->wizard();
@@ -86,7 +87,8 @@ class TstMainWindow : public QObject {
   void opensWithEmergencyStopAndRestoresGeometry() {
     auto s = settings("geometry.ini");
     {
-      MainWindow window(*s, options(settings::RunMode::RealTime));
+      MainWindow window(*s, options(settings::RunMode::RealTime),
+                        support::simulatedFor(options(settings::RunMode::RealTime)));
       window.show();
       QVERIFY(QTest::qWaitForWindowExposed(&window));
       auto* stop = window.findChild<EmergencyStopButton*>("emergencyStop");
@@ -95,7 +97,8 @@ class TstMainWindow : public QObject {
       window.close();
     }
     QVERIFY(!s->windowGeometry().isEmpty());
-    MainWindow again(*s, options(settings::RunMode::RealTime));
+    MainWindow again(*s, options(settings::RunMode::RealTime),
+                     support::simulatedFor(options(settings::RunMode::RealTime)));
     QCOMPARE(again.size(), QSize(1234, 789));
   }
 

@@ -1,11 +1,13 @@
 // The calibration wizard driven by clicks on its real buttons completes on the virtual patient (fast mode,
 // 20x real time, the therapist's hands simulated) and stores its results: the SetupResult the trials use
 // and calibration.json, which reads back to the same values.
-#include "app/cli/calibration_json.h"
-#include "app/gui/session_controller.h"
-#include "app/gui/setup_session.h"
+#include "app/backends/simulated_backends.h"
+#include "app/bedside/files/calibration_json.h"
+#include "app/bedside/simulated_setup.h"
+#include "app/gui/bedside_controller.h"
+#include "app/gui/setup_controller.h"
 #include "app/gui/setup_wizard.h"
-#include "app/session/simulated_setup.h"
+#include "tests/support/simulated_bedside.h"
 #include "widgets/wizard/intro_pages.h"
 #include "widgets/wizard/pose_page.h"
 #include "widgets/wizard/shoulder_page.h"
@@ -52,12 +54,12 @@ class TstSetupWizard : public QObject {
  private slots:
   void wizardCompletesOnTheVirtualPatient() {
     QTemporaryDir out;
-    SessionOptions options;
+    BedsideOptions options;
     options.mode = settings::RunMode::Fast;
     options.fast_factor = 20.0;
-    SessionController controller(options);
+    BedsideController controller(support::simulatedFor(options), options);
     QVERIFY(controller.ok());
-    SetupSession session(controller);
+    SetupController session(controller);
     SetupWizard wizard(session, out.path());
     wizard.resize(1000, 760);
     wizard.show();
@@ -147,9 +149,9 @@ class TstSetupWizard : public QObject {
     // Stored: the result and calibration.json agree, and they describe this subject.
     QVERIFY(session.complete());
     QVERIFY(!wizard.storedPath().isEmpty());
-    auto reread = cli::readCalibrationFile(wizard.storedPath());
+    auto reread = bedside::readCalibrationFile(wizard.storedPath());
     QVERIFY2(reread.ok(), reread.ok() ? "" : reread.error().c_str());
-    const session::SetupResult& result = session.result();
+    const bedside::SetupResult& result = session.result();
     for (Muscle m : kAllMuscles) {
       QCOMPARE(muscle(reread->stimulation, m).max_uC, muscle(result.stimulation, m).max_uC);
       QVERIFY(muscle(result.stimulation, m).max_uC > 0.0);
@@ -160,7 +162,7 @@ class TstSetupWizard : public QObject {
     subject.seed = options.seed;
     auto bedsidePatient = sim::VirtualPatient::create(subject);
     QVERIFY(bedsidePatient.ok());
-    auto bedside = session::runSimulatedSetup(**bedsidePatient);
+    auto bedside = bedside::runSimulatedSetup(backends::simulatedBackends(**bedsidePatient));
     QVERIFY(bedside.ok());
     for (Muscle m : kAllMuscles) {
       const double gui = muscle(result.stimulation, m).threshold_uC;
@@ -173,14 +175,14 @@ class TstSetupWizard : public QObject {
     }
     const auto& dm = muscle(result.stimulation, Muscle::DeltoidMedial);
     QVERIFY(dm.threshold_uC > 0.0 && dm.threshold_uC < dm.max_uC);
-    QVERIFY(std::abs(result.kinematics.params.arm.l_u - controller.subject().upper_arm_length_m) < 0.02);
-    QVERIFY(std::abs(result.kinematics.params.arm.l_f - controller.subject().forearm_length_m) < 0.02);
+    QVERIFY(std::abs(result.kinematics.params.arm.l_u - sim::subjectPreset("S1")->upper_arm_length_m) < 0.02);
+    QVERIFY(std::abs(result.kinematics.params.arm.l_f - sim::subjectPreset("S1")->forearm_length_m) < 0.02);
     QCOMPARE(result.poses.size(), std::size_t(12));
     QVERIFY(result.shoulder.fit.fit_percent > 50.0);
     QCOMPARE(reread->mouth, result.mouth);
     QVERIFY(result.duration_s > 60.0);
 
-    QSignalSpy finished(&session, &SetupSession::finished);
+    QSignalSpy finished(&session, &SetupController::finished);
     QVERIFY(press(wizard.button(QWizard::FinishButton)));
     QCOMPARE(finished.count(), 1);
     qInfo("set-up: %.0f s at the bedside (simulated), %.1f s wall clock in the fast mode", result.duration_s,

@@ -19,7 +19,7 @@ inline constexpr const char* kPatient = "P-0007";
 
 // The inputs of one synthetic trial.
 struct TrialSpec {
-  session::TrialOutcome outcome = session::TrialOutcome::Completed;
+  trials::TrialOutcome outcome = trials::TrialOutcome::Completed;
   double errorCm = 1.0;    // exo error of movement m is (errorCm + m) cm along x
   double trackerCm = 2.0;  // tracker error of movement m is (trackerCm + m) cm along y, invalid for m == 1
   double activeS = 10.0;   // movement m is active for activeS + m seconds
@@ -46,8 +46,8 @@ inline QJsonObject calibrationJson(const Ranges& r) {
   return QJsonObject{{"stimulation", stimulation}, {"setup_duration_s", 300.0}};
 }
 
-inline session::TrialRecord makeTrial(const TrialSpec& spec, int number) {
-  session::TrialRecord t;
+inline trials::TrialRecord makeTrial(const TrialSpec& spec, int number) {
+  trials::TrialRecord t;
   t.subject = kPatient;
   t.trial = number;
   t.task = "drinking";
@@ -69,7 +69,7 @@ inline session::TrialRecord makeTrial(const TrialSpec& spec, int number) {
       s.charge_uC = {k == 0 ? 0.0 : spec.chargeUC + k * 0.5, 0, 0, 0};  // first sample unstimulated
       t.samples.push_back(s);
     }
-    session::MovementResult r;
+    trials::MovementResult r;
     r.name = names[m];
     r.active_s = spec.activeS + m;
     r.target_g = {0.3, 0.1 * m, 0.0};
@@ -88,7 +88,7 @@ struct SessionSpec {
 };
 
 inline std::vector<SessionSpec> threeSessions() {
-  using O = session::TrialOutcome;
+  using O = trials::TrialOutcome;
   return {
       {QDate(2026, 3, 2),
        {{O::Completed, 2.0, 3.0, 12.0, 14.0},
@@ -146,7 +146,7 @@ inline std::vector<std::int64_t> buildDatabase(const QString& path,
       must(store->addSession(SessionInfo{0, other, QDate(2026, 3, 5), "B", "", ""}));
   TrialStart start;
   start.session_id = otherSession;
-  must(saveTrialRecord(*store, makeTrial(TrialSpec{session::TrialOutcome::Completed, 30, 30, 30, 30}, 1),
+  must(saveTrialRecord(*store, makeTrial(TrialSpec{trials::TrialOutcome::Completed, 30, 30, 30, 30}, 1),
                        start));
   return ids;
 }
@@ -163,7 +163,7 @@ inline Expected expectedFigures(const SessionSpec& spec, const std::optional<Ran
   double exo = 0, tracker = 0, task = 0, charge = 0, level = 0;
   int trackerCount = 0, stimulated = 0;
   for (const TrialSpec& t : spec.trials) {
-    if (t.outcome != session::TrialOutcome::Completed) {
+    if (t.outcome != trials::TrialOutcome::Completed) {
       continue;
     }
     ++e.completed;

@@ -34,12 +34,12 @@ print(json.dumps({
   'detail': e['detail'].tolist(), 'kind': e['kind'].tolist()}))
 )";
 
-session::TrialRecord trial() {
-  session::TrialRecord r;
+trials::TrialRecord trial() {
+  trials::TrialRecord r;
   r.subject = "S1";
   r.trial = 1;
   for (int i = 0; i < 2; ++i) {
-    session::MovementResult m;
+    trials::MovementResult m;
     m.name = i == 0 ? "object" : "mouth";
     m.active_s = 6.5 + i;
     m.exo_g = {0.4, 0.1, -0.2 - 0.01 * i};
@@ -72,7 +72,7 @@ class TstCsvPandas : public QObject {
     QLocale::setDefault(QLocale(QLocale::Italian));  // decimal comma: the files must not follow it
     QTemporaryDir dir;
     QString error;
-    const std::vector<session::TrialRecord> trials{trial()};
+    const std::vector<trials::TrialRecord> trials{trial()};
     QVERIFY(reports::writeMovementsCsv(dir.filePath("movements.csv"), trials, &error));
     QVERIFY(reports::writeTimeseriesCsv(dir.filePath("timeseries.csv"), trials, &error));
     QVERIFY(reports::writeEventsCsv(dir.filePath("events.csv"), trials, &error));

@@ -17,11 +17,11 @@ QStringList readLines(const QString& path) {
   return QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
 }
 
-session::TrialRecord sampleTrial() {
-  session::TrialRecord trial;
+trials::TrialRecord sampleTrial() {
+  trials::TrialRecord trial;
   trial.subject = "S1";
   trial.trial = 2;
-  session::MovementResult m;
+  trials::MovementResult m;
   m.name = "object";
   m.start_s = 1.0;
   m.end_s = 9.5;

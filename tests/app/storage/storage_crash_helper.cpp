@@ -63,5 +63,5 @@ int main(int argc, char** argv) {
     next += std::chrono::milliseconds(40);
     std::this_thread::sleep_until(next);
   }
-  return recorder.finishTrial(session::TrialOutcome::Completed, {}) ? 0 : 1;
+  return recorder.finishTrial(trials::TrialOutcome::Completed, {}) ? 0 : 1;
 }

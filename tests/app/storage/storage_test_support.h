@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the storage tests: a TrialRecord with every field set to a distinct value, and file helpers.
 
-#include "engine/session/trial_record.h"
+#include "engine/trials/trial_record.h"
 
 #include <QByteArray>
 #include <QFile>
@@ -15,12 +15,12 @@ using namespace reachstim;
 
 // Every field of every record differs from its default and from its neighbours, so a dropped or swapped
 // column shows up. Some references are NaN (joint not controlled), one tracker sample is invalid.
-inline session::TrialRecord richTrial(int samples = 60) {
-  session::TrialRecord t;
+inline trials::TrialRecord richTrial(int samples = 60) {
+  trials::TrialRecord t;
   t.subject = "P-0042";
   t.trial = 3;
   t.task = "drinking";
-  t.outcome = session::TrialOutcome::EmergencyStop;
+  t.outcome = trials::TrialOutcome::EmergencyStop;
   for (int i = 0; i < samples; ++i) {
     TelemetryRecord s;
     s.time_s = i * kSamplePeriod;
@@ -41,7 +41,7 @@ inline session::TrialRecord richTrial(int samples = 60) {
   t.events.push_back(Event::make(2.0, EventKind::EmergencyStop, "button, then gaze"));
   const char* names[] = {"object", "mouth", "rest"};
   for (int m = 0; m < 3; ++m) {
-    session::MovementResult r;
+    trials::MovementResult r;
     r.name = names[m];
     r.start_s = 0.04 + m * 0.8;
     r.end_s = 0.76 + m * 0.8;

@@ -77,7 +77,7 @@ class TstRecorder : public QObject {
     });
     producer.join();
     const auto movements = storage_test::richTrial(1).movements;
-    auto finished = recorder.finishTrial(session::TrialOutcome::Completed, movements);
+    auto finished = recorder.finishTrial(trials::TrialOutcome::Completed, movements);
     QVERIFY2(finished.ok(), finished.error().c_str());
     QVERIFY(!recorder.recording());
     QCOMPARE(recorder.samplesWritten(), 1000u);
@@ -89,7 +89,7 @@ class TstRecorder : public QObject {
     QVERIFY(store);
     auto trial = store->loadTrial(*id);
     QVERIFY2(trial.ok(), trial.error().c_str());
-    QCOMPARE(trial->outcome, session::TrialOutcome::Completed);
+    QCOMPARE(trial->outcome, trials::TrialOutcome::Completed);
     QCOMPARE(trial->subject, std::string("S2"));
     QCOMPARE(trial->trial, 2);
     QCOMPARE(trial->samples.size(), 1000u);
@@ -121,7 +121,7 @@ class TstRecorder : public QObject {
         std::this_thread::yield();
       }
     }
-    QVERIFY(recorder.finishTrial(session::TrialOutcome::Completed, {}).ok());
+    QVERIFY(recorder.finishTrial(trials::TrialOutcome::Completed, {}).ok());
     QCOMPARE(recorder.samplesWritten(), 5000u);
     QCOMPARE(recorder.samplesDropped(), refused);
     auto trial = openStore(path)->loadTrial(recorder.trialId());
@@ -143,7 +143,7 @@ class TstRecorder : public QObject {
         pushWaiting(events, Event::make(k * kSamplePeriod, EventKind::Info, "k=%d", k));
       }
     }
-    QVERIFY(recorder.finishTrial(session::TrialOutcome::Completed, {}).ok());
+    QVERIFY(recorder.finishTrial(trials::TrialOutcome::Completed, {}).ok());
     QCOMPARE(recorder.samplesDropped(), 0u);
     QCOMPARE(recorder.samplesWritten(), 3000u);
     QCOMPARE(recorder.eventsWritten(), 10u);
@@ -161,14 +161,14 @@ class TstRecorder : public QObject {
       tiny.tryPush(sampleAt(k));  // never blocks: 84 pushes are refused
     }
     QCOMPARE(recorder.samplesDropped(), 84u);
-    QVERIFY(recorder.finishTrial(session::TrialOutcome::Aborted, {}).ok());
+    QVERIFY(recorder.finishTrial(trials::TrialOutcome::Aborted, {}).ok());
     QCOMPARE(recorder.samplesWritten(), 16u);
     auto store = openStore(path);
     auto info = store->trialInfo(recorder.trialId());
     QVERIFY(info.ok());
     QCOMPARE(info->samples, 16);
     QCOMPARE(info->samples_dropped, 84u);
-    QCOMPARE(info->outcome, session::TrialOutcome::Aborted);
+    QCOMPARE(info->outcome, trials::TrialOutcome::Aborted);
   }
 
   void writeFailureIsReportedAndCommittedSamplesSurvive() {
@@ -199,7 +199,7 @@ class TstRecorder : public QObject {
     QVERIFY2(QString::fromStdString(recorder.lastError()).contains("full"), recorder.lastError().c_str());
     const std::uint64_t written = recorder.samplesWritten();
     QVERIFY(written > 0);
-    auto finished = recorder.finishTrial(session::TrialOutcome::Completed, {});
+    auto finished = recorder.finishTrial(trials::TrialOutcome::Completed, {});
     QVERIFY(!finished.ok());  // the trial could not be closed: it stays running in the file
     QCOMPARE(calls.load(), 1);
     QVERIFY(QString::fromStdString(message).contains("full"));
@@ -208,7 +208,7 @@ class TstRecorder : public QObject {
     QVERIFY(store);
     QCOMPARE(store->recoveredTrials(), 1);
     auto info = store->trialInfo(recorder.trialId());
-    QCOMPARE(info->outcome, session::TrialOutcome::Interrupted);
+    QCOMPARE(info->outcome, trials::TrialOutcome::Interrupted);
     QCOMPARE(static_cast<std::uint64_t>(info->samples), written);
   }
 
@@ -228,7 +228,7 @@ class TstRecorder : public QObject {
     auto info = store->trialInfo(id);
     QVERIFY(info.ok());
     QVERIFY(!info->running);
-    QCOMPARE(info->outcome, session::TrialOutcome::Interrupted);
+    QCOMPARE(info->outcome, trials::TrialOutcome::Interrupted);
     QCOMPARE(info->samples, 10);
     QCOMPARE(store->recoveredTrials(), 0);  // closed by the recorder, not by recovery
   }
@@ -247,8 +247,8 @@ class TstRecorder : public QObject {
       QCOMPARE(viewer->recoveredTrials(), 0);
       QVERIFY(viewer->trialInfo(*id)->running);
     }
-    QVERIFY(recorder.finishTrial(session::TrialOutcome::Completed, {}).ok());
-    QCOMPARE(openStore(path)->trialInfo(*id)->outcome, session::TrialOutcome::Completed);
+    QVERIFY(recorder.finishTrial(trials::TrialOutcome::Completed, {}).ok());
+    QCOMPARE(openStore(path)->trialInfo(*id)->outcome, trials::TrialOutcome::Completed);
   }
 
   void aStoreThatCannotOpenFailsBeginTrialCleanly() {
@@ -261,7 +261,7 @@ class TstRecorder : public QObject {
     QVERIFY(!id.ok());
     QVERIFY2(QString::fromStdString(id.error()).contains("not a SQLite database"), id.error().c_str());
     QVERIFY(!recorder.recording());
-    QVERIFY(!recorder.finishTrial(session::TrialOutcome::Completed, {}).ok());
+    QVERIFY(!recorder.finishTrial(trials::TrialOutcome::Completed, {}).ok());
     QCOMPARE(storage_test::fileBytes(path), QByteArray(4096, 'x'));
   }
 };

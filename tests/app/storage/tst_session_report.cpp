@@ -54,7 +54,7 @@ class TstSessionReport : public QObject {
     TrialStart start;
     start.session_id = sessionId;
     for (int n = 1; n <= trials; ++n) {
-      session::TrialRecord trial = storage_test::richTrial(30);
+      trials::TrialRecord trial = storage_test::richTrial(30);
       trial.trial = n;
       for (int extra = 0; extra < 5; ++extra) {
         trial.movements.push_back(trial.movements[0]);
@@ -97,12 +97,12 @@ class TstSessionReport : public QObject {
     QCOMPARE(plots.size(), 2u);
     QCOMPARE(plots[0].series.size(), std::size_t(kJointCount));
     QCOMPARE(plots[1].series.size(), std::size_t(kMuscleCount));
-    const session::TrialRecord trial = storage_test::richTrial(30);
+    const trials::TrialRecord trial = storage_test::richTrial(30);
     QCOMPARE(plots[0].series[2].points.size(), 30u);
     QCOMPARE(plots[0].series[2].points[7].x(), trial.samples[7].time_s);
     QCOMPARE(plots[0].series[2].points[7].y(), trial.samples[7].angles[2] * 180.0 / M_PI);
     QCOMPARE(plots[1].series[0].points[7].y(), trial.samples[7].charge_uC[0]);
-    session::TrialRecord longTrial = storage_test::richTrial(2 * kMaxPlotPoints + 1);
+    trials::TrialRecord longTrial = storage_test::richTrial(2 * kMaxPlotPoints + 1);
     QVERIFY(trialPlots(longTrial)[1].series[3].points.size() <= std::size_t(kMaxPlotPoints));
   }
 

@@ -161,7 +161,7 @@ class TstStorageBadFiles : public QObject {
     start.task = "drinking";
     auto id = (*store)->beginTrial(start);
     QVERIFY(id.ok());
-    const session::TrialRecord trial = storage_test::richTrial(100);
+    const trials::TrialRecord trial = storage_test::richTrial(100);
     int committed = 0;
     Status last = Done{};
     for (int batch = 0; batch < 1000 && last.ok(); ++batch) {
@@ -183,7 +183,7 @@ class TstStorageBadFiles : public QObject {
     QCOMPARE((*reopened)->recoveredTrials(), 1);
     auto loaded = (*reopened)->loadTrial(*id);
     QVERIFY(loaded.ok());
-    QCOMPARE(loaded->outcome, session::TrialOutcome::Interrupted);
+    QCOMPARE(loaded->outcome, trials::TrialOutcome::Interrupted);
     QCOMPARE(static_cast<int>(loaded->samples.size()), committed);
     auto problems = (*reopened)->integrityCheck();
     QVERIFY(problems.ok());

@@ -30,7 +30,7 @@ class TstStorageCli : public QObject {
   QString db_;
   std::int64_t completedId_ = 0;
   std::int64_t interruptedId_ = 0;
-  session::TrialRecord trial_ = storage_test::richTrial(400);
+  trials::TrialRecord trial_ = storage_test::richTrial(400);
 
   void expectBadInput(const QStringList& args, const char* command) {
     const Run run = runCli(args);

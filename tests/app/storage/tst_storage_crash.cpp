@@ -54,10 +54,10 @@ class TstStorageCrash : public QObject {
     auto info = (*store)->trialInfo(trialId);
     QVERIFY2(info.ok(), info.error().c_str());
     QVERIFY(!info->running);
-    QCOMPARE(info->outcome, session::TrialOutcome::Interrupted);
+    QCOMPARE(info->outcome, trials::TrialOutcome::Interrupted);
     auto trial = (*store)->loadTrial(trialId);
     QVERIFY2(trial.ok(), trial.error().c_str());
-    QCOMPARE(trial->outcome, session::TrialOutcome::Interrupted);
+    QCOMPARE(trial->outcome, trials::TrialOutcome::Interrupted);
     QVERIFY(!trial->samples.empty());
     // Every stored sample is there from the start, without a gap ...
     for (std::size_t k = 0; k < trial->samples.size(); ++k) {

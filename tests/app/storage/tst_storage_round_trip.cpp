@@ -16,7 +16,7 @@ class TstStorageRoundTrip : public QObject {
   Q_OBJECT
   QTemporaryDir dir_;
 
-  static void compareTrials(const session::TrialRecord& got, const session::TrialRecord& want) {
+  static void compareTrials(const trials::TrialRecord& got, const trials::TrialRecord& want) {
     QCOMPARE(got.subject, want.subject);
     QCOMPARE(got.trial, want.trial);
     QCOMPARE(got.task, want.task);
@@ -49,8 +49,8 @@ class TstStorageRoundTrip : public QObject {
     }
     QCOMPARE(got.movements.size(), want.movements.size());
     for (std::size_t i = 0; i < want.movements.size(); ++i) {
-      const session::MovementResult& a = got.movements[i];
-      const session::MovementResult& b = want.movements[i];
+      const trials::MovementResult& a = got.movements[i];
+      const trials::MovementResult& b = want.movements[i];
       QCOMPARE(a.name, b.name);
       QCOMPARE(a.start_s, b.start_s);
       QCOMPARE(a.end_s, b.end_s);
@@ -68,7 +68,7 @@ class TstStorageRoundTrip : public QObject {
  private slots:
   void everyFieldSurvivesTheRoundTrip() {
     const QString path = dir_.filePath("round.sqlite");
-    const session::TrialRecord trial = storage_test::richTrial();
+    const trials::TrialRecord trial = storage_test::richTrial();
     std::int64_t id = 0;
     {
       auto store = SqliteTrialStore::open(path);
@@ -95,7 +95,7 @@ class TstStorageRoundTrip : public QObject {
   void telemetryInBatchesKeepsItsOrder() {
     auto store = SqliteTrialStore::open(dir_.filePath("batches.sqlite"));
     QVERIFY(store.ok());
-    const session::TrialRecord trial = storage_test::richTrial(100);
+    const trials::TrialRecord trial = storage_test::richTrial(100);
     TrialStart start;
     start.subject = "S1";
     start.task = "drinking";
@@ -104,7 +104,7 @@ class TstStorageRoundTrip : public QObject {
     auto running = (*store)->trialInfo(*id);
     QVERIFY(running.ok());
     QVERIFY(running->running);
-    QCOMPARE(running->outcome, session::TrialOutcome::Interrupted);  // until finished
+    QCOMPARE(running->outcome, trials::TrialOutcome::Interrupted);  // until finished
     const std::span<const TelemetryRecord> all(trial.samples);
     for (std::size_t from = 0; from < all.size(); from += 7) {
       const std::size_t n = std::min<std::size_t>(7, all.size() - from);
@@ -114,16 +114,16 @@ class TstStorageRoundTrip : public QObject {
       QVERIFY((*store)->appendTelemetry(*id, all.subspan(from, n), events).ok());
     }
     TrialEnd end;
-    end.outcome = session::TrialOutcome::Completed;
+    end.outcome = trials::TrialOutcome::Completed;
     end.movements = trial.movements;
     end.samples_dropped = 3;
     QVERIFY((*store)->finishTrial(*id, end).ok());
     auto loaded = (*store)->loadTrial(*id);
     QVERIFY(loaded.ok());
-    session::TrialRecord want = trial;
+    trials::TrialRecord want = trial;
     want.subject = "S1";
     want.trial = 1;
-    want.outcome = session::TrialOutcome::Completed;
+    want.outcome = trials::TrialOutcome::Completed;
     compareTrials(*loaded, want);
     QCOMPARE((*store)->trialInfo(*id)->samples_dropped, 3u);
     // A closed trial takes no more samples and cannot be finished twice.

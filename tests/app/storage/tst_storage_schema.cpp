@@ -122,7 +122,7 @@ class TstStorageSchema : public QObject {
     auto info = (*store)->trialInfo(1);
     QVERIFY2(info.ok(), info.error().c_str());
     QCOMPARE(info->subject, QString("P-7"));
-    QCOMPARE(info->outcome, session::TrialOutcome::Aborted);
+    QCOMPARE(info->outcome, trials::TrialOutcome::Aborted);
     QCOMPARE(info->samples, 1);
     QCOMPARE(info->samples_dropped, 0u);  // the new column's default for old rows
     auto record = (*store)->loadTrial(1);

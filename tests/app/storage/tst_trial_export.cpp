@@ -25,7 +25,7 @@ class TstTrialExport : public QObject {
   void initTestCase() { QLocale::setDefault(QLocale(QLocale::German)); }
 
   void exportEqualsTheReportWriters() {
-    const session::TrialRecord trial = storage_test::richTrial(250);
+    const trials::TrialRecord trial = storage_test::richTrial(250);
     const QString direct = dir_.filePath("direct");
     QVERIFY(QDir().mkpath(direct));
     QString error;
@@ -65,13 +65,13 @@ class TstTrialExport : public QObject {
   void everyOutcomeIsNamedAsTheContractSays() {
     auto store = SqliteTrialStore::open(dir_.filePath("outcomes.sqlite"));
     QVERIFY(store.ok());
-    using session::TrialOutcome;
+    using trials::TrialOutcome;
     const std::pair<TrialOutcome, const char*> cases[] = {{TrialOutcome::Completed, "completed"},
                                                           {TrialOutcome::Aborted, "aborted"},
                                                           {TrialOutcome::EmergencyStop, "emergency_stop"},
                                                           {TrialOutcome::Interrupted, "interrupted"}};
     for (const auto& [outcome, name] : cases) {
-      session::TrialRecord trial = storage_test::richTrial(5);
+      trials::TrialRecord trial = storage_test::richTrial(5);
       trial.outcome = outcome;
       auto id = saveTrialRecord(**store, trial);
       QVERIFY(id.ok());
@@ -98,11 +98,11 @@ class TstTrialExport : public QObject {
     calibration.result = QJsonObject{{"l_u", 0.3}};
     QVERIFY((*store)->addCalibration(calibration).ok());
 
-    std::vector<session::TrialRecord> trials;
+    std::vector<trials::TrialRecord> trials;
     for (int n = 1; n <= 3; ++n) {
-      session::TrialRecord trial = storage_test::richTrial(20 * n);
+      trials::TrialRecord trial = storage_test::richTrial(20 * n);
       trial.trial = n;
-      trial.outcome = n == 2 ? session::TrialOutcome::Aborted : session::TrialOutcome::Completed;
+      trial.outcome = n == 2 ? trials::TrialOutcome::Aborted : trials::TrialOutcome::Completed;
       TrialStart start;
       start.session_id = *sessionId;
       QVERIFY(saveTrialRecord(**store, trial, start).ok());

@@ -5,3 +5,4 @@ reachstim_add_test(NAME tst_realtime_runner SOURCES tst_realtime_runner.cpp LIBR
 reachstim_add_test(NAME tst_virtual_clock_runner SOURCES tst_virtual_clock_runner.cpp LIBRARIES reachstim::runtime LABELS unit)
 # Replaces the global operator new/delete, so it is an executable of its own.
 reachstim_add_test(NAME tst_runner_allocations SOURCES tst_runner_allocations.cpp LIBRARIES reachstim::runtime LABELS unit)
+reachstim_add_test(NAME tst_latest_value SOURCES tst_latest_value.cpp LIBRARIES reachstim::runtime LABELS unit)

@@ -1,0 +1,58 @@
+#include "app/backends/backend_factory.h"
+
+#include "app/backends/simulated_backends.h"
+
+#include <memory>
+
+namespace reachstim::backends {
+
+bedside::Backends simulatedBackends(sim::VirtualPatient& patient) {
+  bedside::Backends b;
+  b.stimulator = &patient;
+  b.exoskeleton = &patient;
+  b.tracker = &patient;
+  b.clock = &patient;
+  b.hands = &patient;
+  b.cues = &patient;
+  b.objects = &patient;
+  b.description = patient.description();
+  return b;
+}
+
+std::vector<std::string> knownBackends() {
+  return {"sim"};
+}
+
+namespace {
+
+Result<bedside::Backends> makeSimulated(const BackendOptions& options) {
+  auto subject = sim::subjectPreset(options.subject);
+  if (!subject) {
+    return Error{subject.error()};
+  }
+  sim::SubjectParams params = *subject;
+  params.seed = options.seed;
+  auto created = sim::VirtualPatient::create(params);
+  if (!created) {
+    return Error{"the virtual patient could not be created: " + created.error()};
+  }
+  std::shared_ptr<sim::VirtualPatient> patient = std::move(created.value());
+  bedside::Backends b = simulatedBackends(*patient);
+  b.owner = patient;
+  return b;
+}
+
+}  // namespace
+
+Result<bedside::Backends> makeBackends(const BackendOptions& options) {
+  if (options.backend == "sim") {
+    return makeSimulated(options);
+  }
+  std::string known;
+  for (const auto& name : knownBackends()) {
+    known += (known.empty() ? "" : ", ") + name;
+  }
+  return Error{"unknown backend '" + options.backend + "' (known: " + known + ")"};
+}
+
+}  // namespace reachstim::backends

@@ -1,0 +1,29 @@
+#pragma once
+// The one place that turns a backend choice into devices: `--backend sim` (the default, and the only
+// backend today) is the virtual patient of devices/sim; the hardware backends (ScienceMode stimulators,
+// the exoskeleton board, cameras) join here. Front ends include this header, never a backend's own.
+//
+// Threads: any thread that is not the tick; allocates.
+
+#include "app/bedside/backends.h"
+#include "engine/common/result.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace reachstim::backends {
+
+struct BackendOptions {
+  std::string backend = "sim";  // the backend spec of --backend and the settings
+  std::string subject = "S1";   // sim: the virtual patient preset (S1..S5)
+  std::uint64_t seed = 1;       // sim: its noise
+};
+
+// The backend specs this build knows, for --help texts and error messages.
+std::vector<std::string> knownBackends();
+// The devices of `options.backend`, owned by the result (Backends::owner). The error says what was wrong
+// (an unknown spec lists the known ones; an unknown subject lists the presets).
+Result<bedside::Backends> makeBackends(const BackendOptions& options);
+
+}  // namespace reachstim::backends

@@ -1,0 +1,204 @@
+#include "app/bedside/arm_system.h"
+
+#include "engine/kinematics/arm_geometry.h"
+
+#include <cmath>
+
+namespace reachstim::bedside {
+
+namespace {
+std::array<double, 3> toArray(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+}  // namespace
+
+ArmSystem::ArmSystem(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTracker& tracker,
+                     EmergencyStop& emergencyStop, const ArmSystemSetup& setup)
+    : setup_(setup), step_(stimulator, exoskeleton, tracker, emergencyStop, setup.safety) {
+  mover_.configure(setup_.mover);
+  mover_.setStoredIntensities(setup_.shoulder_intensity_uC, setup_.elbow_intensity_uC);
+}
+
+Result<tasks::Valid> ArmSystem::load(const tasks::TaskDefinition& task, const tasks::TaskContext& context) {
+  auto loaded = task_.load(task, context);
+  objectNames_.clear();
+  for (const auto& [name, position] : context.objects) {
+    objectNames_.push_back(name);
+  }
+  taskState_.store(task_.state(), std::memory_order_release);
+  question_.store(task_.question(), std::memory_order_release);
+  return loaded;
+}
+
+void ArmSystem::publish(const Event& event) {
+  events_.tryPush(event);
+  if (setup_.recording) {
+    recordEvents_.tryPush(event);
+  }
+}
+
+trials::MovementResult toMovementResult(const MovementReport& m, std::string_view name) {
+  trials::MovementResult r;
+  r.name = std::string(name);
+  r.start_s = m.start_s;
+  r.end_s = m.end_s;
+  r.active_s = m.active_s;
+  r.target_g = Eigen::Vector3d(m.target_g.data());
+  r.exo_g = Eigen::Vector3d(m.exo_g.data());
+  r.tracker_g = Eigen::Vector3d(m.tracker_g.data());
+  r.tracker_valid = m.tracker_valid;
+  r.slips = m.slips;
+  r.corrections = m.corrections;
+  r.outcome = m.outcome;
+  return r;
+}
+
+int ArmSystem::objectSlot(std::string_view name) const {
+  for (std::size_t i = 0; i < objectNames_.size(); ++i) {
+    if (objectNames_[i] == name) {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+bool ArmSystem::post(TaskCommand command, int argument, const Eigen::Vector3d& values) {
+  Command c;
+  c.kind = static_cast<std::uint16_t>(command);
+  c.argument = argument;
+  c.values = {values.x(), values.y(), values.z()};
+  return mailbox_.post(c);
+}
+
+Eigen::Vector3d ArmSystem::handFromAngles(const JointArray& angles) const {
+  return forwardKinematics(setup_.kinematics.arm, Eigen::Vector3d(angles[0], angles[1], angles[2]));
+}
+
+void ArmSystem::applyCommands(double now_s) {
+  Command commands[16];
+  const std::size_t n = mailbox_.drain(commands, 16);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Command& c = commands[i];
+    if (c.is(CommandKind::TherapistReset)) {
+      step_.therapistReset();
+      task_.reset(now_s);
+      continue;
+    }
+    switch (static_cast<TaskCommand>(c.kind)) {
+      case TaskCommand::Start:
+        task_.start(now_s);
+        break;
+      case TaskCommand::AnswerGo:
+        task_.answer(now_s, tasks::Answer::Go);
+        break;
+      case TaskCommand::AnswerStop:
+        task_.answer(now_s, tasks::Answer::Stop);
+        break;
+      case TaskCommand::HandActionDone:
+        task_.handActionDone(now_s);
+        break;
+      case TaskCommand::Abort:
+        mover_.abort();
+        task_.abort(now_s);
+        break;
+      case TaskCommand::SetObject:
+        if (c.argument >= 0 && c.argument < static_cast<int>(objectNames_.size())) {
+          task_.setObjectPosition(objectNames_[static_cast<std::size_t>(c.argument)],
+                                  Eigen::Vector3d(c.values[0], c.values[1], c.values[2]));
+        }
+        break;
+    }
+  }
+}
+
+void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
+  if (movementRunning_ || task_.state() != tasks::TaskState::WaitingForMover) {
+    return;
+  }
+  const auto command = task_.takeMovement(now_s);
+  if (!command) {
+    return;  // unresolvable target: the task machine aborted with an event
+  }
+  current_ = MovementReport{};
+  current_.movement = task_.movementIndex();
+  current_.start_s = now_s;
+  if (!frame.angles_valid || !mover_.start(*command, frame.angles)) {
+    publish(Event::make(now_s, EventKind::SafetyFault, "movement refused: %.70s",
+                        frame.angles_valid ? mover_.failureReason() : "no valid joint angles"));
+    task_.movementFinished(now_s, motion::MovementOutcome::Unreachable, handFromAngles(frame.angles),
+                           frame.angles);
+    return;
+  }
+  current_.target_g = toArray(handFromAngles(mover_.targets()));
+  movementRunning_ = true;
+  publish(Event::make(now_s, EventKind::PhaseChange, "movement %d started", current_.movement));
+}
+
+void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
+  movementRunning_ = false;
+  current_.end_s = now_s;
+  current_.active_s = mover_.activeSeconds();
+  const Eigen::Vector3d exo = handFromAngles(frame.angles);
+  current_.exo_g = toArray(exo);
+  current_.tracker_valid = lastTracker_.valid && now_s - lastTracker_.time_s <= setup_.tracker_stale_s;
+  if (current_.tracker_valid) {
+    current_.tracker_g = toArray(setup_.kinematics.tracker.toGlobal(lastTracker_.hand_k));
+  }
+  current_.slips = mover_.slips();
+  current_.corrections = mover_.corrections();
+  current_.outcome = mover_.outcome();
+  movements_.tryPush(current_);
+  publish(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
+  task_.movementFinished(now_s, mover_.outcome(), exo, frame.angles);
+}
+
+void ArmSystem::tick(const TickContext& context) noexcept {
+  step_.run(context, *this);
+}
+
+ActuatorCommand ArmSystem::decide(const SensorFrame& frame, const TickContext& context) noexcept {
+  const double now = context.now_s;
+  if (frame.tracker.valid) {
+    lastTracker_ = frame.tracker;
+  }
+  applyCommands(now);
+  startMovementIfDue(now, frame);
+
+  wasBusy_ = mover_.busy();
+  moved_ = mover_.step(frame.angles);
+  if (moved_.slipped_joint >= 0) {
+    publish(Event::make(now, EventKind::BrakeSlip, "brake slip on %s",
+                        name(static_cast<Joint>(moved_.slipped_joint)).data()));
+  }
+  return moved_.command;
+}
+
+void ArmSystem::publish(const SupervisedOutput& output, TelemetryRecord& record,
+                        const TickContext& context) noexcept {
+  const double now = context.now_s;
+  if (hasEvent(output.event)) {
+    publish(output.event);
+  }
+  if (output.latched && task_.state() != tasks::TaskState::EmergencyStopped) {
+    mover_.abort();
+    task_.emergencyStop(now);  // in any state, so nothing offers START until the therapist resets
+  }
+  const bool ended = wasBusy_ && !mover_.busy();
+  if (ended) {
+    finishMovement(now, output.frame);
+  }
+
+  record.reference = moved_.reference;
+  record.movement = movementRunning_ || ended ? current_.movement : -1;
+  record.active_joint = moved_.active_joint;
+  record.phase = static_cast<std::int32_t>(moved_.phase);
+  telemetry_.tryPush(record);
+  if (setup_.recording) {
+    recordTelemetry_.tryPush(record);
+  }
+
+  taskState_.store(task_.state(), std::memory_order_release);
+  question_.store(task_.question(), std::memory_order_release);
+}
+
+}  // namespace reachstim::bedside

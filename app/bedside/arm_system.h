@@ -1,0 +1,148 @@
+#pragma once
+// The tick of a running task (ARCHITECTURE.md "One tick"), one SupervisedStep: read the exoskeleton and
+// tracker, let the task state machine hand movement commands to the sequential mover, step the mover, pass
+// its command through the safety supervisor, write charges and brakes, publish telemetry, events and
+// per-movement results through fixed-size queues. The same object runs under the RealtimeRunner (25 Hz wall
+// clock) and the VirtualClockRunner (headless trials, tests).
+//
+// Threads: the constructor, load() and the queue consumers run outside the tick; tick() runs on the tick
+// thread; post() and the atomic state queries may be called from any thread.
+
+#include "app/bedside/supervised_step.h"
+#include "devices/interfaces/exoskeleton.h"
+#include "devices/interfaces/hand_tracker.h"
+#include "devices/interfaces/stimulator.h"
+#include "engine/kinematics/kinematic_params.h"
+#include "engine/motion/sequential_mover.h"
+#include "engine/runtime/command_mailbox.h"
+#include "engine/runtime/spsc_queue.h"
+#include "engine/runtime/tick_handler.h"
+#include "engine/tasks/task_state_machine.h"
+#include "engine/trials/trial_record.h"
+
+#include <atomic>
+
+namespace reachstim::bedside {
+
+// Commands the GUI, the gaze screen or the trial driver post into the tick.
+enum class TaskCommand : std::uint16_t {
+  Start = kFirstTaskCommand,  // the user selected START
+  AnswerGo,
+  AnswerStop,
+  HandActionDone,
+  Abort,
+  SetObject,  // argument = objectSlot(name), values = position in the global frame
+};
+
+// One row of the per-movement report, fixed size so it can leave the tick through a queue.
+struct MovementReport {
+  int movement = -1;  // ordinal in the task (TaskStateMachine::movementName)
+  double start_s = 0.0;
+  double end_s = 0.0;
+  double active_s = 0.0;
+  std::array<double, 3> target_g{};  // plain arrays: queue items must be trivially copyable
+  std::array<double, 3> exo_g{};
+  std::array<double, 3> tracker_g{};
+  bool tracker_valid = false;
+  int slips = 0;
+  int corrections = 0;
+  motion::MovementOutcome outcome = motion::MovementOutcome::Reached;
+};
+
+// The report row as the trial record keeps it, named from the task. Any thread outside the tick; allocates.
+trials::MovementResult toMovementResult(const MovementReport& report, std::string_view name);
+
+struct ArmSystemSetup {
+  KinematicParams kinematics;  // calibrated (the set-up's result)
+  motion::MoverSetup mover;    // geometry, limits, stimulation bounds, shoulder design, config
+  SafetyLimits safety;
+  double shoulder_intensity_uC = 0.0;  // where the first activations start
+  double elbow_intensity_uC = 0.0;
+  double tracker_stale_s = 0.2;  // a tracker sample older than this is not used for a position
+  // Also publish into the recorder's own queues (ARCHITECTURE.md: the GUI and the recorder each have a
+  // ring, so a slow display can never cost a recorded sample).
+  bool recording = false;
+};
+
+class ArmSystem final : public TickHandler, private StepClient {
+ public:
+  static constexpr std::size_t kTelemetryCapacity = 4096;  // ~160 s at 25 Hz if nobody drains
+  static constexpr std::size_t kEventCapacity = 512;
+  static constexpr std::size_t kMovementCapacity = 64;
+  static constexpr std::size_t kRecordCapacity = 8192;  // 5.5 min at 25 Hz: room for a long disk stall
+
+  ArmSystem(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTracker& tracker,
+            EmergencyStop& emergencyStop, const ArmSystemSetup& setup);
+
+  // Outside the tick, before the runner starts; allocates.
+  Result<tasks::Valid> load(const tasks::TaskDefinition& task, const tasks::TaskContext& context);
+  // Outside the tick, after load(): the slot a SetObject command addresses, -1 for unknown names.
+  int objectSlot(std::string_view name) const;
+  // Tick thread only; real-time safe.
+  void tick(const TickContext& context) noexcept override;
+
+  // Any thread except the tick; false when the mailbox is full.
+  bool post(TaskCommand command, int argument = -1, const Eigen::Vector3d& values = Eigen::Vector3d::Zero());
+
+  // Any thread; real-time safe. Snapshots published by the tick.
+  tasks::TaskState taskState() const { return taskState_.load(std::memory_order_acquire); }
+  tasks::Question question() const { return question_.load(std::memory_order_acquire); }
+  bool safetyLatched() const { return step_.latched(); }
+
+  // Consumer side of the queues (one consumer thread each).
+  SpscQueue<TelemetryRecord, kTelemetryCapacity>& telemetry() { return telemetry_; }
+  SpscQueue<Event, kEventCapacity>& events() { return events_; }
+  SpscQueue<MovementReport, kMovementCapacity>& movements() { return movements_; }
+  // The recorder's rings (filled only with ArmSystemSetup::recording).
+  SpscQueue<TelemetryRecord, kRecordCapacity>& recordTelemetry() { return recordTelemetry_; }
+  SpscQueue<Event, kEventCapacity>& recordEvents() { return recordEvents_; }
+  // The task machine's static information (names) is safe to read from any thread once loaded.
+  const tasks::TaskStateMachine& task() const { return task_; }
+  // Outside the tick, after the runner stopped: intensities to carry into the next trial.
+  const motion::SequentialMover& mover() const { return mover_; }
+
+ private:
+  // Tick thread; real-time safe. Into the display ring and, when recording, the recorder's.
+  void publish(const Event& event);
+
+  class EventForwarder final : public tasks::TaskEventSink {
+   public:
+    explicit EventForwarder(ArmSystem& system) : system_(system) {}
+    void push(const Event& event) override { system_.publish(event); }
+
+   private:
+    ArmSystem& system_;
+  };
+
+  // The two halves of the tick around the supervised write (StepClient).
+  ActuatorCommand decide(const SensorFrame& frame, const TickContext& context) noexcept override;
+  void publish(const SupervisedOutput& output, TelemetryRecord& record,
+               const TickContext& context) noexcept override;
+  void applyCommands(double now_s);
+  void startMovementIfDue(double now_s, const SensorFrame& frame);
+  void finishMovement(double now_s, const SensorFrame& frame);
+  Eigen::Vector3d handFromAngles(const JointArray& angles) const;
+
+  ArmSystemSetup setup_;
+  SupervisedStep step_;
+  SpscQueue<TelemetryRecord, kTelemetryCapacity> telemetry_;
+  SpscQueue<Event, kEventCapacity> events_;
+  SpscQueue<MovementReport, kMovementCapacity> movements_;
+  SpscQueue<TelemetryRecord, kRecordCapacity> recordTelemetry_;
+  SpscQueue<Event, kEventCapacity> recordEvents_;
+  EventForwarder forwarder_{*this};
+  tasks::TaskStateMachine task_{forwarder_};
+  motion::SequentialMover mover_;
+  CommandMailbox<64> mailbox_;
+
+  std::vector<std::string> objectNames_;  // context.objects at load(), in slot order
+  TrackerSample lastTracker_;
+  motion::MoverTick moved_;  // this tick's mover output, from decide() to publish()
+  bool wasBusy_ = false;
+  MovementReport current_;
+  bool movementRunning_ = false;
+  std::atomic<tasks::TaskState> taskState_{tasks::TaskState::Unloaded};
+  std::atomic<tasks::Question> question_{tasks::Question::None};
+};
+
+}  // namespace reachstim::bedside

@@ -1,0 +1,82 @@
+#pragma once
+// The headless bedside: a virtual-clock loop in which an engine procedure proposes each tick's command
+// through the one SupervisedStep, and the simulated world then advances by one sample period. The headless
+// set-up (simulated_setup.cpp) plays the therapist on it, so it needs a backend with a clock and hands (the
+// virtual patient). Calling thread only; not real-time (allocates nothing per tick, but runs as fast as the
+// simulation allows).
+
+#include "app/bedside/backends.h"
+#include "app/bedside/supervised_step.h"
+
+#include <memory>
+
+namespace reachstim::bedside {
+
+class HeadlessBedside {
+ public:
+  // `backends` must be complete and have a clock and hands (HeadlessBedside::usable()).
+  HeadlessBedside(const Backends& backends, const SafetyLimits& limits);
+  static bool usable(const Backends& backends) {
+    return backends.complete() && backends.clock && backends.hands;
+  }
+
+  // One tick: read the devices, propose = decide(frame), supervise and write it, advance the world by one
+  // period. False once the supervisor has latched (the set-up must stop).
+  template <class Decide>
+  bool tick(Decide&& decide);
+  // The frame the last tick read (before the first tick: an empty, invalid frame).
+  const SensorFrame& lastFrame() const { return lastFrame_; }
+  // New limits (e.g. once the thresholds are known); the latch is kept.
+  void setLimits(const SafetyLimits& limits) { step_.setLimits(limits); }
+
+  // The simulated therapist guides the arm to `pose` with the brakes released, then the brakes lock and
+  // the guidance is released. False when the arm did not get there within `timeout_s`.
+  bool placeArm(const JointArray& pose, double speed_rad_s, double timeout_s = 20.0);
+  // Lets `seconds` pass with the given command (e.g. everything locked, nothing stimulated).
+  void wait(double seconds, const ActuatorCommand& command = ActuatorCommand::safe());
+
+  double time() const { return static_cast<double>(tickIndex_) * kSamplePeriod; }
+  const char* faultReason() const { return step_.faultReason(); }
+  // Only with usable() backends.
+  ArmGuide& hands() { return *backends_.hands; }
+  // Null when the backend shows no cues.
+  const PatientCues* cues() const { return backends_.cues; }
+
+ private:
+  template <class Decide>
+  class Client final : public StepClient {
+   public:
+    Client(Decide& decide, SensorFrame& frame) : decide_(decide), frame_(frame) {}
+    ActuatorCommand decide(const SensorFrame& frame, const TickContext&) noexcept override {
+      return decide_(frame);
+    }
+    void publish(const SupervisedOutput& output, TelemetryRecord&, const TickContext&) noexcept override {
+      frame_ = output.frame;
+    }
+
+   private:
+    Decide& decide_;
+    SensorFrame& frame_;
+  };
+
+  TickContext nextContext() const;
+
+  Backends backends_;
+  EmergencyStop emergencyStop_;
+  SupervisedStep step_;
+  SensorFrame lastFrame_;
+  std::uint64_t tickIndex_ = 0;
+};
+
+template <class Decide>
+bool HeadlessBedside::tick(Decide&& decide) {
+  Client<std::remove_reference_t<Decide>> client(decide, lastFrame_);
+  step_.run(nextContext(), client);
+  if (backends_.clock) {
+    backends_.clock->advance(kSamplePeriod);
+  }
+  ++tickIndex_;
+  return !step_.latched();
+}
+
+}  // namespace reachstim::bedside

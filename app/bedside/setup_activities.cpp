@@ -1,0 +1,252 @@
+#include "app/bedside/setup_activities.h"
+
+#include "app/bedside/simulated_setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace reachstim::bedside {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+bool handsBusy(HandsState s) {
+  return s == HandsState::Guiding || s == HandsState::Locking;
+}
+
+Muscle muscleAt(int i) {
+  return kAllMuscles[static_cast<std::size_t>(std::clamp(i, 0, static_cast<int>(kMuscleCount) - 1))];
+}
+
+}  // namespace
+
+JointArray thresholdPose(Muscle m) {
+  switch (m) {
+    case Muscle::DeltoidMedial:
+      return {10 * kDeg, 0.0, 30 * kDeg};
+    case Muscle::DeltoidAnterior:
+      return {45 * kDeg, 10 * kDeg, 60 * kDeg};
+    case Muscle::DeltoidPosterior:
+      return {45 * kDeg, 20 * kDeg, 60 * kDeg};
+    case Muscle::Biceps:
+      return {30 * kDeg, 0.0, 20 * kDeg};
+  }
+  return {};
+}
+
+double motionDirection(Muscle m) {
+  return m == Muscle::DeltoidPosterior ? -1.0 : 1.0;  // paper Table 1
+}
+
+// --- thresholds ---
+
+ThresholdActivity::ThresholdActivity(const Backends& backends, EmergencyStop& emergencyStop,
+                                     const SafetyLimits& limits)
+    : SupervisedActivity(ActivityKind::Thresholds, backends, emergencyStop, limits), procedure_(config_) {}
+
+void ThresholdActivity::handle(const Command& command, const SensorFrame& frame, double now_s) noexcept {
+  const bool ramping = procedure_.state() == setup::ThresholdProcedure::State::Ramping;
+  switch (static_cast<SetupCommand>(command.kind)) {
+    case SetupCommand::PlaceArm:
+      if (!ramping) {
+        hands_.place(command.values, command.argument != 0, now_s);
+      }
+      break;
+    case SetupCommand::StartMuscle:
+      if (!ramping && !handsBusy(hands_.state())) {
+        const Muscle m = muscleAt(command.argument);
+        procedure_.start(m);
+        startAngle_ = frame.angles[index(setup::jointOf(m))];
+      }
+      break;
+    case SetupCommand::MotionVisible:
+      procedure_.motionVisible();
+      break;
+    case SetupCommand::MaximumTolerated:
+      procedure_.maximumTolerated();
+      break;
+    case SetupCommand::StopRamp:
+      procedure_.stop();
+      break;
+    default:
+      break;
+  }
+}
+
+ActuatorCommand ThresholdActivity::propose(const SensorFrame& frame, double) noexcept {
+  lastAngle_ = frame.angles[index(setup::jointOf(procedure_.muscle()))];
+  return procedure_.step(frame);
+}
+
+int ThresholdActivity::activeJoint() const noexcept {
+  return procedure_.state() == setup::ThresholdProcedure::State::Ramping
+             ? static_cast<int>(index(setup::jointOf(procedure_.muscle())))
+             : -1;
+}
+
+void ThresholdActivity::fill(ActivityStatus& status) const noexcept {
+  ThresholdStatus& t = status.thresholds;
+  const Muscle m = procedure_.muscle();
+  t.state = static_cast<int>(procedure_.state());
+  t.muscle = static_cast<int>(index(m));
+  t.charge_uC = procedure_.charge();
+  t.moved_rad = motionDirection(m) * (lastAngle_ - startAngle_);
+  // The cue the headless set-up's therapist uses too (findThresholds): the contraction is seen
+  // under the skin, often before the joint moves (paper 2.3, "onset of a visible muscle contraction").
+  // Only a simulated patient shows these cues; at a real bedside the therapist watches and listens.
+  const bool ramping = procedure_.state() == setup::ThresholdProcedure::State::Ramping;
+  const PatientCues* cues = backends_.cues;
+  t.contraction_visible = ramping && cues && cues->activation(m) > SimulatedSetupOptions{}.visible_activation;
+  t.patient_says_max = ramping && cues && procedure_.charge() >= cues->toleratedCharge_uC(m);
+  t.at_search_limit = procedure_.charge() >= config_.search_limit_uC - 1e-9;
+  for (Muscle each : kAllMuscles) {
+    t.threshold_found[index(each)] = procedure_.thresholdFound(each);
+    t.maximum_found[index(each)] = procedure_.maximumFound(each);
+  }
+  t.found = procedure_.result();
+  t.complete = procedure_.complete();
+}
+
+// --- 12 poses ---
+
+PoseActivity::PoseActivity(const Backends& backends, EmergencyStop& emergencyStop, const SafetyLimits& limits,
+                           std::vector<Eigen::Vector3d> suggested)
+    : SupervisedActivity(ActivityKind::Poses, backends, emergencyStop, limits) {
+  if (suggested.size() > static_cast<std::size_t>(kMaxPoses)) {
+    suggested.resize(kMaxPoses);
+  }
+  procedure_.configure(std::move(suggested));
+}
+
+void PoseActivity::handle(const Command& command, const SensorFrame&, double now_s) noexcept {
+  switch (static_cast<SetupCommand>(command.kind)) {
+    case SetupCommand::PlaceArm:
+      hands_.place(command.values, command.argument != 0, now_s);
+      break;
+    case SetupCommand::RecordPose:
+      procedure_.record(command.argument);
+      break;
+    case SetupCommand::LockAndLetGo:
+      hands_.lockAndLetGo(now_s);
+      break;
+    default:
+      break;
+  }
+}
+
+ActuatorCommand PoseActivity::propose(const SensorFrame& frame, double) noexcept {
+  bool recording = false;
+  for (int i = 0; i < procedure_.poseCount(); ++i) {
+    recording = recording || procedure_.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording;
+  }
+  const ActuatorCommand free = procedure_.step(frame);  // brakes released: the hands move the arm
+  // Nobody holds the arm: the brakes hold it instead of letting it sink.
+  return recording || hands_.state() != HandsState::Off ? free : ActuatorCommand::safe();
+}
+
+void PoseActivity::fill(ActivityStatus& status) const noexcept {
+  PoseStatus& p = status.poses;
+  p.count = procedure_.poseCount();
+  p.next_pending = procedure_.nextPending();
+  const auto& recorded = procedure_.recorded();
+  for (int i = 0; i < p.count; ++i) {
+    const auto state = procedure_.state(i);
+    PoseSlot& slot = p.poses[static_cast<std::size_t>(i)];
+    slot.state = static_cast<std::uint8_t>(state);
+    if (state == setup::PoseCalibrationProcedure::PoseState::Recording) {
+      p.recording = i;
+    }
+    const CalibrationPose& pose = recorded[static_cast<std::size_t>(i)];
+    slot.angles = {pose.angles.x(), pose.angles.y(), pose.angles.z()};
+    slot.hand_k = {pose.hand_k.x(), pose.hand_k.y(), pose.hand_k.z()};
+  }
+}
+
+// --- step response ---
+
+StepActivity::StepActivity(const Backends& backends, EmergencyStop& emergencyStop, const SafetyLimits& limits,
+                           const MuscleCalibration& medialDeltoid)
+    : SupervisedActivity(ActivityKind::StepResponse, backends, emergencyStop, limits),
+      medialDeltoid_(medialDeltoid) {}
+
+void StepActivity::handle(const Command& command, const SensorFrame&, double now_s) noexcept {
+  using S = setup::StepResponseProcedure::State;
+  const S state = procedure_.state();
+  const bool running = state == S::RampingIn || state == S::Holding || state == S::Stepping;
+  switch (static_cast<SetupCommand>(command.kind)) {
+    case SetupCommand::PlaceArm:
+      if (!running) {
+        hands_.place(command.values, command.argument != 0, now_s);
+      }
+      break;
+    case SetupCommand::StartStep:
+      if (!running && !handsBusy(hands_.state())) {
+        procedure_.start(medialDeltoid_);
+      }
+      break;
+    case SetupCommand::StopStep:
+      procedure_.stop();
+      break;
+    default:
+      break;
+  }
+}
+
+ActuatorCommand StepActivity::propose(const SensorFrame& frame, double) noexcept {
+  return procedure_.step(frame);
+}
+
+int StepActivity::activeJoint() const noexcept {
+  using S = setup::StepResponseProcedure::State;
+  return procedure_.state() == S::Holding || procedure_.state() == S::Stepping
+             ? static_cast<int>(index(Joint::ShoulderElevation))
+             : -1;
+}
+
+void StepActivity::fill(ActivityStatus& status) const noexcept {
+  status.step.state = static_cast<int>(procedure_.state());
+  status.step.progress = procedure_.progress();
+  status.step.low_uC = procedure_.lowCharge();
+  status.step.high_uC = procedure_.highCharge();
+}
+
+// --- teach-in ---
+
+void TeachActivity::handle(const Command& command, const SensorFrame&, double now_s) noexcept {
+  switch (static_cast<SetupCommand>(command.kind)) {
+    case SetupCommand::PlaceArm:
+      if (taught_.teaching < 0) {
+        hands_.place(command.values, command.argument != 0, now_s);
+      }
+      break;
+    case SetupCommand::Teach:
+      if (!handsBusy(hands_.state()) && (command.argument == kTeachRest || command.argument == kTeachMouth)) {
+        averager_.restart();
+        taught_.teaching = command.argument;
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+ActuatorCommand TeachActivity::propose(const SensorFrame& frame, double) noexcept {
+  if (taught_.teaching >= 0) {
+    averager_.add(frame);
+    if (averager_.complete()) {
+      const Eigen::Vector3d mean = averager_.meanAngles();
+      const auto which = static_cast<std::size_t>(taught_.teaching);
+      taught_.angles[which] = {mean.x(), mean.y(), mean.z()};
+      taught_.taught[which] = true;
+      taught_.teaching = -1;
+    }
+  }
+  return ActuatorCommand::safe();
+}
+
+void TeachActivity::fill(ActivityStatus& status) const noexcept {
+  status.teach = taught_;
+}
+
+}  // namespace reachstim::bedside

@@ -1,0 +1,209 @@
+#include "app/bedside/simulated_setup.h"
+
+#include "app/bedside/headless_bedside.h"
+#include "engine/kinematics/calibration_poses.h"
+#include "engine/kinematics/joint_limits.h"
+#include "engine/setup/pose_averager.h"
+#include "engine/setup/pose_calibration_procedure.h"
+#include "engine/setup/threshold_procedure.h"
+
+#include <cmath>
+#include <string>
+
+namespace reachstim::bedside {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// Where the therapist puts the arm before ramping a muscle, and which way its motion shows.
+struct ThresholdPose {
+  Muscle muscle;
+  JointArray pose;
+  double direction;  // +1: the muscle increases its joint's angle
+};
+
+// The medial deltoid lifts the hanging arm; the horizontal rotators need the arm raised (a hanging arm
+// shows no horizontal rotation); the biceps lifts the forearm from near-straight.
+constexpr ThresholdPose kThresholdPoses[] = {
+    {Muscle::DeltoidMedial, {10 * kDeg, 0.0, 30 * kDeg}, +1.0},
+    {Muscle::DeltoidAnterior, {45 * kDeg, 10 * kDeg, 60 * kDeg}, +1.0},
+    {Muscle::DeltoidPosterior, {45 * kDeg, 20 * kDeg, 60 * kDeg}, -1.0},
+    {Muscle::Biceps, {30 * kDeg, 0.0, 20 * kDeg}, +1.0},
+};
+
+Result<StimulationCalibration> findThresholds(HeadlessBedside& bedside, const PatientCues& patient,
+                                              const SimulatedSetupOptions& options) {
+  setup::ThresholdProcedure procedure;
+  for (const auto& step : kThresholdPoses) {
+    if (!bedside.placeArm(step.pose, options.guide_speed_rad_s)) {
+      return Error{"the therapist could not place the arm for the " + std::string(name(step.muscle)) +
+                   " threshold"};
+    }
+    const std::size_t joint = index(setup::jointOf(step.muscle));
+    procedure.start(step.muscle);
+    double start = 0.0;
+    bool first = true;
+    while (procedure.state() == setup::ThresholdProcedure::State::Ramping) {
+      const bool running = bedside.tick([&](const SensorFrame& frame) {
+        if (first) {
+          start = frame.angles[joint];  // where the joint was when the ramp began
+          first = false;
+        }
+        // The therapist sees the contraction under the skin (paper 2.3: "onset of a visible muscle
+        // contraction") or the joint starting to move in the muscle's direction, whichever comes first.
+        const bool contraction = patient.activation(step.muscle) > options.visible_activation;
+        const bool motion = step.direction * (frame.angles[joint] - start) > options.visible_motion_rad;
+        if (!procedure.thresholdFound(step.muscle) && (contraction || motion)) {
+          procedure.motionVisible();
+        }
+        if (procedure.charge() >= patient.toleratedCharge_uC(step.muscle)) {
+          procedure.maximumTolerated();  // the simulated user says stop here
+        }
+        return procedure.step(frame);
+      });
+      if (!running) {
+        return Error{std::string("safety stop during the threshold search: ") + bedside.faultReason()};
+      }
+      if (procedure.charge() >= 39.99) {
+        procedure.maximumTolerated();  // search limit reached without a complaint
+      }
+    }
+    bedside.wait(1.0);
+  }
+  if (!procedure.complete()) {
+    return Error{
+        "no visible medial-deltoid onset below the tolerated maximum: the shoulder cannot be controlled"};
+  }
+  return procedure.result();
+}
+
+Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const SimulatedSetupOptions& options,
+                                             std::vector<CalibrationPose>& recorded) {
+  setup::PoseCalibrationProcedure procedure;
+  procedure.configure(suggestedCalibrationPoses());
+  for (int attempt = 0; attempt < 2 && !procedure.allRecorded(); ++attempt) {
+    for (int i = procedure.nextPending(); i >= 0 && i < procedure.poseCount(); ++i) {
+      if (procedure.state(i) == setup::PoseCalibrationProcedure::PoseState::Recorded) {
+        continue;
+      }
+      const Eigen::Vector3d& s = procedure.suggested(i);
+      bedside.hands().guideTo({s[0], s[1], s[2]}, options.guide_speed_rad_s);
+      ActuatorCommand free = ActuatorCommand::safe();
+      free.brakes_lock = {false, false, false};
+      for (double t = 0; t < 20.0 && !bedside.hands().guideSettled(); t += kSamplePeriod) {
+        bedside.tick([&](const SensorFrame&) { return free; });
+      }
+      procedure.record(i);  // the therapist holds the arm still while it records
+      while (procedure.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording) {
+        bedside.tick([&](const SensorFrame& frame) { return procedure.step(frame); });
+      }
+    }
+  }
+  bedside.wait(0.2);  // brakes lock while the therapist still holds the last pose
+  bedside.hands().releaseGuide();
+  recorded = procedure.recorded();
+  return procedure.fit();
+}
+
+Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const MuscleCalibration& dm,
+                                                const SimulatedSetupOptions& options) {
+  if (!bedside.placeArm(options.rest, options.guide_speed_rad_s)) {
+    return Error{"the therapist could not place the arm for the step response"};
+  }
+  setup::StepResponseProcedure procedure;
+  procedure.start(dm);
+  while (procedure.state() != setup::StepResponseProcedure::State::Recorded &&
+         procedure.state() != setup::StepResponseProcedure::State::Stopped) {
+    if (!bedside.tick([&](const SensorFrame& frame) { return procedure.step(frame); })) {
+      return Error{std::string("safety stop during the step response: ") + bedside.faultReason()};
+    }
+  }
+  bedside.wait(1.0);
+  return procedure;
+}
+
+Result<JointArray> teach(HeadlessBedside& bedside, const JointArray& pose,
+                         const SimulatedSetupOptions& options) {
+  if (!bedside.placeArm(pose, options.guide_speed_rad_s)) {
+    return Error{"the therapist could not place the arm for teach-in"};
+  }
+  setup::PoseAverager averager;
+  while (!averager.complete()) {
+    bedside.tick([&](const SensorFrame& frame) {
+      averager.add(frame);
+      return ActuatorCommand::safe();
+    });
+  }
+  const Eigen::Vector3d mean = averager.meanAngles();
+  return JointArray{mean[0], mean[1], mean[2]};
+}
+
+}  // namespace
+
+SafetyLimits setupSafetyLimits(double maxCharge_uC) {
+  SafetyLimits limits;
+  const JointLimits joints;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    limits.angle_min[j] = joints.lower[static_cast<Eigen::Index>(j)] - 5 * kDeg;
+    limits.angle_max[j] = joints.upper[static_cast<Eigen::Index>(j)] + 5 * kDeg;
+  }
+  limits.max_charge_uC.fill(maxCharge_uC);
+  return limits;
+}
+
+SafetyLimits setupSafetyLimits(const StimulationCalibration& stimulation) {
+  SafetyLimits limits = setupSafetyLimits(0.0);
+  for (Muscle m : kAllMuscles) {
+    limits.max_charge_uC[index(m)] = muscle(stimulation, m).max_uC;
+  }
+  return limits;
+}
+
+Result<SetupResult> runSimulatedSetup(const Backends& backends, const SimulatedSetupOptions& options) {
+  if (!HeadlessBedside::usable(backends) || !backends.cues) {
+    return Error{
+        "the headless set-up plays the therapist and needs a simulated patient (clock, hands and "
+        "cues); '" +
+        backends.description + "' has none"};
+  }
+  SetupResult result;
+  HeadlessBedside bedside(backends, setupSafetyLimits(40.0));
+
+  auto thresholds = findThresholds(bedside, *backends.cues, options);
+  if (!thresholds) {
+    return Error{thresholds.error()};
+  }
+  result.stimulation = *thresholds;
+  bedside.setLimits(setupSafetyLimits(result.stimulation));
+
+  auto kinematics = calibratePoses(bedside, options, result.poses);
+  if (!kinematics) {
+    return Error{"kinematic calibration: " + kinematics.error()};
+  }
+  result.kinematics = *kinematics;
+
+  auto step = recordStep(bedside, muscle(result.stimulation, Muscle::DeltoidMedial), options);
+  if (!step) {
+    return Error{step.error()};
+  }
+  result.step_charges = step->charges();
+  result.step_angles = step->angles();
+  auto identified = step->identify();
+  if (!identified) {
+    return Error{"shoulder identification: " + identified.error()};
+  }
+  result.shoulder = *identified;
+
+  auto mouth = teach(bedside, options.mouth, options);
+  auto rest = teach(bedside, options.rest, options);
+  if (!mouth || !rest) {
+    return Error{!mouth ? mouth.error() : rest.error()};
+  }
+  result.mouth = *mouth;
+  result.rest = *rest;
+  result.duration_s = bedside.time();
+  return result;
+}
+
+}  // namespace reachstim::bedside

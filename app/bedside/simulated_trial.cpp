@@ -1,0 +1,226 @@
+#include "app/bedside/simulated_trial.h"
+
+#include "engine/kinematics/tracker_transform.h"
+#include "engine/runtime/realtime_runner.h"
+#include "engine/runtime/virtual_clock_runner.h"
+
+#include <chrono>
+#include <cstdio>
+#include <thread>
+
+#include <algorithm>
+#include <cmath>
+
+namespace reachstim::bedside {
+
+namespace {
+
+// Runs the ArmSystem tick and then lets the simulated world catch up by one period (hardware moves by
+// itself: no clock to advance).
+class Plant final : public TickHandler {
+ public:
+  Plant(ArmSystem& system, SimulationClock* clock) : system_(system), clock_(clock) {}
+  void tick(const TickContext& context) noexcept override {
+    system_.tick(context);
+    if (clock_) {
+      clock_->advance(kSamplePeriod);
+    }
+  }
+
+ private:
+  ArmSystem& system_;
+  SimulationClock* clock_;
+};
+
+bool finished(tasks::TaskState state) {
+  using S = tasks::TaskState;
+  return state == S::Completed || state == S::Stopped || state == S::Aborted || state == S::EmergencyStopped;
+}
+
+trials::TrialOutcome outcomeOf(tasks::TaskState state) {
+  switch (state) {
+    case tasks::TaskState::Completed:
+      return trials::TrialOutcome::Completed;
+    case tasks::TaskState::EmergencyStopped:
+      return trials::TrialOutcome::EmergencyStop;
+    default:
+      return trials::TrialOutcome::Aborted;
+  }
+}
+
+}  // namespace
+
+tasks::TaskContext taskContextFor(const ObjectLocator* objects, const SetupResult& setup,
+                                  const tasks::TaskDefinition& task, std::uint64_t seed) {
+  tasks::TaskContext context;
+  context.poses = {{"rest", setup.rest}, {"mouth", setup.mouth}};
+  std::vector<std::string> names;
+  for (const auto& step : task.steps) {
+    if (step.kind == tasks::StepKind::Move && step.target.kind == tasks::TargetKind::Object &&
+        std::find(names.begin(), names.end(), step.target.name) == names.end()) {
+      names.push_back(step.target.name);
+    }
+  }
+  if (names.empty() || objects == nullptr) {
+    return context;  // no objects, or nobody who sees them: the task machine refuses an unknown object
+  }
+  const std::vector<Eigen::Vector3d> seen = objects->locateObjects(names, seed);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    // The camera sees the marker in its own frame; the calibrated transform brings it to the global frame.
+    context.objects[names[i]] = setup.kinematics.params.tracker.toGlobal(seen[i]);
+  }
+  return context;
+}
+
+ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection) {
+  ArmSystemSetup s;
+  s.kinematics = setup.kinematics.params;
+  s.mover.arm = setup.kinematics.params.arm;
+  s.mover.stimulation = setup.stimulation;
+  s.mover.shoulder = setup.shoulder.design;
+  s.mover.config.slip_correction = slipCorrection;
+  const double degree = M_PI / 180.0;
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    s.safety.angle_min[j] = s.mover.limits.lower[static_cast<Eigen::Index>(j)] - 10 * degree;
+    s.safety.angle_max[j] = s.mover.limits.upper[static_cast<Eigen::Index>(j)] + 10 * degree;
+  }
+  for (Muscle m : kAllMuscles) {
+    s.safety.max_charge_uC[index(m)] = muscle(setup.stimulation, m).max_uC;
+  }
+  s.shoulder_intensity_uC = muscle(setup.stimulation, Muscle::DeltoidMedial).threshold_uC;
+  // The first elbow activation ramps to half of this (paper 2.5.5); with 0 the forearm would drop at the
+  // first release, so the middle of the calibrated biceps range stands in for "the last activation".
+  const auto& biceps = muscle(setup.stimulation, Muscle::Biceps);
+  s.elbow_intensity_uC = 0.5 * (biceps.threshold_uC + biceps.max_uC);
+  return s;
+}
+
+Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const SetupResult& setup,
+                                              const tasks::TaskDefinition& task,
+                                              const SimulatedTrialOptions& options,
+                                              std::array<double, 2>& intensities) {
+  ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction);
+  systemSetup.recording = options.observer != nullptr;
+  if (intensities[0] > 0.0) {
+    systemSetup.shoulder_intensity_uC = intensities[0];
+    systemSetup.elbow_intensity_uC = intensities[1];
+  }
+  if (!backends.complete()) {
+    return Error{"no stimulator, exoskeleton and tracker to run the trial on"};
+  }
+  EmergencyStop emergencyStop;
+  auto system = std::make_unique<ArmSystem>(*backends.stimulator, *backends.exoskeleton, *backends.tracker,
+                                            emergencyStop, systemSetup);
+  auto loaded = system->load(task, taskContextFor(backends.objects, setup, task, options.seed));
+  if (!loaded) {
+    return Error{"task '" + task.name + "': " + loaded.error()};
+  }
+
+  trials::TrialRecord record;
+  record.subject = options.subject;
+  record.trial = options.trial;
+  record.task = task.name;
+  Plant plant(*system, backends.clock);
+  if (options.observer) {
+    if (auto ok = options.observer->started(*system, record); !ok) {
+      return Error{ok.error()};
+    }
+  }
+
+  tasks::Question asked = tasks::Question::None;
+  double askedAt = 0.0;
+  const auto drain = [&] {
+    TelemetryRecord sample;
+    while (system->telemetry().tryPop(sample)) {
+      record.samples.push_back(sample);
+    }
+    Event event;
+    while (system->events().tryPop(event)) {
+      record.events.push_back(event);
+    }
+    MovementReport m;
+    while (system->movements().tryPop(m)) {
+      record.movements.push_back(toMovementResult(m, system->task().movementName(m.movement)));
+    }
+  };
+  // The simulated user answers each question after the time a gaze selection or a hand action takes.
+  const auto answer = [&](double now_s) {
+    const tasks::Question q = system->question();
+    if (q != asked) {
+      asked = q;
+      askedAt = now_s;
+      return;
+    }
+    const double waited = now_s - askedAt;
+    bool posted = false;
+    switch (q) {
+      case tasks::Question::Start:
+        posted = waited >= options.answer_dwell_s && system->post(TaskCommand::Start);
+        break;
+      case tasks::Question::ConfirmCancel:
+      case tasks::Question::GoStop:
+        posted = waited >= options.answer_dwell_s && system->post(TaskCommand::AnswerGo);
+        break;
+      case tasks::Question::HandAction:
+        posted = waited >= options.hand_action_s && system->post(TaskCommand::HandActionDone);
+        break;
+      case tasks::Question::None:
+        break;
+    }
+    if (posted) {
+      asked = tasks::Question::None;  // the next question, even of the same kind, is timed afresh
+    }
+  };
+  bool started = false;
+  const auto over = [&] {
+    started = started || system->taskState() != tasks::TaskState::Standby;
+    return started && finished(system->taskState());
+  };
+  if (options.realtime) {
+    // 25 Hz on the wall clock through the real-time runner; this thread drains and answers meanwhile.
+    RealtimeRunner runner;
+    if (auto ok = runner.start(plant); !ok) {
+      return Error{"real-time runner: " + ok.error()};
+    }
+    if (runner.schedulingWarning()[0] != '\0') {
+      std::fprintf(stderr, "warning: %s\n", runner.schedulingWarning());
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    double now = 0.0;
+    while (!over() && now < options.max_trial_s) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      drain();
+      answer(now);
+    }
+    runner.stop();
+  } else {
+    VirtualClockRunner runner;
+    const auto maxTicks = static_cast<std::uint64_t>(options.max_trial_s / kSamplePeriod);
+    runner.runUntil(
+        plant,
+        [&](const TickContext& context) {
+          drain();
+          answer(context.now_s);
+          // The virtual clock outruns any disk: let the recorder catch up before its ring fills.
+          while (options.observer &&
+                 system->recordTelemetry().sizeApprox() > ArmSystem::kRecordCapacity / 2) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+          }
+          return over();
+        },
+        maxTicks);
+  }
+  drain();
+  record.outcome =
+      finished(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;
+  intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};
+  if (options.observer) {
+    if (auto ok = options.observer->finished(record); !ok) {
+      return Error{ok.error()};
+    }
+  }
+  return record;
+}
+
+}  // namespace reachstim::bedside

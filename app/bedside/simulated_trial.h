@@ -1,0 +1,50 @@
+#pragma once
+// One task trial on the virtual patient under a virtual clock, with the user's answers simulated: START
+// and confirmations are given after a short dwell (the time a gaze selection takes), hand actions after
+// the time a hand needs to open or close. The ArmSystem tick runs exactly as it does in real time.
+// Calling thread only; allocates.
+
+#include "app/bedside/arm_system.h"
+#include "app/bedside/backends.h"
+#include "app/bedside/setup_result.h"
+#include "engine/tasks/task_definition.h"
+#include "engine/trials/trial_record.h"
+
+namespace reachstim::bedside {
+
+// Sees a trial start and end, e.g. to record it into the database while it runs. Calling thread.
+class TrialObserver {
+ public:
+  virtual ~TrialObserver() = default;
+  // The system is loaded and about to run; an error stops the trial before it starts.
+  virtual Result<bool> started(ArmSystem& system, const trials::TrialRecord& header) = 0;
+  // The runner has stopped; `record` is complete.
+  virtual Result<bool> finished(const trials::TrialRecord& record) = 0;
+};
+
+struct SimulatedTrialOptions {
+  std::string subject = "S1";
+  int trial = 1;
+  bool slip_correction = true;
+  double answer_dwell_s = 1.0;  // gaze dwell + confirmation
+  double hand_action_s = 1.5;   // the user opens or closes the hand
+  double max_trial_s = 600.0;   // a trial that has not ended by then is aborted
+  std::uint64_t seed = 1;       // where the objects stand on the table
+  bool realtime = false;        // 25 Hz wall clock through the RealtimeRunner instead of the virtual clock
+  TrialObserver* observer = nullptr;  // with an observer the tick also fills the recorder's queues
+};
+
+// The global-frame positions of the task's objects as the calibrated tracker reports them, from where the
+// camera sees them (null `objects`: no object is known). Allocates.
+tasks::TaskContext taskContextFor(const ObjectLocator* objects, const SetupResult& setup,
+                                  const tasks::TaskDefinition& task, std::uint64_t seed);
+
+ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection);
+
+// Runs the task once; `intensities` carries the controllers' stored intensities into the next trial.
+Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const SetupResult& setup,
+                                              const tasks::TaskDefinition& task,
+                                              const SimulatedTrialOptions& options,
+                                              std::array<double, 2>& intensities);
+
+}  // namespace reachstim::bedside

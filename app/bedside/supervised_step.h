@@ -1,0 +1,78 @@
+#pragma once
+// The one supervised step of every tick that can stimulate (ARCHITECTURE.md "One tick"): read the
+// devices (stamped with the device's own sample time, so a frozen encoder shows as stale), let the caller
+// decide, pass its proposal through the safety supervisor, write charges and brakes (and stop every
+// channel once latched: a stimulator that stopped acknowledging may not have applied the zeros), then hand
+// the supervised result and its telemetry record to the caller to publish. The trial tick (ArmSystem),
+// the headless set-up (HeadlessBedside) and the GUI's set-up activities (SupervisedActivity) all run
+// through run(); nothing else writes to a stimulator.
+//
+// Threads: construction and setLimits() outside the tick; run() and the rest on the tick thread only,
+// real-time safe.
+
+#include "devices/interfaces/exoskeleton.h"
+#include "devices/interfaces/hand_tracker.h"
+#include "devices/interfaces/stimulator.h"
+#include "engine/common/telemetry.h"
+#include "engine/runtime/tick_handler.h"
+#include "engine/safety/supervisor.h"
+
+#include <memory>
+
+namespace reachstim::bedside {
+
+// What one step did: the frame it read, the command it wrote, the supervisor's event (hasEvent() may be
+// false) and whether the supervisor is latched now / latched in this step.
+struct SupervisedOutput {
+  SensorFrame frame;
+  ActuatorCommand command;
+  Event event;
+  bool latched = false;
+  bool newly_latched = false;
+};
+
+// The caller's part of a step. Tick thread only; real-time safe.
+class StepClient {
+ public:
+  virtual ~StepClient() = default;
+  // What the caller wants written this tick, decided from the frame just read.
+  virtual ActuatorCommand decide(const SensorFrame& frame, const TickContext& context) noexcept = 0;
+  // After the write: publish `record` (time, angles, charges, brakes, tracker filled in; the caller adds
+  // what only it knows) and react to the result (a latch, its event).
+  virtual void publish(const SupervisedOutput& output, TelemetryRecord& record,
+                       const TickContext& context) noexcept = 0;
+};
+
+class SupervisedStep {
+ public:
+  // Outside the tick. The devices and the stop flag must outlive the step.
+  SupervisedStep(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTracker& tracker,
+                 EmergencyStop& emergencyStop, const SafetyLimits& limits);
+
+  // Tick thread; real-time safe. One whole step: read -> decide -> supervise -> write -> publish.
+  void run(const TickContext& context, StepClient& client) noexcept;
+
+  // Tick thread (the command arrives through the caller's mailbox); real-time safe.
+  void therapistReset() noexcept { supervisor_->therapistReset(); }
+  // Outside the tick; allocates. New limits (e.g. once the thresholds are known); a latch is kept.
+  void setLimits(const SafetyLimits& limits);
+
+  // Any thread; real-time safe.
+  bool latched() const noexcept { return supervisor_->latched(); }
+  // Tick thread; real-time safe. Why the supervisor latched last ("" if never).
+  const char* faultReason() const noexcept { return supervisor_->lastFaultReason(); }
+  // Any thread; real-time safe.
+  const SafetyLimits& limits() const noexcept { return supervisor_->limits(); }
+
+ private:
+  SensorFrame read(double now_s) noexcept;
+
+  Stimulator& stimulator_;
+  Exoskeleton& exoskeleton_;
+  HandTracker& tracker_;
+  EmergencyStop& emergencyStop_;
+  std::unique_ptr<SafetySupervisor> supervisor_;
+  bool lastAck_ = true;
+};
+
+}  // namespace reachstim::bedside

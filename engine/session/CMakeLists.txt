@@ -1,1 +1,0 @@
-reachstim_engine_library(session SOURCES trial_statistics.cpp)

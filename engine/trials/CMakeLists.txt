@@ -1,0 +1,1 @@
+reachstim_engine_library(trials SOURCES trial_statistics.cpp)

@@ -1,9 +1,0 @@
-reachstim_add_test(NAME tst_simulated_trial SOURCES tst_simulated_trial.cpp
-                   LIBRARIES reachstim_app_session reachstim::tasks_io LABELS sim)
-reachstim_add_test(NAME tst_arm_system_safety SOURCES tst_arm_system_safety.cpp
-                   LIBRARIES reachstim_app_session reachstim::tasks_io LABELS sim TIMEOUT 60)
-# Replaces the global operator new/delete and interposes malloc, so it is an executable of its own;
-# exported symbols let it name the function behind a counted allocation.
-reachstim_add_test(NAME tst_arm_system_allocations SOURCES tst_arm_system_allocations.cpp
-                   LIBRARIES reachstim_app_session reachstim::tasks_io LABELS sim TIMEOUT 90)
-set_target_properties(tst_arm_system_allocations PROPERTIES ENABLE_EXPORTS ON)

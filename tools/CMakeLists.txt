@@ -1,0 +1,12 @@
+# Demonstration and documentation helpers, never part of the clinical application: built with the tests
+# (REACHSTIM_BUILD_TESTS), which CI turns on.
+
+# A scripted therapist that presses the wizard's real buttons (tests, benchmarks, screenshots).
+add_library(reachstim_scripted_therapist STATIC scripted_therapist/scripted_therapist.cpp)
+target_include_directories(reachstim_scripted_therapist PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachstim_scripted_therapist PUBLIC reachstim_gui_lib)
+
+# PNGs of every screen for the README (docs/screenshots/), with the scripted therapist on the virtual patient.
+qt_add_executable(reachstim-screenshots screenshots/screenshots_main.cpp)
+target_link_libraries(reachstim-screenshots PRIVATE reachstim_scripted_therapist reachstim_backends
+                      reachstim_trial_lib)
