@@ -1,0 +1,7 @@
+reachstim_add_test(NAME tst_pose_averager SOURCES tst_pose_averager.cpp LIBRARIES reachstim::setup LABELS unit)
+reachstim_add_test(NAME tst_threshold_procedure SOURCES tst_threshold_procedure.cpp LIBRARIES reachstim::setup
+                   LABELS unit)
+reachstim_add_test(NAME tst_step_response_procedure SOURCES tst_step_response_procedure.cpp
+                   LIBRARIES reachstim::setup LABELS unit)
+reachstim_add_test(NAME tst_pose_calibration_procedure SOURCES tst_pose_calibration_procedure.cpp
+                   LIBRARIES reachstim::setup LABELS unit)
