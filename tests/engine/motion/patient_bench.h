@@ -1,12 +1,13 @@
 #pragma once
-// Shared by the motion tests on the virtual patient: a calibrated subject (the app's simulated set-up:
-// thresholds, poses, step response, teach-in) and a loop that runs one JointActivation on it with the
-// other two brakes locked. Test thread only; allocates.
+// Shared by the motion tests on the virtual patient: a calibrated subject and the loops that run one
+// JointActivation (the other two brakes locked) or one SequentialMover movement on it, the way a plant
+// test does: read the encoders, step the engine object, send its charges and brakes, advance.
+// Test thread only; allocates.
 
-#include "app/session/simulated_setup.h"
 #include "devices/sim/virtual_patient.h"
 #include "engine/motion/joint_activation.h"
 #include "engine/motion/sequential_mover.h"
+#include "engine/setup/step_response_procedure.h"
 
 #include <cmath>
 #include <memory>
@@ -20,38 +21,24 @@ using motion::JointPhase;
 using motion::JointTick;
 using motion::kDeg;
 
+// What the motion laws need from a set-up session.
+struct Calibration {
+  StimulationCalibration stimulation{};
+  ArmGeometry arm;
+  setup::ShoulderIdentification shoulder;
+};
+
 struct CalibratedSubject {
   sim::SubjectParams subject;
-  std::unique_ptr<sim::VirtualPatient> patient;  // the one the set-up ran on
-  session::SetupResult setup;
+  std::unique_ptr<sim::VirtualPatient> patient;  // the one the step response ran on
+  Calibration calibration;
 };
 
 // A fresh (unfatigued, unmoved) patient of the same subject, so each test starts from the same state
-// whatever ran before it; the set-up's calibration applies to it unchanged.
+// whatever ran before it; the calibration applies to it unchanged.
 inline std::unique_ptr<sim::VirtualPatient> freshPatient(const CalibratedSubject& calibrated) {
   auto created = sim::VirtualPatient::create(calibrated.subject);
   return created.ok() ? std::move(created.value()) : nullptr;
-}
-
-// Creates the subject's virtual patient and runs the simulated bedside set-up on it. Empty on failure.
-inline CalibratedSubject calibrate(const char* name) {
-  CalibratedSubject out;
-  auto subject = sim::subjectPreset(name);
-  if (!subject.ok()) {
-    return out;
-  }
-  auto created = sim::VirtualPatient::create(*subject);
-  if (!created.ok()) {
-    return out;
-  }
-  auto setup = session::runSimulatedSetup(*created.value());
-  if (!setup.ok()) {
-    return out;
-  }
-  out.subject = *subject;
-  out.patient = std::move(created.value());
-  out.setup = *setup;
-  return out;
 }
 
 // Holds everything locked and unstimulated for `seconds`.
@@ -70,6 +57,72 @@ inline void placeAt(sim::VirtualPatient& patient, const JointArray& pose) {
   patient.advance(0.2);
   patient.setPose(pose);
   holdLocked(patient, 0.5);
+}
+
+// The shoulder's step response (paper 2.5.2) recorded on the patient from the rest pose with the hand on
+// the table, and its identification and controller design.
+inline Result<setup::ShoulderIdentification> identifyShoulder(sim::VirtualPatient& patient,
+                                                              const MuscleCalibration& medialDeltoid) {
+  placeAt(patient, {0.26, 0.0, 1.2});
+  setup::StepResponseProcedure procedure;
+  procedure.start(medialDeltoid);
+  for (int k = 0; k < 2000 && procedure.state() != setup::StepResponseProcedure::State::Recorded &&
+                  procedure.state() != setup::StepResponseProcedure::State::Stopped;
+       ++k) {
+    const ExoskeletonReading reading = patient.read();
+    SensorFrame frame;
+    frame.time_s = patient.time();
+    frame.angles = reading.angles;
+    frame.angles_valid = reading.valid;
+    const ActuatorCommand command = procedure.step(frame);
+    patient.send(command.charge_uC);
+    patient.setBrakes(command.brakes_lock);
+    patient.advance(kSamplePeriod);
+  }
+  holdLocked(patient, 1.0);
+  return procedure.identify();
+}
+
+// The subject's virtual patient with the calibration a set-up session gives: each muscle's bounds as
+// the threshold search of paper 2.3 finds them (the subject's true onset of motion and comfort limit),
+// the true arm geometry (the kinematic calibration is tested in tests/engine/kinematics and
+// tests/engine/setup), and the shoulder controller identified from a step response on this patient.
+// Empty on failure.
+inline CalibratedSubject calibrate(const char* name) {
+  CalibratedSubject out;
+  auto subject = sim::subjectPreset(name);
+  if (!subject.ok()) {
+    return out;
+  }
+  auto created = sim::VirtualPatient::create(*subject);
+  if (!created.ok()) {
+    return out;
+  }
+  Calibration calibration;
+  for (Muscle m : kAllMuscles) {
+    calibration.stimulation[index(m)] = {subject->motion_threshold_uC[index(m)],
+                                         subject->max_tolerated_uC[index(m)]};
+  }
+  calibration.arm = {subject->upper_arm_length_m, subject->forearm_length_m, subject->humeral_rotation_rad};
+  auto shoulder = identifyShoulder(*created.value(), muscle(calibration.stimulation, Muscle::DeltoidMedial));
+  if (!shoulder.ok()) {
+    return out;
+  }
+  calibration.shoulder = *shoulder;
+  out.subject = *subject;
+  out.patient = std::move(created.value());
+  out.calibration = calibration;
+  return out;
+}
+
+// The sequential mover's set-up for the calibrated subject (default joint ranges and MotionConfig).
+inline motion::MoverSetup moverSetup(const CalibratedSubject& s, bool slipCorrection) {
+  motion::MoverSetup setup;
+  setup.arm = s.calibration.arm;
+  setup.stimulation = s.calibration.stimulation;
+  setup.shoulder = s.calibration.shoulder.design;
+  setup.config.slip_correction = slipCorrection;
+  return setup;
 }
 
 struct ActivationRun {

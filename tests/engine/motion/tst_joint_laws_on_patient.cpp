@@ -1,13 +1,12 @@
 // The three joint controllers of paper 2.5.2-2.5.5 on the virtual patient, one activation at a time with
-// the two other brakes locked: the shoulder's pole-placement RST (designed by the app's simulated set-up
-// from the identified step response) tracking the cosine reference, and the sign-integral laws of the
-// horizontal rotation and the elbow. Each must end by the right deactivation rule: |error| < 1 deg for a
+// the two other brakes locked: the shoulder's pole-placement RST (designed from the step response
+// identified on the patient, patient_bench.h) tracking the cosine reference, and the sign-integral laws of
+// the horizontal rotation and the elbow. Each must end by the right deactivation rule: |error| < 1 deg for a
 // reachable target, saturation for one the muscle cannot hold or a joint limit blocks, the 15 s time-out
 // when the law is too slow; and it must leave the intensity for the next activation behind. The
 // sign-integral joints run with the velocity lead of MotionConfig, as SequentialMover::configure sets it.
 // The anti-windup check compares the RST's observer with its no-anti-windup mode, on an ARX plant with
 // the subject's identified parameters and on the patient itself.
-#include "app/session/simulated_trial.h"
 #include "engine/control/rst_controller.h"
 #include "engine/motion/elbow_law.h"
 #include "engine/motion/rotation_law.h"
@@ -110,10 +109,10 @@ class TstJointLawsOnPatient : public QObject {
 
   CalibratedSubject& subject(const QByteArray& name) { return subjects_.at(name.toStdString()); }
   static const MuscleCalibration& stim(const CalibratedSubject& s, Muscle m) {
-    return muscle(s.setup.stimulation, m);
+    return muscle(s.calibration.stimulation, m);
   }
   static void configureShoulder(ShoulderLaw& law, const CalibratedSubject& s, const MotionConfig& config) {
-    law.configure(s.setup.shoulder.design, stim(s, Muscle::DeltoidMedial).threshold_uC,
+    law.configure(s.calibration.shoulder.design, stim(s, Muscle::DeltoidMedial).threshold_uC,
                   stim(s, Muscle::DeltoidMedial).max_uC, config);
     law.setStoredIntensity(stim(s, Muscle::DeltoidMedial).threshold_uC);  // as the first trial starts
   }
@@ -133,7 +132,7 @@ class TstJointLawsOnPatient : public QObject {
     for (const char* name : {"S1", "S3"}) {
       subjects_[name] = calibrate(name);
       QVERIFY2(subjects_[name].patient, name);
-      QVERIFY(subjects_[name].setup.shoulder.design.R.size() >= 2);
+      QVERIFY(subjects_[name].calibration.shoulder.design.R.size() >= 2);
     }
   }
 
@@ -317,7 +316,7 @@ class TstJointLawsOnPatient : public QObject {
   void antiWindupOnTheIdentifiedModel() {
     QFETCH(QByteArray, name);
     auto& s = subject(name);
-    const auto& fit = s.setup.shoulder.fit;
+    const auto& fit = s.calibration.shoulder.fit;
     const double uMin = stim(s, Muscle::DeltoidMedial).threshold_uC;
     const double uMax = stim(s, Muscle::DeltoidMedial).max_uC;
     const double uOp = std::clamp(fit.input_offset_uC, uMin, uMax);
@@ -329,7 +328,7 @@ class TstJointLawsOnPatient : public QObject {
     QVERIFY(reachable > 3 * kDeg);
     const auto worstMiss = [&](control::RstController::AntiWindup mode) {
       control::RstController controller;
-      if (!controller.configure(s.setup.shoulder.design, uMin, uMax, mode).ok()) {
+      if (!controller.configure(s.calibration.shoulder.design, uMin, uMax, mode).ok()) {
         return std::nan("");
       }
       controller.reset(uOp, 0.0, 0.0);
@@ -379,7 +378,7 @@ class TstJointLawsOnPatient : public QObject {
     const auto worstMiss = [&](control::RstController::AntiWindup mode) {
       control::RstController controller;
       const auto patient = motion_test::freshPatient(s);
-      if (!patient || !controller.configure(s.setup.shoulder.design, uMin, uMax, mode).ok()) {
+      if (!patient || !controller.configure(s.calibration.shoulder.design, uMin, uMax, mode).ok()) {
         return std::nan("");
       }
       auto& p = *patient;
@@ -516,8 +515,9 @@ class TstJointLawsOnPatient : public QObject {
              qPrintable(QString("%1 deg 1 s after locking").arg(deg(run.trueAfterHold))));
   }
 
-  // The first elbow activation of a session starts from what the app's trial set-up gives it
-  // (ArmSystemSetup::elbow_intensity_uC); the forearm must not fall while the biceps charge builds up.
+  // The first elbow activation of a session has no previous intensity; the middle of the calibrated
+  // biceps range stands in for it (as the trial set-up passes it on), so the law ramps to half of that.
+  // The forearm must not fall while the biceps charge builds up.
   void elbowFirstActivationHoldsTheForearm_data() { subjects(); }
   void elbowFirstActivationHoldsTheForearm() {
     QFETCH(QByteArray, name);
@@ -528,7 +528,7 @@ class TstJointLawsOnPatient : public QObject {
     MotionConfig config;
     ElbowLaw law;
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
-    law.setLastIntensity(session::armSystemSetup(s.setup, true).elbow_intensity_uC);
+    law.setLastIntensity(0.5 * (stim(s, Muscle::Biceps).threshold_uC + stim(s, Muscle::Biceps).max_uC));
     JointActivation activation(law, config);
     activation.setLeadTime(config.elbow_lead_s);
     placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
@@ -537,9 +537,9 @@ class TstJointLawsOnPatient : public QObject {
     const double lowest = deg(*std::min_element(run.truth.begin(), run.truth.end()));
     QEXPECT_FAIL(
         "",
-        "BUG app/session/simulated_trial.cpp armSystemSetup sets elbow_intensity_uC = 0: no ramp "
-        "(ElbowLaw::rampDuration() is 0), the integrator starts at 0 uC and the forearm falls from 60 "
-        "to 13-20 deg before 0.067 uC/sample can hold it",
+        "BUG first elbow activation: the ramp goes to half of the stand-in intensity, about the biceps "
+        "onset (2.2-2.7 uC), so when the brake opens the forearm falls from 60 to 45-47 deg before "
+        "0.067 uC/sample can hold it",
         Continue);
     QVERIFY2(lowest > 55.0, qPrintable(QString("the forearm fell to %1 deg").arg(lowest)));
   }

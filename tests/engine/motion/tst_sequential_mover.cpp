@@ -1,9 +1,8 @@
-// The sequential mover of paper 2.5.1 (Figure 6) on the virtual patient (S1, calibrated by the app's
-// simulated set-up): one joint at a time in the order shoulder flexion/extension, horizontal rotation,
+// The sequential mover of paper 2.5.1 (Figure 6) on the virtual patient (S1, calibrated as in
+// patient_bench.h): one joint at a time in the order shoulder flexion/extension, horizontal rotation,
 // elbow, the others braked; joints already within 1 deg stay braked; ShoulderBy/ElbowBy move one joint;
 // an unreachable hand target is refused before anything moves; and the slip watch (beyond the paper)
 // notices a locked joint pushed through its brake and, with slip correction, drives it back.
-#include "app/session/simulated_trial.h"
 #include "tests/engine/motion/patient_bench.h"
 
 #include <QtTest>
@@ -99,12 +98,10 @@ class TstSequentialMover : public QObject {
   Q_OBJECT
   CalibratedSubject s1_;
 
-  MoverSetup setupFor(bool slipCorrection) const {
-    return session::armSystemSetup(s1_.setup, slipCorrection).mover;
-  }
+  MoverSetup setupFor(bool slipCorrection) const { return motion_test::moverSetup(s1_, slipCorrection); }
   void prepare(SequentialMover& mover, const MoverSetup& setup) const {
     mover.configure(setup);
-    mover.setStoredIntensities(muscle(s1_.setup.stimulation, Muscle::DeltoidMedial).threshold_uC, 0.0);
+    mover.setStoredIntensities(muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC, 0.0);
   }
 
  private slots:
