@@ -33,7 +33,7 @@ class ShoulderLaw final : public JointLaw {
   void applyCharges(double u, MuscleArray& charges) const override;
   // Stores the mean charge of the last second, not the last sample: the RST turns the encoder noise into
   // about 1 uC of charge noise, and a noisy stored value makes the next start sag
-  // (tst_joint_laws_on_patient).
+  // (tst_shoulder_law_on_patient).
   void finish(double lastSignal) override;
 
  private:

@@ -21,6 +21,10 @@ using motion::JointPhase;
 using motion::JointTick;
 using motion::kDeg;
 
+inline double deg(double rad) {
+  return rad / kDeg;
+}
+
 // What the motion laws need from a set-up session.
 struct Calibration {
   StimulationCalibration stimulation{};

@@ -16,16 +16,13 @@ using namespace reachstim::motion;
 using reachstim::motion_test::activationOrder;
 using reachstim::motion_test::calibrate;
 using reachstim::motion_test::CalibratedSubject;
+using reachstim::motion_test::deg;
 using reachstim::motion_test::freshPatient;
 using reachstim::motion_test::MoverRun;
 using reachstim::motion_test::placeAt;
 using reachstim::motion_test::runMovement;
 
 namespace {
-
-double deg(double rad) {
-  return rad / kDeg;
-}
 
 QString orderText(const std::vector<int>& order) {
   QStringList parts;
@@ -302,7 +299,7 @@ class TstSequentialMover : public QObject {
   void slipOnALockedJointIsWatchedAndCorrected_data() {
     QTest::addColumn<bool>("correction");
     QTest::addColumn<double>("rotationSlope");
-    // 0.02 uC/sample: a rotation law that settles where it stops (tst_joint_laws_on_patient), so that
+    // 0.02 uC/sample: a rotation law that settles where it stops (tst_rotation_law_on_patient), so that
     // what is tested is the mover's correction, not the law's own overshoot.
     QTest::newRow("correction, settling rotation law") << true << 0.02;
     QTest::newRow("no correction, settling rotation law") << false << 0.02;

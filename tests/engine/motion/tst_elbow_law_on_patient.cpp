@@ -1,0 +1,184 @@
+// The elbow law of paper 2.5.5 (sign integral, with the velocity lead of MotionConfig as
+// SequentialMover::configure sets it) on the virtual patient (S1, S3), the other two brakes locked: it must
+// end by the |error| < 1 deg rule for a reachable target, by saturation against the joint stop and by the
+// 15 s time-out when the law is too slow, hold the forearm on its first activation, and store its final
+// intensity for the next activation's ramp.
+#include "engine/motion/elbow_law.h"
+#include "tests/engine/motion/law_on_patient.h"
+
+#include <QtTest>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using namespace reachstim;
+using namespace reachstim::motion;
+using reachstim::motion_test::ActivationRun;
+using reachstim::motion_test::deg;
+using reachstim::motion_test::LawSubjects;
+using reachstim::motion_test::maxFrom;
+using reachstim::motion_test::metTheErrorRule;
+using reachstim::motion_test::placeAt;
+using reachstim::motion_test::runActivation;
+using reachstim::motion_test::stim;
+
+class TstElbowLawOnPatient : public QObject {
+  Q_OBJECT
+  LawSubjects subjects_;
+
+ private slots:
+  void initTestCase() {
+    QByteArray failed;
+    QVERIFY2(subjects_.calibrateAll(&failed), failed.constData());
+  }
+
+  void elbowReachesTargetsTwentyDegreesAway_data() {
+    QTest::addColumn<QByteArray>("name");
+    QTest::addColumn<double>("fromDeg");
+    QTest::addColumn<double>("toDeg");
+    for (const char* s : {"S1", "S3"}) {
+      QTest::addRow("%s flex 60->80", s) << QByteArray(s) << 60.0 << 80.0;
+      QTest::addRow("%s flex 90->110", s) << QByteArray(s) << 90.0 << 110.0;
+    }
+  }
+  void elbowReachesTargetsTwentyDegreesAway() {
+    QFETCH(QByteArray, name);
+    QFETCH(double, fromDeg);
+    QFETCH(double, toDeg);
+    auto& s = subjects_[name];
+    const auto patient = motion_test::freshPatient(s);
+    QVERIFY(patient);
+    auto& p = *patient;
+    MotionConfig config;
+    ElbowLaw law;
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    placeAt(p, {30 * kDeg, 0.2, fromDeg * kDeg});
+    const ActivationRun run = runActivation(p, activation, Joint::Elbow, toDeg * kDeg);
+    QCOMPARE(run.end, JointEnd::Reached);
+    QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.elbow_lead_s, config.tolerance_rad),
+             qPrintable(QString::number(deg(run.measuredAtEnd))));
+    for (const JointTick& t : run.ticks) {
+      QVERIFY(t.signal >= 0.0 && t.signal <= stim(s, Muscle::Biceps).max_uC + 1e-9);
+    }
+    QEXPECT_FAIL(
+        "",
+        "BUG elbow law: with c_e = 0.067 uC/sample the forearm passes the 1 deg band at 50-100 deg/s "
+        "(after dropping when the brake opens), and slides 10-20 deg through the 1.5 Nm brake (the 40 ms "
+        "lead of bbdca08 does not help)",
+        Continue);
+    QVERIFY2(std::abs(deg(run.trueAfterHold) - toDeg) < 1.5,
+             qPrintable(QString("%1 deg 1 s after locking").arg(deg(run.trueAfterHold))));
+  }
+
+  // The first elbow activation of a session has no previous intensity; the middle of the calibrated
+  // biceps range stands in for it (as the trial set-up passes it on), so the law ramps to half of that.
+  // The forearm must not fall while the biceps charge builds up.
+  void elbowFirstActivationHoldsTheForearm_data() { LawSubjects::addRows(); }
+  void elbowFirstActivationHoldsTheForearm() {
+    QFETCH(QByteArray, name);
+    auto& s = subjects_[name];
+    const auto patient = motion_test::freshPatient(s);
+    QVERIFY(patient);
+    auto& p = *patient;
+    MotionConfig config;
+    ElbowLaw law;
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    law.setLastIntensity(0.5 * (stim(s, Muscle::Biceps).threshold_uC + stim(s, Muscle::Biceps).max_uC));
+    JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);
+    placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
+    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
+    QVERIFY(run.end != JointEnd::None);
+    const double lowest = deg(*std::min_element(run.truth.begin(), run.truth.end()));
+    QEXPECT_FAIL(
+        "",
+        "BUG first elbow activation: the ramp goes to half of the stand-in intensity, about the biceps "
+        "onset (2.2-2.7 uC), so when the brake opens the forearm falls from 60 to 45-47 deg before "
+        "0.067 uC/sample can hold it",
+        Continue);
+    QVERIFY2(lowest > 55.0, qPrintable(QString("the forearm fell to %1 deg").arg(lowest)));
+  }
+
+  void elbowStoresItsFinalIntensityAndRampsToHalfOfIt_data() { LawSubjects::addRows(); }
+  void elbowStoresItsFinalIntensityAndRampsToHalfOfIt() {
+    QFETCH(QByteArray, name);
+    auto& s = subjects_[name];
+    const auto patient = motion_test::freshPatient(s);
+    QVERIFY(patient);
+    auto& p = *patient;
+    MotionConfig config;
+    ElbowLaw law;
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    law.setLastIntensity(4.0);
+    JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    placeAt(p, {30 * kDeg, 0.2, 100 * kDeg});
+    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 120 * kDeg);
+    QVERIFY(run.end != JointEnd::None && run.end != JointEnd::Aborted);
+    // 1 s ramp to 50 % of the previous final intensity (2 uC), brake locked; the integrator starts there.
+    int ramp = 0;
+    for (const JointTick& t : run.ticks) {
+      if (t.phase == JointPhase::RampUp) {
+        ++ramp;
+        QVERIFY(t.brake_locked);
+        QVERIFY(std::abs(t.signal - 2.0 * ramp / 25) < 1e-12);
+      }
+    }
+    QCOMPARE(ramp, 25);
+    QVERIFY(std::abs(run.ticks[25].signal - 2.0) <= config.elbow_slope_uC + 1e-12);
+    // The final intensity is stored, and the next ramp goes to half of it.
+    QCOMPARE(law.lastIntensity(), run.lastSignal);
+    QVERIFY(std::abs(law.rampTarget() - 0.5 * run.lastSignal) < 1e-12);
+    QCOMPARE(law.rampDuration(), run.lastSignal > 0.0 ? 1.0 : 0.0);
+  }
+
+  void elbowAgainstTheJointStopSaturates_data() { LawSubjects::addRows(); }
+  void elbowAgainstTheJointStopSaturates() {
+    QFETCH(QByteArray, name);
+    auto& s = subjects_[name];
+    const auto patient = motion_test::freshPatient(s);
+    QVERIFY(patient);
+    auto& p = *patient;
+    MotionConfig config;
+    ElbowLaw law;
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    law.setLastIntensity(stim(s, Muscle::Biceps).max_uC);
+    JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    // The exoskeleton's elbow stops at 152 deg; 160 deg cannot be reached however hard the biceps pulls.
+    placeAt(p, {30 * kDeg, 0.2, 140 * kDeg});
+    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 160 * kDeg);
+    QCOMPARE(run.end, JointEnd::Saturated);
+    QCOMPARE(run.lastSignal, stim(s, Muscle::Biceps).max_uC);
+    QVERIFY(deg(maxFrom(run.truth, 0)) < 153.0);
+    QCOMPARE(law.lastIntensity(), stim(s, Muscle::Biceps).max_uC);
+  }
+
+  void elbowTooSlowTimesOut_data() { LawSubjects::addRows(); }
+  void elbowTooSlowTimesOut() {
+    QFETCH(QByteArray, name);
+    auto& s = subjects_[name];
+    const auto patient = motion_test::freshPatient(s);
+    QVERIFY(patient);
+    auto& p = *patient;
+    MotionConfig config;
+    config.elbow_slope_uC = 0.0067;  // the paper's printed 6.7 nAs per sample, read literally
+    ElbowLaw law;
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
+    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
+    QCOMPARE(run.end, JointEnd::TimedOut);
+    QCOMPARE(run.activeTicks, 376);  // > 15 s
+    // It was still climbing: neither bound held the signal for 2 s.
+    QVERIFY(run.lastSignal > 0.0 && run.lastSignal < stim(s, Muscle::Biceps).max_uC);
+    QVERIFY(std::abs(run.lastSignal - 375 * 0.0067) < 0.05);
+  }
+};
+
+QTEST_GUILESS_MAIN(TstElbowLawOnPatient)
+#include "tst_elbow_law_on_patient.moc"
