@@ -1,9 +1,8 @@
-// The sequential mover of paper 2.5.1 (Figure 6) on the virtual patient (S1, calibrated by the app's
-// simulated set-up): one joint at a time in the order shoulder flexion/extension, horizontal rotation,
+// The sequential mover of paper 2.5.1 (Figure 6) on the virtual patient (S1, calibrated as in
+// patient_bench.h): one joint at a time in the order shoulder flexion/extension, horizontal rotation,
 // elbow, the others braked; joints already within 1 deg stay braked; ShoulderBy/ElbowBy move one joint;
 // an unreachable hand target is refused before anything moves; and the slip watch (beyond the paper)
 // notices a locked joint pushed through its brake and, with slip correction, drives it back.
-#include "app/session/simulated_trial.h"
 #include "tests/engine/motion/patient_bench.h"
 
 #include <QtTest>
@@ -17,16 +16,13 @@ using namespace reachstim::motion;
 using reachstim::motion_test::activationOrder;
 using reachstim::motion_test::calibrate;
 using reachstim::motion_test::CalibratedSubject;
+using reachstim::motion_test::deg;
 using reachstim::motion_test::freshPatient;
 using reachstim::motion_test::MoverRun;
 using reachstim::motion_test::placeAt;
 using reachstim::motion_test::runMovement;
 
 namespace {
-
-double deg(double rad) {
-  return rad / kDeg;
-}
 
 QString orderText(const std::vector<int>& order) {
   QStringList parts;
@@ -99,12 +95,10 @@ class TstSequentialMover : public QObject {
   Q_OBJECT
   CalibratedSubject s1_;
 
-  MoverSetup setupFor(bool slipCorrection) const {
-    return session::armSystemSetup(s1_.setup, slipCorrection).mover;
-  }
+  MoverSetup setupFor(bool slipCorrection) const { return motion_test::moverSetup(s1_, slipCorrection); }
   void prepare(SequentialMover& mover, const MoverSetup& setup) const {
     mover.configure(setup);
-    mover.setStoredIntensities(muscle(s1_.setup.stimulation, Muscle::DeltoidMedial).threshold_uC, 0.0);
+    mover.setStoredIntensities(muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC, 0.0);
   }
 
  private slots:
@@ -305,7 +299,7 @@ class TstSequentialMover : public QObject {
   void slipOnALockedJointIsWatchedAndCorrected_data() {
     QTest::addColumn<bool>("correction");
     QTest::addColumn<double>("rotationSlope");
-    // 0.02 uC/sample: a rotation law that settles where it stops (tst_joint_laws_on_patient), so that
+    // 0.02 uC/sample: a rotation law that settles where it stops (tst_rotation_law_on_patient), so that
     // what is tested is the mover's correction, not the law's own overshoot.
     QTest::newRow("correction, settling rotation law") << true << 0.02;
     QTest::newRow("no correction, settling rotation law") << false << 0.02;
