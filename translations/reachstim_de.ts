@@ -1102,7 +1102,7 @@ Der Therapeut startet das System neu.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::storage::ReportText</name>
+    <name>reachstim::reports::ReportText</name>
     <message>
         <source>yes</source>
         <translation>ja</translation>

@@ -1102,7 +1102,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::storage::ReportText</name>
+    <name>reachstim::reports::ReportText</name>
     <message>
         <source>yes</source>
         <translation>sì</translation>

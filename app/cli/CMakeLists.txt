@@ -33,11 +33,11 @@ add_library(reachstim_trial_lib STATIC
 target_link_libraries(reachstim_trial_lib PUBLIC reachstim_cli_lib reachstim_app_session reachstim_reports
                       reachstim::tasks_io reachstim_storage)
 
-# Recorded trials in the database (app/storage): export and db check.
+# Recorded trials in the database (app/storage): export (app/reports) and db check.
 target_sources(reachstim-cli PRIVATE export_command.cpp db_command.cpp)
 target_link_libraries(reachstim-cli PRIVATE reachstim_storage reachstim_reports)
 
 # The PDF session report and progress over sessions. They link Qt Gui (QPdfWriter and its fonts; no
 # Widgets) and run under a QGuiApplication on the offscreen platform that main() makes for them only.
 target_sources(reachstim-cli PRIVATE report_command.cpp progress_command.cpp stored_database.cpp)
-target_link_libraries(reachstim-cli PRIVATE reachstim_storage_pdf)
+target_link_libraries(reachstim-cli PRIVATE reachstim_reports_pdf)

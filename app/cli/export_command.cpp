@@ -6,11 +6,11 @@
 // interrupted and an old schema is upgraded, as the app does at start), read-only otherwise.
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/reports/session_export.h"
+#include "app/reports/trial_export.h"
 #include "app/storage/database_file.h"
 #include "app/storage/schema.h"
-#include "app/storage/session_export.h"
 #include "app/storage/sqlite_trial_store.h"
-#include "app/storage/trial_export.h"
 
 #include <QFileInfo>
 
@@ -73,7 +73,7 @@ int runExportCommand(const QStringList& arguments) {
     return fail(command, id.error());
   }
   auto exported =
-      wholeSession ? storage::exportSession(**store, *id, *out) : storage::exportTrial(**store, *id, *out);
+      wholeSession ? reports::exportSession(**store, *id, *out) : reports::exportTrial(**store, *id, *out);
   if (!exported) {
     return fail(command, exported.error());
   }

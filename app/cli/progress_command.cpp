@@ -1,13 +1,13 @@
 // reachstim-cli progress --db FILE --patient CODE --out DIR
-// One patient's progress over sessions (app/storage/patient_progress.h for the definitions): DIR/
+// One patient's progress over sessions (app/reports/patient_progress.h for the definitions): DIR/
 // progress.csv (one row per session, units in the header) and DIR/progress.pdf (a sessions table and
 // plots of positioning error, task time and stimulation level across sessions). The database is opened
 // read-only and never changed. JSON on stdout; bad input: one line on stderr, exit code 2.
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/stored_database.h"
-#include "app/storage/progress_report.h"
-#include "app/storage/session_report_pdf.h"
+#include "app/reports/progress_report.h"
+#include "app/reports/session_report_pdf.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -33,7 +33,7 @@ int runProgressCommand(const QStringList& arguments) {
   if (!store) {
     return fail(command, store.error());
   }
-  auto rows = storage::patientProgress(**store, *patient);
+  auto rows = reports::patientProgress(**store, *patient);
   if (!rows) {
     return fail(command, rows.error());
   }
@@ -46,11 +46,11 @@ int runProgressCommand(const QStringList& arguments) {
   if (isDatabaseFile(csv, *db) || isDatabaseFile(pdf, *db)) {
     return fail(command, "--out would overwrite the database file");
   }
-  if (auto written = storage::writeProgressCsv(csv, *rows); !written) {
+  if (auto written = reports::writeProgressCsv(csv, *rows); !written) {
     return fail(command, written.error());
   }
-  auto pages = storage::writeSessionPdf(storage::progressReportTitle(*patient),
-                                        storage::progressReportSections(*patient, *rows), pdf);
+  auto pages = reports::writeSessionPdf(reports::progressReportTitle(*patient),
+                                        reports::progressReportSections(*patient, *rows), pdf);
   if (!pages) {
     return fail(command, pages.error());
   }

@@ -1,12 +1,12 @@
 // reachstim-cli report --db FILE --session ID|last --out FILE.pdf
-// The PDF session report (app/storage/session_report_pdf.h): patient code, calibration summary, the
+// The PDF session report (app/reports/session_report_pdf.h): patient code, calibration summary, the
 // trials table and, per trial, the movements table and plots of the joint angles and pulse charges.
 // "last" is the newest session that holds a trial. The database is opened read-only and never changed.
 // JSON on stdout (session, patient, trials, pages, bytes); bad input: one line on stderr, exit code 2.
 #include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/stored_database.h"
-#include "app/storage/session_report_pdf.h"
+#include "app/reports/session_report_pdf.h"
 
 #include <QFileInfo>
 
@@ -71,11 +71,11 @@ int runReportCommand(const QStringList& arguments) {
   if (!id) {
     return fail(command, id.error());
   }
-  auto report = storage::loadSessionReport(**store, *id);
+  auto report = reports::loadSessionReport(**store, *id);
   if (!report) {
     return fail(command, report.error());
   }
-  auto pages = storage::writeSessionPdf(*report, *out);
+  auto pages = reports::writeSessionPdf(*report, *out);
   if (!pages) {
     return fail(command, pages.error());
   }

@@ -53,4 +53,4 @@ target_link_libraries(reachstim-screenshots PRIVATE reachstim_gui_lib)
 
 # Progress over sessions: the patient's figures from the database, their plots, CSV and PDF export.
 target_sources(reachstim_gui_lib PRIVATE progress_panel.cpp progress_tab.cpp)
-target_link_libraries(reachstim_gui_lib PUBLIC reachstim_storage_pdf)
+target_link_libraries(reachstim_gui_lib PUBLIC reachstim_reports_pdf)

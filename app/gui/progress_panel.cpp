@@ -1,7 +1,7 @@
 #include "app/gui/progress_panel.h"
 
-#include "app/storage/progress_report.h"
-#include "app/storage/session_report_pdf.h"
+#include "app/reports/progress_report.h"
+#include "app/reports/session_report_pdf.h"
 #include "app/storage/sqlite_trial_store.h"
 
 #include <QFileDialog>
@@ -19,7 +19,7 @@ constexpr double kPercent = 100.0;
 
 }  // namespace
 
-plots::ProgressPoint progressPoint(const storage::SessionProgress& row) {
+plots::ProgressPoint progressPoint(const reports::SessionProgress& row) {
   return plots::ProgressPoint{row.date, kCmPerM * row.exo_error_m, kCmPerM * row.tracker_error_m,
                               row.task_time_s, kPercent * row.stimulation_level};
 }
@@ -61,8 +61,8 @@ storage::Status ProgressPanel::reload() {
   storage::OpenOptions options;
   options.mode = storage::OpenMode::ReadOnly;
   auto store = storage::SqliteTrialStore::open(databasePath_, options);
-  auto rows = store ? storage::patientProgress(**store, patientCode_)
-                    : Result<std::vector<storage::SessionProgress>>(Error{store.error()});
+  auto rows = store ? reports::patientProgress(**store, patientCode_)
+                    : Result<std::vector<reports::SessionProgress>>(Error{store.error()});
   if (!rows) {
     rows_.clear();
     view_->setProgress({});
@@ -71,7 +71,7 @@ storage::Status ProgressPanel::reload() {
   }
   rows_ = std::move(rows.value());
   QVector<plots::ProgressPoint> points;
-  for (const storage::SessionProgress& r : rows_) {
+  for (const reports::SessionProgress& r : rows_) {
     points << progressPoint(r);
   }
   view_->setProgress(points);
@@ -80,15 +80,15 @@ storage::Status ProgressPanel::reload() {
 }
 
 storage::Status ProgressPanel::exportCsv(const QString& path) {
-  auto written = storage::writeProgressCsv(path, rows_);
+  auto written = reports::writeProgressCsv(path, rows_);
   report(written ? tr("Saved %1").arg(path)
                  : tr("Export failed: %1").arg(QString::fromStdString(written.error())));
   return written;
 }
 
 Result<int> ProgressPanel::writePdf(const QString& path) {
-  auto pages = storage::writeSessionPdf(storage::progressReportTitle(patientCode_),
-                                        storage::progressReportSections(patientCode_, rows_), path);
+  auto pages = reports::writeSessionPdf(reports::progressReportTitle(patientCode_),
+                                        reports::progressReportSections(patientCode_, rows_), path);
   report(pages ? tr("Saved %1 (%n page(s))", nullptr, *pages).arg(path)
                : tr("PDF report failed: %1").arg(QString::fromStdString(pages.error())));
   return pages;

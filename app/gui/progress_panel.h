@@ -1,6 +1,6 @@
 #pragma once
 // One patient's progress over sessions for the main window: loads the per-session figures from the
-// database (app/storage/patient_progress.h, read-only), shows them in a ProgressView and exports them
+// database (app/reports/patient_progress.h, read-only), shows them in a ProgressView and exports them
 // as progress.csv ("Export CSV") or as the progress PDF ("PDF report", the same file as
 // `reachstim-cli progress`).
 //
@@ -12,7 +12,7 @@
 //
 // Threading: GUI thread only, every method.
 
-#include "app/storage/patient_progress.h"
+#include "app/reports/patient_progress.h"
 #include "widgets/plots/progress_view.h"
 
 #include <QWidget>
@@ -23,7 +23,7 @@ class QPushButton;
 namespace reachstim::gui {
 
 // Any thread. What the view shows of one session (cm, s, percent).
-plots::ProgressPoint progressPoint(const storage::SessionProgress& row);
+plots::ProgressPoint progressPoint(const reports::SessionProgress& row);
 
 class ProgressPanel : public QWidget {
   Q_OBJECT
@@ -38,7 +38,7 @@ class ProgressPanel : public QWidget {
   // GUI thread. Writes the progress PDF to `path`; returns its page count.
   Result<int> writePdf(const QString& path);
 
-  const std::vector<storage::SessionProgress>& rows() const { return rows_; }
+  const std::vector<reports::SessionProgress>& rows() const { return rows_; }
   plots::ProgressView* view() const { return view_; }
   QPushButton* exportCsvButton() const { return csv_; }
   QPushButton* pdfButton() const { return pdf_; }
@@ -54,7 +54,7 @@ class ProgressPanel : public QWidget {
 
   QString databasePath_;
   QString patientCode_;
-  std::vector<storage::SessionProgress> rows_;
+  std::vector<reports::SessionProgress> rows_;
   plots::ProgressView* view_ = nullptr;
   QLabel* status_ = nullptr;
   QPushButton* reload_ = nullptr;

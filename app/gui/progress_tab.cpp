@@ -1,8 +1,8 @@
 #include "app/gui/progress_tab.h"
 
 #include "app/gui/progress_panel.h"
-#include "app/storage/session_export.h"
-#include "app/storage/session_report_pdf.h"
+#include "app/reports/session_export.h"
+#include "app/reports/session_report_pdf.h"
 #include "app/storage/sqlite_trial_store.h"
 
 #include <QFileDialog>
@@ -68,11 +68,11 @@ Result<int> ProgressTab::writeSessionReport(const QString& path) {
   if (!store) {
     return Error{store.error()};
   }
-  auto report = storage::loadSessionReport(**store, records_.sessionId());
+  auto report = reports::loadSessionReport(**store, records_.sessionId());
   if (!report) {
     return Error{report.error()};
   }
-  return storage::writeSessionPdf(*report, path);
+  return reports::writeSessionPdf(*report, path);
 }
 
 void ProgressTab::chooseAndWriteSessionReport() {

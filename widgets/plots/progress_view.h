@@ -3,9 +3,9 @@
 //   1. positioning error (cm) via exoskeleton and via tracker;
 //   2. task time (s);
 //   3. stimulation needed: mean charge in percent of the calibrated range (the fatigue / conditioning
-//      indicator, app/storage/patient_progress.h).
+//      indicator, app/reports/patient_progress.h).
 // The view only shows the points it is given (a missing figure, NaN, is left out of its curve); the
-// figures are computed in app/storage and loaded by app/gui/progress_panel.
+// figures are computed in app/reports and loaded by app/gui/progress_panel.
 //
 // Threading: GUI thread only, every method.
 

@@ -21,8 +21,8 @@
 #include "app/gui/setup_tab.h"
 #include "app/gui/trial_panel.h"
 #include "app/gui/trial_session.h"
+#include "app/reports/trial_export.h"
 #include "app/session/simulated_setup.h"
-#include "app/storage/trial_export.h"
 
 #include <QComboBox>
 #include <QFile>
@@ -207,7 +207,7 @@ class TstGuiRecording : public QObject {
     QCOMPARE(info.movements, std::int64_t(8));
     QCOMPARE(info.samples_dropped, std::uint64_t(0));
     QCOMPARE(info.events_dropped, std::uint64_t(0));
-    QVERIFY(storage::exportTrial(store, info.id, dbDir).ok());
+    QVERIFY(reports::exportTrial(store, info.id, dbDir).ok());
     for (const char* file : {"movements.csv", "timeseries.csv", "events.csv"}) {
       const QByteArray gui = contents(guiDir + "/" + file);
       QVERIFY2(!gui.isEmpty() && gui == contents(dbDir + "/" + file), file);

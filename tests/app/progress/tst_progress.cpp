@@ -5,7 +5,7 @@
 // page, the first page is not blank. Bad input (no such session or patient, a corrupt database, an
 // output path that cannot be written) gives one line on stderr and exit code 2, and the database is
 // never changed.
-#include "app/storage/patient_progress.h"
+#include "app/reports/patient_progress.h"
 #include "progress_test_data.h"
 #include "tests/support/cli_process.h"
 
@@ -18,6 +18,7 @@
 #include <QtTest>
 
 using namespace progress_test;
+using namespace reachstim::reports;
 
 namespace {
 

@@ -2,7 +2,7 @@
 // session), exports the same rows as progress.csv and the progress PDF, and shows a load failure (a
 // missing file, an unknown patient) instead of plotting anything.
 #include "app/gui/progress_panel.h"
-#include "app/storage/progress_report.h"
+#include "app/reports/progress_report.h"
 #include "progress_test_data.h"
 
 #include <qcustomplot.h>
@@ -43,8 +43,8 @@ class TstProgressPanel : public QObject {
     QVERIFY(file.open(QIODevice::ReadOnly));
     const QList<QByteArray> lines = file.readAll().trimmed().split('\n');
     QCOMPARE(lines.size(), 4);
-    QCOMPARE(QString::fromUtf8(lines[0]), storage::progressCsvHeader().join(','));
-    QCOMPARE(QString::fromUtf8(lines[3]), storage::progressCsvRow(panel.rows()[2]).join(','));
+    QCOMPARE(QString::fromUtf8(lines[0]), reports::progressCsvHeader().join(','));
+    QCOMPARE(QString::fromUtf8(lines[3]), reports::progressCsvRow(panel.rows()[2]).join(','));
 
     const QString pdf = dir_.filePath("panel.pdf");
     auto pages = panel.writePdf(pdf);

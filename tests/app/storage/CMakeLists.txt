@@ -11,8 +11,6 @@ target_link_libraries(storage_crash_helper PRIVATE reachstim_storage)
 reachstim_add_test(NAME tst_storage_crash SOURCES tst_storage_crash.cpp LIBRARIES reachstim_storage
                    LABELS slow)
 add_dependencies(tst_storage_crash storage_crash_helper)
-reachstim_add_test(NAME tst_trial_export SOURCES tst_trial_export.cpp LIBRARIES reachstim_storage LABELS unit)
-reachstim_add_test(NAME tst_storage_cli SOURCES tst_storage_cli.cpp LIBRARIES reachstim_storage LABELS unit)
-add_dependencies(tst_storage_cli reachstim-cli)
-reachstim_add_test(NAME tst_session_report SOURCES tst_session_report.cpp LIBRARIES reachstim_storage_pdf
+reachstim_add_test(NAME tst_storage_cli SOURCES tst_storage_cli.cpp LIBRARIES reachstim_storage reachstim_reports
                    LABELS unit)
+add_dependencies(tst_storage_cli reachstim-cli)

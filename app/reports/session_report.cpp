@@ -1,6 +1,6 @@
-#include "app/storage/session_report.h"
+#include "app/reports/session_report.h"
 
-#include "app/storage/report_text.h"
+#include "app/reports/report_text.h"
 
 #include <QJsonArray>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 namespace {
 
@@ -136,7 +136,7 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
   if (report.calibrations.empty()) {
     calibration.lines << ReportText::tr("No calibration stored with this session.");
   }
-  for (const Calibration& c : report.calibrations) {
+  for (const storage::Calibration& c : report.calibrations) {
     calibration.lines << ReportText::tr("%1 (format %2, %3, %4)")
                              .arg(c.kind)
                              .arg(c.format_version)
@@ -154,7 +154,7 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
       QStringList{ReportText::tr("trial"),      ReportText::tr("task"),      ReportText::tr("outcome"),
                   ReportText::tr("duration s"), ReportText::tr("movements"), ReportText::tr("samples"),
                   ReportText::tr("lost")};
-  for (const TrialInfo& t : report.trials) {
+  for (const storage::TrialInfo& t : report.trials) {
     trials.tableRows.push_back({QString::number(t.trial_number), t.task, session::name(t.outcome),
                                 number(t.end_s, 1), QString::number(t.movements), QString::number(t.samples),
                                 QString::number(t.samples_dropped + t.events_dropped)});
@@ -188,4 +188,4 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
   return sections;
 }
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

@@ -1,7 +1,7 @@
-#include "app/storage/session_report_pdf.h"
+#include "app/reports/session_report_pdf.h"
 
-#include "app/storage/report_plot_painter.h"
-#include "app/storage/report_text.h"
+#include "app/reports/report_plot_painter.h"
+#include "app/reports/report_text.h"
 
 #include <QDateTime>
 #include <QFileInfo>
@@ -13,7 +13,7 @@
 
 #include <algorithm>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 namespace {
 
@@ -189,4 +189,4 @@ Result<int> writeSessionPdf(const SessionReport& report, const QString& path) {
   return writeSessionPdf(sessionReportTitle(report), sessionReportSections(report), path);
 }
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

@@ -1,11 +1,11 @@
 // A trial exported from the database gives byte for byte the files app/reports writes for the same
 // TrialRecord (in a decimal-comma locale too), plus trial.json with the ids and the outcome.
+#include "app/reports/session_export.h"
+#include "app/reports/trial_export.h"
 #include "app/reports/trial_files.h"
-#include "app/storage/session_export.h"
 #include "app/storage/sqlite_trial_store.h"
-#include "app/storage/trial_export.h"
 #include "app/storage/trial_record_io.h"
-#include "storage_test_support.h"
+#include "tests/app/storage/storage_test_support.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -15,6 +15,7 @@
 #include <QtTest>
 
 using namespace reachstim;
+using namespace reachstim::reports;
 using namespace reachstim::storage;
 
 class TstTrialExport : public QObject {

@@ -1,19 +1,17 @@
-#include "app/storage/progress_report.h"
+#include "app/reports/progress_report.h"
 
 #include "app/reports/csv_writer.h"
-#include "app/storage/report_text.h"
+#include "app/reports/report_text.h"
 
 #include <cmath>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 namespace {
 
 constexpr double kCmPerM = 100.0;
 constexpr double kPercent = 100.0;
 constexpr double kProgressPlotMm = 45.0;  // the three plots fit on the first page with the table
-
-using reports::CsvWriter;
 
 QString shown(double value, int decimals) {
   return std::isfinite(value) ? QString::number(value, 'f', decimals) : QString("-");
@@ -49,7 +47,7 @@ QStringList progressCsvRow(const SessionProgress& r) {
           CsvWriter::number(r.charge_per_movement_uCs, 4)};
 }
 
-Status writeProgressCsv(const QString& path, const std::vector<SessionProgress>& rows) {
+storage::Status writeProgressCsv(const QString& path, const std::vector<SessionProgress>& rows) {
   CsvWriter csv(path);
   csv.writeRow(progressCsvHeader());
   for (const SessionProgress& r : rows) {
@@ -58,7 +56,7 @@ Status writeProgressCsv(const QString& path, const std::vector<SessionProgress>&
   if (!csv.finish()) {
     return Error{csv.error().toStdString()};
   }
-  return Done{};
+  return storage::Done{};
 }
 
 QString progressReportTitle(const QString& patientCode) {
@@ -129,4 +127,4 @@ std::vector<ReportSection> progressReportSections(const QString& patientCode,
   return {summary, table, plots};
 }
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

@@ -1,16 +1,16 @@
-#include "app/storage/session_export.h"
+#include "app/reports/session_export.h"
 
+#include "app/reports/trial_export.h"
 #include "app/reports/trial_files.h"
-#include "app/storage/trial_export.h"
 
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
-Result<SessionReport> loadSessionReport(TrialStore& store, std::int64_t sessionId) {
+Result<SessionReport> loadSessionReport(storage::TrialStore& store, std::int64_t sessionId) {
   SessionReport report;
   auto session = store.sessionById(sessionId);
   if (!session) {
@@ -31,7 +31,7 @@ Result<SessionReport> loadSessionReport(TrialStore& store, std::int64_t sessionI
   if (!trials) {
     return Error{trials.error()};
   }
-  for (const TrialInfo& listed : *trials) {
+  for (const storage::TrialInfo& listed : *trials) {
     auto info = store.trialInfo(listed.id);
     auto record = info ? store.loadTrial(listed.id) : Result<session::TrialRecord>(Error{info.error()});
     if (!record) {
@@ -53,7 +53,7 @@ QJsonObject sessionJson(const SessionReport& report) {
   o["patient_id"] = static_cast<qint64>(report.patient.id);
   o["patient_code"] = report.patient.code;
   QJsonArray calibrations;
-  for (const Calibration& c : report.calibrations) {
+  for (const storage::Calibration& c : report.calibrations) {
     calibrations.append(QJsonObject{{"calibration_id", static_cast<qint64>(c.id)},
                                     {"kind", c.kind},
                                     {"format_version", c.format_version},
@@ -62,14 +62,14 @@ QJsonObject sessionJson(const SessionReport& report) {
   }
   o["calibrations"] = calibrations;
   QJsonArray trials;
-  for (const TrialInfo& t : report.trials) {
+  for (const storage::TrialInfo& t : report.trials) {
     trials.append(trialJson(t));
   }
   o["trials"] = trials;
   return o;
 }
 
-Result<QJsonObject> exportSession(TrialStore& store, std::int64_t sessionId, const QString& dir) {
+Result<QJsonObject> exportSession(storage::TrialStore& store, std::int64_t sessionId, const QString& dir) {
   auto report = loadSessionReport(store, sessionId);
   if (!report) {
     return Error{report.error()};
@@ -79,9 +79,9 @@ Result<QJsonObject> exportSession(TrialStore& store, std::int64_t sessionId, con
   }
   const QDir out(dir);
   QString error;
-  if (!reports::writeMovementsCsv(out.filePath("movements.csv"), report->records, &error) ||
-      !reports::writeTimeseriesCsv(out.filePath("timeseries.csv"), report->records, &error) ||
-      !reports::writeEventsCsv(out.filePath("events.csv"), report->records, &error)) {
+  if (!writeMovementsCsv(out.filePath("movements.csv"), report->records, &error) ||
+      !writeTimeseriesCsv(out.filePath("timeseries.csv"), report->records, &error) ||
+      !writeEventsCsv(out.filePath("events.csv"), report->records, &error)) {
     return Error{error.toStdString()};
   }
   QJsonObject json = sessionJson(*report);
@@ -95,4 +95,4 @@ Result<QJsonObject> exportSession(TrialStore& store, std::int64_t sessionId, con
   return json;
 }
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

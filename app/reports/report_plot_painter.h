@@ -3,13 +3,13 @@
 // values from the finite data, the curves as polylines (a NaN y breaks the line), title and legend.
 // Vector output, so it is sharp in a PDF at any zoom. Qt Gui (QPainter); no Widgets.
 
-#include "app/storage/session_report.h"
+#include "app/reports/session_report.h"
 
 #include <QRect>
 
 class QPainter;
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 // The thread that owns the painter (GUI thread for a QPdfWriter); not RT-safe. `textPoints` is the font
 // size of the ticks and legend; the title is drawn one point larger and bold.
@@ -18,4 +18,4 @@ void paintReportPlot(QPainter& painter, const QRect& area, const ReportPlot& plo
 // Any thread. Round tick values covering [low, high] (about `count` of them, 1-2-5 steps).
 std::vector<double> niceTicks(double low, double high, int count);
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

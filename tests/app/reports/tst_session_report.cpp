@@ -2,17 +2,18 @@
 // cm) checked as text, then the PDF written from it: a valid file whose page count grows with the
 // session, and a clear error for a folder that does not exist. QTEST_MAIN, not GUILESS: QPdfWriter
 // needs a QGuiApplication for its fonts (the offscreen platform is set by reachstim_add_test).
-#include "app/storage/report_plot_painter.h"
-#include "app/storage/session_report_pdf.h"
+#include "app/reports/report_plot_painter.h"
+#include "app/reports/session_report_pdf.h"
 #include "app/storage/sqlite_trial_store.h"
 #include "app/storage/trial_record_io.h"
-#include "storage_test_support.h"
+#include "tests/app/storage/storage_test_support.h"
 
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
 using namespace reachstim;
+using namespace reachstim::reports;
 using namespace reachstim::storage;
 
 namespace {

@@ -34,7 +34,7 @@
 
 #include <optional>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 struct SessionProgress {
   std::int64_t session_id = 0;
@@ -52,7 +52,8 @@ struct SessionProgress {
 
 // Any thread; not RT-safe. The figures of one session from its trials (all of them; only the completed
 // ones enter the figures) and the calibrated ranges (std::nullopt: no stimulation_level).
-SessionProgress sessionProgress(const SessionInfo& session, const std::vector<session::TrialRecord>& trials,
+SessionProgress sessionProgress(const storage::SessionInfo& session,
+                                const std::vector<session::TrialRecord>& trials,
                                 const std::optional<StimulationCalibration>& ranges);
 
 // Any thread; not RT-safe. The stimulation ranges of a calibration result; std::nullopt when it has no
@@ -61,6 +62,6 @@ std::optional<StimulationCalibration> stimulationRanges(const QJsonObject& calib
 
 // Owning thread of the store; not RT-safe (loads every trial's samples). One row per session of the
 // patient, oldest first; an error names the code when there is no such patient.
-Result<std::vector<SessionProgress>> patientProgress(TrialStore& store, const QString& patientCode);
+Result<std::vector<SessionProgress>> patientProgress(storage::TrialStore& store, const QString& patientCode);
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

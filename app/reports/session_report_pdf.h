@@ -4,9 +4,9 @@
 // numbers. The progress report (progress_report.h) goes through the same writer. Needs a QGuiApplication
 // (fonts); the offscreen platform is enough.
 
-#include "app/storage/session_report.h"
+#include "app/reports/session_report.h"
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 // GUI thread (QPainter on a QPdfWriter); not RT-safe. Returns the number of pages written.
 Result<int> writeSessionPdf(const QString& title, const std::vector<ReportSection>& sections,
@@ -15,4 +15,4 @@ Result<int> writeSessionPdf(const QString& title, const std::vector<ReportSectio
 // GUI thread; not RT-safe. The report of `report` (see sessionReportSections) into `path`.
 Result<int> writeSessionPdf(const SessionReport& report, const QString& path);
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

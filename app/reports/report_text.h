@@ -4,10 +4,10 @@
 
 #include <QCoreApplication>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 class ReportText {
-  Q_DECLARE_TR_FUNCTIONS(reachstim::storage::ReportText)
+  Q_DECLARE_TR_FUNCTIONS(reachstim::reports::ReportText)
 };
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

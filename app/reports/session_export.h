@@ -7,18 +7,18 @@
 
 #include <QJsonObject>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 struct SessionReport {
-  Patient patient;
-  SessionInfo session;
-  std::vector<Calibration> calibrations;      // oldest first
-  std::vector<TrialInfo> trials;              // in id order, with counts
-  std::vector<session::TrialRecord> records;  // the same trials, same order
+  storage::Patient patient;
+  storage::SessionInfo session;
+  std::vector<storage::Calibration> calibrations;  // oldest first
+  std::vector<storage::TrialInfo> trials;          // in id order, with counts
+  std::vector<session::TrialRecord> records;       // the same trials, same order
 };
 
 // Owning thread of the store; not RT-safe. Loads everything (samples too).
-Result<SessionReport> loadSessionReport(TrialStore& store, std::int64_t sessionId);
+Result<SessionReport> loadSessionReport(storage::TrialStore& store, std::int64_t sessionId);
 
 // Any thread; not RT-safe. session.json's content: ids, patient code, notes, calibrations (without their
 // JSON bodies), and each trial as in trial.json.
@@ -27,6 +27,6 @@ QJsonObject sessionJson(const SessionReport& report);
 // Owning thread of the store; not RT-safe. Writes movements.csv, timeseries.csv and events.csv with all
 // the session's trials (app/reports, the contract headers) and session.json into `dir`; returns
 // session.json's content with "files" added.
-Result<QJsonObject> exportSession(TrialStore& store, std::int64_t sessionId, const QString& dir);
+Result<QJsonObject> exportSession(storage::TrialStore& store, std::int64_t sessionId, const QString& dir);
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

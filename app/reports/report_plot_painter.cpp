@@ -1,4 +1,4 @@
-#include "app/storage/report_plot_painter.h"
+#include "app/reports/report_plot_painter.h"
 
 #include <QFontMetrics>
 #include <QPainter>
@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 namespace {
 
@@ -187,4 +187,4 @@ void paintReportPlot(QPainter& painter, const QRect& area, const ReportPlot& plo
   painter.restore();
 }
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

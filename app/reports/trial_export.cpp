@@ -1,4 +1,4 @@
-#include "app/storage/trial_export.h"
+#include "app/reports/trial_export.h"
 
 #include "app/reports/trial_files.h"
 
@@ -7,7 +7,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 namespace {
 
@@ -17,7 +17,7 @@ QJsonValue timeOrNull(const QDateTime& time) {
 
 }  // namespace
 
-QJsonObject trialJson(const TrialInfo& info) {
+QJsonObject trialJson(const storage::TrialInfo& info) {
   QJsonObject o;
   o["trial_id"] = static_cast<qint64>(info.id);
   o["session_id"] = info.session_id > 0 ? QJsonValue(static_cast<qint64>(info.session_id)) : QJsonValue();
@@ -37,7 +37,7 @@ QJsonObject trialJson(const TrialInfo& info) {
   return o;
 }
 
-Result<QJsonObject> exportTrial(TrialStore& store, std::int64_t trialId, const QString& dir) {
+Result<QJsonObject> exportTrial(storage::TrialStore& store, std::int64_t trialId, const QString& dir) {
   auto info = store.trialInfo(trialId);
   if (!info) {
     return Error{info.error()};
@@ -52,9 +52,9 @@ Result<QJsonObject> exportTrial(TrialStore& store, std::int64_t trialId, const Q
   const QDir out(dir);
   const std::vector<session::TrialRecord> trials{*record};
   QString error;
-  if (!reports::writeMovementsCsv(out.filePath("movements.csv"), trials, &error) ||
-      !reports::writeTimeseriesCsv(out.filePath("timeseries.csv"), trials, &error) ||
-      !reports::writeEventsCsv(out.filePath("events.csv"), trials, &error)) {
+  if (!writeMovementsCsv(out.filePath("movements.csv"), trials, &error) ||
+      !writeTimeseriesCsv(out.filePath("timeseries.csv"), trials, &error) ||
+      !writeEventsCsv(out.filePath("events.csv"), trials, &error)) {
     return Error{error.toStdString()};
   }
   QJsonObject json = trialJson(*info);
@@ -68,4 +68,4 @@ Result<QJsonObject> exportTrial(TrialStore& store, std::int64_t trialId, const Q
   return json;
 }
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

@@ -4,7 +4,7 @@
 // in deg, pulse charges in uC). Computed here (Qt Core) so that tests check the content and the PDF
 // writer only lays it out. Texts go through ReportText::tr (report_text.h).
 
-#include "app/storage/session_export.h"
+#include "app/reports/session_export.h"
 
 #include <QPointF>
 #include <QString>
@@ -12,7 +12,7 @@
 
 #include <vector>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 // One curve of a plot; a NaN y leaves a gap.
 struct PlotSeries {
@@ -50,4 +50,4 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report);
 // Any thread; not RT-safe. "ReachStim session <date>, patient <code>".
 QString sessionReportTitle(const SessionReport& report);
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

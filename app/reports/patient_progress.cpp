@@ -1,15 +1,15 @@
-#include "app/storage/patient_progress.h"
+#include "app/reports/patient_progress.h"
 
 #include "app/reports/trial_summary.h"
 
 #include <QtNumeric>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 namespace {
 
 // Newest good calibration of the session that has stimulation ranges.
-std::optional<StimulationCalibration> sessionRanges(const std::vector<Calibration>& calibrations) {
+std::optional<StimulationCalibration> sessionRanges(const std::vector<storage::Calibration>& calibrations) {
   for (auto it = calibrations.rbegin(); it != calibrations.rend(); ++it) {
     if (it->good) {
       if (auto ranges = stimulationRanges(it->result)) {
@@ -41,7 +41,8 @@ std::optional<StimulationCalibration> stimulationRanges(const QJsonObject& calib
   return ranges;
 }
 
-SessionProgress sessionProgress(const SessionInfo& session, const std::vector<session::TrialRecord>& trials,
+SessionProgress sessionProgress(const storage::SessionInfo& session,
+                                const std::vector<session::TrialRecord>& trials,
                                 const std::optional<StimulationCalibration>& ranges) {
   SessionProgress p;
   p.session_id = session.id;
@@ -55,10 +56,8 @@ SessionProgress sessionProgress(const SessionInfo& session, const std::vector<se
     }
   }
   p.completed = static_cast<int>(completed.size());
-  const session::ErrorSummary exo =
-      reports::positionFigures(completed, session::ErrorSource::Exoskeleton).all;
-  const session::ErrorSummary tracker =
-      reports::positionFigures(completed, session::ErrorSource::Tracker).all;
+  const session::ErrorSummary exo = positionFigures(completed, session::ErrorSource::Exoskeleton).all;
+  const session::ErrorSummary tracker = positionFigures(completed, session::ErrorSource::Tracker).all;
   p.exo_error_m = orNaN(exo.mean_distance_m, exo.count);
   p.tracker_error_m = orNaN(tracker.mean_distance_m, tracker.count);
   p.task_time_s = orNaN(session::summarizeDurations(completed).total_mean_s, p.completed);
@@ -93,7 +92,7 @@ SessionProgress sessionProgress(const SessionInfo& session, const std::vector<se
   return p;
 }
 
-Result<std::vector<SessionProgress>> patientProgress(TrialStore& store, const QString& patientCode) {
+Result<std::vector<SessionProgress>> patientProgress(storage::TrialStore& store, const QString& patientCode) {
   auto patient = store.patientByCode(patientCode);
   if (!patient) {
     return Error{patient.error()};
@@ -107,10 +106,10 @@ Result<std::vector<SessionProgress>> patientProgress(TrialStore& store, const QS
   }
   std::vector<SessionProgress> rows;
   std::optional<StimulationCalibration> ranges;  // carried forward from earlier sessions
-  for (const SessionInfo& session : *sessions) {
+  for (const storage::SessionInfo& session : *sessions) {
     auto calibrations = store.calibrationsOf(session.id);
-    auto trials =
-        calibrations ? store.trials(session.id) : Result<std::vector<TrialInfo>>(Error{calibrations.error()});
+    auto trials = calibrations ? store.trials(session.id)
+                               : Result<std::vector<storage::TrialInfo>>(Error{calibrations.error()});
     if (!trials) {
       return Error{trials.error()};
     }
@@ -118,7 +117,7 @@ Result<std::vector<SessionProgress>> patientProgress(TrialStore& store, const QS
       ranges = own;
     }
     std::vector<session::TrialRecord> records;
-    for (const TrialInfo& t : *trials) {
+    for (const storage::TrialInfo& t : *trials) {
       auto record = store.loadTrial(t.id);
       if (!record) {
         return Error{record.error()};
@@ -130,4 +129,4 @@ Result<std::vector<SessionProgress>> patientProgress(TrialStore& store, const QS
   return rows;
 }
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports

@@ -7,13 +7,13 @@
 
 #include <QJsonObject>
 
-namespace reachstim::storage {
+namespace reachstim::reports {
 
 // Any thread; not RT-safe. trial.json's content for the trial.
-QJsonObject trialJson(const TrialInfo& info);
+QJsonObject trialJson(const storage::TrialInfo& info);
 
 // Owning thread of the store; not RT-safe. Writes the four files into `dir` (created if needed) and
 // returns trial.json's content with "files" added.
-Result<QJsonObject> exportTrial(TrialStore& store, std::int64_t trialId, const QString& dir);
+Result<QJsonObject> exportTrial(storage::TrialStore& store, std::int64_t trialId, const QString& dir);
 
-}  // namespace reachstim::storage
+}  // namespace reachstim::reports
