@@ -249,6 +249,14 @@
         <source>Record into this SQLite file (default: the stored preference).</source>
         <translation>In diese SQLite-Datei aufzeichnen (Standard: die gespeicherte Einstellung).</translation>
     </message>
+    <message>
+        <source>The devices: sim (the virtual patient, the default).</source>
+        <translation>Die Geräte: sim (der virtuelle Patient, Standard).</translation>
+    </message>
+    <message>
+        <source>The devices could not be opened: %1</source>
+        <translation>Die Geräte konnten nicht geöffnet werden: %1</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -487,6 +495,21 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>brakes (up = locked)</source>
         <translation>Bremsen (oben = fest)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::BedsideController</name>
+    <message>
+        <source>The 25 Hz loop did not start: %1</source>
+        <translation>Die 25-Hz-Schleife ist nicht gestartet: %1</translation>
+    </message>
+    <message>
+        <source>No stimulator, exoskeleton and tracker to work with (%1).</source>
+        <translation>Kein Stimulator, Exoskelett und Tracker zum Arbeiten vorhanden (%1).</translation>
+    </message>
+    <message>
+        <source>The fast mode runs a simulated world faster than real time; %1 has none.</source>
+        <translation>Der Schnellmodus lässt eine simulierte Welt schneller als in Echtzeit laufen; %1 hat keine.</translation>
     </message>
 </context>
 <context>
@@ -767,21 +790,6 @@ Der Therapeut startet das System neu.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::gui::BedsideController</name>
-    <message>
-        <source>Unknown virtual patient &apos;%1&apos;.</source>
-        <translation>Unbekannter virtueller Patient „%1“.</translation>
-    </message>
-    <message>
-        <source>The virtual patient could not be created: %1</source>
-        <translation>Der virtuelle Patient konnte nicht erstellt werden: %1</translation>
-    </message>
-    <message>
-        <source>The 25 Hz loop did not start: %1</source>
-        <translation>Die 25-Hz-Schleife ist nicht gestartet: %1</translation>
-    </message>
-</context>
-<context>
     <name>reachstim::gui::SessionDialog</name>
     <message>
         <source>Patient and session</source>
@@ -941,6 +949,21 @@ Der Therapeut startet das System neu.</translation>
     </message>
 </context>
 <context>
+    <name>reachstim::gui::TrialController</name>
+    <message>
+        <source>No trial yet.</source>
+        <translation>Noch kein Durchgang.</translation>
+    </message>
+    <message>
+        <source> — movement %1: %2</source>
+        <translation> – Bewegung %1: %2</translation>
+    </message>
+    <message>
+        <source> (paused: holds at the next question)</source>
+        <translation> (pausiert: hält bei der nächsten Frage an)</translation>
+    </message>
+</context>
+<context>
     <name>reachstim::gui::TrialPanel</name>
     <message>
         <source>Task</source>
@@ -1045,21 +1068,6 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>Not started: no task %1.</source>
         <translation>Nicht gestartet: keine Aufgabe %1.</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::gui::TrialController</name>
-    <message>
-        <source>No trial yet.</source>
-        <translation>Noch kein Durchgang.</translation>
-    </message>
-    <message>
-        <source> — movement %1: %2</source>
-        <translation> – Bewegung %1: %2</translation>
-    </message>
-    <message>
-        <source> (paused: holds at the next question)</source>
-        <translation> (pausiert: hält bei der nächsten Frage an)</translation>
     </message>
 </context>
 <context>

@@ -249,6 +249,14 @@
         <source>Record into this SQLite file (default: the stored preference).</source>
         <translation>Registra in questo file SQLite (predefinito: l&apos;impostazione salvata).</translation>
     </message>
+    <message>
+        <source>The devices: sim (the virtual patient, the default).</source>
+        <translation>I dispositivi: sim (il paziente virtuale, predefinito).</translation>
+    </message>
+    <message>
+        <source>The devices could not be opened: %1</source>
+        <translation>Impossibile aprire i dispositivi: %1</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -487,6 +495,21 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>brakes (up = locked)</source>
         <translation>freni (su = bloccati)</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::BedsideController</name>
+    <message>
+        <source>The 25 Hz loop did not start: %1</source>
+        <translation>Il ciclo a 25 Hz non è partito: %1</translation>
+    </message>
+    <message>
+        <source>No stimulator, exoskeleton and tracker to work with (%1).</source>
+        <translation>Nessuno stimolatore, esoscheletro e tracker con cui lavorare (%1).</translation>
+    </message>
+    <message>
+        <source>The fast mode runs a simulated world faster than real time; %1 has none.</source>
+        <translation>La modalità veloce fa scorrere un mondo simulato più veloce del tempo reale; %1 non ne ha.</translation>
     </message>
 </context>
 <context>
@@ -767,21 +790,6 @@ Il terapista riavvia il sistema.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::gui::BedsideController</name>
-    <message>
-        <source>Unknown virtual patient &apos;%1&apos;.</source>
-        <translation>Paziente virtuale sconosciuto «%1».</translation>
-    </message>
-    <message>
-        <source>The virtual patient could not be created: %1</source>
-        <translation>Impossibile creare il paziente virtuale: %1</translation>
-    </message>
-    <message>
-        <source>The 25 Hz loop did not start: %1</source>
-        <translation>Il ciclo a 25 Hz non è partito: %1</translation>
-    </message>
-</context>
-<context>
     <name>reachstim::gui::SessionDialog</name>
     <message>
         <source>Patient and session</source>
@@ -941,6 +949,21 @@ Il terapista riavvia il sistema.</translation>
     </message>
 </context>
 <context>
+    <name>reachstim::gui::TrialController</name>
+    <message>
+        <source>No trial yet.</source>
+        <translation>Nessuna prova finora.</translation>
+    </message>
+    <message>
+        <source> — movement %1: %2</source>
+        <translation> – movimento %1: %2</translation>
+    </message>
+    <message>
+        <source> (paused: holds at the next question)</source>
+        <translation> (in pausa: si ferma alla domanda successiva)</translation>
+    </message>
+</context>
+<context>
     <name>reachstim::gui::TrialPanel</name>
     <message>
         <source>Task</source>
@@ -1045,21 +1068,6 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>Not started: no task %1.</source>
         <translation>Non avviata: nessuna attività %1.</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::gui::TrialController</name>
-    <message>
-        <source>No trial yet.</source>
-        <translation>Nessuna prova finora.</translation>
-    </message>
-    <message>
-        <source> — movement %1: %2</source>
-        <translation> – movimento %1: %2</translation>
-    </message>
-    <message>
-        <source> (paused: holds at the next question)</source>
-        <translation> (in pausa: si ferma alla domanda successiva)</translation>
     </message>
 </context>
 <context>
