@@ -1,8 +1,8 @@
 # reachstim-cli: the engine's computations and headless trials. Qt Core (JSON, files), plus Qt Gui for the two PDF
 # commands (report, progress; see the end of this file); no Widgets.
 add_library(reachstim_cli_lib STATIC
-  cli_args.cpp
   cli_output.cpp
+  command_options.cpp
   csv_table.cpp
   kinematics_json.cpp
 )

@@ -1,24 +1,22 @@
 // reachstim-cli calibrate --poses POSES.csv
 // The 9-parameter kinematic calibration (Klauer et al. 2014, section 2.4.1) from a CSV with the header
 // theta_u,phi_u,theta_f,x_k,y_k,z_k (rad, and the tracker's hand position in m), one pose per row.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/csv_table.h"
 #include "app/cli/kinematics_json.h"
 #include "engine/kinematics/pose_calibration.h"
 
 namespace reachstim::cli {
 
-int runCalibrateCommand(const QStringList& arguments) {
-  const QString command = "calibrate";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
+int runCalibrateCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("poses", "POSES.csv",
+                 "poses, header theta_u,phi_u,theta_f,x_k,y_k,z_k (rad; tracker's hand position, m)");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"poses"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto path = args->required("poses");
+  auto path = args.required("poses");
   if (!path) {
     return fail(command, path.error());
   }

@@ -3,17 +3,17 @@
 namespace reachstim::cli {
 
 // Declarations of the command entry points (one file each).
-int runIdentifyCommand(const QStringList& args);
-int runDesignCommand(const QStringList& args);
-int runFkCommand(const QStringList& args);
-int runIkCommand(const QStringList& args);
-int runCalibrateCommand(const QStringList& args);
-int runTrialCommand(const QStringList& args);
-int runStudyCommand(const QStringList& args);
-int runExportCommand(const QStringList& args);
-int runDbCommand(const QStringList& args);
-int runReportCommand(const QStringList& args);
-int runProgressCommand(const QStringList& args);
+int runIdentifyCommand(CommandOptions& options);
+int runDesignCommand(CommandOptions& options);
+int runFkCommand(CommandOptions& options);
+int runIkCommand(CommandOptions& options);
+int runCalibrateCommand(CommandOptions& options);
+int runTrialCommand(CommandOptions& options);
+int runStudyCommand(CommandOptions& options);
+int runExportCommand(CommandOptions& options);
+int runDbCommand(CommandOptions& options);
+int runReportCommand(CommandOptions& options);
+int runProgressCommand(CommandOptions& options);
 
 namespace {
 // Register new commands here, in the order "help" lists them.

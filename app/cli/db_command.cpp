@@ -2,8 +2,8 @@
 // The schema version and PRAGMA integrity_check of a ReachStim database, as JSON, without changing the
 // file (it is opened read-only). Exit code 0 when the file is sound and current, 1 when it is damaged,
 // foreign or needs attention (the JSON says why), 2 for bad input (missing option, no such file).
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/storage/schema.h"
 #include "app/storage/sqlite_trial_store.h"
 
@@ -62,19 +62,17 @@ int check(const QString& path) {
 
 }  // namespace
 
-int runDbCommand(const QStringList& arguments) {
-  const QString command = "db";
-  if (arguments.isEmpty() || arguments.first() != "check") {
+int runDbCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addPositional("check", "the action: check the file (the only one)");
+  args.addOption("db", "FILE", "the database file, opened read-only");
+  if (auto exit = args.parse()) {
+    return *exit;
+  }
+  if (args.positional() != QStringList{"check"}) {
     return fail(command, "usage: db check --db FILE");
   }
-  auto args = CliArgs::parse(arguments.mid(1));
-  if (!args) {
-    return fail(command, args.error());
-  }
-  if (const QStringList unknown = args->unknown({"db"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto db = args->required("db");
+  auto db = args.required("db");
   if (!db) {
     return fail(command, db.error());
   }

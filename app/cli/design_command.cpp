@@ -1,41 +1,51 @@
 // reachstim-cli design --b0 B --a1 A1 --a2 A2 [--delay 6] [--tr1 0.6 --d1 0.999 --tr2 0.5 --d2 0.999]
 // The pole-placement RST controller of paper eqs. (8)-(12) for an identified ARX model. Polynomials
 // are coefficient arrays of q, highest power first.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "engine/control/pole_placement.h"
 
 #include <cmath>
 
 namespace reachstim::cli {
 
-int runDesignCommand(const QStringList& arguments) {
-  const QString command = "design";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
-  }
-  if (const QStringList unknown = args->unknown({"b0", "a1", "a2", "delay", "tr1", "d1", "tr2", "d2"});
-      !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
+int runDesignCommand(CommandOptions& args) {
+  const QString& command = args.command();
   identification::ArxModel model;
   control::PolePlacementSpec spec;
   const struct {
     const char* name;
     double* value;
     bool required;
-  } options[] = {{"b0", &model.b0, true},   {"a1", &model.a1, true}, {"a2", &model.a2, true},
-                 {"tr1", &spec.tr1, false}, {"d1", &spec.d1, false}, {"tr2", &spec.tr2, false},
-                 {"d2", &spec.d2, false}};
+    const char* description;
+  } options[] = {
+      {"b0", &model.b0, true, "ARX numerator coefficient (identify's b0)"},
+      {"a1", &model.a1, true, "ARX denominator coefficient (identify's a1)"},
+      {"a2", &model.a2, true, "ARX denominator coefficient (identify's a2)"},
+      {"tr1", &spec.tr1, false, "10-90 % rise time of the pole pair A_cl1 (s)"},
+      {"d1", &spec.d1, false, "damping factor of A_cl1"},
+      {"tr2", &spec.tr2, false, "10-90 % rise time of the pole pair A_cl2, the anti-windup observer (s)"},
+      {"d2", &spec.d2, false, "damping factor of A_cl2"}};
   for (const auto& option : options) {
-    auto v = option.required ? args->requiredNumber(option.name) : args->number(option.name, *option.value);
+    const QString description = option.description;
+    args.addOption(option.name, "X",
+                   option.required ? description : description + QString(" (default %1)").arg(*option.value));
+  }
+  args.addOption("delay", "N",
+                 QString("dead time in samples, 1 to %1 (default %2)")
+                     .arg(identification::kMaxDelay)
+                     .arg(identification::kPaperDelay));
+  if (auto exit = args.parse()) {
+    return *exit;
+  }
+  for (const auto& option : options) {
+    auto v = option.required ? args.requiredNumber(option.name) : args.number(option.name, *option.value);
     if (!v) {
       return fail(command, v.error());
     }
     *option.value = *v;
   }
-  auto delay = args->number("delay", identification::kPaperDelay);
+  auto delay = args.number("delay", identification::kPaperDelay);
   if (!delay) {
     return fail(command, delay.error());
   }

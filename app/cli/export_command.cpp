@@ -4,8 +4,8 @@
 // With --session, all trials of the session in the same three files, plus session.json.
 // The file is opened read-write when it may be written (so a trial whose recorder died reads as
 // interrupted and an old schema is upgraded, as the app does at start), read-only otherwise.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/storage/database_file.h"
 #include "app/storage/schema.h"
 #include "app/storage/session_export.h"
@@ -30,25 +30,25 @@ Result<std::int64_t> idFrom(const QString& option, const QString& text) {
 
 }  // namespace
 
-int runExportCommand(const QStringList& arguments) {
-  const QString command = "export";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
+int runExportCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("db", "FILE", "the database file");
+  args.addOption("trial", "last|ID", "the trial to export: the newest, or its id");
+  args.addOption("session", "ID", "instead of --trial: all trials of this session");
+  args.addOption("out", "DIR", "folder for the report files");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"db", "trial", "session", "out"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  if (args->has("trial") == args->has("session")) {
+  if (args.has("trial") == args.has("session")) {
     return fail(command, "give either --trial last|ID or --session ID");
   }
-  const bool wholeSession = args->has("session");
-  auto db = args->required("db");
-  auto out = args->required("out");
+  const bool wholeSession = args.has("session");
+  auto db = args.required("db");
+  auto out = args.required("out");
   if (!db || !out) {
     return fail(command, !db ? db.error() : out.error());
   }
-  const QString which = args->value(wholeSession ? "session" : "trial");
+  const QString which = args.value(wholeSession ? "session" : "trial");
   auto requested = which == "last" && !wholeSession ? Result<std::int64_t>(0)
                                                     : idFrom(wholeSession ? "session" : "trial", which);
   if (!requested) {

@@ -1,26 +1,24 @@
 // reachstim-cli fk --params P.json --angles TU,PU,TF
 // The hand position (global frame, m) of equation (1) for exoskeleton angles in rad.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/kinematics_json.h"
 #include "engine/kinematics/arm_geometry.h"
 
 namespace reachstim::cli {
 
-int runFkCommand(const QStringList& arguments) {
-  const QString command = "fk";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
+int runFkCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("params", "P.json", "kinematic parameters (the JSON calibrate prints)");
+  args.addOption("angles", "TU,PU,TF", "exoskeleton angles theta_u, phi_u, theta_f (rad)");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"params", "angles"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto path = args->required("params");
+  auto path = args.required("params");
   if (!path) {
     return fail(command, path.error());
   }
-  auto angles = args->triple("angles");
+  auto angles = args.triple("angles");
   if (!angles) {
     return fail(command, angles.error());
   }

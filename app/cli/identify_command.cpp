@@ -1,8 +1,8 @@
 // reachstim-cli identify --step STEP.csv [--delay 6]
 // The ARX model of paper eq. (7) identified by instrumental variables from a recorded step response
 // (CSV header charge_uC,theta_u_rad; one row per 40 ms sample).
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/csv_table.h"
 #include "engine/identification/arx_identification.h"
 
@@ -10,20 +10,21 @@
 
 namespace reachstim::cli {
 
-int runIdentifyCommand(const QStringList& arguments) {
-  const QString command = "identify";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
+int runIdentifyCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("step", "STEP.csv", "step response, header charge_uC,theta_u_rad, one row per 40 ms sample");
+  args.addOption("delay", "N",
+                 QString("dead time in samples, 1 to %1 (default %2)")
+                     .arg(identification::kMaxDelay)
+                     .arg(identification::kPaperDelay));
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"step", "delay"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto path = args->required("step");
+  auto path = args.required("step");
   if (!path) {
     return fail(command, path.error());
   }
-  auto delay = args->number("delay", identification::kPaperDelay);
+  auto delay = args.number("delay", identification::kPaperDelay);
   if (!delay) {
     return fail(command, delay.error());
   }

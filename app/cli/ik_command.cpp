@@ -1,26 +1,24 @@
 // reachstim-cli ik --params P.json --target X,Y,Z
 // The exoskeleton angles (rad) that put the hand at a global target (m), inside the default joint limits.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/kinematics_json.h"
 #include "engine/kinematics/inverse_kinematics.h"
 
 namespace reachstim::cli {
 
-int runIkCommand(const QStringList& arguments) {
-  const QString command = "ik";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
+int runIkCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("params", "P.json", "kinematic parameters (the JSON calibrate prints)");
+  args.addOption("target", "X,Y,Z", "hand position in the global frame (m)");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"params", "target"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto path = args->required("params");
+  auto path = args.required("params");
   if (!path) {
     return fail(command, path.error());
   }
-  auto target = args->triple("target");
+  auto target = args.triple("target");
   if (!target) {
     return fail(command, target.error());
   }

@@ -1,5 +1,6 @@
 // reachstim-cli: headless entry point. JSON on stdout; one-line errors on stderr with exit code 2.
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/commands.h"
 
 #include <QCoreApplication>
@@ -66,7 +67,8 @@ int main(int argc, char** argv) {
   }
   for (const auto& command : reachstim::cli::commands()) {
     if (name == command.name && command.run) {
-      return command.run(args);
+      reachstim::cli::CommandOptions options(command.name, command.usage, args);
+      return command.run(options);
     }
   }
   return reachstim::cli::fail(name, "unknown command (try 'reachstim-cli help')");

@@ -3,8 +3,8 @@
 // progress.csv (one row per session, units in the header) and DIR/progress.pdf (a sessions table and
 // plots of positioning error, task time and stimulation level across sessions). The database is opened
 // read-only and never changed. JSON on stdout; bad input: one line on stderr, exit code 2.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/stored_database.h"
 #include "app/storage/progress_report.h"
 #include "app/storage/session_report_pdf.h"
@@ -14,18 +14,17 @@
 
 namespace reachstim::cli {
 
-int runProgressCommand(const QStringList& arguments) {
-  const QString command = "progress";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
+int runProgressCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("db", "FILE", "the database file, opened read-only");
+  args.addOption("patient", "CODE", "the patient's (pseudonymised) code");
+  args.addOption("out", "DIR", "folder for progress.csv and progress.pdf");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"db", "patient", "out"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto db = args->required("db");
-  auto patient = args->required("patient");
-  auto out = args->required("out");
+  auto db = args.required("db");
+  auto patient = args.required("patient");
+  auto out = args.required("out");
   if (!db || !patient || !out) {
     return fail(command, !db ? db.error() : !patient ? patient.error() : out.error());
   }

@@ -3,8 +3,8 @@
 // trials table and, per trial, the movements table and plots of the joint angles and pulse charges.
 // "last" is the newest session that holds a trial. The database is opened read-only and never changed.
 // JSON on stdout (session, patient, trials, pages, bytes); bad input: one line on stderr, exit code 2.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/stored_database.h"
 #include "app/storage/session_report_pdf.h"
 
@@ -42,18 +42,17 @@ Result<std::int64_t> sessionId(storage::SqliteTrialStore& store, const QString& 
 
 }  // namespace
 
-int runReportCommand(const QStringList& arguments) {
-  const QString command = "report";
-  auto args = CliArgs::parse(arguments);
-  if (!args) {
-    return fail(command, args.error());
+int runReportCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("db", "FILE", "the database file, opened read-only");
+  args.addOption("session", "ID|last", "the session's id, or the newest session that holds a trial");
+  args.addOption("out", "FILE.pdf", "the PDF file to write");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"db", "session", "out"}); !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto db = args->required("db");
-  auto session = args->required("session");
-  auto out = args->required("out");
+  auto db = args.required("db");
+  auto session = args.required("session");
+  auto out = args.required("out");
   if (!db || !session || !out) {
     return fail(command, !db ? db.error() : !session ? session.error() : out.error());
   }

@@ -2,8 +2,8 @@
 // The paper's validation (section 2.6) on the virtual patient: subjects S1-S5, five drinking trials each.
 // Each subject's trial files go into DIR/S1 ... DIR/S5; DIR/tables.md and DIR/tables.csv hold our figures
 // in the layout of Tables 2-4 beside the paper's. Progress on stderr.
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/trial_runner.h"
 #include "app/reports/study_tables.h"
 #include "app/tasks/task_library.h"
@@ -17,19 +17,19 @@
 
 namespace reachstim::cli {
 
-int runStudyCommand(const QStringList& arguments) {
-  const QString command = "study";
-  auto args = CliArgs::parse(arguments, {"no-slip-correction"});
-  if (!args) {
-    return fail(command, args.error());
+int runStudyCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addFlag("no-slip-correction", "the paper's controller, without the brake-slip correction");
+  args.addOption("repeat", "N", "trials per subject, 1 to 100 (default 5)");
+  args.addOption("seed", "N", "seed of the virtual patients, a non-negative whole number (default 1)");
+  args.addOption("task", "NAME", "the task (resources/tasks/; default drinking)");
+  args.addOption("out", "DIR", "folder for S1 ... S5, tables.md and tables.csv");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"no-slip-correction", "out", "repeat", "seed", "task"});
-      !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto out = args->required("out");
-  auto repeat = args->number("repeat", 5);
-  auto seed = args->number("seed", 1);
+  auto out = args.required("out");
+  auto repeat = args.number("repeat", 5);
+  auto seed = args.number("seed", 1);
   if (!out || !repeat || !seed) {
     return fail(command, !out ? out.error() : !repeat ? repeat.error() : seed.error());
   }
@@ -37,14 +37,14 @@ int runStudyCommand(const QStringList& arguments) {
       *seed != std::floor(*seed)) {
     return fail(command, "--repeat must be 1..100 and --seed a non-negative whole number");
   }
-  auto task = tasks::loadTaskResource(args->value("task", "drinking"));
+  auto task = tasks::loadTaskResource(args.value("task", "drinking"));
   if (!task) {
     return fail(command, task.error());
   }
   TrialRunOptions options;
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
-  options.slip_correction = !args->has("no-slip-correction");
+  options.slip_correction = !args.has("no-slip-correction");
 
   std::vector<reports::SubjectStudy> study;
   QJsonArray subjects;

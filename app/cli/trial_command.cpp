@@ -5,8 +5,8 @@
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
 #include "app/cli/calibration_json.h"
-#include "app/cli/cli_args.h"
 #include "app/cli/cli_output.h"
+#include "app/cli/command_options.h"
 #include "app/cli/trial_runner.h"
 #include "app/tasks/task_library.h"
 #include "devices/sim/subject.h"
@@ -16,20 +16,26 @@
 
 namespace reachstim::cli {
 
-int runTrialCommand(const QStringList& arguments) {
-  const QString command = "trial";
-  auto args = CliArgs::parse(arguments, {"no-slip-correction", "realtime"});
-  if (!args) {
-    return fail(command, args.error());
+int runTrialCommand(CommandOptions& args) {
+  const QString& command = args.command();
+  args.addOption("subject", "S1..S5", "the virtual patient (default S1)");
+  args.addOption("task", "NAME",
+                 "drinking (default), alarm_button, touch_body_spot, move_object or return_to_rest");
+  args.addOption("repeat", "N", "trials, 1 to 100 (default 1)");
+  args.addOption("seed", "N", "seed of the virtual patient, a non-negative whole number (default 1)");
+  args.addFlag("no-slip-correction", "the paper's controller, without the brake-slip correction");
+  args.addFlag("realtime", "run the trials at 25 Hz wall clock through the real-time runner");
+  args.addOption("calibration", "FILE", "start from an earlier set-up (a calibration.json)");
+  args.addOption("db", "FILE", "record every trial into this database while it runs");
+  args.addOption("patient", "CODE", "with --db: store the run as one session of this patient");
+  args.addOption("date", "YYYY-MM-DD", "with --patient: the session's date (default today)");
+  args.addOption("out", "DIR", "folder for the report files");
+  if (auto exit = args.parse()) {
+    return *exit;
   }
-  if (const QStringList unknown = args->unknown({"subject", "task", "repeat", "seed", "no-slip-correction",
-                                                 "realtime", "calibration", "db", "patient", "date", "out"});
-      !unknown.isEmpty()) {
-    return fail(command, "unknown option " + unknown.join(", ").toStdString());
-  }
-  auto out = args->required("out");
-  auto repeat = args->number("repeat", 1);
-  auto seed = args->number("seed", 1);
+  auto out = args.required("out");
+  auto repeat = args.number("repeat", 1);
+  auto seed = args.number("seed", 1);
   if (!out || !repeat || !seed) {
     return fail(command, !out ? out.error() : !repeat ? repeat.error() : seed.error());
   }
@@ -39,39 +45,39 @@ int runTrialCommand(const QStringList& arguments) {
   if (*seed < 0 || *seed != std::floor(*seed)) {
     return fail(command, "--seed must be a non-negative whole number");
   }
-  auto subject = sim::subjectPreset(args->value("subject", "S1").toStdString());
+  auto subject = sim::subjectPreset(args.value("subject", "S1").toStdString());
   if (!subject) {
     return fail(command, subject.error());
   }
-  auto task = tasks::loadTaskResource(args->value("task", "drinking"));
+  auto task = tasks::loadTaskResource(args.value("task", "drinking"));
   if (!task) {
     return fail(command, task.error());
   }
   TrialRunOptions options;
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
-  options.slip_correction = !args->has("no-slip-correction");
-  options.realtime = args->has("realtime");
-  options.database = args->value("db");
-  options.patient = args->value("patient").trimmed();
-  if ((args->has("patient") || args->has("date")) && options.database.isEmpty()) {
+  options.slip_correction = !args.has("no-slip-correction");
+  options.realtime = args.has("realtime");
+  options.database = args.value("db");
+  options.patient = args.value("patient").trimmed();
+  if ((args.has("patient") || args.has("date")) && options.database.isEmpty()) {
     return fail(command, "--patient and --date need --db FILE");
   }
-  if (args->has("date") && options.patient.isEmpty()) {
+  if (args.has("date") && options.patient.isEmpty()) {
     return fail(command, "--date needs --patient CODE (it dates the patient's session)");
   }
-  if (args->has("patient") && options.patient.isEmpty()) {
+  if (args.has("patient") && options.patient.isEmpty()) {
     return fail(command, "--patient needs a (pseudonymised) code");
   }
-  if (args->has("date")) {
-    options.session_date = QDate::fromString(args->value("date"), Qt::ISODate);
+  if (args.has("date")) {
+    options.session_date = QDate::fromString(args.value("date"), Qt::ISODate);
     if (!options.session_date.isValid()) {
       return fail(command,
-                  "--date must be a date YYYY-MM-DD, not '" + args->value("date").toStdString() + "'");
+                  "--date must be a date YYYY-MM-DD, not '" + args.value("date").toStdString() + "'");
     }
   }
-  if (args->has("calibration")) {
-    auto calibration = readCalibrationFile(args->value("calibration"));
+  if (args.has("calibration")) {
+    auto calibration = readCalibrationFile(args.value("calibration"));
     if (!calibration) {
       return fail(command, calibration.error());
     }
