@@ -1,6 +1,7 @@
 # Reusable Qt widgets. No business logic: a widget shows a model and emits intents.
 add_library(reachstim_widgets STATIC
   indicators/emergency_stop_button.cpp
+  indicators/elided_label.cpp
   plots/monitor_view.cpp
   plots/event_markers.cpp
   plots/progress_view.cpp
