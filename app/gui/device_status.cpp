@@ -1,7 +1,9 @@
 #include "app/gui/device_status.h"
 
+#include "widgets/indicators/elided_label.h"
+
 #include <QHBoxLayout>
-#include <QLabel>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <cmath>
@@ -86,17 +88,21 @@ DeviceHealth deriveHealth(bool patientCreated, const ActivityLog* log, bool gaze
 
 DeviceStatusPanel::DeviceStatusPanel(QWidget* parent) : QWidget(parent) {
   setObjectName("deviceStatus");
-  auto* layout = new QHBoxLayout(this);
+  auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
+  auto* row = new QHBoxLayout;
   for (int d = 0; d < DeviceHealth::kCount; ++d) {
-    labels_[static_cast<std::size_t>(d)] = new QLabel(this);
+    labels_[static_cast<std::size_t>(d)] = new ElidedLabel(Qt::ElideRight, this);
     labels_[static_cast<std::size_t>(d)]->setObjectName(QString("device%1").arg(d));
-    layout->addWidget(labels_[static_cast<std::size_t>(d)]);
+    row->addWidget(labels_[static_cast<std::size_t>(d)]);
   }
-  safety_ = new QLabel(this);
+  row->addStretch();
+  layout->addLayout(row);
+  // A line of its own, there also while empty: the safe-state message with its reason neither squeezes
+  // the devices nor moves the emergency stop when it appears; elided, it cannot widen the window.
+  safety_ = new ElidedLabel(Qt::ElideRight, this);
   safety_->setObjectName("safetyState");
   layout->addWidget(safety_);
-  layout->addStretch();
   show(health_);
 }
 

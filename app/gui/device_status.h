@@ -10,7 +10,9 @@
 
 #include <array>
 
-class QLabel;
+namespace reachstim {
+class ElidedLabel;
+}
 
 namespace reachstim::gui {
 
@@ -38,8 +40,8 @@ class DeviceStatusPanel : public QWidget {
 
  private:
   DeviceHealth health_;
-  std::array<QLabel*, DeviceHealth::kCount> labels_{};
-  QLabel* safety_ = nullptr;
+  std::array<ElidedLabel*, DeviceHealth::kCount> labels_{};
+  ElidedLabel* safety_ = nullptr;
 };
 
 }  // namespace reachstim::gui

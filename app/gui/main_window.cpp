@@ -15,13 +15,13 @@
 #include "engine/kinematics/arm_geometry.h"
 #include "widgets/arm_view/arm_view.h"
 #include "widgets/gaze/gaze_screen.h"
+#include "widgets/indicators/elided_label.h"
 #include "widgets/indicators/emergency_stop_button.h"
 #include "widgets/plots/monitor_view.h"
 
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QHBoxLayout>
-#include <QLabel>
 #include <QPushButton>
 #include <QShortcut>
 #include <QSplitter>
@@ -142,7 +142,7 @@ QWidget* MainWindow::buildHeader() {
   auto* row = new QHBoxLayout(header);
   row->setContentsMargins(0, 0, 0, 0);
   auto* info = new QVBoxLayout;
-  session_ = new QLabel(header);
+  session_ = new ElidedLabel(Qt::ElideRight, header);  // the patient's entry can be long
   session_->setObjectName("sessionLabel");
   const auto& options = controller_->options();
   const QString mode = controller_->realTime()

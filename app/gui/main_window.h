@@ -13,13 +13,13 @@
 
 #include <memory>
 
-class QLabel;
 class QPushButton;
 class QTabWidget;
 
 namespace reachstim {
 
 class ArmView;
+class ElidedLabel;
 class EmergencyStopButton;
 class GazeScreen;
 class MonitorView;
@@ -91,7 +91,7 @@ class MainWindow : public QMainWindow {
   EmergencyStopButton* emergencyStop_ = nullptr;
   QPushButton* reset_ = nullptr;
   gui::DeviceStatusPanel* devices_ = nullptr;
-  QLabel* session_ = nullptr;
+  ElidedLabel* session_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   gui::SetupTab* setupTab_ = nullptr;
   gui::TrialPanel* trialPanel_ = nullptr;

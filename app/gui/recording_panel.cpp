@@ -26,8 +26,11 @@ RecordingPanel::RecordingPanel(GuiRecording& recording, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
   auto* row = new QHBoxLayout;
-  database_ = line(this, "recordingDatabase");
-  patient_ = line(this, "recordingPatient");
+  // One line each, elided: a long database path or patient entry must not widen the window.
+  database_ = new ElidedLabel(Qt::ElideMiddle, this);
+  database_->setObjectName("recordingDatabase");
+  patient_ = new ElidedLabel(Qt::ElideRight, this);
+  patient_->setObjectName("recordingPatient");
   session_ = new QPushButton(tr("Patient and session…"), this);
   session_->setObjectName("sessionButton");
   session_->setAutoDefault(false);

@@ -8,6 +8,7 @@
 // Threading: GUI thread only.
 
 #include "app/gui/gui_recording.h"
+#include "widgets/indicators/elided_label.h"
 
 #include <QWidget>
 
@@ -44,8 +45,8 @@ class RecordingPanel : public QWidget {
   void showView();
 
   GuiRecording& recording_;
-  QLabel* database_ = nullptr;
-  QLabel* patient_ = nullptr;
+  ElidedLabel* database_ = nullptr;
+  ElidedLabel* patient_ = nullptr;
   QLabel* trial_ = nullptr;
   QLabel* notice_ = nullptr;
   QPushButton* session_ = nullptr;

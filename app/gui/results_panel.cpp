@@ -1,13 +1,13 @@
 #include "app/gui/results_panel.h"
 
 #include "app/reports/trial_files.h"
+#include "widgets/indicators/elided_label.h"
 
 #include <QDateTime>
 #include <QDir>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -74,7 +74,7 @@ ResultsPanel::ResultsPanel(TrialSession& trials, settings::AppSettings& settings
   table_->verticalHeader()->hide();
   layout->addWidget(table_, 1);
   auto* row = new QHBoxLayout;
-  folder_ = new QLabel(this);
+  folder_ = new ElidedLabel(Qt::ElideMiddle, this);  // a long path must not widen the window
   folder_->setObjectName("exportFolder");
   choose_ = new QPushButton(tr("Folder…"), this);
   export_ = new QPushButton(tr("Export CSV"), this);

@@ -9,9 +9,12 @@
 
 #include <QWidget>
 
-class QLabel;
 class QPushButton;
 class QTableWidget;
+
+namespace reachstim {
+class ElidedLabel;
+}
 
 namespace reachstim::gui {
 
@@ -39,7 +42,7 @@ class ResultsPanel : public QWidget {
   TrialSession& trials_;
   settings::AppSettings& settings_;
   QTableWidget* table_ = nullptr;
-  QLabel* folder_ = nullptr;
+  ElidedLabel* folder_ = nullptr;
   QPushButton* choose_ = nullptr;
   QPushButton* export_ = nullptr;
   QString lastExport_;

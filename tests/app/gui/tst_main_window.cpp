@@ -1,16 +1,20 @@
 // The main window: the emergency stop is always visible, and its button, Space and Esc stop stimulation
 // within one tick -- every telemetry record from the tick after the press on has zero charge and all brakes
 // locked -- while a muscle is being stimulated, also with the focus on a wizard button. Geometry is restored
-// from the settings.
+// from the settings. Long header texts (a database path, the safe-state message) are elided and never
+// widen the window.
 #include "app/gui/main_window.h"
+#include "app/gui/recording_panel.h"
 #include "app/gui/session_controller.h"
 #include "app/gui/setup_session.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/setup_wizard.h"
 #include "widgets/gaze/gaze_screen.h"
+#include "widgets/indicators/elided_label.h"
 #include "widgets/indicators/emergency_stop_button.h"
 #include "widgets/wizard/threshold_page.h"
 
+#include <QDir>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -97,6 +101,55 @@ class TstMainWindow : public QObject {
     QVERIFY(!s->windowGeometry().isEmpty());
     MainWindow again(*s, options(settings::RunMode::RealTime));
     QCOMPARE(again.size(), QSize(1234, 789));
+  }
+
+  // The header's texts follow the patient and the machine, not the window: a database in a deep folder
+  // and the emergency stop's safe-state message are elided, the window keeps the size it was given, the
+  // stop button stays in place, and the tooltips hold the full texts. Long in any checkout: the path is made
+  // long here, whatever the temporary folder's own length.
+  void longHeaderTextsNeverWidenTheWindow() {
+    auto s = settings("long.ini");
+    gui::SessionOptions o = options(settings::RunMode::Fast);
+    const QString folder = QString(200, 'd');  // not there: the header says which file was not opened
+    o.database = QDir(dir_.filePath(folder)).filePath("reachstim.sqlite");
+    MainWindow window(*s, o);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    gui::SetupWizard* wizard = window.setupTab()->wizard();  // an activity runs, so the stop latches
+    QTest::mouseClick(wizard->button(QWizard::NextButton), Qt::LeftButton);
+    auto* start = wizard->thresholdPage()->findChild<QPushButton*>("startButton");
+    QVERIFY(QTest::qWaitFor([&] { return start->isEnabled(); }, 10000));  // the page is up and running
+    QCoreApplication::sendPostedEvents();
+    const QSize given(1234, 789);
+    window.resize(given);
+    QTRY_COMPARE(window.size(), given);
+    const int minimumBefore = window.minimumSizeHint().width();
+    const QWidget* header = window.recordingPanel()->parentWidget();  // patient, devices, recording, stop
+    const int headerBefore = header->minimumSizeHint().width();
+    auto* stop = window.findChild<EmergencyStopButton*>("emergencyStop");
+    const QRect stopBefore = stop->geometry();
+    QVERIFY2(minimumBefore <= given.width(), qPrintable(QString::number(minimumBefore)));
+
+    auto* database = qobject_cast<ElidedLabel*>(window.recordingPanel()->databaseLabel());
+    QVERIFY(database);
+    QVERIFY2(database->text().contains(folder), qPrintable(database->text()));
+    QCOMPARE(database->toolTip(), database->text());
+    QVERIFY2(database->shownText().contains(QChar(0x2026)), qPrintable(database->shownText()));
+
+    QTest::keyClick(&window, Qt::Key_Space);
+    auto* safety = window.findChild<ElidedLabel*>("safetyState");
+    QVERIFY(safety);
+    QTRY_VERIFY_WITH_TIMEOUT(safety->toolTip().contains("SAFE STATE"), 10000);
+    QVERIFY2(safety->toolTip().contains("emergency stop from keyboard"), qPrintable(safety->toolTip()));
+    QCoreApplication::sendPostedEvents();  // the layout requests the longer text posted
+    QCoreApplication::processEvents();
+
+    QCOMPARE(window.size(), given);
+    QVERIFY2(window.minimumSizeHint().width() <= minimumBefore,
+             qPrintable(QString("%1 > %2").arg(window.minimumSizeHint().width()).arg(minimumBefore)));
+    QVERIFY2(header->minimumSizeHint().width() <= headerBefore,
+             qPrintable(QString("%1 > %2").arg(header->minimumSizeHint().width()).arg(headerBefore)));
+    QCOMPARE(stop->geometry(), stopBefore);  // the stop stays where the therapist's hand is
   }
 
   void buttonStopsWithinOneTickInRealTime() {
