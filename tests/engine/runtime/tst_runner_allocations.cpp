@@ -2,7 +2,10 @@
 // new/delete with versions that count calls made on the real-time thread (flagged by a
 // thread_local set inside the first tick). The handler does what a real tick does -- drains the
 // command mailbox, runs the safety supervisor, publishes TelemetryRecord and Event into SPSC
-// queues -- while the consumer stalls, so the queues fill and the runner must keep ticking.
+// queues -- while the consumer stalls, so the queues fill and the runner must keep ticking. On a loaded
+// machine (or without SCHED_FIFO) ticks overrun, and their Overrun events may fill the event queue before
+// the emergency stop's event arrives, so the tick also keeps the stop's event aside; nothing here depends on
+// how many overruns there were or when.
 #include "engine/common/telemetry.h"
 #include "engine/common/tick_io.h"
 #include "engine/runtime/command_mailbox.h"
@@ -87,8 +90,14 @@ class PublishingTick : public TickHandler {
     record.brakes_locked = applied.brakes_lock;
     telemetry->tryPush(record);
     if (hasEvent(event)) {
-      events->tryPush(event);
+      events->tryPush(event);  // refused once the queue is full: nobody consumes
       eventsSeen.fetch_add(1, std::memory_order_relaxed);
+      if (event.kind == EventKind::EmergencyStop) {
+        if (stopsSeen.load(std::memory_order_relaxed) == 0) {
+          stop = event;
+        }
+        stopsSeen.fetch_add(1, std::memory_order_relaxed);
+      }
     }
     ticks.fetch_add(1, std::memory_order_release);
   }
@@ -99,6 +108,8 @@ class PublishingTick : public TickHandler {
   std::unique_ptr<SpscQueue<Event, 4>> events = std::make_unique<SpscQueue<Event, 4>>();
   std::atomic<long> ticks{0};
   std::atomic<long> eventsSeen{0};
+  Event stop;  // the first emergency-stop event (read after the runner's thread is joined)
+  std::atomic<int> stopsSeen{0};
 
  private:
   CommandMailbox<16>& mailbox_;
@@ -155,11 +166,19 @@ class TstRunnerAllocations : public QObject {
     const long ticks = tick.ticks.load();
     QCOMPARE(long(tick.telemetry->sizeApprox()), 16L);
     QCOMPARE(long(tick.telemetry->dropped()), ticks - 16);
-    QVERIFY(tick.eventsSeen.load() >= 1);  // the emergency stop
-    Event first;
-    QVERIFY(tick.events->tryPop(first));
-    QCOMPARE(first.kind, EventKind::EmergencyStop);
-    QVERIFY(QByteArray(first.detail.data()).contains("keyboard"));
+    // The stop was seen in the tick, once, from the keyboard.
+    QCOMPARE(tick.stopsSeen.load(), 1);
+    QVERIFY2(QByteArray(tick.stop.detail.data()).contains("keyboard"), tick.stop.detail.data());
+    // The events queue, as full as the machine's overruns made it: only the stop and overruns (the wide
+    // limits leave no fault), the queued ones in order, every refused one counted.
+    long queued = 0;
+    double previous = -1.0;
+    for (Event e; tick.events->tryPop(e); ++queued) {
+      QVERIFY2(e.kind == EventKind::EmergencyStop || e.kind == EventKind::Overrun, e.detail.data());
+      QVERIFY(e.time_s > previous);
+      previous = e.time_s;
+    }
+    QCOMPARE(long(tick.events->dropped()), tick.eventsSeen.load() - queued);
   }
 };
 
