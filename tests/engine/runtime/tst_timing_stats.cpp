@@ -74,12 +74,18 @@ class TstTimingStats : public QObject {
   void snapshotsAreConsistentWhileWriting() {
     auto stats = std::make_unique<TimingStats>();
     std::atomic<bool> stop{false};
+    std::atomic<bool> writing{false};
     std::thread writer([&] {
       while (!stop.load(std::memory_order_relaxed)) {
         stats->recordTick(5000, 3000);  // every sample identical: any torn read shows up
+        writing.store(true, std::memory_order_release);
         std::this_thread::sleep_for(std::chrono::microseconds(20));  // paces it, as a real loop is
       }
     });
+    // On a loaded machine the writer may start late: snapshots taken before its first tick test nothing.
+    while (!writing.load(std::memory_order_acquire)) {
+      std::this_thread::yield();
+    }
     bool consistent = true;
     int nonEmpty = 0;
     for (int i = 0; i < 2000 && consistent; ++i) {
@@ -93,7 +99,7 @@ class TstTimingStats : public QObject {
     stop.store(true);
     writer.join();
     QVERIFY(consistent);
-    QVERIFY(nonEmpty > 0 || stats->snapshot().ticks > 0);
+    QCOMPARE(nonEmpty, 2000);  // every snapshot came after the writer's first tick
   }
 };
 
