@@ -32,7 +32,7 @@ bool safe(const TelemetryRecord& r) {
 
 }  // namespace
 
-class TstSessionController : public QObject {
+class TstBedsideController : public QObject {
   Q_OBJECT
 
   // Ramps the medial deltoid, presses the stop once the charge passes `pressAt_uC`, and checks the records.
@@ -104,5 +104,5 @@ class TstSessionController : public QObject {
   }
 };
 
-QTEST_MAIN(TstSessionController)
+QTEST_MAIN(TstBedsideController)
 #include "tst_bedside_controller.moc"
