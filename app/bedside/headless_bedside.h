@@ -24,8 +24,8 @@ class HeadlessBedside {
   // period. False once the supervisor has latched (the set-up must stop).
   template <class Decide>
   bool tick(Decide&& decide);
-  // The frame the last tick read (before the first tick: an empty, invalid frame).
-  const SensorFrame& lastFrame() const { return lastFrame_; }
+  // What the last tick read and wrote (before the first tick: an empty frame, the safe command).
+  const SupervisedOutput& lastOutput() const { return lastOutput_; }
   // New limits (e.g. once the thresholds are known); the latch is kept.
   void setLimits(const SafetyLimits& limits) { step_.setLimits(limits); }
 
@@ -46,17 +46,17 @@ class HeadlessBedside {
   template <class Decide>
   class Client final : public StepClient {
    public:
-    Client(Decide& decide, SensorFrame& frame) : decide_(decide), frame_(frame) {}
+    Client(Decide& decide, SupervisedOutput& output) : decide_(decide), output_(output) {}
     ActuatorCommand decide(const SensorFrame& frame, const TickContext&) noexcept override {
       return decide_(frame);
     }
     void publish(const SupervisedOutput& output, TelemetryRecord&, const TickContext&) noexcept override {
-      frame_ = output.frame;
+      output_ = output;
     }
 
    private:
     Decide& decide_;
-    SensorFrame& frame_;
+    SupervisedOutput& output_;
   };
 
   TickContext nextContext() const;
@@ -64,13 +64,13 @@ class HeadlessBedside {
   Backends backends_;
   EmergencyStop emergencyStop_;
   SupervisedStep step_;
-  SensorFrame lastFrame_;
+  SupervisedOutput lastOutput_;
   std::uint64_t tickIndex_ = 0;
 };
 
 template <class Decide>
 bool HeadlessBedside::tick(Decide&& decide) {
-  Client<std::remove_reference_t<Decide>> client(decide, lastFrame_);
+  Client<std::remove_reference_t<Decide>> client(decide, lastOutput_);
   step_.run(nextContext(), client);
   if (backends_.clock) {
     backends_.clock->advance(kSamplePeriod);

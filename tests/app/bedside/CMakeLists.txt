@@ -8,3 +8,4 @@ reachstim_add_test(NAME tst_arm_system_allocations SOURCES tst_arm_system_alloca
                    LIBRARIES reachstim_backends reachstim::tasks_io LABELS sim TIMEOUT 90)
 set_target_properties(tst_arm_system_allocations PROPERTIES ENABLE_EXPORTS ON)
 reachstim_add_test(NAME tst_activity_loop SOURCES tst_activity_loop.cpp LIBRARIES reachstim_backends LABELS unit)
+reachstim_add_test(NAME tst_setup_faults SOURCES tst_setup_faults.cpp LIBRARIES reachstim_backends LABELS sim TIMEOUT 120)
