@@ -1,5 +1,5 @@
 # The executables: the clinician's GUI (reachstim) and the headless engineer's tool (reachstim-cli).
-add_subdirectory(tasks)
+add_subdirectory(task_files)
 add_subdirectory(bedside)
 add_subdirectory(backends)
 add_subdirectory(reports)

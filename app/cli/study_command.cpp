@@ -6,7 +6,7 @@
 #include "app/cli/command_options.h"
 #include "app/cli/trial_runner.h"
 #include "app/reports/study_tables.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "devices/sim/subject.h"
 
 #include <QDir>
@@ -37,7 +37,7 @@ int runStudyCommand(CommandOptions& args) {
       *seed != std::floor(*seed)) {
     return fail(command, "--repeat must be 1..100 and --seed a non-negative whole number");
   }
-  auto task = tasks::loadTaskResource(args.value("task", "drinking"));
+  auto task = task_files::loadTaskResource(args.value("task", "drinking"));
   if (!task) {
     return fail(command, task.error());
   }

@@ -8,7 +8,7 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
 #include "app/cli/trial_runner.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "devices/sim/subject.h"
 
 #include <cmath>
@@ -49,7 +49,7 @@ int runTrialCommand(CommandOptions& args) {
   if (!subject) {
     return fail(command, subject.error());
   }
-  auto task = tasks::loadTaskResource(args.value("task", "drinking"));
+  auto task = task_files::loadTaskResource(args.value("task", "drinking"));
   if (!task) {
     return fail(command, task.error());
   }

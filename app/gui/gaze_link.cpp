@@ -1,7 +1,7 @@
 #include "app/gui/gaze_link.h"
 
 #include "app/gui/task_texts.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "widgets/gaze/gaze_screen.h"
 
 namespace reachstim::gui {
@@ -43,7 +43,7 @@ void GazeLink::onStart() {
 }
 
 void GazeLink::onTargetChosen(const QString& id) {
-  const QString task = trials_.running() ? QString() : tasks::taskForGazeTarget(id);
+  const QString task = trials_.running() ? QString() : task_files::taskForGazeTarget(id);
   if (task.isEmpty()) {
     emit message(tr("Gaze choice '%1' starts no task.").arg(id));
     shown_ = -1;

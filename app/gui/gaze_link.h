@@ -3,7 +3,7 @@
 // emergency stop: what the task asks becomes what the screen offers (START, GO/STOP for questions and hand
 // actions, busy while the arm moves, emergency-stopped), and the user's selections become task commands.
 // With no trial running, START opens the workspace and the confirmed choice there starts the task that
-// goes to it (tasks::taskForGazeTarget: the cup starts drinking), as in Klauer et al. 2014, 2.1; the
+// goes to it (task_files::taskForGazeTarget: the cup starts drinking), as in Klauer et al. 2014, 2.1; the
 // user has then already said START, so the task's own START question is answered for them.
 // The emergency icon is not handled here: the main window raises the stop from it (EStopSource::GazeIcon)
 // like from its button and keys, directly, never through the task.

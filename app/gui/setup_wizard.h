@@ -8,16 +8,14 @@
 
 #include "app/gui/setup_controller.h"
 
+#include "widgets/wizard/intro_pages.h"
+#include "widgets/wizard/pose_page.h"
+#include "widgets/wizard/shoulder_page.h"
+#include "widgets/wizard/teach_in_page.h"
+#include "widgets/wizard/threshold_page.h"
+
 #include <QWizard>
 
-namespace reachstim::wizard {
-class PreflightPage;
-class ThresholdPage;
-class PosePage;
-class ShoulderPage;
-class TeachInPage;
-class SummaryPage;
-}  // namespace reachstim::wizard
 
 namespace reachstim::gui {
 

@@ -3,7 +3,7 @@
 #include "app/bedside/files/calibration_json.h"
 #include "app/gui/task_texts.h"
 #include "app/reports/trial_files.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 
 #include <QDir>
 
@@ -44,7 +44,7 @@ Result<bool> TrialController::loadCalibration(const QString& path) {
 }
 
 QStringList TrialController::taskNames() {
-  return tasks::builtInTaskNames();
+  return task_files::builtInTaskNames();
 }
 
 Result<bool> TrialController::run(const QString& taskName, bool simulatedUser, std::uint64_t seed) {
@@ -57,7 +57,7 @@ Result<bool> TrialController::run(const QString& taskName, bool simulatedUser, s
   if (controller_.emergencyStopRaised()) {
     return Error{"the emergency stop is raised: the therapist resets it first"};
   }
-  auto task = tasks::loadTaskResource(taskName);
+  auto task = task_files::loadTaskResource(taskName);
   if (!task) {
     return Error{task.error()};
   }

@@ -10,7 +10,7 @@
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
 #include "app/bedside/simulated_trial.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "engine/runtime/realtime_runner.h"
 
 #include "tests/support/replace_operator_new.h"  // the operators, over allocate() and release()
@@ -275,7 +275,7 @@ class TstArmSystemAllocations : public QObject {
     auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(*created.value()));
     QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
     setup_ = *setup;
-    auto task = tasks::loadTaskResource("drinking");
+    auto task = task_files::loadTaskResource("drinking");
     QVERIFY(task.ok());
     drinking_ = *task;
   }

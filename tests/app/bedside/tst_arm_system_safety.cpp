@@ -8,7 +8,7 @@
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
 #include "app/bedside/simulated_trial.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "engine/runtime/virtual_clock_runner.h"
 
 #include <QtTest>
@@ -252,7 +252,7 @@ class TstArmSystemSafety : public QObject {
     auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(*created.value()));
     QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
     setup_ = *setup;
-    auto task = tasks::loadTaskResource("drinking");
+    auto task = task_files::loadTaskResource("drinking");
     QVERIFY(task.ok());
     drinking_ = *task;
   }

@@ -3,7 +3,7 @@
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
 #include "app/bedside/simulated_trial.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "engine/kinematics/arm_geometry.h"
 #include "engine/runtime/virtual_clock_runner.h"
 
@@ -27,7 +27,7 @@ class TstSimulatedTrial : public QObject {
     auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(*patient_));
     QVERIFY2(setup.ok(), setup.ok() ? "" : setup.error().c_str());
     setup_ = *setup;
-    auto task = tasks::loadTaskResource("drinking");
+    auto task = task_files::loadTaskResource("drinking");
     QVERIFY(task.ok());
     drinking_ = *task;
   }
@@ -104,7 +104,7 @@ class TstSimulatedTrial : public QObject {
   }
   void everyShippedTaskCompletes() {
     QFETCH(QString, task);
-    auto definition = tasks::loadTaskResource(task);
+    auto definition = task_files::loadTaskResource(task);
     QVERIFY(definition.ok());
     int moves = 0;
     for (const auto& step : definition->steps) {

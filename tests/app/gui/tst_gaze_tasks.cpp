@@ -7,7 +7,7 @@
 #include "app/gui/main_window.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/trial_controller.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "engine/gaze/gaze_layout.h"
 #include "tests/support/simulated_bedside.h"
 #include "widgets/gaze/gaze_screen.h"
@@ -89,15 +89,15 @@ class TstGazeTasks : public QObject {
   }
 
   void everyWorkspaceChoiceStartsATask() {
-    QCOMPARE(tasks::taskForGazeTarget("cup"), QString("drinking"));
-    QCOMPARE(tasks::taskForGazeTarget("item"), QString("move_object"));
-    QCOMPARE(tasks::taskForGazeTarget("alarm_button"), QString("alarm_button"));
-    QCOMPARE(tasks::taskForGazeTarget("body_spot"), QString("touch_body_spot"));
-    QCOMPARE(tasks::taskForGazeTarget("rest"), QString("return_to_rest"));
-    QCOMPARE(tasks::taskForGazeTarget("mouth"), QString());  // drinking goes there, but not first
-    QCOMPARE(tasks::taskForGazeTarget("nothing"), QString());
+    QCOMPARE(task_files::taskForGazeTarget("cup"), QString("drinking"));
+    QCOMPARE(task_files::taskForGazeTarget("item"), QString("move_object"));
+    QCOMPARE(task_files::taskForGazeTarget("alarm_button"), QString("alarm_button"));
+    QCOMPARE(task_files::taskForGazeTarget("body_spot"), QString("touch_body_spot"));
+    QCOMPARE(task_files::taskForGazeTarget("rest"), QString("return_to_rest"));
+    QCOMPARE(task_files::taskForGazeTarget("mouth"), QString());  // drinking goes there, but not first
+    QCOMPARE(task_files::taskForGazeTarget("nothing"), QString());
     for (const auto& item : GazeScreen::placeholderWorkspace()) {
-      QVERIFY2(!tasks::taskForGazeTarget(item.id).isEmpty(), qPrintable(item.id));
+      QVERIFY2(!task_files::taskForGazeTarget(item.id).isEmpty(), qPrintable(item.id));
     }
   }
 

@@ -19,7 +19,7 @@
 #include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
 #include "app/reports/trial_files.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "tests/support/simulated_bedside.h"
 #include "widgets/arm_view/arm_view.h"
 
@@ -73,7 +73,7 @@ class TstGuiTrial : public QObject {
     // Headless reference.
     auto setup = bedside::readCalibrationFile(calibration_);
     QVERIFY(setup.ok());
-    auto task = tasks::loadTaskResource("drinking");
+    auto task = task_files::loadTaskResource("drinking");
     QVERIFY(task.ok());
     auto patient = freshPatient();
     bedside::SimulatedTrialOptions options;

@@ -1,4 +1,4 @@
-#include "app/tasks/task_file.h"
+#include "app/task_files/task_file.h"
 
 #include "engine/tasks/task_validation.h"
 
@@ -11,7 +11,7 @@
 
 #include <numbers>
 
-namespace reachstim::tasks {
+namespace reachstim::task_files {
 namespace {
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
@@ -75,7 +75,7 @@ struct Parser {
     return Eigen::Vector3d(a[0].toDouble(), a[1].toDouble(), a[2].toDouble());
   }
 
-  MoveTarget target(const QJsonObject& step, const QString& where) {
+  tasks::MoveTarget target(const QJsonObject& step, const QString& where) {
     if (!step.value("target").isObject()) {
       fail(where, step.contains("target") ? "\"target\" must be an object" : "missing \"target\"");
       return {};
@@ -103,20 +103,20 @@ struct Parser {
       return {};
     }
     if (kind == "object") {
-      return MoveTarget::object(requiredString(t, kind, where + "target: "), offset(t, where + "target: "));
+      return tasks::MoveTarget::object(requiredString(t, kind, where + "target: "), offset(t, where + "target: "));
     }
     if (kind == "relative_to") {
-      return MoveTarget::relativeTo(requiredString(t, kind, where + "target: "),
+      return tasks::MoveTarget::relativeTo(requiredString(t, kind, where + "target: "),
                                     offset(t, where + "target: "));
     }
     if (kind == "pose") {
-      return MoveTarget::pose(requiredString(t, kind, where + "target: "));
+      return tasks::MoveTarget::pose(requiredString(t, kind, where + "target: "));
     }
     const double delta = requiredNumber(t, kind, where + "target: ") * kRadPerDeg;
-    return kind == "shoulder_by_deg" ? MoveTarget::shoulderBy(delta) : MoveTarget::elbowBy(delta);
+    return kind == "shoulder_by_deg" ? tasks::MoveTarget::shoulderBy(delta) : tasks::MoveTarget::elbowBy(delta);
   }
 
-  TaskStep step(const QJsonValue& value, const QString& where) {
+  tasks::TaskStep step(const QJsonValue& value, const QString& where) {
     if (!value.isObject()) {
       fail(where, "a step must be an object");
       return {};
@@ -131,7 +131,7 @@ struct Parser {
         return {};
       }
       std::string movement = requiredString(s, "movement", where);
-      return TaskStep::move(std::move(movement), target(s, where));
+      return tasks::TaskStep::move(std::move(movement), target(s, where));
     }
     if (kind == "hand") {
       if (!onlyKeys(s, {"kind", "action", "text", "comment"}, where)) {
@@ -141,7 +141,7 @@ struct Parser {
       if (!error && action != "open" && action != "close") {
         fail(where, QString("unknown hand action '%1' (expected open or close)").arg(action.c_str()));
       }
-      return TaskStep::handAction(action == "open" ? HandAction::Open : HandAction::Close,
+      return tasks::TaskStep::handAction(action == "open" ? tasks::HandAction::Open : tasks::HandAction::Close,
                                   optionalString(s, "text", where));
     }
     if (kind == "confirm") {
@@ -149,14 +149,14 @@ struct Parser {
         return {};
       }
       std::string text = requiredString(s, "text", where);
-      return TaskStep::confirm(std::move(text), optionalString(s, "stop_goes_to", where));
+      return tasks::TaskStep::confirm(std::move(text), optionalString(s, "stop_goes_to", where));
     }
     fail(where, QString("unknown step kind '%1' (expected move, hand or confirm)").arg(kind.c_str()));
     return {};
   }
 
-  TaskDefinition task(const QJsonObject& root) {
-    TaskDefinition t;
+  tasks::TaskDefinition task(const QJsonObject& root) {
+    tasks::TaskDefinition t;
     if (!onlyKeys(root, {"format", "version", "name", "title", "comment", "steps"}, {})) {
       return t;
     }
@@ -198,7 +198,7 @@ QString lineAndColumn(const QByteArray& text, int offset) {
 
 }  // namespace
 
-Result<TaskDefinition> parseTaskJson(const QByteArray& json, const QString& source) {
+Result<tasks::TaskDefinition> parseTaskJson(const QByteArray& json, const QString& source) {
   QJsonParseError parseError;
   const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
   if (parseError.error != QJsonParseError::NoError) {
@@ -209,18 +209,18 @@ Result<TaskDefinition> parseTaskJson(const QByteArray& json, const QString& sour
     return Error{(source + ": the top level must be a JSON object").toStdString()};
   }
   Parser parser{source, std::nullopt};
-  TaskDefinition task = parser.task(doc.object());
+  tasks::TaskDefinition task = parser.task(doc.object());
   if (parser.error) {
     return Error{*parser.error};
   }
-  const Result<Valid> valid = validate(task);
+  const Result<tasks::Valid> valid = tasks::validate(task);
   if (!valid) {
     return Error{source.toStdString() + ": " + valid.error()};
   }
   return task;
 }
 
-Result<TaskDefinition> loadTaskFile(const QString& path) {
+Result<tasks::TaskDefinition> loadTaskFile(const QString& path) {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly)) {
     return Error{(path + ": cannot open: " + file.errorString()).toStdString()};
@@ -228,4 +228,4 @@ Result<TaskDefinition> loadTaskFile(const QString& path) {
   return parseTaskJson(file.readAll(), path);
 }
 
-}  // namespace reachstim::tasks
+}  // namespace reachstim::task_files

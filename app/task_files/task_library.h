@@ -8,7 +8,7 @@
 #include <QString>
 #include <QStringList>
 
-namespace reachstim::tasks {
+namespace reachstim::task_files {
 
 inline constexpr const char* kBuiltInTaskDir = ":/reachstim/tasks";
 
@@ -17,11 +17,11 @@ QStringList builtInTaskNames();
 
 // The built-in task `name` (":/reachstim/tasks/<name>.json"). Its "name" field must equal `name`.
 // Any thread; allocates (not for the real-time tick).
-Result<TaskDefinition> loadTaskResource(const QString& name);
+Result<tasks::TaskDefinition> loadTaskResource(const QString& name);
 
 // `<dir>/<name>.json` from the first of `overrideDirs` that has it (an edited copy), otherwise the
 // built-in task. Its "name" field must equal `name`. Any thread; file I/O (not for the real-time tick).
-Result<TaskDefinition> loadTask(const QString& name, const QStringList& overrideDirs);
+Result<tasks::TaskDefinition> loadTask(const QString& name, const QStringList& overrideDirs);
 
 // The built-in task a gaze-screen choice starts (Klauer et al. 2014, 2.1: the user fixates the object
 // to interact with): the first task, in name order, whose first movement goes to the object or taught
@@ -29,4 +29,4 @@ Result<TaskDefinition> loadTask(const QString& name, const QStringList& override
 // Any thread; allocates.
 QString taskForGazeTarget(const QString& targetId);
 
-}  // namespace reachstim::tasks
+}  // namespace reachstim::task_files

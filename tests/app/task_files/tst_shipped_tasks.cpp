@@ -1,7 +1,7 @@
 // The task files shipped in resources/tasks/: they load (compiled in and from the source tree), the
 // drinking file holds the paper's eight movements, and every task runs to the end on the machine.
-#include "app/tasks/task_file.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_file.h"
+#include "app/task_files/task_library.h"
 #include "engine/tasks/task_state_machine.h"
 
 #include <QTemporaryDir>
@@ -11,6 +11,7 @@
 
 using namespace reachstim;
 using namespace reachstim::tasks;
+using namespace reachstim::task_files;
 using motion::MovementCommand;
 using motion::MovementKind;
 using motion::MovementOutcome;

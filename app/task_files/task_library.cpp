@@ -1,15 +1,15 @@
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 
-#include "app/tasks/task_file.h"
+#include "app/task_files/task_file.h"
 #include "engine/tasks/task_validation.h"
 
 #include <QDir>
 #include <QFileInfo>
 
-namespace reachstim::tasks {
+namespace reachstim::task_files {
 namespace {
 
-Result<TaskDefinition> expectName(Result<TaskDefinition> task, const QString& name, const QString& path) {
+Result<tasks::TaskDefinition> expectName(Result<tasks::TaskDefinition> task, const QString& name, const QString& path) {
   if (task.ok() && QString::fromStdString(task->name) != name) {
     return Error{(path + ": \"name\" is '" + QString::fromStdString(task->name) + "', expected '" + name +
                   "' (the file's base name)")
@@ -29,9 +29,9 @@ QStringList builtInTaskNames() {
   return names;
 }
 
-Result<TaskDefinition> loadTaskResource(const QString& name) {
+Result<tasks::TaskDefinition> loadTaskResource(const QString& name) {
   const QString path = QString(kBuiltInTaskDir) + "/" + name + ".json";
-  if (!isValidName(name.toStdString())) {
+  if (!tasks::isValidName(name.toStdString())) {
     return Error{("'" + name + "' is not a task name (letters, digits, '_' or '-')").toStdString()};
   }
   if (!QFileInfo::exists(path)) {
@@ -41,8 +41,8 @@ Result<TaskDefinition> loadTaskResource(const QString& name) {
   return expectName(loadTaskFile(path), name, path);
 }
 
-Result<TaskDefinition> loadTask(const QString& name, const QStringList& overrideDirs) {
-  if (!isValidName(name.toStdString())) {
+Result<tasks::TaskDefinition> loadTask(const QString& name, const QStringList& overrideDirs) {
+  if (!tasks::isValidName(name.toStdString())) {
     return Error{("'" + name + "' is not a task name (letters, digits, '_' or '-')").toStdString()};
   }
   for (const QString& dir : overrideDirs) {
@@ -61,9 +61,9 @@ QString taskForGazeTarget(const QString& targetId) {
     if (!task) {
       continue;  // a broken built-in task is the shipped-task test's business, not the user's
     }
-    for (const TaskStep& step : task->steps) {
-      if (step.kind == StepKind::Move) {
-        const bool named = step.target.kind == TargetKind::Object || step.target.kind == TargetKind::Pose;
+    for (const tasks::TaskStep& step : task->steps) {
+      if (step.kind == tasks::StepKind::Move) {
+        const bool named = step.target.kind == tasks::TargetKind::Object || step.target.kind == tasks::TargetKind::Pose;
         if (named && step.target.name == id) {
           return name;
         }
@@ -74,4 +74,4 @@ QString taskForGazeTarget(const QString& targetId) {
   return {};
 }
 
-}  // namespace reachstim::tasks
+}  // namespace reachstim::task_files

@@ -9,17 +9,17 @@
 #include <QByteArray>
 #include <QString>
 
-namespace reachstim::tasks {
+namespace reachstim::task_files {
 
 inline constexpr const char* kTaskFileFormat = "reachstim-task";
 inline constexpr int kTaskFileVersion = 1;
 
 // Parses and validates the JSON text of a task file; `source` names it in errors.
 // Any thread; allocates (not for the real-time tick).
-Result<TaskDefinition> parseTaskJson(const QByteArray& json, const QString& source);
+Result<tasks::TaskDefinition> parseTaskJson(const QByteArray& json, const QString& source);
 
 // Reads, parses and validates one task file (a path on disk or a ":/" resource path).
 // Any thread; file I/O (not for the real-time tick).
-Result<TaskDefinition> loadTaskFile(const QString& path);
+Result<tasks::TaskDefinition> loadTaskFile(const QString& path);
 
-}  // namespace reachstim::tasks
+}  // namespace reachstim::task_files

@@ -1,5 +1,5 @@
 // Task file parsing: good files become TaskDefinitions, bad ones give errors naming file and step.
-#include "app/tasks/task_file.h"
+#include "app/task_files/task_file.h"
 
 #include <QTemporaryDir>
 #include <QtTest>
@@ -7,6 +7,7 @@
 #include <numbers>
 
 using namespace reachstim::tasks;
+using namespace reachstim::task_files;
 
 namespace {
 
