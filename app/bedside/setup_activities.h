@@ -8,6 +8,7 @@
 // Threads: as SupervisedActivity.
 
 #include "app/bedside/supervised_activity.h"
+#include "app/bedside/threshold_poses.h"
 #include "engine/setup/pose_averager.h"
 #include "engine/setup/pose_calibration_procedure.h"
 #include "engine/setup/step_response_procedure.h"
@@ -18,12 +19,6 @@
 #include <vector>
 
 namespace reachstim::bedside {
-
-// Where the therapist places the arm before ramping a muscle, and the sign of the motion it shows (the
-// same poses as the headless set-up in app/bedside/simulated_setup.cpp: the horizontal rotators need the
-// arm raised, a hanging arm shows no horizontal rotation). Any thread.
-JointArray thresholdPose(Muscle m);
-double motionDirection(Muscle m);
 
 // Thresholds (paper 2.3): place, start the ramp, "motion visible", "maximum tolerated", stop.
 class ThresholdActivity final : public SupervisedActivity {

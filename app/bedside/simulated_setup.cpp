@@ -1,6 +1,7 @@
 #include "app/bedside/simulated_setup.h"
 
 #include "app/bedside/headless_bedside.h"
+#include "app/bedside/threshold_poses.h"
 #include "engine/kinematics/calibration_poses.h"
 #include "engine/kinematics/joint_limits.h"
 #include "engine/setup/pose_averager.h"
@@ -16,32 +17,21 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Where the therapist puts the arm before ramping a muscle, and which way its motion shows.
-struct ThresholdPose {
-  Muscle muscle;
-  JointArray pose;
-  double direction;  // +1: the muscle increases its joint's angle
-};
-
-// The medial deltoid lifts the hanging arm; the horizontal rotators need the arm raised (a hanging arm
-// shows no horizontal rotation); the biceps lifts the forearm from near-straight.
-constexpr ThresholdPose kThresholdPoses[] = {
-    {Muscle::DeltoidMedial, {10 * kDeg, 0.0, 30 * kDeg}, +1.0},
-    {Muscle::DeltoidAnterior, {45 * kDeg, 10 * kDeg, 60 * kDeg}, +1.0},
-    {Muscle::DeltoidPosterior, {45 * kDeg, 20 * kDeg, 60 * kDeg}, -1.0},
-    {Muscle::Biceps, {30 * kDeg, 0.0, 20 * kDeg}, +1.0},
-};
+// The order the therapist ramps the muscles in: the medial deltoid first (the shoulder cannot be controlled
+// without its onset).
+constexpr Muscle kRampOrder[] = {Muscle::DeltoidMedial, Muscle::DeltoidAnterior, Muscle::DeltoidPosterior,
+                                 Muscle::Biceps};
 
 Result<StimulationCalibration> findThresholds(HeadlessBedside& bedside, const PatientCues& patient,
                                               const SimulatedSetupOptions& options) {
   setup::ThresholdProcedure procedure;
-  for (const auto& step : kThresholdPoses) {
-    if (!bedside.placeArm(step.pose, options.guide_speed_rad_s)) {
-      return Error{"the therapist could not place the arm for the " + std::string(name(step.muscle)) +
-                   " threshold"};
+  for (const Muscle m : kRampOrder) {
+    if (!bedside.placeArm(thresholdPose(m), options.guide_speed_rad_s)) {
+      return Error{"the therapist could not place the arm for the " + std::string(name(m)) + " threshold"};
     }
-    const std::size_t joint = index(setup::jointOf(step.muscle));
-    procedure.start(step.muscle);
+    const double direction = motionDirection(m);
+    const std::size_t joint = index(setup::jointOf(m));
+    procedure.start(m);
     double start = 0.0;
     bool first = true;
     while (procedure.state() == setup::ThresholdProcedure::State::Ramping) {
@@ -52,12 +42,12 @@ Result<StimulationCalibration> findThresholds(HeadlessBedside& bedside, const Pa
         }
         // The therapist sees the contraction under the skin (paper 2.3: "onset of a visible muscle
         // contraction") or the joint starting to move in the muscle's direction, whichever comes first.
-        const bool contraction = patient.activation(step.muscle) > options.visible_activation;
-        const bool motion = step.direction * (frame.angles[joint] - start) > options.visible_motion_rad;
-        if (!procedure.thresholdFound(step.muscle) && (contraction || motion)) {
+        const bool contraction = patient.activation(m) > options.visible_activation;
+        const bool motion = direction * (frame.angles[joint] - start) > options.visible_motion_rad;
+        if (!procedure.thresholdFound(m) && (contraction || motion)) {
           procedure.motionVisible();
         }
-        if (procedure.charge() >= patient.toleratedCharge_uC(step.muscle)) {
+        if (procedure.charge() >= patient.toleratedCharge_uC(m)) {
           procedure.maximumTolerated();  // the simulated user says stop here
         }
         return procedure.step(frame);

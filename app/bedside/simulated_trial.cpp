@@ -1,5 +1,7 @@
 #include "app/bedside/simulated_trial.h"
 
+#include "app/bedside/trial_outcome.h"
+
 #include "engine/kinematics/tracker_transform.h"
 #include "engine/runtime/realtime_runner.h"
 #include "engine/runtime/virtual_clock_runner.h"
@@ -31,22 +33,6 @@ class Plant final : public TickHandler {
   ArmSystem& system_;
   SimulationClock* clock_;
 };
-
-bool finished(tasks::TaskState state) {
-  using S = tasks::TaskState;
-  return state == S::Completed || state == S::Stopped || state == S::Aborted || state == S::EmergencyStopped;
-}
-
-trials::TrialOutcome outcomeOf(tasks::TaskState state) {
-  switch (state) {
-    case tasks::TaskState::Completed:
-      return trials::TrialOutcome::Completed;
-    case tasks::TaskState::EmergencyStopped:
-      return trials::TrialOutcome::EmergencyStop;
-    default:
-      return trials::TrialOutcome::Aborted;
-  }
-}
 
 }  // namespace
 
@@ -174,7 +160,7 @@ Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const Se
   bool started = false;
   const auto over = [&] {
     started = started || system->taskState() != tasks::TaskState::Standby;
-    return started && finished(system->taskState());
+    return started && taskEnded(system->taskState());
   };
   if (options.realtime) {
     // 25 Hz on the wall clock through the real-time runner; this thread drains and answers meanwhile.
@@ -213,7 +199,7 @@ Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const Se
   }
   drain();
   record.outcome =
-      finished(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;
+      taskEnded(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;
   intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};
   if (options.observer) {
     if (auto ok = options.observer->finished(record); !ok) {

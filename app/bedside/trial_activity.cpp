@@ -1,19 +1,12 @@
 #include "app/bedside/trial_activity.h"
 
+#include "app/bedside/trial_outcome.h"
+
 #include "app/bedside/simulated_trial.h"
 
 #include <algorithm>
 
 namespace reachstim::bedside {
-
-namespace {
-
-bool finished(tasks::TaskState state) {
-  using S = tasks::TaskState;
-  return state == S::Completed || state == S::Stopped || state == S::Aborted || state == S::EmergencyStopped;
-}
-
-}  // namespace
 
 Result<std::unique_ptr<TrialActivity>> TrialActivity::create(const Backends& backends,
                                                              EmergencyStop& emergencyStop,
@@ -53,7 +46,7 @@ void TrialActivity::afterAdvance(const TickContext& local) noexcept {
   }
   const tasks::TaskState state = system_->taskState();
   started_ = started_ || state != tasks::TaskState::Standby;
-  if (started_ && finished(state) && finishedTick_ < 0) {
+  if (started_ && taskEnded(state) && finishedTick_ < 0) {
     finishedTick_ = static_cast<std::int64_t>(local.index);
     finishedTime_s_.store(local.now_s, std::memory_order_release);
   }

@@ -1,6 +1,7 @@
 #include "app/gui/trial_controller.h"
 
 #include "app/bedside/files/calibration_json.h"
+#include "app/bedside/trial_outcome.h"
 #include "app/gui/task_texts.h"
 #include "app/reports/trial_files.h"
 #include "app/task_files/task_library.h"
@@ -8,21 +9,6 @@
 #include <QDir>
 
 namespace reachstim::gui {
-
-namespace {
-
-trials::TrialOutcome outcomeOf(tasks::TaskState state) {
-  switch (state) {
-    case tasks::TaskState::Completed:
-      return trials::TrialOutcome::Completed;
-    case tasks::TaskState::EmergencyStopped:
-      return trials::TrialOutcome::EmergencyStop;
-    default:
-      return trials::TrialOutcome::Aborted;
-  }
-}
-
-}  // namespace
 
 TrialController::TrialController(BedsideController& controller, QObject* parent)
     : QObject(parent), controller_(controller) {
@@ -176,7 +162,7 @@ void TrialController::onDrained() {
     }
   }
   record.movements = movements_;
-  record.outcome = outcomeOf(s.task);
+  record.outcome = bedside::outcomeOf(s.task);
   intensities_ = s.intensities;
   trials_.push_back(record);
   emit trialFinished(trials_.back());
