@@ -38,6 +38,7 @@
 #include <vector>
 
 using namespace reachstim;
+using reachstim::gui::MainWindow;
 
 namespace {
 

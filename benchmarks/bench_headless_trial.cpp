@@ -5,7 +5,7 @@
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
 #include "app/bedside/simulated_trial.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 
 #include <chrono>
 #include <cstdio>
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
       trials = std::max(1, std::atoi(argv[i + 1]));
   }
   auto subject = sim::subjectPreset(subjectName);
-  auto task = tasks::loadTaskResource("drinking");
+  auto task = task_files::loadTaskResource("drinking");
   if (!subject || !task) {
     std::fprintf(stderr, "bench_headless_trial: %s\n",
                  !subject ? subject.error().c_str() : task.error().c_str());

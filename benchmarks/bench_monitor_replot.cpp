@@ -25,6 +25,7 @@
 #include <vector>
 
 using namespace reachstim;
+using reachstim::plots::MonitorView;
 
 namespace {
 

@@ -372,7 +372,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::MainWindow</name>
+    <name>reachstim::gui::MainWindow</name>
     <message>
         <source>ReachStim</source>
         <translation>ReachStim</translation>
@@ -435,7 +435,7 @@ Il terapista riavvia il sistema.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::MonitorView</name>
+    <name>reachstim::plots::MonitorView</name>
     <message>
         <source>shoulder flexion θu</source>
         <translation>flessione della spalla θu</translation>

@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
   }
 
   reachstim::backends::BackendOptions devices;
-  devices.backend = parser.isSet(backend) ? parser.value(backend).toStdString() : "sim";
+  devices.backend = (parser.isSet(backend) ? parser.value(backend) : settings.backend()).toStdString();
   devices.subject = options.subject.toStdString();
   devices.seed = options.seed;
   auto backends = reachstim::backends::makeBackends(devices);
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  reachstim::MainWindow window(settings, options, std::move(backends.value()));
+  reachstim::gui::MainWindow window(settings, options, std::move(backends.value()));
   window.show();
   return QApplication::exec();
 }

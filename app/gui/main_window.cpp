@@ -29,7 +29,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
-namespace reachstim {
+namespace reachstim::gui {
 
 MainWindow::MainWindow(settings::AppSettings& settings, const gui::BedsideOptions& options,
                        bedside::Backends backends, QWidget* parent)
@@ -63,7 +63,7 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::BedsideOption
     }
   });
   auto* live = new QSplitter(Qt::Vertical, splitter);
-  monitor_ = new MonitorView(live);
+  monitor_ = new plots::MonitorView(live);
   monitor_->setWindowSeconds(settings_.monitorWindowSeconds());
   armView_ = new ArmView(live);
   live->setStretchFactor(0, 3);
@@ -116,7 +116,7 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::BedsideOption
   connect(controller_.get(), &gui::BedsideController::eventsAppended, this, &MainWindow::onEvents);
   connect(controller_.get(), &gui::BedsideController::statusChanged, this, &MainWindow::onStatus);
   connect(controller_.get(), &gui::BedsideController::activityStarted, this, &MainWindow::onActivityStarted);
-  connect(controller_.get(), &gui::BedsideController::drained, monitor_, &MonitorView::refresh);
+  connect(controller_.get(), &gui::BedsideController::drained, monitor_, &plots::MonitorView::refresh);
 
   resize(1400, 900);
   if (const QByteArray geometry = settings_.windowGeometry(); !geometry.isEmpty()) {
@@ -257,4 +257,4 @@ void MainWindow::closeEvent(QCloseEvent* event) {
   event->accept();
 }
 
-}  // namespace reachstim
+}  // namespace reachstim::gui

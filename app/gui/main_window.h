@@ -22,10 +22,15 @@ class ArmView;
 class ElidedLabel;
 class EmergencyStopButton;
 class GazeScreen;
-class MonitorView;
 
-namespace gui {
-struct bedside::ActivityLog;
+namespace plots {
+class MonitorView;
+}
+
+}  // namespace reachstim
+
+namespace reachstim::gui {
+
 class DeviceStatusPanel;
 class GuiRecording;
 class RecordingPanel;
@@ -37,7 +42,6 @@ class SetupController;
 class SetupTab;
 class TrialPanel;
 class TrialController;
-}  // namespace gui
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -61,7 +65,7 @@ class MainWindow : public QMainWindow {
   gui::ResultsPanel* resultsPanel() const { return results_; }
   gui::ProgressTab* progressTab() const { return progress_; }
   QTabWidget* tabs() const { return tabs_; }
-  MonitorView* monitor() const { return monitor_; }
+  plots::MonitorView* monitor() const { return monitor_; }
   ArmView* armView() const { return armView_; }
   GazeScreen* gazeScreen() const { return gazeScreen_.get(); }
   // GUI thread. Opens (or raises) the gaze screen window for the user's monitor.
@@ -98,11 +102,11 @@ class MainWindow : public QMainWindow {
   gui::SetupTab* setupTab_ = nullptr;
   gui::TrialPanel* trialPanel_ = nullptr;
   gui::ResultsPanel* results_ = nullptr;
-  MonitorView* monitor_ = nullptr;
+  plots::MonitorView* monitor_ = nullptr;
   ArmView* armView_ = nullptr;
   std::unique_ptr<GazeScreen> gazeScreen_;
   gui::GazeLink* gazeLink_ = nullptr;
   std::uint64_t lastStopTick_ = 0;
 };
 
-}  // namespace reachstim
+}  // namespace reachstim::gui

@@ -18,6 +18,7 @@ constexpr const char* kGazeDwell = "gaze/dwell_s";
 constexpr const char* kGazeDispersion = "gaze/dispersion";
 constexpr const char* kRunMode = "session/run_mode";
 constexpr const char* kFastFactor = "session/fast_factor";
+constexpr const char* kBackend = "devices/backend";
 constexpr const char* kSubject = "session/subject";
 constexpr const char* kSeed = "session/seed";
 constexpr const char* kExportDir = "reports/export_dir";
@@ -132,6 +133,14 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        "",
        "virtual patient: 25 Hz wall clock, or a virtual clock faster than real time"},
       {kFastFactor, SettingType::Double, 20.0, 1.0, 1000.0, {}, "x real time", "speed of the fast mode"},
+      {kBackend,
+       SettingType::String,
+       "sim",
+       {},
+       {},
+       {"sim"},
+       "",
+       "the devices: sim = the virtual patient (hardware backends join here)"},
       {kSubject,
        SettingType::String,
        "S1",
@@ -243,6 +252,12 @@ double AppSettings::fastSpeedFactor() const {
 }
 void AppSettings::setFastSpeedFactor(double factor) {
   setValue(kFastFactor, factor);
+}
+QString AppSettings::backend() const {
+  return value(kBackend).toString();
+}
+void AppSettings::setBackend(const QString& backend) {
+  setValue(kBackend, backend);
 }
 QString AppSettings::subject() const {
   return value(kSubject).toString();

@@ -72,6 +72,8 @@ class AppSettings {
   void setRunMode(RunMode mode);
   double fastSpeedFactor() const;  // how many times faster than real time the fast mode runs
   void setFastSpeedFactor(double factor);
+  QString backend() const;  // the devices' backend spec (--backend): "sim"
+  void setBackend(const QString& backend);
   QString subject() const;  // virtual patient preset
   void setSubject(const QString& subject);
   int seed() const;  // virtual patient noise and object placement

@@ -13,7 +13,7 @@
 #include "app/gui/setup_tab.h"
 #include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
-#include "app/tasks/task_library.h"
+#include "app/task_files/task_library.h"
 #include "tools/scripted_therapist/scripted_therapist.h"
 #include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/emergency_stop_button.h"
@@ -32,7 +32,7 @@
 #include <set>
 #include <string>
 
-using reachstim::MainWindow;
+using reachstim::gui::MainWindow;
 using reachstim::tools::ScriptedTherapist;
 
 namespace {
@@ -50,7 +50,7 @@ bool save(QWidget& widget, const QDir& dir, const QString& name) {
 // records them.
 reachstim::Result<bool> recordEarlierSessions(const QString& database, const QString& code) {
   auto subject = reachstim::sim::subjectPreset("S1");
-  auto task = reachstim::tasks::loadTaskResource("drinking");
+  auto task = reachstim::task_files::loadTaskResource("drinking");
   if (!subject || !task) {
     return reachstim::Error{!subject ? subject.error() : task.error()};
   }

@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace reachstim {
+namespace reachstim::plots {
 
 namespace {
 
@@ -130,8 +130,8 @@ MonitorView::MonitorView(QWidget* parent) : QWidget(parent) {
   buildAnglePlot(angle_rect_);
   buildChargePlot(charge_rect_);
   buildBrakePlot(brake_rect_);
-  markers_ = std::make_unique<plots::EventMarkers>(
-      plot_, QList<QCPAxisRect*>{angle_rect_, charge_rect_, brake_rect_});
+  markers_ =
+      std::make_unique<EventMarkers>(plot_, QList<QCPAxisRect*>{angle_rect_, charge_rect_, brake_rect_});
 }
 
 MonitorView::~MonitorView() = default;
@@ -165,10 +165,10 @@ void MonitorView::buildChargePlot(QCPAxisRect* rect) {
 void MonitorView::buildBrakePlot(QCPAxisRect* rect) {
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
   y->setLabel(tr("brakes (up = locked)"));
-  y->setRange(-0.3, plots::brakeRowBase(Joint::ShoulderElevation) + 1.3);
+  y->setRange(-0.3, brakeRowBase(Joint::ShoulderElevation) + 1.3);
   QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
   for (Joint j : kAllJoints) {
-    ticker->addTick(plots::brakeRowBase(j) + 0.5, jointSymbol(j));
+    ticker->addTick(brakeRowBase(j) + 0.5, jointSymbol(j));
     brake_[index(j)] = addGraph(plot_, rect, QPen(kJointColours[index(j)], 0), jointLabel(j), nullptr);
     brake_[index(j)]->setLineStyle(QCPGraph::lsStepLeft);
   }
@@ -199,18 +199,18 @@ void MonitorView::appendBatch(const TelemetryRecord* records, std::size_t n) {
   };
   for (Joint j : kAllJoints) {
     const std::size_t k = index(j);
-    append(angle_[k], [k](const TelemetryRecord& r) { return plots::degrees(r.angles[k]); });
+    append(angle_[k], [k](const TelemetryRecord& r) { return degrees(r.angles[k]); });
     // NaN references (joint not controlled) leave gaps in the band.
     append(ref_upper_[k],
-           [k](const TelemetryRecord& r) { return plots::degrees(r.reference[k]) + kReferenceHalfBandDeg; });
+           [k](const TelemetryRecord& r) { return degrees(r.reference[k]) + kReferenceHalfBandDeg; });
     append(ref_lower_[k],
-           [k](const TelemetryRecord& r) { return plots::degrees(r.reference[k]) - kReferenceHalfBandDeg; });
-    append(brake_[k], [j, k](const TelemetryRecord& r) { return plots::brakeLevel(j, r.brakes_locked[k]); });
+           [k](const TelemetryRecord& r) { return degrees(r.reference[k]) - kReferenceHalfBandDeg; });
+    append(brake_[k], [j, k](const TelemetryRecord& r) { return brakeLevel(j, r.brakes_locked[k]); });
   }
   for (Muscle m : kAllMuscles) {
     const std::size_t k = index(m);
     append(charge_[k], [this, m, k](const TelemetryRecord& r) {
-      return plots::chargeFraction(calibration_, m, r.charge_uC[k]);
+      return chargeFraction(calibration_, m, r.charge_uC[k]);
     });
   }
   const double newest = *std::max_element(keys_.begin(), keys_.end());
@@ -284,4 +284,4 @@ void MonitorView::fitAngleAxis() {
   angle_rect_->axis(QCPAxis::atLeft)->setRange(low, std::max(high, low + 20.0));
 }
 
-}  // namespace reachstim
+}  // namespace reachstim::plots

@@ -29,11 +29,9 @@ class QCustomPlot;
 class QCPAxisRect;
 class QCPGraph;
 
-namespace reachstim {
+namespace reachstim::plots {
 
-namespace plots {
 class EventMarkers;
-}
 
 class MonitorView : public QWidget {
   Q_OBJECT
@@ -99,4 +97,4 @@ class MonitorView : public QWidget {
   QVector<double> values_;
 };
 
-}  // namespace reachstim
+}  // namespace reachstim::plots

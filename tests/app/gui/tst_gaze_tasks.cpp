@@ -17,6 +17,7 @@
 #include <QtTest>
 
 using namespace reachstim;
+using reachstim::gui::MainWindow;
 
 class TstGazeTasks : public QObject {
   Q_OBJECT

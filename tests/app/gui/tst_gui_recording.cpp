@@ -42,6 +42,7 @@
 #include <atomic>
 
 using namespace reachstim;
+using reachstim::gui::MainWindow;
 
 namespace {
 

@@ -35,6 +35,7 @@
 #include <map>
 
 using namespace reachstim;
+using reachstim::gui::MainWindow;
 
 namespace {
 

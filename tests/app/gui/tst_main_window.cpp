@@ -3,9 +3,9 @@
 // locked -- while a muscle is being stimulated, also with the focus on a wizard button. Geometry is restored
 // from the settings. Long header texts (a database path, the safe-state message) are elided and never
 // widen the window.
+#include "app/gui/bedside_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/recording_panel.h"
-#include "app/gui/bedside_controller.h"
 #include "app/gui/setup_controller.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/setup_wizard.h"
@@ -23,6 +23,7 @@
 #include <QtTest>
 
 using namespace reachstim;
+using reachstim::gui::MainWindow;
 
 namespace {
 

@@ -216,9 +216,9 @@ class TstTranslations : public QObject {
     QVERIFY(translators.hasApplication());
     // Through the classes' own tr() (their meta-objects' names): this also proves lupdate gave the messages
     // the contexts tr() looks up at run time (namespaces included).
-    QCOMPARE(reachstim::MainWindow::tr("1  Set-up"), QString("1  Einrichtung"));
-    QCOMPARE(reachstim::MainWindow::tr("2  Task trial"), QString("2  Aufgabendurchgang"));
-    QCOMPARE(reachstim::MainWindow::tr("3  Results"), QString("3  Ergebnisse"));
+    QCOMPARE(reachstim::gui::MainWindow::tr("1  Set-up"), QString("1  Einrichtung"));
+    QCOMPARE(reachstim::gui::MainWindow::tr("2  Task trial"), QString("2  Aufgabendurchgang"));
+    QCOMPARE(reachstim::gui::MainWindow::tr("3  Results"), QString("3  Ergebnisse"));
     QCOMPARE(reachstim::wizard::ThresholdPage::tr("Stimulation thresholds"),
              QString("Stimulationsschwellen"));
     QCOMPARE(taskStateText(reachstim::tasks::TaskState::EmergencyStopped), QString("NOT-AUS"));
@@ -231,14 +231,14 @@ class TstTranslations : public QObject {
     QCOMPARE(reachstim::gui::DeviceStatusPanel::tr("Exoskeleton"), QString("Exoskelett"));
 
     translators.remove();
-    QCOMPARE(reachstim::MainWindow::tr("3  Results"), QString("3  Results"));
+    QCOMPARE(reachstim::gui::MainWindow::tr("3  Results"), QString("3  Results"));
   }
 
   void embeddedItalianTranslatesTheScreens() {
     Translators translators;
     QVERIFY(translators.install("it"));
-    QCOMPARE(reachstim::MainWindow::tr("1  Set-up"), QString("1  Configurazione"));
-    QCOMPARE(reachstim::MainWindow::tr("3  Results"), QString("3  Risultati"));
+    QCOMPARE(reachstim::gui::MainWindow::tr("1  Set-up"), QString("1  Configurazione"));
+    QCOMPARE(reachstim::gui::MainWindow::tr("3  Results"), QString("3  Risultati"));
     QCOMPARE(taskStateText(reachstim::tasks::TaskState::EmergencyStopped), QString("ARRESTO DI EMERGENZA"));
     QCOMPARE(movementText("rest"), QString("riposo"));
     // Qt's own texts (dialog buttons) come from qtbase_it.qm when the system has it (Debian package
@@ -292,7 +292,7 @@ class TstTranslations : public QObject {
     Translators translators;
     QVERIFY(translators.install("en"));
     QVERIFY(!translators.hasApplication());
-    QCOMPARE(reachstim::MainWindow::tr("3  Results"), QString("3  Results"));
+    QCOMPARE(reachstim::gui::MainWindow::tr("3  Results"), QString("3  Results"));
     QCOMPARE(movementText("above_object"), QString("above the object"));
     QCOMPARE(movementText("not_in_the_list"), QString("not in the list"));
     QCOMPARE(taskTextKey("no.such.key"), QString("no.such.key"));

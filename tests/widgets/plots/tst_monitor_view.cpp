@@ -14,6 +14,7 @@
 #include <vector>
 
 using namespace reachstim;
+using reachstim::plots::MonitorView;
 
 namespace {
 
