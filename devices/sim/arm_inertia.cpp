@@ -36,7 +36,8 @@ ArmInertia armInertia(const SubjectParams& s) {
 
   ArmInertia a;
   // Winter Table 4.1: upper arm 0.028 M, COM 0.436 L, Rg 0.322 L; forearm+hand 0.022 M, COM 0.682 of
-  // the elbow-wrist length, Rg(COM) 0.468 of it [R, as quoted in the notes]. Axial radii 4.5 / 3.5 cm [A].
+  // the elbow-wrist length, Rg(COM) 0.468 of it [R, as quoted in docs/VIRTUAL_PATIENT.md]. Axial radii 4.5
+  // / 3.5 cm [A].
   const double mu = 0.028 * upper_scale * s.body_mass_kg;
   a.upper_human = {mu, 0.436 * upper_len, mu * std::pow(0.322 * upper_len, 2), 0.5 * mu * 0.045 * 0.045};
   const double mf = 0.022 * fore_scale * s.body_mass_kg;

@@ -34,12 +34,12 @@ struct CohortRow {
 
 // Deflection values are tuned so the 12-pose calibration RMS spreads over the paper's 0.4-1.8 cm
 // (Table 2): a well-fitted S1, looser straps and a floppier wrist in the others.
-// Deviations from the notes' table, each needed for the 1.5 Nm elbow brake to hold the forearm
-// horizontal (S3, S5: 0.5 -> 0.6 / 0.7) and for the 5 Nm shoulder brake to hold the arm at 60 deg
-// elevation (S5 shoulder 0.75 -> 0.8), since the notes' torques leave out the 1.3 kg exoskeleton;
-// S2 and S4 delays 60 / 70 -> 120 ms: their light arms move faster, so with the notes' delays the
-// identified ARX delay came out at 4 samples (paper: 6; we require 5-7 for every subject, from any
-// set-up pose); the electromechanical delay is what sets it, so that is what we lengthened.
+// Deviations from the first-draft table (docs/VIRTUAL_PATIENT.md section 4), each needed for the 1.5 Nm elbow
+// brake to hold the forearm horizontal (S3, S5: 0.5 -> 0.6 / 0.7) and for the 5 Nm shoulder brake to hold the
+// arm at 60 deg elevation (S5 shoulder 0.75 -> 0.8), since the draft's torques leave out the 1.3 kg
+// exoskeleton; S2 and S4 delays 60 / 70 -> 120 ms: their light arms move faster, so with the draft's delays
+// the identified ARX delay came out at 4 samples (paper: 6; we require 5-7 for every subject, from any set-up
+// pose); the electromechanical delay is what sets it, so that is what we lengthened.
 // clang-format off
 constexpr CohortRow kCohort[] = {
 //  name  sex           kg  m     comp sh/el  Tmax DM DA  DP   BIC  Qth  Qsat Td   tau1 tau2 kx     mu_min Tfat Trec B_sh wear
@@ -198,7 +198,7 @@ std::vector<SubjectParams> randomCohort(std::uint64_t seed, int count) {
     r.sex = uni(0, 1) < 0.5 ? Sex::Male : Sex::Female;
     r.mass_kg = uni(55, 95);
     r.height_m = uni(1.60, 1.90);
-    // The notes' ranges are 0.70-1.0 / 0.4-0.9; we keep a slight under-compensation (< 0.95) and an
+    // The draft's ranges are 0.70-1.0 / 0.4-0.9; we keep a slight under-compensation (< 0.95) and an
     // elbow share the 1.5 Nm brake can hold (>= 0.55).
     r.shoulder_comp = uni(0.78, 0.95);
     r.elbow_comp = uni(0.55, 0.9);

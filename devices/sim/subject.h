@@ -73,8 +73,8 @@ struct SubjectParams {
   double exo_upper_com_m = 0.15;
   double exo_fore_mass_kg = 0.5;  // forearm shell, centre 0.12 m from the elbow
   double exo_fore_com_m = 0.12;
-  // Bearing viscous friction 0.3 Nm s/rad (notes, section 4); on elevation plus ~0.9 from the spring
-  // rope, pulley and linear guide [A], which also makes the unsupported arm sink at a slow pace.
+  // Bearing viscous friction 0.3 Nm s/rad (docs/VIRTUAL_PATIENT.md section 4); on elevation plus ~0.9 from
+  // the spring rope, pulley and linear guide [A], which also makes the unsupported arm sink at a slow pace.
   JointArray exo_damping{1.2, 0.3, 0.3};
   JointArray bearing_friction_Nm{0.3, 0.3, 0.3};
   JointArray brake_holding_Nm{5.0, 2.5, 1.5};  // static holding torque (already times wear)
