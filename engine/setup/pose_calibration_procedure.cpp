@@ -25,6 +25,13 @@ void PoseCalibrationProcedure::record(int i) {
   if (i < 0 || i >= poseCount()) {
     return;
   }
+  if (recording_ >= 0 && recording_ != i) {
+    // The therapist moved on before this pose was done: it is as it was before its recording began.
+    states_[static_cast<size_t>(recording_)] = stateBeforeRecording_;
+  }
+  if (recording_ != i) {
+    stateBeforeRecording_ = states_[static_cast<size_t>(i)];
+  }
   recording_ = i;
   states_[static_cast<size_t>(i)] = PoseState::Recording;
   averager_.restart();

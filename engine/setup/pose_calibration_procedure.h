@@ -48,6 +48,7 @@ class PoseCalibrationProcedure {
   PoseAverager averager_;
   double maxSpread_ = 0.02;
   int recording_ = -1;
+  PoseState stateBeforeRecording_ = PoseState::Pending;  // of the pose now recording
 };
 
 }  // namespace reachstim::setup

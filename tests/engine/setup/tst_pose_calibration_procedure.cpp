@@ -281,12 +281,14 @@ class TstPoseCalibrationProcedure : public QObject {
     }
     recordPose(p, bedside, 5);  // the therapist moved on before pose 2 was done
     QCOMPARE(p.state(5), PoseState::Recorded);
-    QEXPECT_FAIL("",
-                 "BUG pose_calibration_procedure.cpp record(): starting pose 5 while pose 2 records leaves "
-                 "pose 2 in Recording although nothing records it any more",
-                 Continue);
-    QVERIFY(p.state(2) != PoseState::Recording);
+    QCOMPARE(p.state(2), PoseState::Pending);  // abandoned: as before its recording began
     QCOMPARE(p.nextPending(), 0);
+    // An abandoned redo keeps the recording it would have replaced.
+    p.record(5);
+    p.step(bedside.tick());
+    p.record(2);
+    QCOMPARE(p.state(5), PoseState::Recorded);
+    QCOMPARE(p.state(2), PoseState::Recording);
   }
 
   void configureAgainStartsOver() {
