@@ -1,0 +1,7 @@
+# The RehaStim 1 over ScienceMode 1 (docs/SCIENCEMODE.md section 5). The protocol unit is plain C++.
+add_library(reachstim_sciencemode1 STATIC sm1_protocol.cpp)
+add_library(reachstim::sciencemode1 ALIAS reachstim_sciencemode1)
+target_include_directories(reachstim_sciencemode1 PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachstim_sciencemode1 PUBLIC reachstim::device_interfaces reachstim::common
+                      reachstim::stimulation)
+set_target_properties(reachstim_sciencemode1 PROPERTIES AUTOMOC OFF)
