@@ -1,0 +1,362 @@
+#include "devices/sciencemode1/rehastim1_stimulator.h"
+
+#include "devices/sciencemode1/serial_latency.h"
+
+#include <QLoggingCategory>
+#include <QSerialPort>
+#include <QThread>
+
+#include <termios.h>
+#include <chrono>
+#include <future>
+
+namespace reachstim::sciencemode1 {
+
+namespace {
+
+Q_LOGGING_CATEGORY(lcSm1, "reachstim.sciencemode1")
+
+using Clock = std::chrono::steady_clock;
+// How long send() waits beyond the I/O thread's own deadline for it to hand the answer back.
+constexpr auto kHandbackMargin = std::chrono::milliseconds(2);
+// How often an idle I/O thread looks at the port (stray bytes, a vanished device).
+constexpr auto kIdlePoll = std::chrono::milliseconds(50);
+
+int remaining_ms(Clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - Clock::now()).count();
+  return left <= 0 ? 0 : static_cast<int>((left + 999) / 1000);
+}
+
+}  // namespace
+
+// Everything only the I/O thread touches.
+struct Rehastim1Stimulator::Io {
+  QSerialPort* port = nullptr;
+  bool initialised = false;
+  std::string vanished;  // why the port was given up; empty while it works
+};
+
+Rehastim1Stimulator::Rehastim1Stimulator(const Rehastim1Options& options) : options_(options) {}
+
+namespace {
+
+// Configures `port` (open) for ScienceMode 1; "" or what failed. Flow control refused on a
+// pseudo-terminal is only logged: it has no modem lines.
+std::string configure(QSerialPort& port) {
+  const auto failed = [&](const char* what) {
+    return std::string("cannot set ") + what + ": " + port.errorString().toStdString();
+  };
+  if (!port.setBaudRate(QSerialPort::Baud115200)) {
+    return failed("115200 baud");
+  }
+  if (!port.setDataBits(QSerialPort::Data8)) {
+    return failed("8 data bits");
+  }
+  if (!port.setParity(QSerialPort::NoParity)) {
+    return failed("no parity");
+  }
+  if (!port.setStopBits(QSerialPort::TwoStop)) {
+    return failed("2 stop bits");
+  }
+  const bool pty = isPseudoTerminal(static_cast<int>(port.handle()));
+  if (!port.setFlowControl(QSerialPort::HardwareControl)) {
+    if (!pty) {
+      return failed("RTS/CTS flow control");
+    }
+    qCWarning(lcSm1) << "pseudo-terminal: RTS/CTS flow control refused (no modem lines):"
+                     << port.errorString();
+    port.clearError();
+  }
+  termios tio{};
+  if (::tcgetattr(static_cast<int>(port.handle()), &tio) == 0) {
+    qCInfo(lcSm1, "%s: 2 stop bits %s, RTS/CTS %s, parity %s%s", qPrintable(port.portName()),
+           (tio.c_cflag & CSTOPB) ? "on" : "off", (tio.c_cflag & CRTSCTS) ? "on" : "off",
+           (tio.c_cflag & PARENB) ? "on" : "off", pty ? " (pseudo-terminal)" : "");
+  }
+  return "";
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Rehastim1Stimulator>> Rehastim1Stimulator::open(const Rehastim1Options& options) {
+  if (options.port.empty()) {
+    return Error{"RehaStim 1: no serial port given"};
+  }
+  if (options.ack_timeout_ms <= 0 || options.init_timeout_ms <= 0) {
+    return Error{"RehaStim 1: the acknowledgement timeouts must be positive"};
+  }
+  std::unique_ptr<Rehastim1Stimulator> self(new Rehastim1Stimulator(options));
+  std::promise<std::string> opened;
+  std::future<std::string> result = opened.get_future();
+  Rehastim1Stimulator* raw = self.get();
+  self->thread_.reset(QThread::create([raw, &opened] {
+    QSerialPort port(QString::fromStdString(raw->options_.port));
+    Io io;
+    io.port = &port;
+    if (!port.open(QIODevice::ReadWrite)) {
+      opened.set_value("cannot open " + raw->options_.port + ": " + port.errorString().toStdString());
+      return;
+    }
+    if (std::string bad = configure(port); !bad.empty()) {
+      opened.set_value(raw->options_.port + ": " + bad);
+      return;
+    }
+    qCInfo(lcSm1) << raw->options_.port.c_str() << ":"
+                  << requestLowLatency(raw->options_.port, static_cast<int>(port.handle())).c_str();
+    raw->ioLoop(io, opened);
+  }));
+  self->thread_->start();
+  const std::string error = result.get();
+  if (!error.empty()) {
+    self->thread_->wait();
+    return Error{"RehaStim 1: " + error};
+  }
+  return self;
+}
+
+Rehastim1Stimulator::~Rehastim1Stimulator() {
+  if (thread_) {
+    {
+      std::lock_guard lock(mutex_);
+      quit_ = true;
+    }
+    wake_.notify_all();
+    thread_->wait();
+  }
+}
+
+void Rehastim1Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
+  QSerialPort& port = *io.port;
+
+  // False (and io.vanished says why) when the port is gone; a timeout is not an error.
+  const auto portOk = [&]() {
+    const QSerialPort::SerialPortError e = port.error();
+    if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) {
+      port.clearError();
+      return true;
+    }
+    if (io.vanished.empty()) {
+      const char* kind = e == QSerialPort::ResourceError ? "device removed"
+                         : e == QSerialPort::ReadError   ? "read failed or end of file"
+                         : e == QSerialPort::WriteError  ? "write failed"
+                                                         : "port error";
+      io.vanished = std::string("the port vanished: ") + kind + " (" + port.errorString().toStdString() + ")";
+    }
+    return false;
+  };
+  // Reads whatever waits on the line; none of it answers anything we are about to send.
+  const auto drain = [&]() {
+    port.waitForReadyRead(0);
+    char c = 0;
+    while (port.getChar(&c)) {
+      counters_.stray.fetch_add(1);
+    }
+    return portOk();
+  };
+  // One command and its acknowledgement, all before `deadline`.
+  const auto exchange = [&](const Packet& packet, Command command, Clock::time_point deadline) {
+    if (!drain()) {
+      return Ack::Unknown;
+    }
+    port.write(reinterpret_cast<const char*>(packet.bytes.data()), static_cast<qint64>(packet.size));
+    while (port.bytesToWrite() > 0 && remaining_ms(deadline) > 0) {
+      if (!port.waitForBytesWritten(remaining_ms(deadline)) && !portOk()) {
+        return Ack::Unknown;
+      }
+    }
+    counters_.sent.fetch_add(1);
+    if (command == Command::Stop) {
+      counters_.stops.fetch_add(1);
+    }
+    for (;;) {
+      char c = 0;
+      while (port.getChar(&c)) {
+        const Ack ack = decodeAck(static_cast<std::uint8_t>(c), command);
+        if (ack != Ack::Unknown && Clock::now() <= deadline) {
+          return ack;
+        }
+        counters_.stray.fetch_add(1);
+      }
+      const int left = remaining_ms(deadline);
+      if (left <= 0 || (!port.waitForReadyRead(left) && !portOk())) {
+        return Ack::Unknown;
+      }
+    }
+  };
+  // Counts what came back for one command (Unknown: no acknowledgement in time).
+  const auto tally = [&](Ack ack) {
+    (ack == Ack::Positive   ? counters_.acked
+     : ack == Ack::Negative ? counters_.nacked
+                            : counters_.missing)
+        .fetch_add(1);
+    return ack;
+  };
+  const auto timeout = std::chrono::milliseconds(options_.ack_timeout_ms);
+  const auto giveUp = [&]() {
+    qCWarning(lcSm1) << options_.port.c_str() << ":" << io.vanished.c_str();
+    port.close();
+    std::lock_guard lock(mutex_);
+    connected_.store(false, std::memory_order_release);
+    problem_ = io.vanished;
+    answered_ = posted_;
+    answer_ = Ack::Unknown;
+    done_.notify_all();
+  };
+  const auto stop = [&]() {
+    if (io.vanished.empty()) {
+      tally(exchange(encodeStop(), Command::Stop, Clock::now() + timeout));
+      io.initialised = false;
+    }
+  };
+
+  // The first initialisation decides whether open() succeeds.
+  connected_.store(true, std::memory_order_release);
+  port.clear();
+  const Ack first = tally(exchange(encodeInit(reachstimChannelList()).value(), Command::Init,
+                                   Clock::now() + std::chrono::milliseconds(options_.init_timeout_ms)));
+  if (first != Ack::Positive) {
+    connected_.store(false, std::memory_order_release);
+    opened.set_value(options_.port + ": the RehaStim " +
+                     (first == Ack::Negative ? "refused" : "did not acknowledge") +
+                     " the channel list initialisation (is ScienceMode started on the device?)" +
+                     (io.vanished.empty() ? "" : "; " + io.vanished));
+    return;
+  }
+  io.initialised = true;
+  opened.set_value("");
+
+  std::unique_lock lock(mutex_);
+  for (;;) {
+    wake_.wait_for(lock, kIdlePoll, [&] { return quit_ || stopRequested_ || posted_ > taken_; });
+    if (quit_ || stopRequested_) {
+      stopRequested_ = false;
+      const bool last = quit_;
+      lock.unlock();
+      stop();
+      if (last) {
+        port.close();
+        return;
+      }
+    } else if (posted_ > taken_ && io.vanished.empty()) {
+      const std::uint64_t seq = posted_;
+      const Packet update = job_;
+      const Clock::time_point deadline = jobDeadline_;  // the one send() waits for
+      taken_ = seq;
+      lock.unlock();
+      Ack ack = Ack::Positive;
+      if (!io.initialised) {
+        ack = tally(exchange(encodeInit(reachstimChannelList()).value(), Command::Init, deadline));
+        io.initialised = ack == Ack::Positive;
+      }
+      const bool updateSent = ack == Ack::Positive;
+      if (updateSent) {
+        ack = exchange(update, Command::Update, deadline);
+      }
+      {
+        std::lock_guard answer(mutex_);
+        // send() may have given up first; then its answer was "missing", and so is the count.
+        if (abandoned_ >= seq) {
+          ack = Ack::Unknown;
+        }
+        if (updateSent) {
+          tally(ack);
+        }
+        answered_ = seq;
+        answer_ = ack;
+        // Anything but a positive acknowledgement: the device may still repeat old pulses.
+        stopRequested_ = stopRequested_ || ack != Ack::Positive;
+      }
+      done_.notify_all();
+    } else {
+      lock.unlock();
+      if (io.vanished.empty()) {
+        drain();
+      }
+    }
+    if (!io.vanished.empty() && port.isOpen()) {
+      giveUp();
+    }
+    lock.lock();
+  }
+}
+
+bool Rehastim1Stimulator::send(const MuscleArray& charge_uC) {
+  if (!connected()) {
+    return false;
+  }
+  std::array<ChannelPulse, kMuscleCount> pulses{};
+  for (Muscle m : kAllMuscles) {
+    auto pulse = pulseForCharge(charge_uC[index(m)], options_.max_charge_uC[index(m)]);
+    if (!pulse) {
+      refuse("refused " + std::string(name(m)) + ": " + pulse.error());
+      return false;
+    }
+    pulses[static_cast<std::size_t>(channelOf(m) - 1)] = *pulse;
+  }
+  auto update = encodeUpdate(pulses);
+  if (!update) {
+    refuse(update.error());
+    return false;
+  }
+  const auto deadline = Clock::now() + std::chrono::milliseconds(options_.ack_timeout_ms);
+  std::unique_lock lock(mutex_);
+  const std::uint64_t seq = ++posted_;
+  job_ = *update;
+  jobDeadline_ = deadline;
+  wake_.notify_one();
+  const bool answered =
+      done_.wait_until(lock, deadline + kHandbackMargin, [&] { return answered_ >= seq || !connected(); });
+  if (!answered) {
+    abandoned_ = seq;  // the I/O thread counts it as missing, whatever still comes
+  }
+  const bool ok = answered && answered_ == seq && answer_ == Ack::Positive;
+  lock.unlock();
+  for (Muscle m : kAllMuscles) {
+    lastSent_[index(m)] = pulses[static_cast<std::size_t>(channelOf(m) - 1)];
+  }
+  return ok;
+}
+
+void Rehastim1Stimulator::refuse(const std::string& why) {
+  counters_.refused.fetch_add(1);
+  {
+    std::lock_guard lock(mutex_);
+    problem_ = why;
+    stopRequested_ = true;
+  }
+  wake_.notify_one();
+}
+
+void Rehastim1Stimulator::stopAll() {
+  {
+    std::lock_guard lock(mutex_);
+    stopRequested_ = true;
+  }
+  wake_.notify_one();
+}
+
+std::string Rehastim1Stimulator::description() const {
+  std::lock_guard lock(mutex_);
+  std::string text = "RehaStim 1 on " + options_.port;
+  if (!connected()) {
+    text += ": disconnected";
+  }
+  if (!problem_.empty()) {
+    text += " (" + problem_ + ")";
+  }
+  return text;
+}
+
+AckCounts Rehastim1Stimulator::counts() const {
+  AckCounts c;
+  c.sent = counters_.sent.load();
+  c.acked = counters_.acked.load();
+  c.nacked = counters_.nacked.load();
+  c.missing = counters_.missing.load();
+  c.stray = counters_.stray.load();
+  c.stops = counters_.stops.load();
+  c.refused = counters_.refused.load();
+  return c;
+}
+
+}  // namespace reachstim::sciencemode1
