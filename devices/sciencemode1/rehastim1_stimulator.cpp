@@ -237,14 +237,14 @@ void Rehastim1Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
         port.close();
         return;
       }
-    } else if (posted_ > taken_ && io.vanished.empty()) {
+    } else if (posted_ > taken_) {
       const std::uint64_t seq = posted_;
       const Packet update = job_;
       const Clock::time_point deadline = jobDeadline_;  // the one send() waits for
       taken_ = seq;
       lock.unlock();
-      Ack ack = Ack::Positive;
-      if (!io.initialised) {
+      Ack ack = io.vanished.empty() ? Ack::Positive : Ack::Unknown;  // a dead port answers nothing
+      if (ack == Ack::Positive && !io.initialised) {
         ack = tally(exchange(encodeInit(reachstimChannelList()).value(), Command::Init, deadline));
         io.initialised = ack == Ack::Positive;
       }
