@@ -1,6 +1,7 @@
 #include "app/backends/backend_factory.h"
 
 #include "app/backends/simulated_backends.h"
+#include "app/backends/stimulator_spec.h"
 
 #include <memory>
 
@@ -46,7 +47,11 @@ Result<bedside::Backends> makeSimulated(const BackendOptions& options) {
 
 Result<bedside::Backends> makeBackends(const BackendOptions& options) {
   if (options.backend == "sim") {
-    return makeSimulated(options);
+    auto simulated = makeSimulated(options);
+    if (!simulated || options.stimulator.empty()) {
+      return simulated;
+    }
+    return withStimulator(std::move(simulated.value()), options.stimulator);
   }
   std::string known;
   for (const auto& name : knownBackends()) {

@@ -18,12 +18,14 @@ struct BackendOptions {
   std::string backend = "sim";  // the backend spec of --backend and the settings
   std::string subject = "S1";   // sim: the virtual patient preset (S1..S5)
   std::uint64_t seed = 1;       // sim: its noise
+  std::string stimulator;       // --stimulator SPEC (stimulator_spec.h); empty: the backend's own
 };
 
 // The backend specs this build knows, for --help texts and error messages.
 std::vector<std::string> knownBackends();
 // The devices of `options.backend`, owned by the result (Backends::owner). The error says what was wrong
-// (an unknown spec lists the known ones; an unknown subject lists the presets).
+// (an unknown spec lists the known ones; an unknown subject lists the presets). A non-empty
+// `options.stimulator` replaces the bundle's stimulator (stimulator_spec.h).
 Result<bedside::Backends> makeBackends(const BackendOptions& options);
 
 }  // namespace reachstim::backends

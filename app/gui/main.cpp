@@ -1,6 +1,6 @@
 // reachstim: the clinician's application, on the virtual patient (--backend sim, the default).
-//   reachstim [--backend sim] [--fast [--factor N]] [--subject S1..S5] [--seed N]
-//             [--language system|en|de|it] [--db FILE]
+//   reachstim [--backend sim] [--stimulator rehastim1:PORT] [--fast [--factor N]] [--subject S1..S5]
+//             [--seed N] [--language system|en|de|it] [--db FILE]
 // Options given here override the stored preferences for this run only.
 #include "app/backends/backend_factory.h"
 #include "app/gui/language.h"
@@ -39,7 +39,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption backend(
       "backend", QApplication::translate("main", "The devices: sim (the virtual patient, the default)."),
       "spec");
-  parser.addOptions({backend, fast, factor, subject, seed, db, language});
+  const QCommandLineOption stimulator(
+      "stimulator",
+      QApplication::translate("main", "A real stimulator in place of the backend's own: rehastim1:PORT."),
+      "spec");
+  parser.addOptions({backend, stimulator, fast, factor, subject, seed, db, language});
   parser.process(app);
 
   // English is the source language; German and Italian are embedded (app/gui/language.h).
@@ -67,6 +71,8 @@ int main(int argc, char** argv) {
 
   reachstim::backends::BackendOptions devices;
   devices.backend = (parser.isSet(backend) ? parser.value(backend) : settings.backend()).toStdString();
+  devices.stimulator =
+      (parser.isSet(stimulator) ? parser.value(stimulator) : settings.stimulator()).toStdString();
   devices.subject = options.subject.toStdString();
   devices.seed = options.seed;
   auto backends = reachstim::backends::makeBackends(devices);

@@ -19,6 +19,7 @@ constexpr const char* kGazeDispersion = "gaze/dispersion";
 constexpr const char* kRunMode = "session/run_mode";
 constexpr const char* kFastFactor = "session/fast_factor";
 constexpr const char* kBackend = "devices/backend";
+constexpr const char* kStimulator = "devices/stimulator";
 constexpr const char* kSubject = "session/subject";
 constexpr const char* kSeed = "session/seed";
 constexpr const char* kExportDir = "reports/export_dir";
@@ -141,6 +142,14 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        {"sim"},
        "",
        "the devices: sim = the virtual patient (hardware backends join here)"},
+      {kStimulator,
+       SettingType::String,
+       QString(),
+       {},
+       {},
+       {},
+       "",
+       "a real stimulator in place of the backend's own (rehastim1:PORT); empty = the backend's own"},
       {kSubject,
        SettingType::String,
        "S1",
@@ -258,6 +267,12 @@ QString AppSettings::backend() const {
 }
 void AppSettings::setBackend(const QString& backend) {
   setValue(kBackend, backend);
+}
+QString AppSettings::stimulator() const {
+  return value(kStimulator).toString();
+}
+void AppSettings::setStimulator(const QString& spec) {
+  setValue(kStimulator, spec);
 }
 QString AppSettings::subject() const {
   return value(kSubject).toString();

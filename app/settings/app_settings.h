@@ -74,6 +74,8 @@ class AppSettings {
   void setFastSpeedFactor(double factor);
   QString backend() const;  // the devices' backend spec (--backend): "sim"
   void setBackend(const QString& backend);
+  QString stimulator() const;  // --stimulator: "" (the backend's own) or e.g. "rehastim1:/dev/ttyUSB0"
+  void setStimulator(const QString& spec);
   QString subject() const;  // virtual patient preset
   void setSubject(const QString& subject);
   int seed() const;  // virtual patient noise and object placement
