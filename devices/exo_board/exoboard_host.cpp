@@ -129,6 +129,12 @@ class ExoBoardHost::Link {
                 .arg(kBoardJoints)
                 .toStdString();
       }
+      lock.unlock();
+      if (hello->protocol_major == kProtocolMajor && hello->joint_count == kBoardJoints) {
+        // A (re)started board: state the request explicitly, so "all locked" at open() is acknowledged and
+        // a board that restarted under us gets the current request at once.
+        sendBrakeCommand(host_.wantedLock_.load(std::memory_order_acquire), false);
+      }
       return;
     }
     if (!host_.compatible_) {
@@ -210,7 +216,11 @@ class ExoBoardHost::Link {
     if (!outstanding_ && wanted == boardBrakes_ && haveBoardBrakes()) {
       return;  // already there
     }
-    const bool retry = outstanding_ && outstandingMask_ == wanted;
+    sendBrakeCommand(wanted, outstanding_ && outstandingMask_ == wanted);
+  }
+
+  void sendBrakeCommand(std::uint8_t wanted, bool retry) {
+    const std::int64_t now = steadyNow_ns();
     outstandingSequence_ = txSequence_++;
     outstandingMask_ = wanted;
     outstandingSince_ns_ = now;
