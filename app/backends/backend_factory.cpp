@@ -1,5 +1,6 @@
 #include "app/backends/backend_factory.h"
 
+#include "app/backends/exoskeleton_spec.h"
 #include "app/backends/simulated_backends.h"
 
 #include <memory>
@@ -46,7 +47,7 @@ Result<bedside::Backends> makeSimulated(const BackendOptions& options) {
 
 Result<bedside::Backends> makeBackends(const BackendOptions& options) {
   if (options.backend == "sim") {
-    return makeSimulated(options);
+    return withExoskeleton(makeSimulated(options), options.exoskeleton);
   }
   std::string known;
   for (const auto& name : knownBackends()) {

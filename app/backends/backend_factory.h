@@ -18,6 +18,7 @@ struct BackendOptions {
   std::string backend = "sim";  // the backend spec of --backend and the settings
   std::string subject = "S1";   // sim: the virtual patient preset (S1..S5)
   std::uint64_t seed = 1;       // sim: its noise
+  std::string exoskeleton;      // when set, replaces the backend's exoskeleton (exoskeleton_spec.h)
 };
 
 // The backend specs this build knows, for --help texts and error messages.
