@@ -25,6 +25,14 @@ std::int32_t toMicroradians(double angle_rad) {
 
 }  // namespace
 
+EncoderReading ExoskeletonBoardHardware::readEncoders() {
+  const ExoskeletonReading reading = exoskeleton_.read();
+  EncoderReading encoders;
+  encoders.angles_rad = reading.angles;
+  encoders.fault.fill(!reading.valid);
+  return encoders;
+}
+
 BoardLogic::BoardLogic(BoardHardware& hardware, const BoardOptions& options, Transmit transmit)
     : hardware_(hardware), options_(options), transmit_(std::move(transmit)) {}
 
@@ -72,7 +80,9 @@ void BoardLogic::handle(const Frame& frame, std::uint64_t now_us) {
 }
 
 void BoardLogic::poll(std::uint64_t now_us) {
-  const bool hostAlive = hostSeen_ && now_us - lastHostFrame_us_ < options_.host_timeout_us;
+  // (now_us < lastHostFrame_us_ only if the caller's clocks disagree: then the frame is simply fresh.)
+  const bool hostAlive =
+      hostSeen_ && (now_us < lastHostFrame_us_ || now_us - lastHostFrame_us_ < options_.host_timeout_us);
   if (!hostAlive && !forcedLock_) {
     forcedLock_ = true;
     ++counters_.host_timeouts;

@@ -9,6 +9,7 @@
 // its own thread; its public methods may be called from any other thread.
 
 #include "devices/exo_board/exoboard_protocol.h"
+#include "devices/interfaces/exoskeleton.h"
 #include "engine/common/arm.h"
 
 #include <atomic>
@@ -33,6 +34,19 @@ class BoardHardware {
   virtual EncoderReading readEncoders() = 0;
   // The board's thread, whenever the driven state changes (and once at start: all locked).
   virtual void driveBrakes(const BrakeArray& lock) = 0;
+};
+
+// An Exoskeleton (the virtual patient, for the emulator) as the board's hardware. Its read() and
+// setBrakes() are then called on the board's thread, which must be the only thread calling them. An
+// invalid reading is reported as a fault of every joint.
+class ExoskeletonBoardHardware final : public BoardHardware {
+ public:
+  explicit ExoskeletonBoardHardware(Exoskeleton& exoskeleton) : exoskeleton_(exoskeleton) {}
+  EncoderReading readEncoders() override;
+  void driveBrakes(const BrakeArray& lock) override { exoskeleton_.setBrakes(lock); }
+
+ private:
+  Exoskeleton& exoskeleton_;
 };
 
 struct BoardOptions {

@@ -19,6 +19,7 @@
 #include <pty.h>
 #include <termios.h>
 #include <unistd.h>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <mutex>
@@ -186,8 +187,8 @@ class TestExoBoardLink : public QObject {
 
   void anglesArriveWithTheBoardsTime() {
     hardware_->set({0.25, -0.5, 1.125});
+    const auto boardStart = Clock::now();  // before start(): the board's clock starts inside it
     board_->start();
-    const auto boardStart = Clock::now();
     auto opened = ExoBoardHost::open(hostOn(*pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
@@ -234,13 +235,19 @@ class TestExoBoardLink : public QObject {
     auto opened = ExoBoardHost::open(hostOn(*pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
+    QVERIFY(QTest::qWaitFor([&] { return host.read().valid; }, 1000));  // the ack then updates a reading
     const std::uint64_t acksBefore = host.counters().brake_acks;
 
     const BrakeArray elbowFree{true, true, false};
     const auto t0 = Clock::now();
     host.setBrakes(elbowFree);
-    QVERIFY(QTest::qWaitFor([&] { return host.read().brakes_locked == elbowFree; }, 1000));
-    qInfo("brake command to reported state: %.1f ms", msSince(t0));
+    while (!(host.read().brakes_locked == elbowFree) && msSince(t0) < 1000) {
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    const double reported_ms = msSince(t0);
+    QVERIFY(host.read().brakes_locked == elbowFree);
+    qInfo("setBrakes() to the board driving the brakes: %.2f ms; to the reported state in read(): %.2f ms",
+          std::chrono::duration<double, std::milli>(hardware_->lastDrive() - t0).count(), reported_ms);
     QVERIFY(hardware_->brakes() == elbowFree);
     const HostCounters c = host.counters();
     QCOMPARE_GT(c.brake_acks, acksBefore);
@@ -272,15 +279,32 @@ class TestExoBoardLink : public QObject {
     QCOMPARE(raw.ack_->applied, std::uint8_t{0x00});
     QVERIFY(hardware_->brakes() == (BrakeArray{false, false, false}));
 
-    // Heartbeats every 20 ms for 300 ms: no lock.
+    // Heartbeats every 20 ms for 300 ms: no lock. (If this thread itself stalled for 100 ms under load,
+    // the board was right to lock; that run cannot check this half and says so.)
+    double maxGap_ms = 0;
+    auto beat = Clock::now();
     for (int i = 0; i < 15; ++i) {
       raw.heartbeat();
+      maxGap_ms = std::max(maxGap_ms, msSince(beat));
+      beat = Clock::now();
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    QVERIFY(hardware_->brakes() == (BrakeArray{false, false, false}));
+    if (maxGap_ms < 90) {
+      QVERIFY(hardware_->brakes() == (BrakeArray{false, false, false}));
+      QCOMPARE(board_->counters().host_timeouts, std::uint64_t{0});
+    } else {
+      qWarning("heartbeat gap %.0f ms on this loaded machine: the no-lock half is not checked", maxGap_ms);
+      raw.brakes(0x00);
+      QVERIFY(QTest::qWaitFor(
+          [&] {
+            return hardware_->brakes() == (BrakeArray{false, false, false});
+          },
+          1000));
+    }
+    const std::uint64_t timeoutsBefore = board_->counters().host_timeouts;
 
+    const auto lastBeat = Clock::now();  // taken before the write: the board cannot receive it earlier
     raw.heartbeat();
-    const auto lastBeat = Clock::now();
     QVERIFY(QTest::qWaitFor([&] { return hardware_->brakes() == kAllLocked; }, 100 + kMarginMs + 500));
     const double lockedAfter_ms =
         std::chrono::duration<double, std::milli>(hardware_->lastDrive() - lastBeat).count();
@@ -288,7 +312,7 @@ class TestExoBoardLink : public QObject {
     QCOMPARE_GE(lockedAfter_ms, 99.0);  // never before the 100 ms (1 ms: clock granularity)
     QCOMPARE_LE(lockedAfter_ms, 100.0 + kMarginMs);
     QVERIFY(board_->hostTimedOut());
-    QCOMPARE(board_->counters().host_timeouts, std::uint64_t{1});
+    QCOMPARE(board_->counters().host_timeouts, timeoutsBefore + 1);
     // The samples say so.
     QVERIFY(QTest::qWaitFor(
         [&] {
