@@ -226,7 +226,10 @@ class TestExoBoardLink : public QObject {
     QCOMPARE_GE(rate_Hz, 50.0);
     QCOMPARE_LE(rate_Hz, 105.0);
     QVERIFY(std::abs(boardAdvance_s - elapsed_s) < 0.2);
-    QVERIFY(validReads >= reads * 95 / 100);  // a stall over 50 ms is rare even under load
+    // Idle: every read valid. A load of 12 on 2 cores stalled the board or the I/O thread past 50 ms
+    // for up to 6 % of the reads (measured); a wrong staleness rule (units, clock) makes nearly all
+    // invalid, so 80 % still tells them apart.
+    QVERIFY(validReads >= reads * 80 / 100);
     QCOMPARE(after.decoder.crc_errors, std::uint64_t{0});
   }
 
