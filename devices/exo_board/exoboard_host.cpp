@@ -20,6 +20,7 @@ constexpr std::uint8_t kAllLocked = 0x07;
 // Qt's output buffer is unbounded; past this the line is not draining and frames are dropped (counted).
 constexpr qint64 kMaxQueuedBytes = 1024;
 constexpr int kHelloRetryMs = 200;
+constexpr double kBoardRestartStep_s = 0.01;  // one sample period
 
 std::int64_t steadyNow_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -118,8 +119,8 @@ class ExoBoardHost::Link {
       host_.boardHello_ = *hello;
       host_.helloReceived_ = true;
       host_.compatible_ = hello->protocol_major == kProtocolMajor && hello->joint_count == kBoardJoints;
+      host_.incompatible_ = !host_.compatible_;
       if (!host_.compatible_) {
-        host_.incompatible_ = true;
         host_.status_ =
             QStringLiteral("the board speaks protocol %1.%2 with %3 joints; this host needs %4.x with %5")
                 .arg(hello->protocol_major)
@@ -145,8 +146,17 @@ class ExoBoardHost::Link {
       ++host_.counters_.samples;
       host_.counters_.board_flags = sample->flags;
       lock.unlock();
+      const double boardTime_s = static_cast<double>(sample->time_us) * 1e-6;
+      if (published_.arrival_ns != 0 && boardTime_s < lastBoardTime_s_) {
+        // The board restarted (its clock began again at 0): continue after the last time, so the
+        // supervisor sees time advance again instead of stale data until the old uptime is reached.
+        timeOffset_s_ = published_.sample_time_s + kBoardRestartStep_s - boardTime_s;
+        std::lock_guard relock(host_.mutex_);
+        ++host_.counters_.board_restarts;
+      }
+      lastBoardTime_s_ = boardTime_s;
       published_.arrival_ns = steadyNow_ns();
-      published_.sample_time_s = static_cast<double>(sample->time_us) * 1e-6;
+      published_.sample_time_s = boardTime_s + timeOffset_s_;
       for (std::size_t j = 0; j < kBoardJoints; ++j) {
         published_.angles_rad[j] = static_cast<double>(sample->angle_urad[j]) * 1e-6;
       }
@@ -280,6 +290,8 @@ class ExoBoardHost::Link {
   std::uint8_t outstandingMask_ = kAllLocked;
   std::int64_t outstandingSince_ns_ = 0;
   std::int64_t lastHello_ns_ = 0;
+  double lastBoardTime_s_ = 0.0;
+  double timeOffset_s_ = 0.0;  // added to the board's time after it restarted
 };
 
 ExoBoardHost::ExoBoardHost(const HostOptions& options) : options_(options) {}

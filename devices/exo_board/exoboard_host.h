@@ -47,7 +47,8 @@ struct HostCounters {
   std::uint64_t heartbeats_sent = 0;
   std::uint64_t lost_frames = 0;        // gaps in the board's sequence numbers
   std::uint64_t unknown_frames = 0;     // good CRC, but not a message the host takes (or before Hello)
-  std::uint64_t board_hellos = 0;       // more than one: the board restarted
+  std::uint64_t board_hellos = 0;       // one per (re)start of the board, or per Hello we sent it
+  std::uint64_t board_restarts = 0;     // the board's clock went backwards
   std::uint64_t tx_dropped_frames = 0;  // not written because the port's output queue was full
   std::uint8_t board_flags = 0;         // Sample::flags of the newest sample
   DecoderCounters decoder;
@@ -61,8 +62,9 @@ class ExoBoardHost final : public Exoskeleton {
   // Any thread but the tick and the I/O thread. Sends "all locked" (best effort) and closes the port.
   ~ExoBoardHost() override;
 
-  // Tick thread only; real-time safe. The newest sample: angles in rad, the board's sample time in s,
-  // the brake state the board reports. valid == false when no sample arrived for more than
+  // Tick thread only; real-time safe. The newest sample: angles in rad, the board's sample time in s
+  // (continued from the last time after the board restarted, so it never goes backwards), the brake
+  // state the board reports. valid == false when no sample arrived for more than
   // stale_after_ms, the board reports an encoder fault, or the port is gone.
   ExoskeletonReading read() override;
   // Tick thread only; real-time safe (see Threads above). true = lock.

@@ -401,6 +401,33 @@ class TestExoBoardLink : public QObject {
     QVERIFY(QTest::qWaitFor([&] { return host.read().valid; }, 1000));
   }
 
+  void boardRestartKeepsTheTimeAdvancing() {
+    board_->start();
+    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    QVERIFY2(opened, opened ? "" : opened.error().c_str());
+    ExoBoardHost& host = *opened.value();
+    const BrakeArray elbowFree{true, true, false};
+    host.setBrakes(elbowFree);
+    QTest::qWait(300);
+    QVERIFY(host.read().valid);
+    QVERIFY(host.read().brakes_locked == elbowFree);
+    const double before_s = host.read().sample_time_s;
+    QCOMPARE_GE(before_s, 0.25);
+
+    // Power-cycle: a new board on the same line, its clock from 0 and its brakes locked.
+    board_.reset();
+    board_ = std::make_unique<BoardFdRunner>(pty_->master, *hardware_);
+    board_->start();
+    QVERIFY(QTest::qWaitFor([&] { return host.counters().board_restarts == 1; }, 1000));
+    QVERIFY(QTest::qWaitFor([&] { return host.read().valid; }, 1000));
+    const double after_s = host.read().sample_time_s;
+    QCOMPARE_GT(after_s, before_s);
+    QVERIFY(after_s < before_s + 0.5);  // continued, not jumped
+    // The new board powered up locked and was told the tick's current request at its Hello.
+    QVERIFY(QTest::qWaitFor([&] { return host.read().brakes_locked == elbowFree; }, 1000));
+    QVERIFY(hardware_->brakes() == elbowFree);
+  }
+
   void encoderFaultMakesReadingsInvalid() {
     hardware_->set({0.1, 0.2, 0.3});
     board_->start();
