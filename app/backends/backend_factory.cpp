@@ -1,5 +1,6 @@
 #include "app/backends/backend_factory.h"
 
+#include "app/backends/exoskeleton_spec.h"
 #include "app/backends/simulated_backends.h"
 #include "app/backends/stimulator_spec.h"
 
@@ -47,7 +48,7 @@ Result<bedside::Backends> makeSimulated(const BackendOptions& options) {
 
 Result<bedside::Backends> makeBackends(const BackendOptions& options) {
   if (options.backend == "sim") {
-    auto simulated = makeSimulated(options);
+    auto simulated = withExoskeleton(makeSimulated(options), options.exoskeleton);
     if (!simulated || options.stimulator.empty()) {
       return simulated;
     }
