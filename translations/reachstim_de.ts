@@ -257,6 +257,10 @@
         <source>The devices could not be opened: %1</source>
         <translation>Die Geräte konnten nicht geöffnet werden: %1</translation>
     </message>
+    <message>
+        <source>A real stimulator in place of the backend&apos;s own: rehastim1:PORT.</source>
+        <translation>Ein echter Stimulator anstelle des Stimulators des Backends: rehastim1:PORT.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -369,132 +373,6 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>no camera image: placeholder table</source>
         <translation>kein Kamerabild: Platzhalter-Tisch</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::gui::MainWindow</name>
-    <message>
-        <source>ReachStim</source>
-        <translation>ReachStim</translation>
-    </message>
-    <message>
-        <source>1  Set-up</source>
-        <translation>1  Einrichtung</translation>
-    </message>
-    <message>
-        <source>2  Task trial</source>
-        <translation>2  Aufgabendurchgang</translation>
-    </message>
-    <message>
-        <source>3  Results</source>
-        <translation>3  Ergebnisse</translation>
-    </message>
-    <message>
-        <source>Safe state reset by the therapist.</source>
-        <translation>Sicherer Zustand vom Therapeuten zurückgesetzt.</translation>
-    </message>
-    <message>
-        <source>Trial %1 %2: %3 movements.</source>
-        <translation>Durchgang %1 %2: %3 Bewegungen.</translation>
-    </message>
-    <message>
-        <source>real time, 25 Hz</source>
-        <translation>Echtzeit, 25 Hz</translation>
-    </message>
-    <message>
-        <source>fast mode, %1× real time</source>
-        <translation>Schnellmodus, %1× Echtzeit</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
-        <translation>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtueller Patient, Seed %2) &amp;nbsp; &lt;b&gt;Sitzung:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Schleife:&lt;/b&gt; %4</translation>
-    </message>
-    <message>
-        <source>Reset safe state (therapist)</source>
-        <translation>Sicheren Zustand zurücksetzen (Therapeut)</translation>
-    </message>
-    <message>
-        <source>ReachStim — gaze screen</source>
-        <translation>ReachStim – Blicksteuerungsbildschirm</translation>
-    </message>
-    <message>
-        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
-        <translation>Not-Aus (%1): Stimulation aus, Bremsen blockiert. Zurücksetzen nur durch den Therapeuten.</translation>
-    </message>
-    <message>
-        <source>No calibration loaded: %1</source>
-        <translation>Keine Kalibrierung geladen: %1</translation>
-    </message>
-    <message>
-        <source>Set-up from the patient&apos;s last good calibration (database).</source>
-        <translation>Einrichtung aus der letzten gültigen Kalibrierung des Patienten (Datenbank).</translation>
-    </message>
-    <message>
-        <source>4  Progress</source>
-        <translation>4  Verlauf</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::plots::MonitorView</name>
-    <message>
-        <source>shoulder flexion θu</source>
-        <translation>Schulterflexion θu</translation>
-    </message>
-    <message>
-        <source>shoulder rotation φu</source>
-        <translation>Schulterrotation φu</translation>
-    </message>
-    <message>
-        <source>elbow θf</source>
-        <translation>Ellbogen θf</translation>
-    </message>
-    <message>
-        <source>θu</source>
-        <translation>θu</translation>
-    </message>
-    <message>
-        <source>φu</source>
-        <translation>φu</translation>
-    </message>
-    <message>
-        <source>θf</source>
-        <translation>θf</translation>
-    </message>
-    <message>
-        <source>biceps</source>
-        <translation>Bizeps</translation>
-    </message>
-    <message>
-        <source>deltoid ant.</source>
-        <translation>Deltoideus ant.</translation>
-    </message>
-    <message>
-        <source>deltoid post.</source>
-        <translation>Deltoideus post.</translation>
-    </message>
-    <message>
-        <source>deltoid med.</source>
-        <translation>Deltoideus med.</translation>
-    </message>
-    <message>
-        <source>time (min:s)</source>
-        <translation>Zeit (min:s)</translation>
-    </message>
-    <message>
-        <source>angle (deg)</source>
-        <translation>Winkel (Grad)</translation>
-    </message>
-    <message>
-        <source>reference</source>
-        <translation>Sollwert</translation>
-    </message>
-    <message>
-        <source>charge (norm.)</source>
-        <translation>Ladung (norm.)</translation>
-    </message>
-    <message>
-        <source>brakes (up = locked)</source>
-        <translation>Bremsen (oben = fest)</translation>
     </message>
 </context>
 <context>
@@ -638,6 +516,69 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Kein Patient gewählt: Durchgänge werden ohne Sitzung aufgezeichnet.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::MainWindow</name>
+    <message>
+        <source>ReachStim</source>
+        <translation>ReachStim</translation>
+    </message>
+    <message>
+        <source>1  Set-up</source>
+        <translation>1  Einrichtung</translation>
+    </message>
+    <message>
+        <source>2  Task trial</source>
+        <translation>2  Aufgabendurchgang</translation>
+    </message>
+    <message>
+        <source>3  Results</source>
+        <translation>3  Ergebnisse</translation>
+    </message>
+    <message>
+        <source>Safe state reset by the therapist.</source>
+        <translation>Sicherer Zustand vom Therapeuten zurückgesetzt.</translation>
+    </message>
+    <message>
+        <source>Trial %1 %2: %3 movements.</source>
+        <translation>Durchgang %1 %2: %3 Bewegungen.</translation>
+    </message>
+    <message>
+        <source>real time, 25 Hz</source>
+        <translation>Echtzeit, 25 Hz</translation>
+    </message>
+    <message>
+        <source>fast mode, %1× real time</source>
+        <translation>Schnellmodus, %1× Echtzeit</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
+        <translation>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtueller Patient, Seed %2) &amp;nbsp; &lt;b&gt;Sitzung:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Schleife:&lt;/b&gt; %4</translation>
+    </message>
+    <message>
+        <source>Reset safe state (therapist)</source>
+        <translation>Sicheren Zustand zurücksetzen (Therapeut)</translation>
+    </message>
+    <message>
+        <source>ReachStim — gaze screen</source>
+        <translation>ReachStim – Blicksteuerungsbildschirm</translation>
+    </message>
+    <message>
+        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
+        <translation>Not-Aus (%1): Stimulation aus, Bremsen blockiert. Zurücksetzen nur durch den Therapeuten.</translation>
+    </message>
+    <message>
+        <source>No calibration loaded: %1</source>
+        <translation>Keine Kalibrierung geladen: %1</translation>
+    </message>
+    <message>
+        <source>Set-up from the patient&apos;s last good calibration (database).</source>
+        <translation>Einrichtung aus der letzten gültigen Kalibrierung des Patienten (Datenbank).</translation>
+    </message>
+    <message>
+        <source>4  Progress</source>
+        <translation>4  Verlauf</translation>
     </message>
 </context>
 <context>
@@ -1068,6 +1009,69 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>Not started: no task %1.</source>
         <translation>Nicht gestartet: keine Aufgabe %1.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::plots::MonitorView</name>
+    <message>
+        <source>shoulder flexion θu</source>
+        <translation>Schulterflexion θu</translation>
+    </message>
+    <message>
+        <source>shoulder rotation φu</source>
+        <translation>Schulterrotation φu</translation>
+    </message>
+    <message>
+        <source>elbow θf</source>
+        <translation>Ellbogen θf</translation>
+    </message>
+    <message>
+        <source>θu</source>
+        <translation>θu</translation>
+    </message>
+    <message>
+        <source>φu</source>
+        <translation>φu</translation>
+    </message>
+    <message>
+        <source>θf</source>
+        <translation>θf</translation>
+    </message>
+    <message>
+        <source>biceps</source>
+        <translation>Bizeps</translation>
+    </message>
+    <message>
+        <source>deltoid ant.</source>
+        <translation>Deltoideus ant.</translation>
+    </message>
+    <message>
+        <source>deltoid post.</source>
+        <translation>Deltoideus post.</translation>
+    </message>
+    <message>
+        <source>deltoid med.</source>
+        <translation>Deltoideus med.</translation>
+    </message>
+    <message>
+        <source>time (min:s)</source>
+        <translation>Zeit (min:s)</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>Winkel (Grad)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <source>charge (norm.)</source>
+        <translation>Ladung (norm.)</translation>
+    </message>
+    <message>
+        <source>brakes (up = locked)</source>
+        <translation>Bremsen (oben = fest)</translation>
     </message>
 </context>
 <context>

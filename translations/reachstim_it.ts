@@ -257,6 +257,10 @@
         <source>The devices could not be opened: %1</source>
         <translation>Impossibile aprire i dispositivi: %1</translation>
     </message>
+    <message>
+        <source>A real stimulator in place of the backend&apos;s own: rehastim1:PORT.</source>
+        <translation>Uno stimolatore reale al posto di quello del backend: rehastim1:PORT.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -369,132 +373,6 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>no camera image: placeholder table</source>
         <translation>nessuna immagine della telecamera: tavolo segnaposto</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::gui::MainWindow</name>
-    <message>
-        <source>ReachStim</source>
-        <translation>ReachStim</translation>
-    </message>
-    <message>
-        <source>1  Set-up</source>
-        <translation>1  Configurazione</translation>
-    </message>
-    <message>
-        <source>2  Task trial</source>
-        <translation>2  Prova dell&apos;attività</translation>
-    </message>
-    <message>
-        <source>3  Results</source>
-        <translation>3  Risultati</translation>
-    </message>
-    <message>
-        <source>Safe state reset by the therapist.</source>
-        <translation>Stato sicuro ripristinato dal terapista.</translation>
-    </message>
-    <message>
-        <source>Trial %1 %2: %3 movements.</source>
-        <translation>Prova %1 %2: %3 movimenti.</translation>
-    </message>
-    <message>
-        <source>real time, 25 Hz</source>
-        <translation>tempo reale, 25 Hz</translation>
-    </message>
-    <message>
-        <source>fast mode, %1× real time</source>
-        <translation>modalità rapida, %1× tempo reale</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
-        <translation>&lt;b&gt;Paziente:&lt;/b&gt; %1 (paziente virtuale, seed %2) &amp;nbsp; &lt;b&gt;Sessione:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Ciclo:&lt;/b&gt; %4</translation>
-    </message>
-    <message>
-        <source>Reset safe state (therapist)</source>
-        <translation>Ripristina stato sicuro (terapista)</translation>
-    </message>
-    <message>
-        <source>ReachStim — gaze screen</source>
-        <translation>ReachStim – schermo a controllo oculare</translation>
-    </message>
-    <message>
-        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
-        <translation>Arresto di emergenza (%1): stimolazione disattivata, freni bloccati. Il ripristino spetta al terapista.</translation>
-    </message>
-    <message>
-        <source>No calibration loaded: %1</source>
-        <translation>Nessuna calibrazione caricata: %1</translation>
-    </message>
-    <message>
-        <source>Set-up from the patient&apos;s last good calibration (database).</source>
-        <translation>Configurazione dall&apos;ultima calibrazione valida del paziente (database).</translation>
-    </message>
-    <message>
-        <source>4  Progress</source>
-        <translation>4  Andamento</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::plots::MonitorView</name>
-    <message>
-        <source>shoulder flexion θu</source>
-        <translation>flessione della spalla θu</translation>
-    </message>
-    <message>
-        <source>shoulder rotation φu</source>
-        <translation>rotazione della spalla φu</translation>
-    </message>
-    <message>
-        <source>elbow θf</source>
-        <translation>gomito θf</translation>
-    </message>
-    <message>
-        <source>θu</source>
-        <translation>θu</translation>
-    </message>
-    <message>
-        <source>φu</source>
-        <translation>φu</translation>
-    </message>
-    <message>
-        <source>θf</source>
-        <translation>θf</translation>
-    </message>
-    <message>
-        <source>biceps</source>
-        <translation>bicipite</translation>
-    </message>
-    <message>
-        <source>deltoid ant.</source>
-        <translation>deltoide ant.</translation>
-    </message>
-    <message>
-        <source>deltoid post.</source>
-        <translation>deltoide post.</translation>
-    </message>
-    <message>
-        <source>deltoid med.</source>
-        <translation>deltoide med.</translation>
-    </message>
-    <message>
-        <source>time (min:s)</source>
-        <translation>tempo (min:s)</translation>
-    </message>
-    <message>
-        <source>angle (deg)</source>
-        <translation>angolo (gradi)</translation>
-    </message>
-    <message>
-        <source>reference</source>
-        <translation>riferimento</translation>
-    </message>
-    <message>
-        <source>charge (norm.)</source>
-        <translation>carica (norm.)</translation>
-    </message>
-    <message>
-        <source>brakes (up = locked)</source>
-        <translation>freni (su = bloccati)</translation>
     </message>
 </context>
 <context>
@@ -638,6 +516,69 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Nessun paziente scelto: le prove vengono registrate senza sessione.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::MainWindow</name>
+    <message>
+        <source>ReachStim</source>
+        <translation>ReachStim</translation>
+    </message>
+    <message>
+        <source>1  Set-up</source>
+        <translation>1  Configurazione</translation>
+    </message>
+    <message>
+        <source>2  Task trial</source>
+        <translation>2  Prova dell&apos;attività</translation>
+    </message>
+    <message>
+        <source>3  Results</source>
+        <translation>3  Risultati</translation>
+    </message>
+    <message>
+        <source>Safe state reset by the therapist.</source>
+        <translation>Stato sicuro ripristinato dal terapista.</translation>
+    </message>
+    <message>
+        <source>Trial %1 %2: %3 movements.</source>
+        <translation>Prova %1 %2: %3 movimenti.</translation>
+    </message>
+    <message>
+        <source>real time, 25 Hz</source>
+        <translation>tempo reale, 25 Hz</translation>
+    </message>
+    <message>
+        <source>fast mode, %1× real time</source>
+        <translation>modalità rapida, %1× tempo reale</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
+        <translation>&lt;b&gt;Paziente:&lt;/b&gt; %1 (paziente virtuale, seed %2) &amp;nbsp; &lt;b&gt;Sessione:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Ciclo:&lt;/b&gt; %4</translation>
+    </message>
+    <message>
+        <source>Reset safe state (therapist)</source>
+        <translation>Ripristina stato sicuro (terapista)</translation>
+    </message>
+    <message>
+        <source>ReachStim — gaze screen</source>
+        <translation>ReachStim – schermo a controllo oculare</translation>
+    </message>
+    <message>
+        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
+        <translation>Arresto di emergenza (%1): stimolazione disattivata, freni bloccati. Il ripristino spetta al terapista.</translation>
+    </message>
+    <message>
+        <source>No calibration loaded: %1</source>
+        <translation>Nessuna calibrazione caricata: %1</translation>
+    </message>
+    <message>
+        <source>Set-up from the patient&apos;s last good calibration (database).</source>
+        <translation>Configurazione dall&apos;ultima calibrazione valida del paziente (database).</translation>
+    </message>
+    <message>
+        <source>4  Progress</source>
+        <translation>4  Andamento</translation>
     </message>
 </context>
 <context>
@@ -1068,6 +1009,69 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>Not started: no task %1.</source>
         <translation>Non avviata: nessuna attività %1.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::plots::MonitorView</name>
+    <message>
+        <source>shoulder flexion θu</source>
+        <translation>flessione della spalla θu</translation>
+    </message>
+    <message>
+        <source>shoulder rotation φu</source>
+        <translation>rotazione della spalla φu</translation>
+    </message>
+    <message>
+        <source>elbow θf</source>
+        <translation>gomito θf</translation>
+    </message>
+    <message>
+        <source>θu</source>
+        <translation>θu</translation>
+    </message>
+    <message>
+        <source>φu</source>
+        <translation>φu</translation>
+    </message>
+    <message>
+        <source>θf</source>
+        <translation>θf</translation>
+    </message>
+    <message>
+        <source>biceps</source>
+        <translation>bicipite</translation>
+    </message>
+    <message>
+        <source>deltoid ant.</source>
+        <translation>deltoide ant.</translation>
+    </message>
+    <message>
+        <source>deltoid post.</source>
+        <translation>deltoide post.</translation>
+    </message>
+    <message>
+        <source>deltoid med.</source>
+        <translation>deltoide med.</translation>
+    </message>
+    <message>
+        <source>time (min:s)</source>
+        <translation>tempo (min:s)</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>angolo (gradi)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>riferimento</translation>
+    </message>
+    <message>
+        <source>charge (norm.)</source>
+        <translation>carica (norm.)</translation>
+    </message>
+    <message>
+        <source>brakes (up = locked)</source>
+        <translation>freni (su = bloccati)</translation>
     </message>
 </context>
 <context>
