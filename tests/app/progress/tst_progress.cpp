@@ -97,7 +97,14 @@ class TstProgress : public QObject {
   }
 
   // Renders every page at 50 dpi; checks their number and that the first one has ink on it.
+  // A missing poppler-utils is a failure (scripts/install-deps.sh installs it), but only of these checks.
   static void checkRenders(const QString& pdf, int pages) {
+    for (const char* tool : {"pdfinfo", "pdftoppm"}) {
+      QVERIFY2(
+          !QStandardPaths::findExecutable(tool).isEmpty(),
+          qPrintable(
+              QString("%1 (poppler-utils) is not installed; scripts/install-deps.sh installs it").arg(tool)));
+    }
     QCOMPARE(pdfinfoPages(pdf), pages);
     const QString prefix = pdf + "-page";
     const Run r = run("pdftoppm", {"-r", "50", "-png", pdf, prefix});
@@ -120,10 +127,6 @@ class TstProgress : public QObject {
 
  private slots:
   void initTestCase() {
-    if (QStandardPaths::findExecutable("pdftoppm").isEmpty() ||
-        QStandardPaths::findExecutable("pdfinfo").isEmpty()) {
-      QSKIP("poppler-utils (pdfinfo, pdftoppm) not installed; scripts/install-deps.sh installs them");
-    }
     dir_.setAutoRemove(qEnvironmentVariableIsEmpty("REACHSTIM_KEEP_TEST_FILES"));
     db_ = dir_.filePath("clinic.sqlite");
     sessions_ = buildDatabase(db_, specs_);  // the store is closed again on return
