@@ -1,7 +1,7 @@
 // The paper's kinematic calibration (section 2.4.1) run on every simulated subject: the therapist's
 // hands place the unlocked arm in the twelve suggested poses, encoders and tracker are averaged for a
 // second per pose, and the engine's Gauss-Newton calibration estimates the nine parameters. It must
-// recover the true segment lengths within 1 cm, and its residual must land in the paper's 0.4-1.8 cm
+// recover the true segment lengths within 7 mm, and its residual must land in the paper's 0.4-1.8 cm
 // (Table 2), which comes from the deflection the rigid model of equation (1) does not contain.
 #include "engine/kinematics/calibration_poses.h"
 #include "engine/kinematics/pose_calibration.h"
@@ -85,14 +85,20 @@ class TstSimKinematicCalibration : public QObject {
         qPrintable(subject), arm.l_u * 1e3, s.upper_arm_length_m * 1e3, arm.l_f * 1e3,
         s.forearm_length_m * 1e3, arm.phi_f / kDeg, s.humeral_rotation_rad / kDeg, result->rms_m * 100,
         run.guide_seconds);
-    QVERIFY(std::abs(arm.l_u - s.upper_arm_length_m) < 0.01);
-    QVERIFY(std::abs(arm.l_f - s.forearm_length_m) < 0.01);
+    // devices/sim/README.md: lengths within 7 mm (measured: 6.3 mm at most, S5's forearm).
+    QVERIFY(std::abs(arm.l_u - s.upper_arm_length_m) < 0.007);
+    QVERIFY(std::abs(arm.l_f - s.forearm_length_m) < 0.007);
     QVERIFY2(result->rms_m >= 0.004 && result->rms_m <= 0.018, qPrintable(QString::number(result->rms_m)));
-    // The camera pose is found too, up to what the sag shifts into it (the arm hangs lower than the
-    // rigid model says in most poses, which a lower camera explains in part).
-    const double camera_error = (result->params.tracker.t_k - s.tracker_translation_m).norm();
-    qInfo("%s: camera position off by %.1f cm", qPrintable(subject), camera_error * 100);
-    QVERIFY(camera_error < 0.08);
+    // The camera pose is found too, up to what the sag shifts into it: the arm hangs lower than the rigid
+    // model says in most poses, which a higher (and slightly nearer) camera explains in part. So the error
+    // is upward, a little forward, and hardly sideways (measured: up 2.0-6.4 cm, x -0.6 to -2.3 cm,
+    // sideways 0.3 cm at most); without the sag the camera is found within 3 mm (below).
+    const Eigen::Vector3d camera_error = result->params.tracker.t_k - s.tracker_translation_m;
+    qInfo("%s: camera position off by %.1f cm (x %.1f, y %.1f, z %.1f)", qPrintable(subject),
+          camera_error.norm() * 100, camera_error.x() * 100, camera_error.y() * 100, camera_error.z() * 100);
+    QVERIFY(std::abs(camera_error.y()) < 0.005);
+    QVERIFY(std::abs(camera_error.x()) < 0.03);
+    QVERIFY(camera_error.z() > 0.0 && camera_error.z() < 0.075);
   }
 
   void aRigidExoskeletonLeavesOnlyTrackerNoise() {
@@ -101,8 +107,13 @@ class TstSimKinematicCalibration : public QObject {
     auto result = calibrateKinematics(collectPoses(s).poses);
     QVERIFY2(result.ok(), result.error().c_str());
     qInfo("S5 without deflection: RMS %.2f cm", result->rms_m * 100);
-    QVERIFY(result->rms_m < 0.003);
+    // Measured: RMS 0.10 cm (devices/sim/README.md), lengths within 0.4 mm, camera within 1.1 mm.
+    QVERIFY(result->rms_m < 0.0015);
     QVERIFY(std::abs(result->params.arm.l_u - s.upper_arm_length_m) < 0.002);
+    QVERIFY(std::abs(result->params.arm.l_f - s.forearm_length_m) < 0.002);
+    const double camera_error = (result->params.tracker.t_k - s.tracker_translation_m).norm();
+    qInfo("S5 without deflection: camera position off by %.2f cm", camera_error * 100);
+    QVERIFY(camera_error < 0.003);
   }
 };
 
