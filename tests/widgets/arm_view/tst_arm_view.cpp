@@ -1,9 +1,11 @@
 // ArmView paints without crashing for ordinary and edge poses (limits, non-finite angles, degenerate
-// and absurd geometry, far targets, tiny widgets), and draws the hand where the kinematics put it.
+// and absurd geometry, far targets, tiny widgets), draws the hand where the kinematics put it and the
+// target where it is, in both views, and no hand for a pose it cannot know.
 #include "widgets/arm_view/arm_view.h"
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -18,16 +20,72 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+bool isHand(const QColor& c) {  // the hand's orange
+  return c.red() > 200 && c.green() > 130 && c.green() < 190 && c.blue() < 100;
+}
+
+bool isTarget(const QColor& c) {  // the target's red
+  return c.red() > 170 && c.green() < 100 && c.blue() < 70;
+}
+
 // Pixels of the hand's orange in the picture.
 int handPixels(const QImage& image) {
   int n = 0;
   for (int y = 0; y < image.height(); ++y) {
     for (int x = 0; x < image.width(); ++x) {
-      const QColor c = image.pixelColor(x, y);
-      n += (c.red() > 200 && c.green() > 130 && c.green() < 190 && c.blue() < 100) ? 1 : 0;
+      n += isHand(image.pixelColor(x, y)) ? 1 : 0;
     }
   }
   return n;
+}
+
+// Where a point of the global frame must appear in each of the two panels, worked out from the layout the
+// view promises: two panels side by side (or stacked when taller than wide), the shoulder at each panel's
+// centre, the whole reach l_u + l_f within 1/2.2 of the panel; top view forward up and left left, side
+// view forward right and up up.
+struct Expected {
+  QPointF top, side;
+};
+
+Expected whereShown(const QSize& size, const Eigen::Vector3d& p, double reach) {
+  const QRectF all = QRectF(QPointF(0, 0), QSizeF(size)).adjusted(4, 4, -4, -4);
+  const bool sideBySide = size.width() >= size.height();
+  const QRectF first = sideBySide ? QRectF(all.left(), all.top(), all.width() / 2 - 2, all.height())
+                                  : QRectF(all.left(), all.top(), all.width(), all.height() / 2 - 2);
+  const QRectF second =
+      sideBySide ? first.translated(all.width() / 2 + 2, 0) : first.translated(0, all.height() / 2 + 2);
+  auto place = [&](const QRectF& panel, bool top) {
+    const QRectF inner = panel.adjusted(4, 18, -4, -4);
+    const double scale = std::min(inner.width(), inner.height()) / (2.2 * reach);
+    const QPointF c = inner.center();
+    return top ? QPointF(c.x() - p.y() * scale, c.y() - p.x() * scale)
+               : QPointF(c.x() + p.x() * scale, c.y() - p.z() * scale);
+  };
+  return {place(first, true), place(second, false)};
+}
+
+// Centre of the pixels that `is` picks within `radius` px of `around`; (-1, -1) when there are none.
+template <typename Pick>
+QPointF centreNear(const QImage& image, QPointF around, double radius, Pick is, int* count = nullptr) {
+  double sx = 0, sy = 0;
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y) {
+    for (int x = 0; x < image.width(); ++x) {
+      if (std::hypot(x + 0.5 - around.x(), y + 0.5 - around.y()) <= radius && is(image.pixelColor(x, y))) {
+        sx += x + 0.5;
+        sy += y + 0.5;
+        ++n;
+      }
+    }
+  }
+  if (count) {
+    *count = n;
+  }
+  return n > 0 ? QPointF(sx / n, sy / n) : QPointF(-1, -1);
+}
+
+double distance(QPointF a, QPointF b) {
+  return std::hypot(a.x() - b.x(), a.y() - b.y());
 }
 
 }  // namespace
@@ -51,14 +109,52 @@ class TstArmView : public QObject {
     QFETCH(double, theta_u);
     QFETCH(double, phi_u);
     QFETCH(double, theta_f);
+    const Eigen::Vector3d target(0.4, 0.1, -0.2);
+    const ArmGeometry geometry;  // the view's default: 0.30 + 0.35 m
+    const Eigen::Vector3d hand =
+        reachstim::forwardKinematics(geometry, Eigen::Vector3d(theta_u, phi_u, theta_f));
+    const bool validPose = hand.allFinite();
     ArmView view;
     view.setAngles(JointArray{theta_u, phi_u, theta_f});
-    view.setTarget(Eigen::Vector3d(0.4, 0.1, -0.2));
+    view.setTarget(target);
     for (QSize size : {QSize(520, 280), QSize(200, 500), QSize(30, 30), QSize(1, 1), QSize(0, 0)}) {
       view.resize(size);
       const QImage image = view.grab().toImage();
       QCOMPARE(image.size(), size.expandedTo(QSize(0, 0)));
+      if (size.width() < 200) {
+        continue;  // too small for a picture: only painted without a crash
+      }
+      const Expected t = whereShown(size, target, geometry.l_u + geometry.l_f);
+      for (QPointF at : {t.top, t.side}) {  // the target's circle and cross, in both views
+        int n = 0;
+        centreNear(image, at, 13, isTarget, &n);
+        QVERIFY2(n > 30, qPrintable(QString("%1 target pixels at (%2, %3)").arg(n).arg(at.x()).arg(at.y())));
+      }
+      if (!validPose) {
+        QCOMPARE(handPixels(image), 0);  // "no pose" instead of a guess
+        continue;
+      }
+      const Expected h = whereShown(size, hand, geometry.l_u + geometry.l_f);
+      for (QPointF at : {h.top, h.side}) {  // the hand's disc, centred where the kinematics put it
+        int n = 0;
+        const QPointF seen = centreNear(image, at, 20, isHand, &n);
+        QVERIFY2(n > 50 && distance(seen, at) < 2.5,
+                 qPrintable(QString("%1 hand pixels centred at (%2, %3), expected (%4, %5)")
+                                .arg(n)
+                                .arg(seen.x())
+                                .arg(seen.y())
+                                .arg(at.x())
+                                .arg(at.y())));
+      }
     }
+    // Without a target nothing red is left (the dashed line to it goes too).
+    view.clearTarget();
+    view.resize(520, 280);
+    const QImage cleared = view.grab().toImage();
+    const Expected t = whereShown(QSize(520, 280), target, geometry.l_u + geometry.l_f);
+    int n = -1;
+    centreNear(cleared, t.top, 600, isTarget, &n);
+    QCOMPARE(n, 0);
   }
 
   void paintsEdgeGeometryAndTargets() {
