@@ -160,16 +160,65 @@ class TstMonitorView : public QObject {
     QCOMPARE(view.latestTime(), 19 * kSamplePeriod);
   }
 
-  void replotsOffscreen() {
+  // The picture, not only its data: each line is drawn in its colour where its data are, and new data
+  // move it. Lines are 1 px and not antialiased, so a graph's pixels have exactly its pen's colour.
+  void drawsTheLinesWhereTheirDataAre() {
     MonitorView view;
     view.resize(1000, 700);
+    view.setCalibration(calibration());
+    view.setWindowSeconds(60.0);
     view.show();
     QVERIFY(QTest::qWaitForWindowExposed(&view));
-    const auto data = records(0.0, 1500);
+    auto data = records(0.0, 1500);  // 60 s; the elbow at 1.0 rad, then 0.3 rad from 40 s on
+    for (std::size_t i = 0; i < data.size(); ++i) {
+      data[i].charge_uC[index(Muscle::Biceps)] = 16.0;  // 0.8 of [0, 20], apart from the others' 0.5
+      if (i >= 1000) {
+        data[i].angles[index(Joint::Elbow)] = 0.3;
+      }
+    }
     view.appendBatch(data.data(), data.size());
     view.refresh();
-    view.plot()->replot(QCustomPlot::rpImmediateRefresh);
-    QVERIFY(!view.plot()->toPixmap(800, 600).isNull());
+
+    // Pixels of `graph`'s colour within 1 px of where (key, value) is drawn.
+    auto drawnAt = [](const QImage& image, QCPGraph* graph, double key, double value) {
+      const int x = qRound(graph->keyAxis()->coordToPixel(key));
+      const int y = qRound(graph->valueAxis()->coordToPixel(value));
+      int n = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          n +=
+              image.valid(x + dx, y + dy) && image.pixelColor(x + dx, y + dy) == graph->pen().color() ? 1 : 0;
+        }
+      }
+      return n;
+    };
+    auto picture = [&view] {
+      view.plot()->replot(QCustomPlot::rpImmediateRefresh);
+      return view.plot()->toPixmap().toImage();
+    };
+    QImage image = picture();
+    QCOMPARE(image.size(), view.plot()->size());
+    QCPGraph* elbow = view.angleGraph(Joint::Elbow);
+    QCPGraph* elevation = view.angleGraph(Joint::ShoulderElevation);
+    const double before = plots::degrees(1.0), after = plots::degrees(0.3);
+    QVERIFY(drawnAt(image, elbow, 20.0, before) > 0);
+    QVERIFY(drawnAt(image, elbow, 50.0, after) > 0);
+    QCOMPARE(drawnAt(image, elbow, 50.0, before), 0);  // it followed the data down
+    QVERIFY(drawnAt(image, elevation, 30.0, plots::degrees(0.5)) > 0);
+    QVERIFY(drawnAt(image, view.chargeGraph(Muscle::Biceps), 30.0, 0.8) > 0);
+    QCOMPARE(drawnAt(image, view.chargeGraph(Muscle::Biceps), 30.0, 0.5), 0);
+
+    // Ten more seconds with the elbow at 1.5 rad: the picture changes and shows it at the newest time.
+    auto more = records(60.0, 250);
+    for (TelemetryRecord& r : more) {
+      r.angles[index(Joint::Elbow)] = 1.5;
+    }
+    view.appendBatch(more.data(), more.size());
+    view.refresh();
+    const QImage later = picture();
+    QVERIFY(later != image);
+    QVERIFY(drawnAt(later, elbow, 65.0, plots::degrees(1.5)) > 0);
+    QCOMPARE(drawnAt(later, elbow, 65.0, after), 0);
   }
 };
 
