@@ -2,6 +2,7 @@
 
 #include "app/bedside/files/json_values.h"
 #include "app/bedside/files/kinematics_json.h"
+#include "engine/safety/supervisor.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -76,7 +77,11 @@ Result<bedside::SetupResult> calibrationFromJson(const QJsonObject& object) {
     return Error{"kinematics: " + kinematics.error()};
   }
   setup.kinematics.params = *kinematics;
-  setup.kinematics.rms_m = object.value("kinematics").toObject().value("rms_m").toDouble(0.0);
+  auto rms = number(object.value("kinematics").toObject(), "rms_m", "kinematics");
+  if (!rms || *rms < 0) {
+    return Error{!rms ? rms.error() : "kinematics.rms_m must not be negative"};
+  }
+  setup.kinematics.rms_m = *rms;
 
   const QJsonObject stimulation = object.value("stimulation").toObject();
   for (Muscle m : kAllMuscles) {
@@ -87,8 +92,9 @@ Result<bedside::SetupResult> calibrationFromJson(const QJsonObject& object) {
     if (!threshold || !max) {
       return Error{!threshold ? threshold.error() : max.error()};
     }
-    if (*threshold < 0 || *max <= *threshold || *max > 63.5) {
-      return Error{where + " needs 0 <= threshold_uC < max_uC <= 63.5"};
+    // Above the stimulator's limit the file is damaged or edited: refused, never clamped.
+    if (*threshold < 0 || *max <= *threshold || *max > kDeviceMaxChargeUC) {
+      return Error{where + " needs 0 <= threshold_uC < max_uC <= 63.5 (the device's 127 mA x 500 us)"};
     }
     setup.stimulation[index(m)] = MuscleCalibration{*threshold, *max};
   }
@@ -98,11 +104,19 @@ Result<bedside::SetupResult> calibrationFromJson(const QJsonObject& object) {
   auto a1 = number(model, "a1", "shoulder_model");
   auto a2 = number(model, "a2", "shoulder_model");
   auto delay = number(model, "delay", "shoulder_model");
-  if (!b0 || !a1 || !a2 || !delay) {
-    return Error{!b0 ? b0.error() : !a1 ? a1.error() : !a2 ? a2.error() : delay.error()};
+  auto fitPercent = number(model, "fit_percent", "shoulder_model");
+  if (!b0 || !a1 || !a2 || !delay || !fitPercent) {
+    return Error{!b0      ? b0.error()
+                 : !a1    ? a1.error()
+                 : !a2    ? a2.error()
+                 : !delay ? delay.error()
+                          : fitPercent.error()};
+  }
+  if (*delay < 0 || *delay != std::floor(*delay)) {
+    return Error{"shoulder_model.delay must be a whole number of samples"};
   }
   setup.shoulder.fit.model = {*b0, *a1, *a2, static_cast<int>(*delay)};
-  setup.shoulder.fit.fit_percent = model.value("fit_percent").toDouble(0.0);
+  setup.shoulder.fit.fit_percent = *fitPercent;
   auto design = control::designPolePlacement(setup.shoulder.fit.model);
   if (!design) {
     return Error{"shoulder_model: " + design.error()};
