@@ -1,17 +1,20 @@
 // reachstim-cli trial as other programs use it: the files it writes, their contract headers and keys, the
-// figures in summary.json recomputed from movements.csv, calibration.json read back by fk, and bad input.
+// figures in summary.json recomputed from movements.csv, calibration.json read back by fk (its residuals
+// at the recorded poses are the stored rms_m), and bad input, bad calibration files among it.
 #include <QDir>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "tests/support/cli_process.h"
 
 #include <cmath>
+#include <functional>
 
 namespace {
 
@@ -38,20 +41,47 @@ class TstCliTrial : public QObject {
   Q_OBJECT
   QTemporaryDir dir_;
 
-  QString corruptCalibration() {
-    QFile f(dir_.filePath("corrupt.json"));
-    f.open(QIODevice::WriteOnly);
-    f.write(R"({"kinematics": {"l_u": 0.3}, "stimulation": {}})");
-    return f.fileName();
+  QDir trial_;  // one set-up and two drinking trials of S2, which the tests read and the bad files start from
+
+  // `trial --calibration FILE`, where FILE holds `content`: refused with exit code 2 and one line on
+  // stderr that names the problem (`says`), before anything is written.
+  void expectCalibrationRefused(const QByteArray& content, const char* says) {
+    QFile f(dir_.filePath("bad_calibration.json"));
+    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(content) == content.size());
+    f.close();
+    const QString out = dir_.filePath("bad_calibration_out");
+    const Run run = runCli({"trial", "--subject", "S2", "--calibration", f.fileName(), "--out", out});
+    QCOMPARE(run.exitCode, 2);
+    QVERIFY(run.out.isEmpty());
+    QVERIFY2(run.err.startsWith("reachstim-cli trial: ") && run.err.count('\n') == 1, run.err.constData());
+    QVERIFY2(run.err.contains(says), run.err.constData());
+    QVERIFY(!QFileInfo::exists(out));  // no trial files
+  }
+
+  // The good calibration.json with `change` applied to its stimulation entry of `muscleName`.
+  QByteArray withStimulation(const char* muscleName, const std::function<void(QJsonObject&)>& change) {
+    QJsonObject calibration = jsonFile(trial_.filePath("calibration.json"));
+    QJsonObject stimulation = calibration["stimulation"].toObject();
+    QJsonObject entry = stimulation[muscleName].toObject();
+    change(entry);
+    stimulation[muscleName] = entry;
+    calibration["stimulation"] = stimulation;
+    return QJsonDocument(calibration).toJson();
   }
 
  private slots:
-  void writesTheContractFiles() {
+  void initTestCase() {
+    dir_.setAutoRemove(qEnvironmentVariableIsEmpty("REACHSTIM_KEEP_TEST_FILES"));
     const QString out = dir_.filePath("trial");
     const Run run = runCli(
-        {"trial", "--subject", "S2", "--task", "drinking", "--repeat", "2", "--seed", "3", "--out", out});
+        {"trial", "--subject", "S2", "--task", "drinking", "--repeat", "2", "--seed", "3", "--out", out},
+        240000);
     QVERIFY2(run.exitCode == 0, run.err.constData());
-    const QDir d(out);
+    trial_ = QDir(out);
+  }
+
+  void writesTheContractFiles() {
+    const QDir& d = trial_;
     for (const char* f : {"movements.csv", "timeseries.csv", "events.csv", "calibration.json", "poses.csv",
                           "step_response.csv", "summary.json"}) {
       QVERIFY2(d.exists(f), f);
@@ -107,8 +137,34 @@ class TstCliTrial : public QObject {
     QVERIFY(kin.open(QIODevice::WriteOnly));
     kin.write(QJsonDocument(calibration["kinematics"].toObject()).toJson());
     kin.close();
-    const Run fk = runCli({"fk", "--params", kin.fileName(), "--angles", "0.5,0.2,1.0"});
-    QCOMPARE(fk.exitCode, 0);
+    // fk at each recorded pose's angles, against the tracker's hand position mapped into the global frame
+    // with the stored R_k and t_k (equation 3): the residuals' RMS is the stored rms_m.
+    const QJsonObject k = calibration["kinematics"].toObject();
+    const QJsonArray r = k["R_k"].toArray(), t = k["t_k"].toArray();
+    QCOMPARE(r.size(), 9);
+    QCOMPARE(t.size(), 3);
+    const QStringList poses = lines(d.filePath("poses.csv"));
+    double squared = 0.0;
+    for (int i = 1; i < poses.size(); ++i) {
+      const QStringList c = poses[i].split(',');
+      const Run fk = runCli({"fk", "--params", kin.fileName(), "--angles", c.mid(0, 3).join(',')});
+      QVERIFY2(fk.exitCode == 0, fk.err.constData());
+      const QJsonArray position = fk.json()["position"].toArray();
+      QCOMPARE(position.size(), 3);
+      for (int row = 0; row < 3; ++row) {
+        double global = t[row].toDouble();
+        for (int col = 0; col < 3; ++col) {
+          global += r[3 * row + col].toDouble() * c[3 + col].toDouble();
+        }
+        const double e = position[row].toDouble() - global;
+        squared += e * e;
+      }
+    }
+    const double rms = std::sqrt(squared / (poses.size() - 1));
+    QVERIFY2(
+        std::abs(rms - k["rms_m"].toDouble()) < 1e-6,  // poses.csv keeps 8 decimals
+        qPrintable(
+            QString("fk residual RMS %1 m, calibration.json says %2 m").arg(rms).arg(k["rms_m"].toDouble())));
 
     // A later session starts from this calibration: no new set-up, so nothing recorded for it.
     const QString again = dir_.filePath("again");
@@ -164,15 +220,108 @@ class TstCliTrial : public QObject {
     QCOMPARE(rows.size(), 3);  // header + one row per session
     QVERIFY2(rows[1].contains("2026-03-02") && rows[2].contains("2026-03-09"), qPrintable(rows.join('|')));
 
-    // The report is of that patient's second session (pdftotext: poppler-utils, as the PDF tests use).
-    QProcess text;
-    text.start("pdftotext", {dir_.filePath("p7.pdf"), "-"});
-    if (text.waitForFinished(30000) && text.exitCode() == 0) {
-      const QString content = QString::fromUtf8(text.readAllStandardOutput());
-      QVERIFY2(content.contains("P-7") && content.contains("2026-03-09"), qPrintable(content.left(400)));
-    } else {
-      QSKIP("pdftotext is not installed");
-    }
+    // The report is of that patient's second session (pdftotext: poppler-utils, as the PDF tests use; a
+    // missing tool is a failure, scripts/install-deps.sh installs it).
+    QVERIFY2(!QStandardPaths::findExecutable("pdftotext").isEmpty(),
+             "pdftotext (poppler-utils) is not installed; scripts/install-deps.sh installs it");
+    const Run text = reachstim::testing::runProgram("pdftotext", {dir_.filePath("p7.pdf"), "-"});
+    QVERIFY2(text.exitCode == 0, text.err.constData());  // a PDF poppler cannot read fails here
+    const QString content = QString::fromUtf8(text.out);
+    QVERIFY2(content.contains("P-7") && content.contains("2026-03-09"), qPrintable(content.left(400)));
+  }
+
+  void refusesABadCalibrationFile_data() {
+    QTest::addColumn<QByteArray>("content");
+    QTest::addColumn<QString>("says");
+    QFile good(trial_.filePath("calibration.json"));
+    QVERIFY(good.open(QIODevice::ReadOnly));
+    const QByteArray bytes = good.readAll();
+    QTest::newRow("truncated") << bytes.left(bytes.size() / 2) << "is not valid JSON";
+    QTest::newRow("empty") << QByteArray() << "is not valid JSON";
+    QTest::newRow("an array") << QByteArray("[1, 2]") << "must contain a JSON object";
+    QTest::newRow("no max_uC") << withStimulation("biceps", [](QJsonObject& e) { e.remove("max_uC"); })
+                               << "stimulation.biceps.max_uC must be a finite number";
+    QTest::newRow("no deltoid_post") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      QJsonObject stimulation = c["stimulation"].toObject();
+      stimulation.remove("deltoid_post");
+      c["stimulation"] = stimulation;
+      return QJsonDocument(c).toJson();
+    }() << "stimulation.deltoid_post.threshold_uC must be a finite number";
+    QTest::newRow("no kinematics") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      c.remove("kinematics");
+      return QJsonDocument(c).toJson();
+    }() << "kinematics: ";
+    // 127 mA x 500 us = 63.5 uC is all the stimulator can give: a larger maximum is a damaged or edited file.
+    QTest::newRow("max over the device limit")
+        << withStimulation("deltoid_med", [](QJsonObject& e) { e["max_uC"] = 63.6; })
+        << "stimulation.deltoid_med needs 0 <= threshold_uC < max_uC <= 63.5";
+    QTest::newRow("max beyond a double")
+        << QByteArray(withStimulation("deltoid_ant", [](QJsonObject& e) { e["max_uC"] = 12345.0; }))
+               .replace("12345", "1e999")
+        << "is not valid JSON";
+    QTest::newRow("max below threshold")
+        << withStimulation("biceps", [](QJsonObject& e) { e["max_uC"] = e["threshold_uC"].toDouble() / 2; })
+        << "stimulation.biceps needs 0 <= threshold_uC < max_uC";
+    QTest::newRow("negative threshold")
+        << withStimulation("biceps", [](QJsonObject& e) { e["threshold_uC"] = -1.0; })
+        << "stimulation.biceps needs 0 <= threshold_uC";
+    QTest::newRow("threshold a string")
+        << withStimulation("biceps", [](QJsonObject& e) { e["threshold_uC"] = QString("5.0"); })
+        << "stimulation.biceps.threshold_uC must be a finite number";
+    QTest::newRow("NaN max") << QByteArray(
+                                    withStimulation("biceps", [](QJsonObject& e) { e["max_uC"] = 12345.0; }))
+                                    .replace("12345", "NaN")
+                             << "is not valid JSON";  // JSON has no NaN: the parser refuses it
+    QTest::newRow("l_u a string") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      QJsonObject k = c["kinematics"].toObject();
+      k["l_u"] = QString("0.3");
+      c["kinematics"] = k;
+      return QJsonDocument(c).toJson();
+    }() << "kinematics: ";
+    QTest::newRow("rms_m a string") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      QJsonObject k = c["kinematics"].toObject();
+      k["rms_m"] = QString("small");
+      c["kinematics"] = k;
+      return QJsonDocument(c).toJson();
+    }() << "kinematics.rms_m must be a finite number";
+    QTest::newRow("shoulder delay a string") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      QJsonObject m = c["shoulder_model"].toObject();
+      m["delay"] = QString("5");
+      c["shoulder_model"] = m;
+      return QJsonDocument(c).toJson();
+    }() << "shoulder_model.delay must be a finite number";
+    QTest::newRow("fit_percent a string") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      QJsonObject m = c["shoulder_model"].toObject();
+      m["fit_percent"] = QString("98 %");
+      c["shoulder_model"] = m;
+      return QJsonDocument(c).toJson();
+    }() << "shoulder_model.fit_percent must be a finite number";
+    QTest::newRow("shoulder delay not whole") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      QJsonObject m = c["shoulder_model"].toObject();
+      m["delay"] = 5.5;
+      c["shoulder_model"] = m;
+      return QJsonDocument(c).toJson();
+    }() << "shoulder_model.delay must be a whole number";
+    QTest::newRow("no mouth pose") << [&] {
+      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
+      QJsonObject poses = c["poses"].toObject();
+      poses.remove("mouth");
+      c["poses"] = poses;
+      return QJsonDocument(c).toJson();
+    }() << "poses.mouth";
+  }
+
+  void refusesABadCalibrationFile() {
+    QFETCH(QByteArray, content);
+    QFETCH(QString, says);
+    expectCalibrationRefused(content, qPrintable(says));
   }
 
   void patientOptionsNeedTheDatabase() {
