@@ -86,20 +86,28 @@ class TstTimingStats : public QObject {
     while (!writing.load(std::memory_order_acquire)) {
       std::this_thread::yield();
     }
+    // Reads until at least 2000 snapshots were taken and the writer ticked 500 times meanwhile, so the
+    // reads raced real writes (on a loaded machine the writer may stall: the deadline says so, never a pass).
     bool consistent = true;
-    int nonEmpty = 0;
-    for (int i = 0; i < 2000 && consistent; ++i) {
+    int snapshots = 0;
+    std::uint64_t firstTicks = 0, lastTicks = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (consistent && (snapshots < 2000 || lastTicks - firstTicks < 500) &&
+           std::chrono::steady_clock::now() < deadline) {
       const TimingSnapshot s = stats->snapshot();
-      if (s.ticks > 0) {
-        ++nonEmpty;
-        consistent = s.latency_mean_us == 5.0 && s.exec_mean_us == 3.0 && s.latency_p99_us == 5.0 &&
-                     s.latency_max_us == 5.0;
-      }
+      consistent = s.ticks > 0 && s.latency_mean_us == 5.0 && s.exec_mean_us == 3.0 &&
+                   s.latency_p99_us == 5.0 && s.latency_max_us == 5.0;
+      firstTicks = snapshots == 0 ? s.ticks : firstTicks;
+      lastTicks = s.ticks;
+      ++snapshots;
     }
     stop.store(true);
     writer.join();
-    QVERIFY(consistent);
-    QCOMPARE(nonEmpty, 2000);  // every snapshot came after the writer's first tick
+    QVERIFY2(consistent, qPrintable(QString("snapshot %1 is torn or empty").arg(snapshots)));
+    QVERIFY2(snapshots >= 2000 && lastTicks - firstTicks >= 500,
+             qPrintable(QString("%1 snapshots while the writer ticked %2 times")
+                            .arg(snapshots)
+                            .arg(lastTicks - firstTicks)));
   }
 };
 
