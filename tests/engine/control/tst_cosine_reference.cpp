@@ -29,7 +29,7 @@ class TstCosineReference : public QObject {
     // a quarter of the way: 0.5 (1 - cos(pi / 4)) of the span
     QVERIFY(std::abs(r.at(69 + 37, y0, target) - (y0 + 0.8 * 0.5 * (1.0 - std::cos(M_PI * 37.0 / 150.0)))) <
             1e-12);
-    QCOMPARE(r.at(219, y0, target), target);  // reached exactly at N1 + N
+    QVERIFY(r.at(219, y0, target) == target);  // reached exactly at N1 + N (QCOMPARE allows 1e-12 off)
     QCOMPARE(r.at(5000, y0, target), target);
     QCOMPARE(r.at(-3, y0, target), y0);
   }

@@ -134,7 +134,8 @@ class TstJointActivation : public QObject {
     const auto ticks = run(
         activation, [](int) { return kFar; }, samples + 3);
     QCOMPARE(countPhase(ticks, JointPhase::RampUp), samples);
-    QCOMPARE(ticks[samples - 1].signal, law.ramp_target);  // the ramp ends exactly at its target
+    // The ramp ends exactly at its target (QCOMPARE would let a summed ramp 1e-12 short of it pass).
+    QVERIFY(ticks[samples - 1].signal == law.ramp_target);
   }
 
   void noRampReleasesTheBrakeOnTheFirstTick() {

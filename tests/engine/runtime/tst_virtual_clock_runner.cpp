@@ -31,13 +31,22 @@ class TstVirtualClockRunner : public QObject {
     r.seen.reserve(2000);
     QCOMPARE(runner.run(r, 1500), std::uint64_t(1500));  // one minute of trial in no time
     QCOMPARE(r.seen.size(), std::size_t(1500));
+    // Time is index * period, bit for bit. QCOMPARE's relative 1e-12 could not tell a running sum from it
+    // (after 1500 additions of 0.04 it is 1.1e-12 s off, 2e-14 relative), so this compares exactly, and
+    // checks that a running sum does differ, i.e. that the comparison would catch one.
+    double sum = 0.0;
+    int sumDiffers = 0;
     for (std::size_t i = 0; i < r.seen.size(); ++i) {
       QCOMPARE(r.seen[i].index, std::uint64_t(i));
-      QCOMPARE(r.seen[i].scheduled_s, double(i) * 0.04);  // exact: no summed rounding error
-      QCOMPARE(r.seen[i].now_s, r.seen[i].scheduled_s);
+      QVERIFY2(r.seen[i].scheduled_s == double(i) * 0.04,
+               qPrintable(QString("tick %1 at %2 s").arg(i).arg(r.seen[i].scheduled_s, 0, 'g', 17)));
+      QVERIFY(r.seen[i].now_s == r.seen[i].scheduled_s);
       QVERIFY(!r.seen[i].overrun);
+      sumDiffers += sum != double(i) * 0.04 ? 1 : 0;
+      sum += 0.04;
     }
-    QCOMPARE(runner.now_s(), 1500 * 0.04);
+    QVERIFY2(sumDiffers > 100, qPrintable(QString("a running sum differs at %1 ticks").arg(sumDiffers)));
+    QVERIFY(runner.now_s() == 1500 * 0.04);
   }
 
   void continuesAcrossCallsAndResets() {

@@ -144,9 +144,11 @@ class TstStepResponseProcedure : public QObject {
       const ActuatorCommand& c = run.commands[static_cast<std::size_t>(k)];
       QVERIFY(std::abs(c.charge_uC[kDm] - 8.8 * (k + 1) / 25) < 1e-9);
       QCOMPARE(c.brakes_lock, (BrakeArray{k != 24, true, true}));
-      QCOMPARE(c.charge_uC[index(Muscle::Biceps)] + c.charge_uC[index(Muscle::DeltoidAnterior)] +
-                   c.charge_uC[index(Muscle::DeltoidPosterior)],
-               0.0);
+      // The other muscles get nothing, each exactly (a sum could hide a negative charge beside a positive
+      // one, and QCOMPARE against 0.0 lets 1e-12 uC pass).
+      for (Muscle m : {Muscle::Biceps, Muscle::DeltoidAnterior, Muscle::DeltoidPosterior}) {
+        QVERIFY2(c.charge_uC[index(m)] == 0.0, name(m).data());
+      }
     }
     // The still arm holds exactly hold_s (50 ticks) at v_low, then steps to v_high for step_s (150 ticks);
     // only the elevation brake is released.
