@@ -1,5 +1,5 @@
 // A recording process killed with SIGKILL: the next open marks its trial interrupted and keeps every
-// sample written, and the samples cover the run up to at most one second before the kill. The helper
+// sample written, and the samples cover the run up to less than one second before the kill. The helper
 // writes the last produced sample to a sidecar file, so the check compares produced with stored data
 // instead of relying on timing.
 #include "app/storage/sqlite_trial_store.h"
@@ -63,12 +63,15 @@ class TstStorageCrash : public QObject {
     for (std::size_t k = 0; k < trial->samples.size(); ++k) {
       QCOMPARE(trial->samples[k].time_s, static_cast<double>(k) * kSamplePeriod);
     }
-    // ... and the stored run ends at most one second before the last produced sample.
+    // ... and the stored run ends less than a second before the last produced sample. The recorder
+    // commits every 200 ms (RecorderOptions::batch_period), so a kill usually costs that batch, but the
+    // once-a-second sync (and a slow commit) run on the same thread and delay the next commit. Measured in 33
+    // runs beside two busy loops on 2 cores: 0.00-0.20 s lost in 32, 0.80 s once (storage README).
     const double lastStored_s = trial->samples.back().time_s;
     qInfo("produced %d samples up to %.3f s; stored %zu up to %.3f s", producedCount, lastProduced_s,
           trial->samples.size(), lastStored_s);
     QVERIFY(lastStored_s <= lastProduced_s);
-    QVERIFY2(lastProduced_s - lastStored_s <= 1.0,
+    QVERIFY2(lastProduced_s - lastStored_s < 1.0,
              qPrintable(QString("lost %1 s").arg(lastProduced_s - lastStored_s)));
     QCOMPARE(info->end_s, lastStored_s);
     QVERIFY(!trial->events.empty());
