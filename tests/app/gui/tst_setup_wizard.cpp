@@ -1,5 +1,6 @@
 // The calibration wizard driven by clicks on its real buttons completes on the virtual patient (fast mode,
-// 20x real time, the therapist's hands simulated) and stores its results: the SetupResult the trials use
+// 5x real time, the therapist's hands simulated; at 20x a loaded machine's click latency became seconds of
+// bedside time and failed the onset and pose checks) and stores its results: the SetupResult the trials use
 // and calibration.json, which reads back to the same values.
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/files/calibration_json.h"
@@ -56,7 +57,7 @@ class TstSetupWizard : public QObject {
     QTemporaryDir out;
     BedsideOptions options;
     options.mode = settings::RunMode::Fast;
-    options.fast_factor = 20.0;
+    options.fast_factor = 5.0;  // a 100 ms late click is 0.5 s of ramp at the bedside
     BedsideController controller(support::simulatedFor(options), options);
     QVERIFY(controller.ok());
     SetupController session(controller);
@@ -121,7 +122,9 @@ class TstSetupWizard : public QObject {
       QCOMPARE(poses->model().poses[i].state, PoseRow::State::Recorded);
     }
     QVERIFY(QTest::qWaitFor([&] { return poses->model().hasFit; }, kWaitMs));
-    QVERIFY2(poses->model().rms_m < 0.03, qPrintable(QString::number(poses->model().rms_m)));
+    // The paper's 0.4-1.8 cm (Table 2); S1 measured 0.49-0.52 cm here, 0.53 cm in bench_wizard_time.
+    QVERIFY2(poses->model().rms_m >= 0.004 && poses->model().rms_m < 0.008,
+             qPrintable(QString::number(poses->model().rms_m)));
     QVERIFY(next(wizard, SetupWizard::kShoulder));
 
     // Shoulder: rest pose, step response, identified model and design, accept.
@@ -175,18 +178,32 @@ class TstSetupWizard : public QObject {
     }
     const auto& dm = muscle(result.stimulation, Muscle::DeltoidMedial);
     QVERIFY(dm.threshold_uC > 0.0 && dm.threshold_uC < dm.max_uC);
-    QVERIFY(std::abs(result.kinematics.params.arm.l_u - sim::subjectPreset("S1")->upper_arm_length_m) < 0.02);
-    QVERIFY(std::abs(result.kinematics.params.arm.l_f - sim::subjectPreset("S1")->forearm_length_m) < 0.02);
+    // Lengths within 7 mm as the headless calibration (devices/sim/README.md; measured here: 3.0 mm at most).
+    QVERIFY(std::abs(result.kinematics.params.arm.l_u - sim::subjectPreset("S1")->upper_arm_length_m) <
+            0.007);
+    QVERIFY(std::abs(result.kinematics.params.arm.l_f - sim::subjectPreset("S1")->forearm_length_m) < 0.007);
     QCOMPARE(result.poses.size(), std::size_t(12));
-    QVERIFY(result.shoulder.fit.fit_percent > 50.0);
+    // Shoulder fit ~99 % with a delay of 4-7 samples (devices/sim/README.md, app/gui/README.md; measured
+    // 98.8-99.2 %, delay 5-6).
+    QVERIFY2(result.shoulder.fit.fit_percent > 95.0,
+             qPrintable(QString::number(result.shoulder.fit.fit_percent)));
+    QVERIFY(result.shoulder.fit.model.delay >= 4 && result.shoulder.fit.model.delay <= 7);
     QCOMPARE(reread->mouth, result.mouth);
-    QVERIFY(result.duration_s > 60.0);
+    // About two minutes at the bedside as in the paper (README: 128-155 s headless; this script measured
+    // 137.3-138.7 s in 9 runs beside two busy loops on 2 cores).
+    QVERIFY2(result.duration_s > 120.0 && result.duration_s < 170.0,
+             qPrintable(QString::number(result.duration_s)));
 
     QSignalSpy finished(&session, &SetupController::finished);
     QVERIFY(press(wizard.button(QWizard::FinishButton)));
     QCOMPARE(finished.count(), 1);
-    qInfo("set-up: %.0f s at the bedside (simulated), %.1f s wall clock in the fast mode", result.duration_s,
-          session.wallSeconds());
+    qInfo(
+        "set-up: %.1f s at the bedside (simulated), %.1f s wall clock in the fast mode; RMS %.3f cm, "
+        "l_u %.1f mm off, l_f %.1f mm off, shoulder fit %.1f %%, delay %d",
+        result.duration_s, session.wallSeconds(), result.kinematics.rms_m * 100,
+        (result.kinematics.params.arm.l_u - sim::subjectPreset("S1")->upper_arm_length_m) * 1e3,
+        (result.kinematics.params.arm.l_f - sim::subjectPreset("S1")->forearm_length_m) * 1e3,
+        result.shoulder.fit.fit_percent, result.shoulder.fit.model.delay);
   }
 };
 
