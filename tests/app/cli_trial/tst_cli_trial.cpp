@@ -49,7 +49,7 @@ class TstCliTrial : public QObject {
     QFile f(dir_.filePath("bad_calibration.json"));
     QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate) && f.write(content) == content.size());
     f.close();
-    const QString out = dir_.filePath("bad_calibration_out");
+    const QString out = dir_.filePath(QString("refused %1").arg(QTest::currentDataTag()));
     const Run run = runCli({"trial", "--subject", "S2", "--calibration", f.fileName(), "--out", out});
     QCOMPARE(run.exitCode, 2);
     QVERIFY(run.out.isEmpty());
@@ -58,15 +58,22 @@ class TstCliTrial : public QObject {
     QVERIFY(!QFileInfo::exists(out));  // no trial files
   }
 
-  // The good calibration.json with `change` applied to its stimulation entry of `muscleName`.
-  QByteArray withStimulation(const char* muscleName, const std::function<void(QJsonObject&)>& change) {
-    QJsonObject calibration = jsonFile(trial_.filePath("calibration.json"));
-    QJsonObject stimulation = calibration["stimulation"].toObject();
-    QJsonObject entry = stimulation[muscleName].toObject();
-    change(entry);
-    stimulation[muscleName] = entry;
-    calibration["stimulation"] = stimulation;
-    return QJsonDocument(calibration).toJson();
+  // The good calibration.json with the value at `path` (e.g. stimulation, biceps, max_uC) replaced, or
+  // removed when `value` is undefined.
+  QByteArray withValue(const QStringList& path, const QJsonValue& value) {
+    std::function<QJsonObject(QJsonObject, qsizetype)> edit = [&](QJsonObject o, qsizetype depth) {
+      if (depth + 1 == path.size()) {
+        if (value.isUndefined()) {
+          o.remove(path[depth]);
+        } else {
+          o.insert(path[depth], value);
+        }
+      } else {
+        o[path[depth]] = edit(o[path[depth]].toObject(), depth + 1);
+      }
+      return o;
+    };
+    return QJsonDocument(edit(jsonFile(trial_.filePath("calibration.json")), 0)).toJson();
   }
 
  private slots:
@@ -172,7 +179,10 @@ class TstCliTrial : public QObject {
         runCli({"trial", "--subject", "S2", "--calibration", d.filePath("calibration.json"), "--out", again},
                240000);
     QVERIFY2(rerun.exitCode == 0, rerun.err.constData());
-    QVERIFY(QDir(again).exists("movements.csv"));
+    const QStringList againMovements = lines(QDir(again).filePath("movements.csv"));
+    QCOMPARE(againMovements.size(), 1 + 8);  // one drinking trial of eight movements
+    QCOMPARE(againMovements[0], movements[0]);
+    QCOMPARE(jsonFile(QDir(again).filePath("summary.json"))["completed"].toInt(), 1);
     QVERIFY(!QDir(again).exists("poses.csv"));
     const QJsonObject reread = jsonFile(QDir(again).filePath("calibration.json"));
     QCOMPARE(reread["stimulation"], calibration["stimulation"]);
@@ -239,83 +249,43 @@ class TstCliTrial : public QObject {
     QTest::newRow("truncated") << bytes.left(bytes.size() / 2) << "is not valid JSON";
     QTest::newRow("empty") << QByteArray() << "is not valid JSON";
     QTest::newRow("an array") << QByteArray("[1, 2]") << "must contain a JSON object";
-    QTest::newRow("no max_uC") << withStimulation("biceps", [](QJsonObject& e) { e.remove("max_uC"); })
+    const QJsonValue removed(QJsonValue::Undefined);
+    QTest::newRow("no max_uC") << withValue({"stimulation", "biceps", "max_uC"}, removed)
                                << "stimulation.biceps.max_uC must be a finite number";
-    QTest::newRow("no deltoid_post") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      QJsonObject stimulation = c["stimulation"].toObject();
-      stimulation.remove("deltoid_post");
-      c["stimulation"] = stimulation;
-      return QJsonDocument(c).toJson();
-    }() << "stimulation.deltoid_post.threshold_uC must be a finite number";
-    QTest::newRow("no kinematics") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      c.remove("kinematics");
-      return QJsonDocument(c).toJson();
-    }() << "kinematics: ";
+    QTest::newRow("no deltoid_post") << withValue({"stimulation", "deltoid_post"}, removed)
+                                     << "stimulation.deltoid_post.threshold_uC must be a finite number";
+    QTest::newRow("no kinematics") << withValue({"kinematics"}, removed) << "kinematics: ";
     // 127 mA x 500 us = 63.5 uC is all the stimulator can give: a larger maximum is a damaged or edited file.
     QTest::newRow("max over the device limit")
-        << withStimulation("deltoid_med", [](QJsonObject& e) { e["max_uC"] = 63.6; })
+        << withValue({"stimulation", "deltoid_med", "max_uC"}, 63.6)
         << "stimulation.deltoid_med needs 0 <= threshold_uC < max_uC <= 63.5";
     QTest::newRow("max beyond a double")
-        << QByteArray(withStimulation("deltoid_ant", [](QJsonObject& e) { e["max_uC"] = 12345.0; }))
-               .replace("12345", "1e999")
+        << withValue({"stimulation", "deltoid_ant", "max_uC"}, 12345.0).replace("12345", "1e999")
         << "is not valid JSON";
-    QTest::newRow("max below threshold")
-        << withStimulation("biceps", [](QJsonObject& e) { e["max_uC"] = e["threshold_uC"].toDouble() / 2; })
-        << "stimulation.biceps needs 0 <= threshold_uC < max_uC";
-    QTest::newRow("negative threshold")
-        << withStimulation("biceps", [](QJsonObject& e) { e["threshold_uC"] = -1.0; })
-        << "stimulation.biceps needs 0 <= threshold_uC";
-    QTest::newRow("threshold a string")
-        << withStimulation("biceps", [](QJsonObject& e) { e["threshold_uC"] = QString("5.0"); })
-        << "stimulation.biceps.threshold_uC must be a finite number";
-    QTest::newRow("NaN max") << QByteArray(
-                                    withStimulation("biceps", [](QJsonObject& e) { e["max_uC"] = 12345.0; }))
-                                    .replace("12345", "NaN")
-                             << "is not valid JSON";  // JSON has no NaN: the parser refuses it
-    QTest::newRow("l_u a string") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      QJsonObject k = c["kinematics"].toObject();
-      k["l_u"] = QString("0.3");
-      c["kinematics"] = k;
-      return QJsonDocument(c).toJson();
-    }() << "kinematics: ";
-    QTest::newRow("rms_m a string") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      QJsonObject k = c["kinematics"].toObject();
-      k["rms_m"] = QString("small");
-      c["kinematics"] = k;
-      return QJsonDocument(c).toJson();
-    }() << "kinematics.rms_m must be a finite number";
-    QTest::newRow("shoulder delay a string") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      QJsonObject m = c["shoulder_model"].toObject();
-      m["delay"] = QString("5");
-      c["shoulder_model"] = m;
-      return QJsonDocument(c).toJson();
-    }() << "shoulder_model.delay must be a finite number";
-    QTest::newRow("fit_percent a string") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      QJsonObject m = c["shoulder_model"].toObject();
-      m["fit_percent"] = QString("98 %");
-      c["shoulder_model"] = m;
-      return QJsonDocument(c).toJson();
-    }() << "shoulder_model.fit_percent must be a finite number";
-    QTest::newRow("shoulder delay not whole") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      QJsonObject m = c["shoulder_model"].toObject();
-      m["delay"] = 5.5;
-      c["shoulder_model"] = m;
-      return QJsonDocument(c).toJson();
-    }() << "shoulder_model.delay must be a whole number";
-    QTest::newRow("no mouth pose") << [&] {
-      QJsonObject c = jsonFile(trial_.filePath("calibration.json"));
-      QJsonObject poses = c["poses"].toObject();
-      poses.remove("mouth");
-      c["poses"] = poses;
-      return QJsonDocument(c).toJson();
-    }() << "poses.mouth";
+    const double threshold = jsonFile(trial_.filePath("calibration.json"))["stimulation"]
+                                 .toObject()["biceps"]
+                                 .toObject()["threshold_uC"]
+                                 .toDouble();
+    QTest::newRow("max below threshold") << withValue({"stimulation", "biceps", "max_uC"}, threshold / 2)
+                                         << "stimulation.biceps needs 0 <= threshold_uC < max_uC";
+    QTest::newRow("negative threshold") << withValue({"stimulation", "biceps", "threshold_uC"}, -1.0)
+                                        << "stimulation.biceps needs 0 <= threshold_uC";
+    QTest::newRow("threshold a string") << withValue({"stimulation", "biceps", "threshold_uC"}, "5.0")
+                                        << "stimulation.biceps.threshold_uC must be a finite number";
+    // JSON has no NaN: the parser refuses it.
+    QTest::newRow("NaN max")
+        << withValue({"stimulation", "biceps", "max_uC"}, 12345.0).replace("12345", "NaN")
+        << "is not valid JSON";
+    QTest::newRow("l_u a string") << withValue({"kinematics", "l_u"}, "0.3") << "kinematics: ";
+    QTest::newRow("rms_m a string") << withValue({"kinematics", "rms_m"}, "small")
+                                    << "kinematics.rms_m must be a finite number";
+    QTest::newRow("shoulder delay a string")
+        << withValue({"shoulder_model", "delay"}, "5") << "shoulder_model.delay must be a finite number";
+    QTest::newRow("shoulder delay not whole")
+        << withValue({"shoulder_model", "delay"}, 5.5) << "shoulder_model.delay must be a whole number";
+    QTest::newRow("fit_percent a string") << withValue({"shoulder_model", "fit_percent"}, "98 %")
+                                          << "shoulder_model.fit_percent must be a finite number";
+    QTest::newRow("no mouth pose") << withValue({"poses", "mouth"}, removed) << "poses.mouth";
   }
 
   void refusesABadCalibrationFile() {
