@@ -3,10 +3,10 @@
 // one TelemetryRecord per tick, and Events when something happens. Trivially copyable, fixed size.
 
 #include "engine/common/arm.h"
+#include "engine/common/c_format.h"
 
 #include <array>
 #include <cstdint>
-#include <cstdio>
 #include <limits>
 
 namespace reachstim {
@@ -43,16 +43,16 @@ struct Event {
   EventKind kind = EventKind::Info;
   std::array<char, 96> detail{};  // NUL-terminated, truncated; fixed size so it can cross RT queues
 
-  // Real-time safe (no allocation): formats into the fixed buffer.
+  // Real-time safe (no allocation): formats into the fixed buffer, numbers with '.' (c_format.h).
   template <typename... Args>
   static Event make(double time_s, EventKind kind, const char* format, Args... args) {
     Event e;
     e.time_s = time_s;
     e.kind = kind;
     if constexpr (sizeof...(Args) == 0) {
-      std::snprintf(e.detail.data(), e.detail.size(), "%s", format);
+      formatC(e.detail.data(), e.detail.size(), "%s", format);
     } else {
-      std::snprintf(e.detail.data(), e.detail.size(), format, args...);
+      formatC(e.detail.data(), e.detail.size(), format, args...);
     }
     return e;
   }

@@ -1,5 +1,6 @@
 #include "engine/control/pole_placement.h"
 
+#include "engine/common/c_format.h"
 #include "engine/control/polynomial.h"
 
 #include <Eigen/Dense>
@@ -61,12 +62,12 @@ Result<bool> checkInputs(const identification::ArxModel& m, const PolePlacementS
   }
   const auto positive = [](double x) { return std::isfinite(x) && x > 0.0; };
   if (!positive(spec.tr1) || !positive(spec.tr2)) {
-    return Error{"rise times must be positive, got tr1 = " + std::to_string(spec.tr1) +
-                 " s, tr2 = " + std::to_string(spec.tr2) + " s"};
+    return Error{"rise times must be positive, got tr1 = " + formatC("%f", spec.tr1) +
+                 " s, tr2 = " + formatC("%f", spec.tr2) + " s"};
   }
   if (!positive(spec.d1) || !positive(spec.d2) || spec.d1 > kMaxDamping || spec.d2 > kMaxDamping) {
-    return Error{"damping factors must be in (0, 1000], got d1 = " + std::to_string(spec.d1) +
-                 ", d2 = " + std::to_string(spec.d2)};
+    return Error{"damping factors must be in (0, 1000], got d1 = " + formatC("%f", spec.d1) +
+                 ", d2 = " + formatC("%f", spec.d2)};
   }
   if (!positive(spec.sample_period)) {
     return Error{"the sample period must be positive"};

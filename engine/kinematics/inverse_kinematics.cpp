@@ -1,5 +1,7 @@
 #include "engine/kinematics/inverse_kinematics.h"
 
+#include "engine/common/c_format.h"
+
 #include <Eigen/Cholesky>
 
 #include <algorithm>
@@ -87,19 +89,19 @@ Candidates shoulderSolutions(const Eigen::Vector3d& v, const Eigen::Vector3d& q,
 
 std::string centimetres(double metres) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f cm", 100.0 * metres);
+  formatC(text, sizeof text, "%.1f cm", 100.0 * metres);
   return text;
 }
 
 std::string degrees(double radians) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f", radians / kDegree);
+  formatC(text, sizeof text, "%.1f", radians / kDegree);
   return text;
 }
 
 std::string metres(double m) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.3f m", m);
+  formatC(text, sizeof text, "%.3f m", m);
   return text;
 }
 

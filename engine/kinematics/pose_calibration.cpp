@@ -1,5 +1,7 @@
 #include "engine/kinematics/pose_calibration.h"
 
+#include "engine/common/c_format.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -18,7 +20,7 @@ const char* const kThetaNames[kKinematicParamCount] = {"l_u", "l_f", "phi_f", "p
 
 std::string format(const char* pattern, double value) {
   char text[64];
-  std::snprintf(text, sizeof text, pattern, value);
+  formatC(text, sizeof text, pattern, value);
   return text;
 }
 

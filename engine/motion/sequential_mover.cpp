@@ -1,5 +1,7 @@
 #include "engine/motion/sequential_mover.h"
 
+#include "engine/common/c_format.h"
+
 #include "engine/kinematics/inverse_kinematics.h"
 
 #include <cmath>
@@ -49,11 +51,11 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
       if (!ik.ok) {
         if (ik.failure == IkFailure::TooFar || ik.failure == IkFailure::TooClose ||
             ik.failure == IkFailure::JointRange) {
-          std::snprintf(failure_, sizeof failure_, "target is %.1f cm outside the workspace (%s)",
-                        ik.outside_m * 100.0,
-                        ik.failure == IkFailure::TooFar     ? "too far"
-                        : ik.failure == IkFailure::TooClose ? "too close"
-                                                            : "joint range");
+          formatC(failure_, sizeof failure_, "target is %.1f cm outside the workspace (%s)",
+                  ik.outside_m * 100.0,
+                  ik.failure == IkFailure::TooFar     ? "too far"
+                  : ik.failure == IkFailure::TooClose ? "too close"
+                                                      : "joint range");
         } else {
           setFailure(ik.failure == IkFailure::NotFinite ? "target is not finite"
                                                         : "the arm geometry or joint limits are not usable");

@@ -1,5 +1,7 @@
 #include "engine/runtime/realtime_runner.h"
 
+#include "engine/common/c_format.h"
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -61,7 +63,7 @@ void RealtimeRunner::warn(const char* format, ...) noexcept {
   }
   va_list args;
   va_start(args, format);
-  std::vsnprintf(end, warning_.size() - static_cast<std::size_t>(end - warning_.data()), format, args);
+  vformatC(end, warning_.size() - static_cast<std::size_t>(end - warning_.data()), format, args);
   va_end(args);
 }
 

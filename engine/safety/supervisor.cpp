@@ -1,5 +1,7 @@
 #include "engine/safety/supervisor.h"
 
+#include "engine/common/c_format.h"
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -116,7 +118,7 @@ void SafetySupervisor::therapistReset() noexcept {
 
 std::vector<std::string> SafetySupervisor::preflight(const SafetyLimits& limits) {
   std::vector<std::string> problems;
-  const auto fmt = [](double v) { return std::to_string(v); };
+  const auto fmt = [](double v) { return formatC("%f", v); };
   if (!(limits.device_max_uC > 0.0 && limits.device_max_uC <= kDeviceMaxChargeUC)) {
     problems.push_back("device charge limit " + fmt(limits.device_max_uC) + " uC is not in (0, " +
                        fmt(kDeviceMaxChargeUC) + "] uC (127 mA x 500 us)");

@@ -16,8 +16,11 @@ struct CliRun {
 };
 
 // Any program (pdfinfo, pdftoppm, ...), with its output captured.
-inline CliRun runProgram(const QString& program, const QStringList& args, int timeout_ms = 60000) {
+// `environment`: the program's environment (default: this process's).
+inline CliRun runProgram(const QString& program, const QStringList& args, int timeout_ms = 60000,
+                         const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment()) {
   QProcess process;
+  process.setProcessEnvironment(environment);
   process.start(program, args);
   CliRun run;
   if (!process.waitForFinished(timeout_ms)) {
@@ -31,8 +34,9 @@ inline CliRun runProgram(const QString& program, const QStringList& args, int ti
   return run;
 }
 
-inline CliRun runCli(const QStringList& args, int timeout_ms = 60000) {
-  return runProgram(REACHSTIM_BINARY_DIR "/reachstim-cli", args, timeout_ms);
+inline CliRun runCli(const QStringList& args, int timeout_ms = 60000,
+                     const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment()) {
+  return runProgram(REACHSTIM_BINARY_DIR "/reachstim-cli", args, timeout_ms, environment);
 }
 
 }  // namespace reachstim::testing

@@ -1,6 +1,7 @@
 #include "app/bedside/files/kinematics_json.h"
 
 #include "app/bedside/files/json_values.h"
+#include "engine/common/c_format.h"
 
 #include <QJsonArray>
 
@@ -28,8 +29,8 @@ Result<double> readLength(const QJsonObject& object, const char* key) {
   auto length = readNumber(object, key);
   if (length && !(*length > 0.0 && *length <= kMaxSegmentLength)) {
     char text[96];
-    std::snprintf(text, sizeof text, "'%s' must be a length in metres in (0, %g], got %g", key,
-                  kMaxSegmentLength, *length);
+    formatC(text, sizeof text, "'%s' must be a length in metres in (0, %g], got %g", key, kMaxSegmentLength,
+            *length);
     return Error{text};
   }
   return length;
