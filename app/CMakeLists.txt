@@ -1,4 +1,5 @@
 # The executables: the clinician's GUI (reachstim) and the headless engineer's tool (reachstim-cli).
+add_subdirectory(i18n)
 add_subdirectory(task_files)
 add_subdirectory(bedside)
 add_subdirectory(backends)

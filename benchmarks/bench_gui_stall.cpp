@@ -169,8 +169,7 @@ int main(int argc, char** argv) {
     window.showGazeScreen();
     window.gazeScreen()->resize(1280, 800);
   }
-  window.trialPanel()->taskCombo()->setCurrentText(task);
-  if (window.trialPanel()->taskCombo()->currentText() != task) {
+  if (!window.trialPanel()->selectTask(task)) {
     std::fprintf(stderr, "no task %s\n", qPrintable(task));
     return 2;
   }

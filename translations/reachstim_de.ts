@@ -2,6 +2,233 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE" sourcelanguage="en">
 <context>
+    <name>Cli</name>
+    <message>
+        <source>poses, header theta_u,phi_u,theta_f,x_k,y_k,z_k (rad; tracker&apos;s hand position, m)</source>
+        <translation>Posen, Kopfzeile theta_u,phi_u,theta_f,x_k,y_k,z_k (rad; Handposition des Trackers, m)</translation>
+    </message>
+    <message>
+        <source>print these options and exit</source>
+        <translation>diese Optionen ausgeben und beenden</translation>
+    </message>
+    <message>
+        <source>usage: reachstim-cli %1</source>
+        <translation>Aufruf: reachstim-cli %1</translation>
+    </message>
+    <message>
+        <source>arguments:</source>
+        <translation>Argumente:</translation>
+    </message>
+    <message>
+        <source>options:</source>
+        <translation>Optionen:</translation>
+    </message>
+    <message>
+        <source>list the commands</source>
+        <translation>die Befehle auflisten</translation>
+    </message>
+    <message>
+        <source>ARX model (eq. 7) by instrumental variables</source>
+        <translation>ARX-Modell (Gl. 7) mit instrumentellen Variablen</translation>
+    </message>
+    <message>
+        <source>pole-placement RST design</source>
+        <translation>RST-Reglerentwurf durch Polvorgabe</translation>
+    </message>
+    <message>
+        <source>hand position (m) for angles (rad)</source>
+        <translation>Handposition (m) zu Winkeln (rad)</translation>
+    </message>
+    <message>
+        <source>angles (rad) for a hand position (m)</source>
+        <translation>Winkel (rad) zu einer Handposition (m)</translation>
+    </message>
+    <message>
+        <source>9-parameter kinematic calibration</source>
+        <translation>kinematische Kalibrierung mit 9 Parametern</translation>
+    </message>
+    <message>
+        <source>headless trials on a virtual patient, with their report files</source>
+        <translation>Durchgänge ohne Oberfläche an einem virtuellen Patienten, mit ihren Berichtsdateien</translation>
+    </message>
+    <message>
+        <source>S1-S5 x 5 trials, Tables 2-4</source>
+        <translation>S1-S5 x 5 Durchgänge, Tabellen 2-4</translation>
+    </message>
+    <message>
+        <source>stored trial(s) as report files</source>
+        <translation>gespeicherte Durchgänge als Berichtsdateien</translation>
+    </message>
+    <message>
+        <source>schema version and integrity of a database (exit 1 if damaged)</source>
+        <translation>Schemaversion und Integrität einer Datenbank (Exit-Code 1, wenn beschädigt)</translation>
+    </message>
+    <message>
+        <source>PDF session report (tables, angle/charge plots)</source>
+        <translation>PDF-Sitzungsbericht (Tabellen, Winkel-/Ladungsdiagramme)</translation>
+    </message>
+    <message>
+        <source>progress.csv and progress.pdf across sessions</source>
+        <translation>progress.csv und progress.pdf über die Sitzungen</translation>
+    </message>
+    <message>
+        <source>the action: check the file (the only one)</source>
+        <translation>die Aktion: die Datei prüfen (die einzige)</translation>
+    </message>
+    <message>
+        <source>the database file, opened read-only</source>
+        <translation>die Datenbankdatei, nur lesend geöffnet</translation>
+    </message>
+    <message>
+        <source>ARX numerator coefficient (identify&apos;s b0)</source>
+        <translation>ARX-Zählerkoeffizient (b0 von identify)</translation>
+    </message>
+    <message>
+        <source>ARX denominator coefficient (identify&apos;s a1)</source>
+        <translation>ARX-Nennerkoeffizient (a1 von identify)</translation>
+    </message>
+    <message>
+        <source>ARX denominator coefficient (identify&apos;s a2)</source>
+        <translation>ARX-Nennerkoeffizient (a2 von identify)</translation>
+    </message>
+    <message>
+        <source>10-90 % rise time of the pole pair A_cl1 (s)</source>
+        <translation>10-90-%-Anstiegszeit des Polpaars A_cl1 (s)</translation>
+    </message>
+    <message>
+        <source>damping factor of A_cl1</source>
+        <translation>Dämpfungsfaktor von A_cl1</translation>
+    </message>
+    <message>
+        <source>10-90 % rise time of the pole pair A_cl2, the anti-windup observer (s)</source>
+        <translation>10-90-%-Anstiegszeit des Polpaars A_cl2, des Anti-Windup-Beobachters (s)</translation>
+    </message>
+    <message>
+        <source>damping factor of A_cl2</source>
+        <translation>Dämpfungsfaktor von A_cl2</translation>
+    </message>
+    <message>
+        <source>%1 (default %2)</source>
+        <translation>%1 (Standard %2)</translation>
+    </message>
+    <message>
+        <source>dead time in samples, 1 to %1 (default %2)</source>
+        <translation>Totzeit in Abtastwerten, 1 bis %1 (Standard %2)</translation>
+    </message>
+    <message>
+        <source>the database file</source>
+        <translation>die Datenbankdatei</translation>
+    </message>
+    <message>
+        <source>the trial to export: the newest, or its id</source>
+        <translation>der zu exportierende Durchgang: der neueste oder seine ID</translation>
+    </message>
+    <message>
+        <source>instead of --trial: all trials of this session</source>
+        <translation>statt --trial: alle Durchgänge dieser Sitzung</translation>
+    </message>
+    <message>
+        <source>folder for the report files</source>
+        <translation>Ordner für die Berichtsdateien</translation>
+    </message>
+    <message>
+        <source>kinematic parameters (the JSON calibrate prints)</source>
+        <translation>kinematische Parameter (das JSON, das calibrate ausgibt)</translation>
+    </message>
+    <message>
+        <source>exoskeleton angles theta_u, phi_u, theta_f (rad)</source>
+        <translation>Winkel des Exoskeletts theta_u, phi_u, theta_f (rad)</translation>
+    </message>
+    <message>
+        <source>step response, header charge_uC,theta_u_rad, one row per 40 ms sample</source>
+        <translation>Sprungantwort, Kopfzeile charge_uC,theta_u_rad, eine Zeile je Abtastwert (40 ms)</translation>
+    </message>
+    <message>
+        <source>hand position in the global frame (m)</source>
+        <translation>Handposition im globalen Koordinatensystem (m)</translation>
+    </message>
+    <message>
+        <source>usage: reachstim-cli &lt;command&gt; [options]</source>
+        <translation>Aufruf: reachstim-cli &lt;Befehl&gt; [Optionen]</translation>
+    </message>
+    <message>
+        <source>commands:</source>
+        <translation>Befehle:</translation>
+    </message>
+    <message>
+        <source>the patient&apos;s (pseudonymised) code</source>
+        <translation>der (pseudonymisierte) Code des Patienten</translation>
+    </message>
+    <message>
+        <source>folder for progress.csv and progress.pdf</source>
+        <translation>Ordner für progress.csv und progress.pdf</translation>
+    </message>
+    <message>
+        <source>the session&apos;s id, or the newest session that holds a trial</source>
+        <translation>die ID der Sitzung oder die neueste Sitzung mit einem Durchgang</translation>
+    </message>
+    <message>
+        <source>the PDF file to write</source>
+        <translation>die zu schreibende PDF-Datei</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s controller, without the brake-slip correction</source>
+        <translation>der Regler der Veröffentlichung, ohne die Korrektur des Bremsschlupfs</translation>
+    </message>
+    <message>
+        <source>trials per subject, 1 to 100 (default 5)</source>
+        <translation>Durchgänge je Proband, 1 bis 100 (Standard 5)</translation>
+    </message>
+    <message>
+        <source>seed of the virtual patients, a non-negative whole number (default 1)</source>
+        <translation>Startwert (Seed) der virtuellen Patienten, eine nichtnegative ganze Zahl (Standard 1)</translation>
+    </message>
+    <message>
+        <source>the task (resources/tasks/; default drinking)</source>
+        <translation>die Aufgabe (resources/tasks/; Standard drinking)</translation>
+    </message>
+    <message>
+        <source>folder for S1 ... S5, tables.md and tables.csv</source>
+        <translation>Ordner für S1 ... S5, tables.md und tables.csv</translation>
+    </message>
+    <message>
+        <source>the virtual patient (default S1)</source>
+        <translation>der virtuelle Patient (Standard S1)</translation>
+    </message>
+    <message>
+        <source>drinking (default), alarm_button, touch_body_spot, move_object or return_to_rest</source>
+        <translation>drinking (Standard), alarm_button, touch_body_spot, move_object oder return_to_rest</translation>
+    </message>
+    <message>
+        <source>trials, 1 to 100 (default 1)</source>
+        <translation>Durchgänge, 1 bis 100 (Standard 1)</translation>
+    </message>
+    <message>
+        <source>seed of the virtual patient, a non-negative whole number (default 1)</source>
+        <translation>Startwert (Seed) des virtuellen Patienten, eine nichtnegative ganze Zahl (Standard 1)</translation>
+    </message>
+    <message>
+        <source>run the trials at 25 Hz wall clock through the real-time runner</source>
+        <translation>die Durchgänge mit 25 Hz in Echtzeit über den Echtzeit-Runner ausführen</translation>
+    </message>
+    <message>
+        <source>start from an earlier set-up (a calibration.json)</source>
+        <translation>von einer früheren Einrichtung ausgehen (eine calibration.json)</translation>
+    </message>
+    <message>
+        <source>record every trial into this database while it runs</source>
+        <translation>jeden Durchgang während des Laufs in diese Datenbank aufzeichnen</translation>
+    </message>
+    <message>
+        <source>with --db: store the run as one session of this patient</source>
+        <translation>mit --db: den Lauf als eine Sitzung dieses Patienten speichern</translation>
+    </message>
+    <message>
+        <source>with --patient: the session&apos;s date (default today)</source>
+        <translation>mit --patient: das Datum der Sitzung (Standard heute)</translation>
+    </message>
+</context>
+<context>
     <name>EventMarkers</name>
     <message>
         <source>info</source>
@@ -214,6 +441,26 @@
         <source>interrupted</source>
         <translation>unterbrochen</translation>
     </message>
+    <message>
+        <source>emergency button</source>
+        <translation>Not-Aus-Taste</translation>
+    </message>
+    <message>
+        <source>gaze screen&apos;s emergency icon</source>
+        <translation>Not-Aus-Symbol des Blicksteuerungsbildschirms</translation>
+    </message>
+    <message>
+        <source>keyboard</source>
+        <translation>Tastatur</translation>
+    </message>
+    <message>
+        <source>network stop message</source>
+        <translation>Stopp-Nachricht über das Netzwerk</translation>
+    </message>
+    <message>
+        <source>software</source>
+        <translation>Software</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -372,132 +619,6 @@ Der Therapeut startet das System neu.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::gui::MainWindow</name>
-    <message>
-        <source>ReachStim</source>
-        <translation>ReachStim</translation>
-    </message>
-    <message>
-        <source>1  Set-up</source>
-        <translation>1  Einrichtung</translation>
-    </message>
-    <message>
-        <source>2  Task trial</source>
-        <translation>2  Aufgabendurchgang</translation>
-    </message>
-    <message>
-        <source>3  Results</source>
-        <translation>3  Ergebnisse</translation>
-    </message>
-    <message>
-        <source>Safe state reset by the therapist.</source>
-        <translation>Sicherer Zustand vom Therapeuten zurückgesetzt.</translation>
-    </message>
-    <message>
-        <source>Trial %1 %2: %3 movements.</source>
-        <translation>Durchgang %1 %2: %3 Bewegungen.</translation>
-    </message>
-    <message>
-        <source>real time, 25 Hz</source>
-        <translation>Echtzeit, 25 Hz</translation>
-    </message>
-    <message>
-        <source>fast mode, %1× real time</source>
-        <translation>Schnellmodus, %1× Echtzeit</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
-        <translation>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtueller Patient, Seed %2) &amp;nbsp; &lt;b&gt;Sitzung:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Schleife:&lt;/b&gt; %4</translation>
-    </message>
-    <message>
-        <source>Reset safe state (therapist)</source>
-        <translation>Sicheren Zustand zurücksetzen (Therapeut)</translation>
-    </message>
-    <message>
-        <source>ReachStim — gaze screen</source>
-        <translation>ReachStim – Blicksteuerungsbildschirm</translation>
-    </message>
-    <message>
-        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
-        <translation>Not-Aus (%1): Stimulation aus, Bremsen blockiert. Zurücksetzen nur durch den Therapeuten.</translation>
-    </message>
-    <message>
-        <source>No calibration loaded: %1</source>
-        <translation>Keine Kalibrierung geladen: %1</translation>
-    </message>
-    <message>
-        <source>Set-up from the patient&apos;s last good calibration (database).</source>
-        <translation>Einrichtung aus der letzten gültigen Kalibrierung des Patienten (Datenbank).</translation>
-    </message>
-    <message>
-        <source>4  Progress</source>
-        <translation>4  Verlauf</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::plots::MonitorView</name>
-    <message>
-        <source>shoulder flexion θu</source>
-        <translation>Schulterflexion θu</translation>
-    </message>
-    <message>
-        <source>shoulder rotation φu</source>
-        <translation>Schulterrotation φu</translation>
-    </message>
-    <message>
-        <source>elbow θf</source>
-        <translation>Ellbogen θf</translation>
-    </message>
-    <message>
-        <source>θu</source>
-        <translation>θu</translation>
-    </message>
-    <message>
-        <source>φu</source>
-        <translation>φu</translation>
-    </message>
-    <message>
-        <source>θf</source>
-        <translation>θf</translation>
-    </message>
-    <message>
-        <source>biceps</source>
-        <translation>Bizeps</translation>
-    </message>
-    <message>
-        <source>deltoid ant.</source>
-        <translation>Deltoideus ant.</translation>
-    </message>
-    <message>
-        <source>deltoid post.</source>
-        <translation>Deltoideus post.</translation>
-    </message>
-    <message>
-        <source>deltoid med.</source>
-        <translation>Deltoideus med.</translation>
-    </message>
-    <message>
-        <source>time (min:s)</source>
-        <translation>Zeit (min:s)</translation>
-    </message>
-    <message>
-        <source>angle (deg)</source>
-        <translation>Winkel (Grad)</translation>
-    </message>
-    <message>
-        <source>reference</source>
-        <translation>Sollwert</translation>
-    </message>
-    <message>
-        <source>charge (norm.)</source>
-        <translation>Ladung (norm.)</translation>
-    </message>
-    <message>
-        <source>brakes (up = locked)</source>
-        <translation>Bremsen (oben = fest)</translation>
-    </message>
-</context>
-<context>
     <name>reachstim::gui::BedsideController</name>
     <message>
         <source>The 25 Hz loop did not start: %1</source>
@@ -638,6 +759,69 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Kein Patient gewählt: Durchgänge werden ohne Sitzung aufgezeichnet.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::MainWindow</name>
+    <message>
+        <source>ReachStim</source>
+        <translation>ReachStim</translation>
+    </message>
+    <message>
+        <source>1  Set-up</source>
+        <translation>1  Einrichtung</translation>
+    </message>
+    <message>
+        <source>2  Task trial</source>
+        <translation>2  Aufgabendurchgang</translation>
+    </message>
+    <message>
+        <source>3  Results</source>
+        <translation>3  Ergebnisse</translation>
+    </message>
+    <message>
+        <source>Safe state reset by the therapist.</source>
+        <translation>Sicherer Zustand vom Therapeuten zurückgesetzt.</translation>
+    </message>
+    <message>
+        <source>Trial %1 %2: %3 movements.</source>
+        <translation>Durchgang %1 %2: %3 Bewegungen.</translation>
+    </message>
+    <message>
+        <source>real time, 25 Hz</source>
+        <translation>Echtzeit, 25 Hz</translation>
+    </message>
+    <message>
+        <source>fast mode, %1× real time</source>
+        <translation>Schnellmodus, %1× Echtzeit</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
+        <translation>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtueller Patient, Seed %2) &amp;nbsp; &lt;b&gt;Sitzung:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Schleife:&lt;/b&gt; %4</translation>
+    </message>
+    <message>
+        <source>Reset safe state (therapist)</source>
+        <translation>Sicheren Zustand zurücksetzen (Therapeut)</translation>
+    </message>
+    <message>
+        <source>ReachStim — gaze screen</source>
+        <translation>ReachStim – Blicksteuerungsbildschirm</translation>
+    </message>
+    <message>
+        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
+        <translation>Not-Aus (%1): Stimulation aus, Bremsen blockiert. Zurücksetzen nur durch den Therapeuten.</translation>
+    </message>
+    <message>
+        <source>No calibration loaded: %1</source>
+        <translation>Keine Kalibrierung geladen: %1</translation>
+    </message>
+    <message>
+        <source>Set-up from the patient&apos;s last good calibration (database).</source>
+        <translation>Einrichtung aus der letzten gültigen Kalibrierung des Patienten (Datenbank).</translation>
+    </message>
+    <message>
+        <source>4  Progress</source>
+        <translation>4  Verlauf</translation>
     </message>
 </context>
 <context>
@@ -1068,6 +1252,69 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>Not started: no task %1.</source>
         <translation>Nicht gestartet: keine Aufgabe %1.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::plots::MonitorView</name>
+    <message>
+        <source>shoulder flexion θu</source>
+        <translation>Schulterflexion θu</translation>
+    </message>
+    <message>
+        <source>shoulder rotation φu</source>
+        <translation>Schulterrotation φu</translation>
+    </message>
+    <message>
+        <source>elbow θf</source>
+        <translation>Ellbogen θf</translation>
+    </message>
+    <message>
+        <source>θu</source>
+        <translation>θu</translation>
+    </message>
+    <message>
+        <source>φu</source>
+        <translation>φu</translation>
+    </message>
+    <message>
+        <source>θf</source>
+        <translation>θf</translation>
+    </message>
+    <message>
+        <source>biceps</source>
+        <translation>Bizeps</translation>
+    </message>
+    <message>
+        <source>deltoid ant.</source>
+        <translation>Deltoideus ant.</translation>
+    </message>
+    <message>
+        <source>deltoid post.</source>
+        <translation>Deltoideus post.</translation>
+    </message>
+    <message>
+        <source>deltoid med.</source>
+        <translation>Deltoideus med.</translation>
+    </message>
+    <message>
+        <source>time (min:s)</source>
+        <translation>Zeit (min:s)</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>Winkel (Grad)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>Sollwert</translation>
+    </message>
+    <message>
+        <source>charge (norm.)</source>
+        <translation>Ladung (norm.)</translation>
+    </message>
+    <message>
+        <source>brakes (up = locked)</source>
+        <translation>Bremsen (oben = fest)</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,233 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="it_IT" sourcelanguage="en">
 <context>
+    <name>Cli</name>
+    <message>
+        <source>poses, header theta_u,phi_u,theta_f,x_k,y_k,z_k (rad; tracker&apos;s hand position, m)</source>
+        <translation>pose, intestazione theta_u,phi_u,theta_f,x_k,y_k,z_k (rad; posizione della mano dal tracker, m)</translation>
+    </message>
+    <message>
+        <source>print these options and exit</source>
+        <translation>mostra queste opzioni ed esce</translation>
+    </message>
+    <message>
+        <source>usage: reachstim-cli %1</source>
+        <translation>uso: reachstim-cli %1</translation>
+    </message>
+    <message>
+        <source>arguments:</source>
+        <translation>argomenti:</translation>
+    </message>
+    <message>
+        <source>options:</source>
+        <translation>opzioni:</translation>
+    </message>
+    <message>
+        <source>list the commands</source>
+        <translation>elenca i comandi</translation>
+    </message>
+    <message>
+        <source>ARX model (eq. 7) by instrumental variables</source>
+        <translation>modello ARX (eq. 7) con variabili strumentali</translation>
+    </message>
+    <message>
+        <source>pole-placement RST design</source>
+        <translation>progetto RST per assegnazione dei poli</translation>
+    </message>
+    <message>
+        <source>hand position (m) for angles (rad)</source>
+        <translation>posizione della mano (m) per angoli (rad)</translation>
+    </message>
+    <message>
+        <source>angles (rad) for a hand position (m)</source>
+        <translation>angoli (rad) per una posizione della mano (m)</translation>
+    </message>
+    <message>
+        <source>9-parameter kinematic calibration</source>
+        <translation>calibrazione cinematica a 9 parametri</translation>
+    </message>
+    <message>
+        <source>headless trials on a virtual patient, with their report files</source>
+        <translation>prove senza interfaccia su un paziente virtuale, con i loro file di rapporto</translation>
+    </message>
+    <message>
+        <source>S1-S5 x 5 trials, Tables 2-4</source>
+        <translation>S1-S5 x 5 prove, tabelle 2-4</translation>
+    </message>
+    <message>
+        <source>stored trial(s) as report files</source>
+        <translation>prove salvate come file di rapporto</translation>
+    </message>
+    <message>
+        <source>schema version and integrity of a database (exit 1 if damaged)</source>
+        <translation>versione dello schema e integrità di un database (codice di uscita 1 se danneggiato)</translation>
+    </message>
+    <message>
+        <source>PDF session report (tables, angle/charge plots)</source>
+        <translation>rapporto PDF della seduta (tabelle, grafici di angoli e cariche)</translation>
+    </message>
+    <message>
+        <source>progress.csv and progress.pdf across sessions</source>
+        <translation>progress.csv e progress.pdf attraverso le sedute</translation>
+    </message>
+    <message>
+        <source>the action: check the file (the only one)</source>
+        <translation>l&apos;azione: controllare il file (l&apos;unica)</translation>
+    </message>
+    <message>
+        <source>the database file, opened read-only</source>
+        <translation>il file di database, aperto in sola lettura</translation>
+    </message>
+    <message>
+        <source>ARX numerator coefficient (identify&apos;s b0)</source>
+        <translation>coefficiente del numeratore ARX (b0 di identify)</translation>
+    </message>
+    <message>
+        <source>ARX denominator coefficient (identify&apos;s a1)</source>
+        <translation>coefficiente del denominatore ARX (a1 di identify)</translation>
+    </message>
+    <message>
+        <source>ARX denominator coefficient (identify&apos;s a2)</source>
+        <translation>coefficiente del denominatore ARX (a2 di identify)</translation>
+    </message>
+    <message>
+        <source>10-90 % rise time of the pole pair A_cl1 (s)</source>
+        <translation>tempo di salita 10-90 % della coppia di poli A_cl1 (s)</translation>
+    </message>
+    <message>
+        <source>damping factor of A_cl1</source>
+        <translation>fattore di smorzamento di A_cl1</translation>
+    </message>
+    <message>
+        <source>10-90 % rise time of the pole pair A_cl2, the anti-windup observer (s)</source>
+        <translation>tempo di salita 10-90 % della coppia di poli A_cl2, l&apos;osservatore anti-windup (s)</translation>
+    </message>
+    <message>
+        <source>damping factor of A_cl2</source>
+        <translation>fattore di smorzamento di A_cl2</translation>
+    </message>
+    <message>
+        <source>%1 (default %2)</source>
+        <translation>%1 (predefinito %2)</translation>
+    </message>
+    <message>
+        <source>dead time in samples, 1 to %1 (default %2)</source>
+        <translation>ritardo in campioni, da 1 a %1 (predefinito %2)</translation>
+    </message>
+    <message>
+        <source>the database file</source>
+        <translation>il file di database</translation>
+    </message>
+    <message>
+        <source>the trial to export: the newest, or its id</source>
+        <translation>la prova da esportare: la più recente, o il suo id</translation>
+    </message>
+    <message>
+        <source>instead of --trial: all trials of this session</source>
+        <translation>invece di --trial: tutte le prove di questa seduta</translation>
+    </message>
+    <message>
+        <source>folder for the report files</source>
+        <translation>cartella per i file di rapporto</translation>
+    </message>
+    <message>
+        <source>kinematic parameters (the JSON calibrate prints)</source>
+        <translation>parametri cinematici (il JSON che calibrate stampa)</translation>
+    </message>
+    <message>
+        <source>exoskeleton angles theta_u, phi_u, theta_f (rad)</source>
+        <translation>angoli dell&apos;esoscheletro theta_u, phi_u, theta_f (rad)</translation>
+    </message>
+    <message>
+        <source>step response, header charge_uC,theta_u_rad, one row per 40 ms sample</source>
+        <translation>risposta al gradino, intestazione charge_uC,theta_u_rad, una riga per campione di 40 ms</translation>
+    </message>
+    <message>
+        <source>hand position in the global frame (m)</source>
+        <translation>posizione della mano nel sistema di riferimento globale (m)</translation>
+    </message>
+    <message>
+        <source>usage: reachstim-cli &lt;command&gt; [options]</source>
+        <translation>uso: reachstim-cli &lt;comando&gt; [opzioni]</translation>
+    </message>
+    <message>
+        <source>commands:</source>
+        <translation>comandi:</translation>
+    </message>
+    <message>
+        <source>the patient&apos;s (pseudonymised) code</source>
+        <translation>il codice (pseudonimizzato) del paziente</translation>
+    </message>
+    <message>
+        <source>folder for progress.csv and progress.pdf</source>
+        <translation>cartella per progress.csv e progress.pdf</translation>
+    </message>
+    <message>
+        <source>the session&apos;s id, or the newest session that holds a trial</source>
+        <translation>l&apos;id della seduta, o la seduta più recente che contiene una prova</translation>
+    </message>
+    <message>
+        <source>the PDF file to write</source>
+        <translation>il file PDF da scrivere</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s controller, without the brake-slip correction</source>
+        <translation>il controllore dell&apos;articolo, senza la correzione dello slittamento dei freni</translation>
+    </message>
+    <message>
+        <source>trials per subject, 1 to 100 (default 5)</source>
+        <translation>prove per soggetto, da 1 a 100 (predefinito 5)</translation>
+    </message>
+    <message>
+        <source>seed of the virtual patients, a non-negative whole number (default 1)</source>
+        <translation>seme (seed) dei pazienti virtuali, un numero intero non negativo (predefinito 1)</translation>
+    </message>
+    <message>
+        <source>the task (resources/tasks/; default drinking)</source>
+        <translation>l&apos;attività (resources/tasks/; predefinita drinking)</translation>
+    </message>
+    <message>
+        <source>folder for S1 ... S5, tables.md and tables.csv</source>
+        <translation>cartella per S1 ... S5, tables.md e tables.csv</translation>
+    </message>
+    <message>
+        <source>the virtual patient (default S1)</source>
+        <translation>il paziente virtuale (predefinito S1)</translation>
+    </message>
+    <message>
+        <source>drinking (default), alarm_button, touch_body_spot, move_object or return_to_rest</source>
+        <translation>drinking (predefinita), alarm_button, touch_body_spot, move_object o return_to_rest</translation>
+    </message>
+    <message>
+        <source>trials, 1 to 100 (default 1)</source>
+        <translation>prove, da 1 a 100 (predefinito 1)</translation>
+    </message>
+    <message>
+        <source>seed of the virtual patient, a non-negative whole number (default 1)</source>
+        <translation>seme (seed) del paziente virtuale, un numero intero non negativo (predefinito 1)</translation>
+    </message>
+    <message>
+        <source>run the trials at 25 Hz wall clock through the real-time runner</source>
+        <translation>esegue le prove a 25 Hz in tempo reale tramite l&apos;esecutore in tempo reale</translation>
+    </message>
+    <message>
+        <source>start from an earlier set-up (a calibration.json)</source>
+        <translation>parte da una configurazione precedente (un calibration.json)</translation>
+    </message>
+    <message>
+        <source>record every trial into this database while it runs</source>
+        <translation>registra ogni prova in questo database mentre si svolge</translation>
+    </message>
+    <message>
+        <source>with --db: store the run as one session of this patient</source>
+        <translation>con --db: salva l&apos;esecuzione come una seduta di questo paziente</translation>
+    </message>
+    <message>
+        <source>with --patient: the session&apos;s date (default today)</source>
+        <translation>con --patient: la data della seduta (predefinita oggi)</translation>
+    </message>
+</context>
+<context>
     <name>EventMarkers</name>
     <message>
         <source>info</source>
@@ -214,6 +441,26 @@
         <source>interrupted</source>
         <translation>interrotta</translation>
     </message>
+    <message>
+        <source>emergency button</source>
+        <translation>pulsante di emergenza</translation>
+    </message>
+    <message>
+        <source>gaze screen&apos;s emergency icon</source>
+        <translation>icona di emergenza dello schermo a controllo oculare</translation>
+    </message>
+    <message>
+        <source>keyboard</source>
+        <translation>tastiera</translation>
+    </message>
+    <message>
+        <source>network stop message</source>
+        <translation>messaggio di arresto dalla rete</translation>
+    </message>
+    <message>
+        <source>software</source>
+        <translation>software</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -372,132 +619,6 @@ Il terapista riavvia il sistema.</translation>
     </message>
 </context>
 <context>
-    <name>reachstim::gui::MainWindow</name>
-    <message>
-        <source>ReachStim</source>
-        <translation>ReachStim</translation>
-    </message>
-    <message>
-        <source>1  Set-up</source>
-        <translation>1  Configurazione</translation>
-    </message>
-    <message>
-        <source>2  Task trial</source>
-        <translation>2  Prova dell&apos;attività</translation>
-    </message>
-    <message>
-        <source>3  Results</source>
-        <translation>3  Risultati</translation>
-    </message>
-    <message>
-        <source>Safe state reset by the therapist.</source>
-        <translation>Stato sicuro ripristinato dal terapista.</translation>
-    </message>
-    <message>
-        <source>Trial %1 %2: %3 movements.</source>
-        <translation>Prova %1 %2: %3 movimenti.</translation>
-    </message>
-    <message>
-        <source>real time, 25 Hz</source>
-        <translation>tempo reale, 25 Hz</translation>
-    </message>
-    <message>
-        <source>fast mode, %1× real time</source>
-        <translation>modalità rapida, %1× tempo reale</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
-        <translation>&lt;b&gt;Paziente:&lt;/b&gt; %1 (paziente virtuale, seed %2) &amp;nbsp; &lt;b&gt;Sessione:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Ciclo:&lt;/b&gt; %4</translation>
-    </message>
-    <message>
-        <source>Reset safe state (therapist)</source>
-        <translation>Ripristina stato sicuro (terapista)</translation>
-    </message>
-    <message>
-        <source>ReachStim — gaze screen</source>
-        <translation>ReachStim – schermo a controllo oculare</translation>
-    </message>
-    <message>
-        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
-        <translation>Arresto di emergenza (%1): stimolazione disattivata, freni bloccati. Il ripristino spetta al terapista.</translation>
-    </message>
-    <message>
-        <source>No calibration loaded: %1</source>
-        <translation>Nessuna calibrazione caricata: %1</translation>
-    </message>
-    <message>
-        <source>Set-up from the patient&apos;s last good calibration (database).</source>
-        <translation>Configurazione dall&apos;ultima calibrazione valida del paziente (database).</translation>
-    </message>
-    <message>
-        <source>4  Progress</source>
-        <translation>4  Andamento</translation>
-    </message>
-</context>
-<context>
-    <name>reachstim::plots::MonitorView</name>
-    <message>
-        <source>shoulder flexion θu</source>
-        <translation>flessione della spalla θu</translation>
-    </message>
-    <message>
-        <source>shoulder rotation φu</source>
-        <translation>rotazione della spalla φu</translation>
-    </message>
-    <message>
-        <source>elbow θf</source>
-        <translation>gomito θf</translation>
-    </message>
-    <message>
-        <source>θu</source>
-        <translation>θu</translation>
-    </message>
-    <message>
-        <source>φu</source>
-        <translation>φu</translation>
-    </message>
-    <message>
-        <source>θf</source>
-        <translation>θf</translation>
-    </message>
-    <message>
-        <source>biceps</source>
-        <translation>bicipite</translation>
-    </message>
-    <message>
-        <source>deltoid ant.</source>
-        <translation>deltoide ant.</translation>
-    </message>
-    <message>
-        <source>deltoid post.</source>
-        <translation>deltoide post.</translation>
-    </message>
-    <message>
-        <source>deltoid med.</source>
-        <translation>deltoide med.</translation>
-    </message>
-    <message>
-        <source>time (min:s)</source>
-        <translation>tempo (min:s)</translation>
-    </message>
-    <message>
-        <source>angle (deg)</source>
-        <translation>angolo (gradi)</translation>
-    </message>
-    <message>
-        <source>reference</source>
-        <translation>riferimento</translation>
-    </message>
-    <message>
-        <source>charge (norm.)</source>
-        <translation>carica (norm.)</translation>
-    </message>
-    <message>
-        <source>brakes (up = locked)</source>
-        <translation>freni (su = bloccati)</translation>
-    </message>
-</context>
-<context>
     <name>reachstim::gui::BedsideController</name>
     <message>
         <source>The 25 Hz loop did not start: %1</source>
@@ -638,6 +759,69 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Nessun paziente scelto: le prove vengono registrate senza sessione.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::MainWindow</name>
+    <message>
+        <source>ReachStim</source>
+        <translation>ReachStim</translation>
+    </message>
+    <message>
+        <source>1  Set-up</source>
+        <translation>1  Configurazione</translation>
+    </message>
+    <message>
+        <source>2  Task trial</source>
+        <translation>2  Prova dell&apos;attività</translation>
+    </message>
+    <message>
+        <source>3  Results</source>
+        <translation>3  Risultati</translation>
+    </message>
+    <message>
+        <source>Safe state reset by the therapist.</source>
+        <translation>Stato sicuro ripristinato dal terapista.</translation>
+    </message>
+    <message>
+        <source>Trial %1 %2: %3 movements.</source>
+        <translation>Prova %1 %2: %3 movimenti.</translation>
+    </message>
+    <message>
+        <source>real time, 25 Hz</source>
+        <translation>tempo reale, 25 Hz</translation>
+    </message>
+    <message>
+        <source>fast mode, %1× real time</source>
+        <translation>modalità rapida, %1× tempo reale</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Patient:&lt;/b&gt; %1 (virtual patient, seed %2) &amp;nbsp; &lt;b&gt;Session:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Loop:&lt;/b&gt; %4</source>
+        <translation>&lt;b&gt;Paziente:&lt;/b&gt; %1 (paziente virtuale, seed %2) &amp;nbsp; &lt;b&gt;Sessione:&lt;/b&gt; %3 &amp;nbsp; &lt;b&gt;Ciclo:&lt;/b&gt; %4</translation>
+    </message>
+    <message>
+        <source>Reset safe state (therapist)</source>
+        <translation>Ripristina stato sicuro (terapista)</translation>
+    </message>
+    <message>
+        <source>ReachStim — gaze screen</source>
+        <translation>ReachStim – schermo a controllo oculare</translation>
+    </message>
+    <message>
+        <source>Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.</source>
+        <translation>Arresto di emergenza (%1): stimolazione disattivata, freni bloccati. Il ripristino spetta al terapista.</translation>
+    </message>
+    <message>
+        <source>No calibration loaded: %1</source>
+        <translation>Nessuna calibrazione caricata: %1</translation>
+    </message>
+    <message>
+        <source>Set-up from the patient&apos;s last good calibration (database).</source>
+        <translation>Configurazione dall&apos;ultima calibrazione valida del paziente (database).</translation>
+    </message>
+    <message>
+        <source>4  Progress</source>
+        <translation>4  Andamento</translation>
     </message>
 </context>
 <context>
@@ -1068,6 +1252,69 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>Not started: no task %1.</source>
         <translation>Non avviata: nessuna attività %1.</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::plots::MonitorView</name>
+    <message>
+        <source>shoulder flexion θu</source>
+        <translation>flessione della spalla θu</translation>
+    </message>
+    <message>
+        <source>shoulder rotation φu</source>
+        <translation>rotazione della spalla φu</translation>
+    </message>
+    <message>
+        <source>elbow θf</source>
+        <translation>gomito θf</translation>
+    </message>
+    <message>
+        <source>θu</source>
+        <translation>θu</translation>
+    </message>
+    <message>
+        <source>φu</source>
+        <translation>φu</translation>
+    </message>
+    <message>
+        <source>θf</source>
+        <translation>θf</translation>
+    </message>
+    <message>
+        <source>biceps</source>
+        <translation>bicipite</translation>
+    </message>
+    <message>
+        <source>deltoid ant.</source>
+        <translation>deltoide ant.</translation>
+    </message>
+    <message>
+        <source>deltoid post.</source>
+        <translation>deltoide post.</translation>
+    </message>
+    <message>
+        <source>deltoid med.</source>
+        <translation>deltoide med.</translation>
+    </message>
+    <message>
+        <source>time (min:s)</source>
+        <translation>tempo (min:s)</translation>
+    </message>
+    <message>
+        <source>angle (deg)</source>
+        <translation>angolo (gradi)</translation>
+    </message>
+    <message>
+        <source>reference</source>
+        <translation>riferimento</translation>
+    </message>
+    <message>
+        <source>charge (norm.)</source>
+        <translation>carica (norm.)</translation>
+    </message>
+    <message>
+        <source>brakes (up = locked)</source>
+        <translation>freni (su = bloccati)</translation>
     </message>
 </context>
 <context>

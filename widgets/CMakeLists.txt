@@ -2,6 +2,7 @@
 add_library(reachstim_widgets STATIC
   indicators/emergency_stop_button.cpp
   indicators/elided_label.cpp
+  indicators/screen_number.cpp
   plots/monitor_view.cpp
   plots/event_markers.cpp
   plots/progress_view.cpp

@@ -20,7 +20,7 @@ add_executable(reachstim-cli
   trial_command.cpp
   study_command.cpp
 )
-target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_lib)
+target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_lib reachstim_i18n)
 
 # The headless trial on the virtual patient, shared by the trial and study commands (and their tests).
 add_library(reachstim_trial_lib STATIC

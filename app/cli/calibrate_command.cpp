@@ -7,12 +7,16 @@
 #include "app/cli/csv_table.h"
 #include "engine/kinematics/pose_calibration.h"
 
+#include <QCoreApplication>
+
 namespace reachstim::cli {
 
 int runCalibrateCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("poses", "POSES.csv",
-                 "poses, header theta_u,phi_u,theta_f,x_k,y_k,z_k (rad; tracker's hand position, m)");
+  args.addOption(
+      "poses", "POSES.csv",
+      QCoreApplication::translate(
+          "Cli", "poses, header theta_u,phi_u,theta_f,x_k,y_k,z_k (rad; tracker's hand position, m)"));
   if (auto exit = args.parse()) {
     return *exit;
   }

@@ -2,6 +2,8 @@
 
 #include "app/cli/cli_output.h"
 
+#include <QCoreApplication>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -101,7 +103,8 @@ std::optional<int> CommandOptions::parse() {
 
 QString CommandOptions::helpText() const {
   std::vector<Entry> options = options_;
-  options.push_back({QStringLiteral("-h, --help"), QStringLiteral("print these options and exit")});
+  options.push_back(
+      {QStringLiteral("-h, --help"), QCoreApplication::translate("Cli", "print these options and exit")});
   qsizetype width = 0;
   for (const auto& list : {positionals_, options}) {
     for (const Entry& e : list) {
@@ -110,20 +113,20 @@ QString CommandOptions::helpText() const {
   }
   // The usage line of "reachstim-cli help" is "<synopsis>   <summary>": here one line each.
   const qsizetype gap = usage_.indexOf(QStringLiteral("  "));
-  QString text = "usage: reachstim-cli " + usage_.left(gap) + "\n";
+  QString text = QCoreApplication::translate("Cli", "usage: reachstim-cli %1").arg(usage_.left(gap)) + "\n";
   if (gap >= 0) {
     text += usage_.mid(gap).trimmed() + "\n";
   }
-  const auto section = [&](const char* title, const std::vector<Entry>& entries) {
+  const auto section = [&](const QString& title, const std::vector<Entry>& entries) {
     if (!entries.empty()) {
-      text += QStringLiteral("\n%1:\n").arg(title);
+      text += "\n" + title + "\n";
       for (const Entry& e : entries) {
         text += "  " + e.left.leftJustified(width + 2) + e.description + "\n";
       }
     }
   };
-  section("arguments", positionals_);
-  section("options", options);
+  section(QCoreApplication::translate("Cli", "arguments:"), positionals_);
+  section(QCoreApplication::translate("Cli", "options:"), options);
   return text;
 }
 

@@ -3,7 +3,8 @@
 // Options are spelled "--name" only: a value follows as the next argument (taken even when it starts
 // with '-', so "--target -0.1,0.2,0.3" works) or after '='. Unknown options, single-dash words and
 // arguments the command does not take are errors, so typos never pass. "-h"/"--help" prints the
-// command's usage line and options on stdout.
+// command's usage line and options on stdout, in the locale's language (translation context "Cli": the
+// commands' files mark their option descriptions with QCoreApplication::translate("Cli", ...)).
 
 #include "engine/common/result.h"
 

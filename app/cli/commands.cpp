@@ -1,5 +1,7 @@
 #include "app/cli/commands.h"
 
+#include <QCoreApplication>
+
 namespace reachstim::cli {
 
 // Declarations of the command entry points (one file each).
@@ -18,37 +20,42 @@ int runProgressCommand(CommandOptions& options);
 namespace {
 // Register new commands here, in the order "help" lists them.
 constexpr Command kCommands[] = {
-    {"help", "help                      list the commands", nullptr},
-    {"identify", "identify --step STEP.csv [--delay 6]   ARX model (eq. 7) by instrumental variables",
-     runIdentifyCommand},
-    {"design", "design --b0 B --a1 A1 --a2 A2 [--tr1 --d1 --tr2 --d2]  pole-placement RST design",
-     runDesignCommand},
-    {"fk", "fk --params P.json --angles TU,PU,TF   hand position (m) for angles (rad)", runFkCommand},
-    {"ik", "ik --params P.json --target X,Y,Z      angles (rad) for a hand position (m)", runIkCommand},
-    {"calibrate", "calibrate --poses POSES.csv            9-parameter kinematic calibration",
-     runCalibrateCommand},
+    {"help", "help", QT_TRANSLATE_NOOP("Cli", "list the commands"), nullptr},
+    {"identify", "identify --step STEP.csv [--delay 6]",
+     QT_TRANSLATE_NOOP("Cli", "ARX model (eq. 7) by instrumental variables"), runIdentifyCommand},
+    {"design", "design --b0 B --a1 A1 --a2 A2 [--tr1 --d1 --tr2 --d2]",
+     QT_TRANSLATE_NOOP("Cli", "pole-placement RST design"), runDesignCommand},
+    {"fk", "fk --params P.json --angles TU,PU,TF",
+     QT_TRANSLATE_NOOP("Cli", "hand position (m) for angles (rad)"), runFkCommand},
+    {"ik", "ik --params P.json --target X,Y,Z",
+     QT_TRANSLATE_NOOP("Cli", "angles (rad) for a hand position (m)"), runIkCommand},
+    {"calibrate", "calibrate --poses POSES.csv",
+     QT_TRANSLATE_NOOP("Cli", "9-parameter kinematic calibration"), runCalibrateCommand},
     {"trial",
      "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
      "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] --out DIR",
+     QT_TRANSLATE_NOOP("Cli", "headless trials on a virtual patient, with their report files"),
      runTrialCommand},
-    {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR   S1-S5 x 5 trials, Tables 2-4",
-     runStudyCommand},
-    {"export",
-     "export --db FILE (--trial last|ID | --session ID) --out DIR   stored trial(s) as report files",
-     runExportCommand},
-    {"db", "db check --db FILE       schema version and integrity of a database (exit 1 if damaged)",
+    {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR",
+     QT_TRANSLATE_NOOP("Cli", "S1-S5 x 5 trials, Tables 2-4"), runStudyCommand},
+    {"export", "export --db FILE (--trial last|ID | --session ID) --out DIR",
+     QT_TRANSLATE_NOOP("Cli", "stored trial(s) as report files"), runExportCommand},
+    {"db", "db check --db FILE",
+     QT_TRANSLATE_NOOP("Cli", "schema version and integrity of a database (exit 1 if damaged)"),
      runDbCommand},
-    {"report",
-     "report --db FILE --session ID|last --out FILE.pdf   PDF session report (tables, angle/charge plots)",
-     runReportCommand, true},
-    {"progress",
-     "progress --db FILE --patient CODE --out DIR   progress.csv and progress.pdf across sessions",
-     runProgressCommand, true},
+    {"report", "report --db FILE --session ID|last --out FILE.pdf",
+     QT_TRANSLATE_NOOP("Cli", "PDF session report (tables, angle/charge plots)"), runReportCommand, true},
+    {"progress", "progress --db FILE --patient CODE --out DIR",
+     QT_TRANSLATE_NOOP("Cli", "progress.csv and progress.pdf across sessions"), runProgressCommand, true},
 };
 }  // namespace
 
 std::span<const Command> commands() {
   return kCommands;
+}
+
+QString usageLine(const Command& command) {
+  return QString::fromUtf8(command.synopsis) + "   " + QCoreApplication::translate("Cli", command.summary);
 }
 
 }  // namespace reachstim::cli

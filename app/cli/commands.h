@@ -3,6 +3,8 @@
 // that declares its options on the CommandOptions main() made for it (name, usage line and the arguments
 // after the command name), parses them and returns the process exit code.
 
+#include <QString>
+
 #include <span>
 
 namespace reachstim::cli {
@@ -11,12 +13,17 @@ class CommandOptions;
 
 struct Command {
   const char* name;
-  const char* usage;  // one line, shown by "reachstim-cli help" and first by "<command> --help"
+  const char* synopsis;  // the command and its options, as typed ("fk --params P.json ..."): never translated
+  const char* summary;   // what it does, in English: usageLine() translates it (QT_TRANSLATE_NOOP "Cli")
   int (*run)(CommandOptions& options);
   // Writes PDFs: main() makes a QGuiApplication (QPdfWriter needs fonts) instead of a QCoreApplication.
   bool needs_gui = false;
 };
 
 std::span<const Command> commands();
+
+// One line "<synopsis>   <summary>", the summary in the locale's language: its line in "reachstim-cli help"
+// and the first of "<command> --help".
+QString usageLine(const Command& command);
 
 }  // namespace reachstim::cli

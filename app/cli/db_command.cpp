@@ -7,6 +7,7 @@
 #include "app/storage/schema.h"
 #include "app/storage/sqlite_trial_store.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 #include <QJsonArray>
 
@@ -64,8 +65,9 @@ int check(const QString& path) {
 
 int runDbCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addPositional("check", "the action: check the file (the only one)");
-  args.addOption("db", "FILE", "the database file, opened read-only");
+  args.addPositional("check",
+                     QCoreApplication::translate("Cli", "the action: check the file (the only one)"));
+  args.addOption("db", "FILE", QCoreApplication::translate("Cli", "the database file, opened read-only"));
   if (auto exit = args.parse()) {
     return *exit;
   }

@@ -5,6 +5,8 @@
 #include "app/cli/command_options.h"
 #include "engine/control/pole_placement.h"
 
+#include <QCoreApplication>
+
 #include <cmath>
 
 namespace reachstim::cli {
@@ -19,20 +21,24 @@ int runDesignCommand(CommandOptions& args) {
     bool required;
     const char* description;
   } options[] = {
-      {"b0", &model.b0, true, "ARX numerator coefficient (identify's b0)"},
-      {"a1", &model.a1, true, "ARX denominator coefficient (identify's a1)"},
-      {"a2", &model.a2, true, "ARX denominator coefficient (identify's a2)"},
-      {"tr1", &spec.tr1, false, "10-90 % rise time of the pole pair A_cl1 (s)"},
-      {"d1", &spec.d1, false, "damping factor of A_cl1"},
-      {"tr2", &spec.tr2, false, "10-90 % rise time of the pole pair A_cl2, the anti-windup observer (s)"},
-      {"d2", &spec.d2, false, "damping factor of A_cl2"}};
+      {"b0", &model.b0, true, QT_TRANSLATE_NOOP("Cli", "ARX numerator coefficient (identify's b0)")},
+      {"a1", &model.a1, true, QT_TRANSLATE_NOOP("Cli", "ARX denominator coefficient (identify's a1)")},
+      {"a2", &model.a2, true, QT_TRANSLATE_NOOP("Cli", "ARX denominator coefficient (identify's a2)")},
+      {"tr1", &spec.tr1, false, QT_TRANSLATE_NOOP("Cli", "10-90 % rise time of the pole pair A_cl1 (s)")},
+      {"d1", &spec.d1, false, QT_TRANSLATE_NOOP("Cli", "damping factor of A_cl1")},
+      {"tr2", &spec.tr2, false,
+       QT_TRANSLATE_NOOP("Cli", "10-90 % rise time of the pole pair A_cl2, the anti-windup observer (s)")},
+      {"d2", &spec.d2, false, QT_TRANSLATE_NOOP("Cli", "damping factor of A_cl2")}};
   for (const auto& option : options) {
-    const QString description = option.description;
-    args.addOption(option.name, "X",
-                   option.required ? description : description + QString(" (default %1)").arg(*option.value));
+    const QString description = QCoreApplication::translate("Cli", option.description);
+    args.addOption(
+        option.name, "X",
+        option.required
+            ? description
+            : QCoreApplication::translate("Cli", "%1 (default %2)").arg(description, QString::number(*option.value)));
   }
   args.addOption("delay", "N",
-                 QString("dead time in samples, 1 to %1 (default %2)")
+                 QCoreApplication::translate("Cli", "dead time in samples, 1 to %1 (default %2)")
                      .arg(identification::kMaxDelay)
                      .arg(identification::kPaperDelay));
   if (auto exit = args.parse()) {

@@ -12,6 +12,7 @@
 #include "app/storage/schema.h"
 #include "app/storage/sqlite_trial_store.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 
 namespace reachstim::cli {
@@ -32,10 +33,12 @@ Result<std::int64_t> idFrom(const QString& option, const QString& text) {
 
 int runExportCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("db", "FILE", "the database file");
-  args.addOption("trial", "last|ID", "the trial to export: the newest, or its id");
-  args.addOption("session", "ID", "instead of --trial: all trials of this session");
-  args.addOption("out", "DIR", "folder for the report files");
+  args.addOption("db", "FILE", QCoreApplication::translate("Cli", "the database file"));
+  args.addOption("trial", "last|ID",
+                 QCoreApplication::translate("Cli", "the trial to export: the newest, or its id"));
+  args.addOption("session", "ID",
+                 QCoreApplication::translate("Cli", "instead of --trial: all trials of this session"));
+  args.addOption("out", "DIR", QCoreApplication::translate("Cli", "folder for the report files"));
   if (auto exit = args.parse()) {
     return *exit;
   }

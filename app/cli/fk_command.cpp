@@ -5,12 +5,16 @@
 #include "app/cli/command_options.h"
 #include "engine/kinematics/arm_geometry.h"
 
+#include <QCoreApplication>
+
 namespace reachstim::cli {
 
 int runFkCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("params", "P.json", "kinematic parameters (the JSON calibrate prints)");
-  args.addOption("angles", "TU,PU,TF", "exoskeleton angles theta_u, phi_u, theta_f (rad)");
+  args.addOption("params", "P.json",
+                 QCoreApplication::translate("Cli", "kinematic parameters (the JSON calibrate prints)"));
+  args.addOption("angles", "TU,PU,TF",
+                 QCoreApplication::translate("Cli", "exoskeleton angles theta_u, phi_u, theta_f (rad)"));
   if (auto exit = args.parse()) {
     return *exit;
   }

@@ -6,15 +6,19 @@
 #include "app/cli/csv_table.h"
 #include "engine/identification/arx_identification.h"
 
+#include <QCoreApplication>
+
 #include <cmath>
 
 namespace reachstim::cli {
 
 int runIdentifyCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("step", "STEP.csv", "step response, header charge_uC,theta_u_rad, one row per 40 ms sample");
+  args.addOption("step", "STEP.csv",
+                 QCoreApplication::translate(
+                     "Cli", "step response, header charge_uC,theta_u_rad, one row per 40 ms sample"));
   args.addOption("delay", "N",
-                 QString("dead time in samples, 1 to %1 (default %2)")
+                 QCoreApplication::translate("Cli", "dead time in samples, 1 to %1 (default %2)")
                      .arg(identification::kMaxDelay)
                      .arg(identification::kPaperDelay));
   if (auto exit = args.parse()) {

@@ -5,12 +5,16 @@
 #include "app/cli/command_options.h"
 #include "engine/kinematics/inverse_kinematics.h"
 
+#include <QCoreApplication>
+
 namespace reachstim::cli {
 
 int runIkCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("params", "P.json", "kinematic parameters (the JSON calibrate prints)");
-  args.addOption("target", "X,Y,Z", "hand position in the global frame (m)");
+  args.addOption("params", "P.json",
+                 QCoreApplication::translate("Cli", "kinematic parameters (the JSON calibrate prints)"));
+  args.addOption("target", "X,Y,Z",
+                 QCoreApplication::translate("Cli", "hand position in the global frame (m)"));
   if (auto exit = args.parse()) {
     return *exit;
   }

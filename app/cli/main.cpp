@@ -1,10 +1,14 @@
 // reachstim-cli: headless entry point. JSON on stdout; one-line errors on stderr with exit code 2.
+// "help" and "<command> --help" speak the locale's language (LANGUAGE, LC_ALL, LC_MESSAGES, LANG; see
+// app/i18n/language.h); everything another program reads (JSON, CSV, error lines) stays English.
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
 #include "app/cli/commands.h"
+#include "app/i18n/language.h"
 
 #include <QCoreApplication>
 #include <QGuiApplication>
+#include <QLocale>
 
 #include <cstdio>
 #include <memory>
@@ -12,9 +16,11 @@
 namespace {
 
 int printHelp() {
-  std::printf("usage: reachstim-cli <command> [options]\n\ncommands:\n");
+  std::printf("%s\n\n%s\n",
+              qPrintable(QCoreApplication::translate("Cli", "usage: reachstim-cli <command> [options]")),
+              qPrintable(QCoreApplication::translate("Cli", "commands:")));
   for (const auto& command : reachstim::cli::commands()) {
-    std::printf("  %s\n", command.usage);
+    std::printf("  %s\n", qPrintable(reachstim::cli::usageLine(command)));
   }
   return reachstim::cli::kExitOk;
 }
@@ -57,6 +63,9 @@ int main(int argc, char** argv) {
   int qtArgc = 1;
   const auto app = makeApplication(qtArgc, argv, args.value(0));
   QCoreApplication::setApplicationName("reachstim-cli");
+  reachstim::i18n::Translators translators;
+  translators.install(reachstim::i18n::resolveLanguage("system", QLocale::system().uiLanguages()),
+                      reachstim::i18n::Translators::QtTexts::English);
   if (args.isEmpty()) {
     printHelp();
     return reachstim::cli::kExitBadInput;
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
   }
   for (const auto& command : reachstim::cli::commands()) {
     if (name == command.name && command.run) {
-      reachstim::cli::CommandOptions options(command.name, command.usage, args);
+      reachstim::cli::CommandOptions options(command.name, reachstim::cli::usageLine(command), args);
       return command.run(options);
     }
   }

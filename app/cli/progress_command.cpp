@@ -9,6 +9,7 @@
 #include "app/reports/progress_report.h"
 #include "app/reports/session_report_pdf.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 
@@ -16,9 +17,10 @@ namespace reachstim::cli {
 
 int runProgressCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("db", "FILE", "the database file, opened read-only");
-  args.addOption("patient", "CODE", "the patient's (pseudonymised) code");
-  args.addOption("out", "DIR", "folder for progress.csv and progress.pdf");
+  args.addOption("db", "FILE", QCoreApplication::translate("Cli", "the database file, opened read-only"));
+  args.addOption("patient", "CODE", QCoreApplication::translate("Cli", "the patient's (pseudonymised) code"));
+  args.addOption("out", "DIR",
+                 QCoreApplication::translate("Cli", "folder for progress.csv and progress.pdf"));
   if (auto exit = args.parse()) {
     return *exit;
   }

@@ -8,6 +8,7 @@
 #include "app/cli/stored_database.h"
 #include "app/reports/session_report_pdf.h"
 
+#include <QCoreApplication>
 #include <QFileInfo>
 
 #include <algorithm>
@@ -44,9 +45,11 @@ Result<std::int64_t> sessionId(storage::SqliteTrialStore& store, const QString& 
 
 int runReportCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("db", "FILE", "the database file, opened read-only");
-  args.addOption("session", "ID|last", "the session's id, or the newest session that holds a trial");
-  args.addOption("out", "FILE.pdf", "the PDF file to write");
+  args.addOption("db", "FILE", QCoreApplication::translate("Cli", "the database file, opened read-only"));
+  args.addOption(
+      "session", "ID|last",
+      QCoreApplication::translate("Cli", "the session's id, or the newest session that holds a trial"));
+  args.addOption("out", "FILE.pdf", QCoreApplication::translate("Cli", "the PDF file to write"));
   if (auto exit = args.parse()) {
     return *exit;
   }

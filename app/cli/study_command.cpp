@@ -9,6 +9,7 @@
 #include "app/task_files/task_library.h"
 #include "devices/sim/subject.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QJsonArray>
 
@@ -19,11 +20,17 @@ namespace reachstim::cli {
 
 int runStudyCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addFlag("no-slip-correction", "the paper's controller, without the brake-slip correction");
-  args.addOption("repeat", "N", "trials per subject, 1 to 100 (default 5)");
-  args.addOption("seed", "N", "seed of the virtual patients, a non-negative whole number (default 1)");
-  args.addOption("task", "NAME", "the task (resources/tasks/; default drinking)");
-  args.addOption("out", "DIR", "folder for S1 ... S5, tables.md and tables.csv");
+  args.addFlag("no-slip-correction", QCoreApplication::translate(
+                                         "Cli", "the paper's controller, without the brake-slip correction"));
+  args.addOption("repeat", "N",
+                 QCoreApplication::translate("Cli", "trials per subject, 1 to 100 (default 5)"));
+  args.addOption("seed", "N",
+                 QCoreApplication::translate(
+                     "Cli", "seed of the virtual patients, a non-negative whole number (default 1)"));
+  args.addOption("task", "NAME",
+                 QCoreApplication::translate("Cli", "the task (resources/tasks/; default drinking)"));
+  args.addOption("out", "DIR",
+                 QCoreApplication::translate("Cli", "folder for S1 ... S5, tables.md and tables.csv"));
   if (auto exit = args.parse()) {
     return *exit;
   }

@@ -11,6 +11,8 @@
 #include "app/task_files/task_library.h"
 #include "devices/sim/subject.h"
 
+#include <QCoreApplication>
+
 #include <cmath>
 #include <cstdio>
 
@@ -18,18 +20,29 @@ namespace reachstim::cli {
 
 int runTrialCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("subject", "S1..S5", "the virtual patient (default S1)");
-  args.addOption("task", "NAME",
-                 "drinking (default), alarm_button, touch_body_spot, move_object or return_to_rest");
-  args.addOption("repeat", "N", "trials, 1 to 100 (default 1)");
-  args.addOption("seed", "N", "seed of the virtual patient, a non-negative whole number (default 1)");
-  args.addFlag("no-slip-correction", "the paper's controller, without the brake-slip correction");
-  args.addFlag("realtime", "run the trials at 25 Hz wall clock through the real-time runner");
-  args.addOption("calibration", "FILE", "start from an earlier set-up (a calibration.json)");
-  args.addOption("db", "FILE", "record every trial into this database while it runs");
-  args.addOption("patient", "CODE", "with --db: store the run as one session of this patient");
-  args.addOption("date", "YYYY-MM-DD", "with --patient: the session's date (default today)");
-  args.addOption("out", "DIR", "folder for the report files");
+  args.addOption("subject", "S1..S5", QCoreApplication::translate("Cli", "the virtual patient (default S1)"));
+  args.addOption(
+      "task", "NAME",
+      QCoreApplication::translate(
+          "Cli", "drinking (default), alarm_button, touch_body_spot, move_object or return_to_rest"));
+  args.addOption("repeat", "N", QCoreApplication::translate("Cli", "trials, 1 to 100 (default 1)"));
+  args.addOption("seed", "N",
+                 QCoreApplication::translate(
+                     "Cli", "seed of the virtual patient, a non-negative whole number (default 1)"));
+  args.addFlag("no-slip-correction", QCoreApplication::translate(
+                                         "Cli", "the paper's controller, without the brake-slip correction"));
+  args.addFlag("realtime", QCoreApplication::translate(
+                               "Cli", "run the trials at 25 Hz wall clock through the real-time runner"));
+  args.addOption("calibration", "FILE",
+                 QCoreApplication::translate("Cli", "start from an earlier set-up (a calibration.json)"));
+  args.addOption("db", "FILE",
+                 QCoreApplication::translate("Cli", "record every trial into this database while it runs"));
+  args.addOption(
+      "patient", "CODE",
+      QCoreApplication::translate("Cli", "with --db: store the run as one session of this patient"));
+  args.addOption("date", "YYYY-MM-DD",
+                 QCoreApplication::translate("Cli", "with --patient: the session's date (default today)"));
+  args.addOption("out", "DIR", QCoreApplication::translate("Cli", "folder for the report files"));
   if (auto exit = args.parse()) {
     return *exit;
   }

@@ -3,7 +3,6 @@ add_library(reachstim_gui_lib STATIC
   device_status.cpp
   gaze_link.cpp
   gui_recording.cpp
-  language.cpp
   recording_panel.cpp
   results_panel.cpp
   bedside_controller.cpp
@@ -22,19 +21,8 @@ add_library(reachstim_gui_lib STATIC
 target_include_directories(reachstim_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_gui_lib PUBLIC reachstim::engine reachstim::widgets reachstim::settings
                       reachstim_bedside reachstim_bedside_files reachstim_reports reachstim_storage
-                      reachstim::tasks_io Qt6::Widgets)
+                      reachstim::tasks_io reachstim_i18n Qt6::Widgets)
 set_target_properties(reachstim_gui_lib PROPERTIES AUTOMOC ON)
-
-# German and Italian, embedded at :/i18n/reachstim_<lang>.qm (app/gui/language.h). The build only runs
-# lrelease; scripts/update-translations.sh (or `ninja update_translations`) refreshes the .ts files.
-file(GLOB_RECURSE reachstim_tr_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/app/*.cpp
-     ${PROJECT_SOURCE_DIR}/app/*.h ${PROJECT_SOURCE_DIR}/widgets/*.cpp ${PROJECT_SOURCE_DIR}/widgets/*.h)
-qt_add_translations(reachstim_gui_lib
-  TS_FILES ${PROJECT_SOURCE_DIR}/translations/reachstim_de.ts ${PROJECT_SOURCE_DIR}/translations/reachstim_it.ts
-  SOURCES ${reachstim_tr_sources}
-  INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR}
-  LUPDATE_OPTIONS -no-obsolete -locations none
-  RESOURCE_PREFIX /i18n)
 
 # The executable: the GUI library plus the one backends factory (the GUI library itself knows no backend).
 qt_add_executable(reachstim main.cpp)

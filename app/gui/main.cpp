@@ -3,8 +3,8 @@
 //             [--language system|en|de|it] [--db FILE]
 // Options given here override the stored preferences for this run only.
 #include "app/backends/backend_factory.h"
-#include "app/gui/language.h"
 #include "app/gui/main_window.h"
+#include "app/i18n/language.h"
 #include "app/settings/app_settings.h"
 #include "app/storage/database_file.h"
 
@@ -14,44 +14,68 @@
 
 #include <cstdio>
 
+namespace {
+
+// The command line's options, their descriptions in the language installed when they are made.
+struct Options {
+  QCommandLineOption fast{"fast",
+                          QApplication::translate("main", "Run faster than real time (virtual clock).")};
+  QCommandLineOption factor{"factor", QApplication::translate("main", "Speed of the fast mode."), "N"};
+  QCommandLineOption subject{"subject", QApplication::translate("main", "Virtual patient S1..S5."), "name"};
+  QCommandLineOption seed{"seed", QApplication::translate("main", "Virtual patient seed."), "N"};
+  QCommandLineOption db{
+      "db", QApplication::translate("main", "Record into this SQLite file (default: the stored preference)."),
+      "file"};
+  QCommandLineOption language{
+      "language",
+      QApplication::translate("main", "User-interface language: system (the system locale), en, de or it."),
+      "language"};
+  QCommandLineOption backend{
+      "backend", QApplication::translate("main", "The devices: sim (the virtual patient, the default)."),
+      "spec"};
+
+  void addTo(QCommandLineParser& parser) const {
+    parser.setApplicationDescription(QApplication::translate("main", "ReachStim on the virtual patient"));
+    parser.addHelpOption();
+    parser.addOptions({backend, fast, factor, subject, seed, db, language});
+  }
+};
+
+}  // namespace
+
 int main(int argc, char** argv) {
   QApplication app(argc, argv);
   QApplication::setOrganizationName("ReachStim");
   QApplication::setApplicationName("ReachStim");
   reachstim::settings::AppSettings settings;
 
-  QCommandLineParser parser;
-  parser.setApplicationDescription(QApplication::translate("main", "ReachStim on the virtual patient"));
-  parser.addHelpOption();
-  const QCommandLineOption fast(
-      "fast", QApplication::translate("main", "Run faster than real time (virtual clock)."));
-  const QCommandLineOption factor("factor", QApplication::translate("main", "Speed of the fast mode."), "N");
-  const QCommandLineOption subject("subject", QApplication::translate("main", "Virtual patient S1..S5."),
-                                   "name");
-  const QCommandLineOption seed("seed", QApplication::translate("main", "Virtual patient seed."), "N");
-  const QCommandLineOption db(
-      "db", QApplication::translate("main", "Record into this SQLite file (default: the stored preference)."),
-      "file");
-  const QCommandLineOption language(
-      "language",
-      QApplication::translate("main", "User-interface language: system (the system locale), en, de or it."),
-      "language");
-  const QCommandLineOption backend(
-      "backend", QApplication::translate("main", "The devices: sim (the virtual patient, the default)."),
-      "spec");
-  parser.addOptions({backend, fast, factor, subject, seed, db, language});
-  parser.process(app);
-
-  // English is the source language; German and Italian are embedded (app/gui/language.h).
-  const QString choice = parser.isSet(language) ? parser.value(language) : settings.language();
-  if (!reachstim::gui::languageChoices().contains(choice)) {
+  // The language comes first, so that --help and every text after it are translated: a first parse
+  // (errors are reported by the second) finds --language, then the options are made again in it.
+  QString choice = settings.language();
+  {
+    QCommandLineParser first;
+    const Options untranslated;
+    untranslated.addTo(first);
+    first.parse(QApplication::arguments());
+    if (first.isSet(untranslated.language)) {
+      choice = first.value(untranslated.language);
+    }
+  }
+  // English is the source language; German and Italian are embedded (app/i18n/language.h).
+  if (!reachstim::i18n::languageChoices().contains(choice)) {
     std::fprintf(stderr, "%s\n",
                  qPrintable(QApplication::translate("main", "Unknown language '%1': use %2.")
-                                .arg(choice, reachstim::gui::languageChoices().join(", "))));
+                                .arg(choice, reachstim::i18n::languageChoices().join(", "))));
     return 2;
   }
-  reachstim::gui::Translators translators;
-  translators.install(reachstim::gui::resolveLanguage(choice, QLocale::system().uiLanguages()));
+  reachstim::i18n::Translators translators;
+  translators.install(reachstim::i18n::resolveLanguage(choice, QLocale::system().uiLanguages()));
+
+  QCommandLineParser parser;
+  const Options o;
+  o.addTo(parser);
+  parser.process(app);
+  const auto& [fast, factor, subject, seed, db, language, backend] = o;
 
   reachstim::gui::BedsideOptions options;
   options.subject = parser.isSet(subject) ? parser.value(subject) : settings.subject();

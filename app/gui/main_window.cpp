@@ -17,6 +17,7 @@
 #include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/elided_label.h"
 #include "widgets/indicators/emergency_stop_button.h"
+#include "widgets/indicators/screen_number.h"
 #include "widgets/plots/monitor_view.h"
 
 #include <QCloseEvent>
@@ -148,7 +149,7 @@ QWidget* MainWindow::buildHeader() {
   const auto& options = controller_->options();
   const QString mode = controller_->realTime()
                            ? tr("real time, 25 Hz")
-                           : tr("fast mode, %1× real time").arg(options.fast_factor, 0, 'f', 0);
+                           : tr("fast mode, %1× real time").arg(screenNumber(options.fast_factor, 0));
   session_->setText(tr("<b>Patient:</b> %1 (virtual patient, seed %2) &nbsp; <b>Session:</b> %3 &nbsp; "
                        "<b>Loop:</b> %4")
                         .arg(options.subject)
@@ -193,7 +194,7 @@ void MainWindow::onEmergencyStop(EStopSource source) {
   lastStopTick_ = controller_->emergencyStop(source);
   statusBar()->showMessage(
       tr("Emergency stop (%1): stimulation off, brakes locked. Reset needs the therapist.")
-          .arg(QString::fromUtf8(name(source))));
+          .arg(emergencyStopSourceText(source)));
   if (gazeLink_) {
     gazeLink_->sync();
   }

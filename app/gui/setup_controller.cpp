@@ -6,6 +6,7 @@
 #include "app/gui/setup_page_models.h"
 #include "engine/kinematics/calibration_poses.h"
 #include "engine/kinematics/pose_calibration.h"
+#include "widgets/indicators/screen_number.h"
 
 #include <QDir>
 
@@ -217,31 +218,31 @@ wizard::SummaryModel SetupController::summary() const {
     for (Muscle m : kAllMuscles) {
       parts << tr("%1 %2–%3 µC")
                    .arg(QString::fromUtf8(name(m).data()))
-                   .arg(muscle(result_.stimulation, m).threshold_uC, 0, 'f', 1)
-                   .arg(muscle(result_.stimulation, m).max_uC, 0, 'f', 1);
+                   .arg(screenNumber(muscle(result_.stimulation, m).threshold_uC, 1))
+                   .arg(screenNumber(muscle(result_.stimulation, m).max_uC, 1));
     }
     model.lines << tr("Thresholds: %1").arg(parts.join(", "));
   }
   if (posesDone_) {
     const auto& arm = result_.kinematics.params.arm;
     model.lines << tr("Kinematics: RMS %1 cm over %2 poses; upper arm %3 cm, forearm %4 cm")
-                       .arg(result_.kinematics.rms_m * 100, 0, 'f', 2)
+                       .arg(screenNumber(result_.kinematics.rms_m * 100, 2))
                        .arg(result_.poses.size())
-                       .arg(arm.l_u * 100, 0, 'f', 1)
-                       .arg(arm.l_f * 100, 0, 'f', 1);
+                       .arg(screenNumber(arm.l_u * 100, 1))
+                       .arg(screenNumber(arm.l_f * 100, 1));
   }
   if (shoulderDone_) {
     model.lines << tr("Shoulder: fit %1 %, delay %2 samples, controller designed")
-                       .arg(result_.shoulder.fit.fit_percent, 0, 'f', 1)
+                       .arg(screenNumber(result_.shoulder.fit.fit_percent, 1))
                        .arg(result_.shoulder.fit.model.delay);
   }
   if (teachDone_) {
     model.lines << tr("Rest and mouth taught");
   }
   model.lines << tr("Bedside time %1 s (simulated), wall-clock %2 s")
-                     .arg(result_.duration_s > 0 ? result_.duration_s : simulated_s_ + status_.time_s, 0, 'f',
-                          0)
-                     .arg(wallSeconds(), 0, 'f', 0);
+                     .arg(screenNumber(
+                         result_.duration_s > 0 ? result_.duration_s : simulated_s_ + status_.time_s, 0))
+                     .arg(screenNumber(wallSeconds(), 0));
   return model;
 }
 

@@ -115,6 +115,22 @@ QString trialOutcomeText(trials::TrialOutcome outcome) {
   return QString::fromUtf8(trials::name(outcome));
 }
 
+QString emergencyStopSourceText(EStopSource source) {
+  switch (source) {
+    case EStopSource::Button:
+      return QCoreApplication::translate("TaskTexts", "emergency button");
+    case EStopSource::GazeIcon:
+      return QCoreApplication::translate("TaskTexts", "gaze screen's emergency icon");
+    case EStopSource::Keyboard:
+      return QCoreApplication::translate("TaskTexts", "keyboard");
+    case EStopSource::Udp:
+      return QCoreApplication::translate("TaskTexts", "network stop message");
+    case EStopSource::Software:
+      return QCoreApplication::translate("TaskTexts", "software");
+  }
+  return QString::fromUtf8(name(source));
+}
+
 QString questionText(tasks::Question question) {
   using Q = tasks::Question;
   switch (question) {

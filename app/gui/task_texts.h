@@ -6,6 +6,7 @@
 // tests/app/translations checks that the list covers every shipped task file.
 // GUI thread (translations), except the isKnown* queries (any thread).
 
+#include "engine/safety/emergency_stop.h"
 #include "engine/tasks/task_state_machine.h"
 #include "engine/trials/trial_record.h"
 
@@ -19,6 +20,8 @@ QString taskStateText(tasks::TaskState state);
 QString questionText(tasks::Question question);
 // A trial's outcome as the status line and the header say it ("emergency stop").
 QString trialOutcomeText(trials::TrialOutcome outcome);
+// Who raised the emergency stop, as the status message says it ("Emergency stop (keyboard): ...").
+QString emergencyStopSourceText(EStopSource source);
 QString taskTextKey(std::string_view key);
 // A task file's "title" ("Drink from a cup"), translated.
 QString taskTitleText(std::string_view title);

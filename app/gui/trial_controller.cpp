@@ -33,6 +33,11 @@ QStringList TrialController::taskNames() {
   return task_files::builtInTaskNames();
 }
 
+QString TrialController::taskTitle(const QString& name) {
+  const auto task = task_files::loadTaskResource(name);
+  return task ? taskTitleText(task->title) : name;
+}
+
 Result<bool> TrialController::run(const QString& taskName, bool simulatedUser, std::uint64_t seed) {
   if (!setup_) {
     return Error{"no set-up yet: run the set-up wizard or load a calibration.json"};

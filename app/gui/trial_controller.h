@@ -38,8 +38,11 @@ class TrialController : public QObject {
   void setRecording(bool on) { recording_ = on; }
   bool recording() const { return recording_; }
 
-  // GUI thread. The shipped tasks.
+  // GUI thread. The shipped tasks (their file names: the key a trial is started and recorded by).
   static QStringList taskNames();
+  // GUI thread. What the task list shows for one of them: its title, translated ("Aus einer Tasse
+  // trinken"); the name itself when the task cannot be read.
+  static QString taskTitle(const QString& name);
   // GUI thread. Starts `task` now; `seed` places the objects (taskContextFor). Refused without a set-up
   // or while a trial runs.
   Result<bool> run(const QString& task, bool simulatedUser, std::uint64_t seed);

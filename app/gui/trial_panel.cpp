@@ -1,5 +1,7 @@
 #include "app/gui/trial_panel.h"
 
+#include "widgets/indicators/screen_number.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
@@ -24,8 +26,10 @@ TrialPanel::TrialPanel(TrialController& trials, std::uint64_t seed, QWidget* par
   auto* form = new QFormLayout(choose);
   task_ = new QComboBox(choose);
   task_->setObjectName("taskCombo");
-  task_->addItems(TrialController::taskNames());
-  task_->setCurrentText("drinking");
+  for (const QString& name : TrialController::taskNames()) {
+    task_->addItem(TrialController::taskTitle(name), name);  // the title shown, the name kept
+  }
+  selectTask("drinking");
   simulatedUser_ = new QCheckBox(tr("The virtual patient's user answers by itself"), choose);
   simulatedUser_->setObjectName("simulatedUserBox");
   simulatedUser_->setChecked(true);
@@ -115,7 +119,7 @@ void TrialPanel::onRun() {
   if (pause_->isChecked()) {
     pause_->setChecked(false);
   }
-  auto started = trials_.run(task_->currentText(), simulatedUser_->isChecked(), seed_);
+  auto started = trials_.run(task_->currentData().toString(), simulatedUser_->isChecked(), seed_);
   emit message(started ? tr("Trial started: %1.").arg(task_->currentText())
                        : tr("Not started: %1").arg(QString::fromStdString(started.error())));
   refresh();
@@ -125,8 +129,7 @@ void TrialPanel::runFromGaze(const QString& task) {
   if (trials_.running()) {
     return;
   }
-  task_->setCurrentText(task);
-  if (task_->currentText() != task) {
+  if (!selectTask(task)) {
     emit message(tr("Not started: no task %1.").arg(task));
     return;
   }
@@ -134,12 +137,20 @@ void TrialPanel::runFromGaze(const QString& task) {
   onRun();
 }
 
+bool TrialPanel::selectTask(const QString& name) {
+  const int index = task_->findData(name);
+  if (index >= 0) {
+    task_->setCurrentIndex(index);
+  }
+  return index >= 0;
+}
+
 void TrialPanel::refresh() {
   const bool running = trials_.running();
   setup_->setText(trials_.hasSetup()
                       ? tr("Set-up ready (calibration RMS %1 cm, shoulder fit %2 %).")
-                            .arg(trials_.setup().kinematics.rms_m * 100, 0, 'f', 2)
-                            .arg(trials_.setup().shoulder.fit.fit_percent, 0, 'f', 1)
+                            .arg(screenNumber(trials_.setup().kinematics.rms_m * 100, 2))
+                            .arg(screenNumber(trials_.setup().shoulder.fit.fit_percent, 1))
                       : tr("No set-up yet: run the set-up wizard or load a calibration.json."));
   run_->setEnabled(trials_.canRun());
   task_->setEnabled(!running);

@@ -26,6 +26,8 @@ class TrialPanel : public QWidget {
   // GUI thread. The user chose `task` on the gaze screen: run it with the user answering (no simulated
   // user), as Run would.
   void runFromGaze(const QString& task);
+  // GUI thread. Chooses the task by its name ("drinking"; the list shows titles); false when it has none.
+  bool selectTask(const QString& name);
   // GUI thread. For tests and the screenshot tool.
   QComboBox* taskCombo() const { return task_; }
   QCheckBox* simulatedUserBox() const { return simulatedUser_; }

@@ -60,7 +60,7 @@ class AppSettings {
   void setWindowGeometry(const QByteArray& geometry);
   QByteArray windowState() const;
   void setWindowState(const QByteArray& state);
-  QString language() const;  // "system" (the system locale's, see app/gui/language.h), "en", "de", "it"
+  QString language() const;  // "system" (the system locale's, see app/i18n/language.h), "en", "de", "it"
   void setLanguage(const QString& language);
   double monitorWindowSeconds() const;  // live plots' visible window
   void setMonitorWindowSeconds(double seconds);

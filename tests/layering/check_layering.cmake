@@ -35,6 +35,8 @@ forbid(app/gui "devices/sim/|app/cli/|tools/|tests/")
 forbid(app/gui "app/backends/" EXCEPT "^app/gui/main\\.cpp$")
 # Front ends sit beside each other.
 forbid(app/cli "app/gui/|widgets/|tools/|tests/")
+# The translations serve both front ends: Qt Core only, nothing of the application.
+forbid(app/i18n "app/(bedside|backends|cli|gui|reports|settings|storage|task_files)/|widgets/|devices/|QtGui|QtWidgets")
 # Storage stores (Qt Sql), reports report.
 forbid(app/storage "app/reports/|app/gui/|app/cli/|app/bedside/|QtGui|QPdfWriter|QPainter")
 forbid(app/reports "app/gui/|app/cli/")

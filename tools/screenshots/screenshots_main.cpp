@@ -133,7 +133,7 @@ int main(int argc, char** argv) {
   }
 
   reachstim::gui::TrialPanel* panel = window.trialPanel();
-  panel->taskCombo()->setCurrentText("drinking");
+  panel->selectTask("drinking");
   panel->runButton()->click();
   auto& trials = window.trialSession();
   ScriptedTherapist::waitFor([&] { return trials.status().movement >= 3; }, 60.0);

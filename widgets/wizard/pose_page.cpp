@@ -1,5 +1,6 @@
 #include "widgets/wizard/pose_page.h"
 
+#include "widgets/indicators/screen_number.h"
 #include "widgets/wizard/pose_coverage_view.h"
 
 #include <QHBoxLayout>
@@ -97,7 +98,7 @@ void PosePage::setModel(const PoseModel& model) {
         const auto& s = model_.poses[row].suggested_deg;
         table_->setItem(
             row, col,
-            new QTableWidgetItem(col < 3 ? tr("%1°").arg(s[static_cast<std::size_t>(col)], 0, 'f', 0)
+            new QTableWidgetItem(col < 3 ? tr("%1°").arg(screenNumber(s[static_cast<std::size_t>(col)], 0))
                                          : QString()));
       }
     }
@@ -137,9 +138,9 @@ void PosePage::refresh() {
     next_->setText(tr("Next: pose %1 of %2 — shoulder elevation %3°, rotation %4°, elbow %5°.")
                        .arg(selected_ + 1)
                        .arg(model_.poses.size())
-                       .arg(s[0], 0, 'f', 0)
-                       .arg(s[1], 0, 'f', 0)
-                       .arg(s[2], 0, 'f', 0));
+                       .arg(screenNumber(s[0], 0))
+                       .arg(screenNumber(s[1], 0))
+                       .arg(screenNumber(s[2], 0)));
   }
   if (!model_.fitError.isEmpty()) {
     fit_->setText(tr("Fit refused: %1").arg(model_.fitError));
@@ -147,13 +148,13 @@ void PosePage::refresh() {
   } else if (model_.hasFit) {
     const bool high = model_.rms_m > model_.rmsWarning_m;
     fit_->setText(tr("Fit: RMS %1 cm%2 — upper arm %3 cm, forearm %4 cm, humeral rotation %5°.")
-                      .arg(model_.rms_m * 100, 0, 'f', 2)
+                      .arg(screenNumber(model_.rms_m * 100, 2))
                       .arg(high ? tr(" (above %1 cm: check the tracker and redo the worst poses)")
-                                      .arg(model_.rmsWarning_m * 100, 0, 'f', 1)
+                                      .arg(screenNumber(model_.rmsWarning_m * 100, 1))
                                 : QString())
-                      .arg(model_.upperArm_m * 100, 0, 'f', 1)
-                      .arg(model_.forearm_m * 100, 0, 'f', 1)
-                      .arg(model_.humeralRotation_deg, 0, 'f', 0));
+                      .arg(screenNumber(model_.upperArm_m * 100, 1))
+                      .arg(screenNumber(model_.forearm_m * 100, 1))
+                      .arg(screenNumber(model_.humeralRotation_deg, 0)));
     fit_->setStyleSheet(high ? "color: #b06000; font-weight: bold;" : QString());
   } else {
     fit_->setText(tr("The fit runs once every pose is recorded."));
@@ -163,7 +164,7 @@ void PosePage::refresh() {
 
 QString PosePage::summary() const {
   return model_.hasFit ? tr("Kinematic calibration: RMS %1 cm over %2 poses")
-                             .arg(model_.rms_m * 100, 0, 'f', 2)
+                             .arg(screenNumber(model_.rms_m * 100, 2))
                              .arg(model_.poses.size())
                        : tr("Kinematic calibration: not complete");
 }

@@ -1,5 +1,7 @@
 #include "widgets/wizard/shoulder_page.h"
 
+#include "widgets/indicators/screen_number.h"
+
 #include <qcustomplot.h>
 
 #include <QGridLayout>
@@ -102,18 +104,19 @@ void ShoulderPage::refresh() {
   if (model_.latched) {
     fit_->setText(tr("Safety stop: stimulation is off and every brake is locked. Reset in the main window."));
   } else if (model_.running) {
-    fit_->setText(
-        tr("Recording: charge %1 → %2 µC…").arg(model_.low_uC, 0, 'f', 1).arg(model_.high_uC, 0, 'f', 1));
+    fit_->setText(tr("Recording: charge %1 → %2 µC…")
+                      .arg(screenNumber(model_.low_uC, 1))
+                      .arg(screenNumber(model_.high_uC, 1)));
   } else if (!model_.error.isEmpty()) {
     fit_->setText(tr("Identification failed: %1. Record again.").arg(model_.error));
   } else if (model_.identified) {
     fit_->setText(tr("Fit %1 %, delay %2 samples (%3 ms); b0 = %4 rad/µC, a1 = %5, a2 = %6.%7")
-                      .arg(model_.fit_percent, 0, 'f', 1)
+                      .arg(screenNumber(model_.fit_percent, 1))
                       .arg(model_.delay)
                       .arg(model_.delay * 40)
-                      .arg(model_.b0, 0, 'g', 4)
-                      .arg(model_.a1, 0, 'f', 4)
-                      .arg(model_.a2, 0, 'f', 4)
+                      .arg(screenNumber(model_.b0, 4, 'g'))
+                      .arg(screenNumber(model_.a1, 4))
+                      .arg(screenNumber(model_.a2, 4))
                       .arg(model_.accepted ? tr(" Accepted.") : QString()));
   } else {
     fit_->setText(tr("Place the arm at rest, then record the step response."));
@@ -121,11 +124,11 @@ void ShoulderPage::refresh() {
   QStringList poles;
   for (const auto& p : model_.poles) {
     if (std::abs(p) > 1e-9) {  // the poles at the origin are the delay's, not design choices
-      poles << (std::abs(p.imag()) < 1e-9 ? QString::number(p.real(), 'f', 3)
+      poles << (std::abs(p.imag()) < 1e-9 ? screenNumber(p.real(), 3)
                                           : tr("%1 %2 %3i")
-                                                .arg(p.real(), 0, 'f', 3)
+                                                .arg(screenNumber(p.real(), 3))
                                                 .arg(p.imag() < 0 ? "−" : "+")
-                                                .arg(std::abs(p.imag()), 0, 'f', 3));
+                                                .arg(screenNumber(std::abs(p.imag()), 3)));
     }
   }
   poles_->setText(model_.identified ? tr("Closed-loop poles (z): %1, and %2 at the origin")
@@ -136,7 +139,7 @@ void ShoulderPage::refresh() {
 
 QString ShoulderPage::summary() const {
   return model_.accepted ? tr("Shoulder model: fit %1 %, delay %2 samples")
-                               .arg(model_.fit_percent, 0, 'f', 1)
+                               .arg(screenNumber(model_.fit_percent, 1))
                                .arg(model_.delay)
                          : tr("Shoulder model: not accepted");
 }

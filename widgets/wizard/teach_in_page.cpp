@@ -1,5 +1,7 @@
 #include "widgets/wizard/teach_in_page.h"
 
+#include "widgets/indicators/screen_number.h"
+
 #include <QGridLayout>
 #include <QLabel>
 #include <QPushButton>
@@ -58,11 +60,12 @@ void TeachInPage::refresh() {
     guide_[pose]->setEnabled(idle);
     teach_[pose]->setEnabled(idle);
     const auto& a = model_.angles_deg[static_cast<std::size_t>(pose)];
-    state_[pose]->setText(
-        model_.teaching == pose ? tr("recording…")
-        : model_.taught[pose]
-            ? tr("θu %1°, φu %2°, θf %3°").arg(a[0], 0, 'f', 1).arg(a[1], 0, 'f', 1).arg(a[2], 0, 'f', 1)
-            : tr("not taught"));
+    state_[pose]->setText(model_.teaching == pose ? tr("recording…")
+                          : model_.taught[pose]   ? tr("θu %1°, φu %2°, θf %3°")
+                                                      .arg(screenNumber(a[0], 1))
+                                                      .arg(screenNumber(a[1], 1))
+                                                      .arg(screenNumber(a[2], 1))
+                                                : tr("not taught"));
   }
 }
 

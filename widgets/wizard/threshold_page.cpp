@@ -1,5 +1,7 @@
 #include "widgets/wizard/threshold_page.h"
 
+#include "widgets/indicators/screen_number.h"
+
 #include <QGridLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -41,7 +43,7 @@ QString movement(Muscle m) {
 }
 
 QString charge(double uC) {
-  return ThresholdPage::tr("%1 µC").arg(uC, 0, 'f', 1);
+  return ThresholdPage::tr("%1 µC").arg(screenNumber(uC, 1));
 }
 
 }  // namespace
@@ -166,7 +168,8 @@ void ThresholdPage::refresh() {
   charge_->setRange(0, static_cast<int>(model_.searchLimit_uC * 10));
   charge_->setValue(ramping ? static_cast<int>(model_.charge_uC * 10) : 0);
   charge_->setFormat(ramping ? charge(model_.charge_uC) : tr("no stimulation"));
-  const QString moved = tr("Joint moved %1° in the muscle's direction").arg(model_.moved_deg, 0, 'f', 1);
+  const QString moved =
+      tr("Joint moved %1° in the muscle's direction").arg(screenNumber(model_.moved_deg, 1));
   moved_->setText(!ramping                    ? QString()
                   : model_.contractionVisible ? tr("%1; the muscle visibly contracts.").arg(moved)
                                               : moved);
@@ -200,8 +203,8 @@ QString ThresholdPage::summary() const {
   for (Muscle m : kThresholdOrder) {
     parts << tr("%1 %2–%3 µC")
                  .arg(muscleName(m))
-                 .arg(model_.values[index(m)].threshold_uC, 0, 'f', 1)
-                 .arg(model_.values[index(m)].max_uC, 0, 'f', 1);
+                 .arg(screenNumber(model_.values[index(m)].threshold_uC, 1))
+                 .arg(screenNumber(model_.values[index(m)].max_uC, 1));
   }
   return tr("Thresholds: %1").arg(parts.join(", "));
 }

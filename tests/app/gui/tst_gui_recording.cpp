@@ -156,7 +156,7 @@ class TstGuiRecording : public QObject {
     if (!window.trialSession().hasSetup()) {
       return false;
     }
-    window.trialPanel()->taskCombo()->setCurrentText("drinking");
+    window.trialPanel()->selectTask("drinking");
     QTest::mouseClick(window.trialPanel()->runButton(), Qt::LeftButton);
     return window.trialSession().running();
   }

@@ -108,7 +108,7 @@ class TstGuiTrial : public QObject {
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
     QCOMPARE(window.tabs()->currentIndex(), int(MainWindow::kTrialTab));
     gui::TrialPanel* panel = window.trialPanel();
-    panel->taskCombo()->setCurrentText("drinking");
+    panel->selectTask("drinking");
     QVERIFY(panel->simulatedUserBox()->isChecked());
     QSignalSpy finished(&window.trialSession(), &gui::TrialController::trialFinished);
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
@@ -142,7 +142,7 @@ class TstGuiTrial : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
     gui::TrialPanel* panel = window.trialPanel();
-    panel->taskCombo()->setCurrentText("drinking");
+    panel->selectTask("drinking");
     QTest::mouseClick(panel->runButton(), Qt::LeftButton);
     auto& trials = window.trialSession();
     QVERIFY(QTest::qWaitFor([&] { return trials.status().movement == 0; }, 20000));  // above the cup
@@ -179,7 +179,7 @@ class TstGuiTrial : public QObject {
     window.show();
     QVERIFY(QTest::qWaitForWindowExposed(&window));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
-    window.trialPanel()->taskCombo()->setCurrentText("drinking");
+    window.trialPanel()->selectTask("drinking");
     auto& trials = window.trialSession();
     std::map<int, Eigen::Vector3d> shown;  // movement ordinal -> last target drawn while it ran
     int idleWithTarget = 0;

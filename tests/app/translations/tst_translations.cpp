@@ -1,13 +1,19 @@
 // German and Italian are complete and stay complete: every message of translations/reachstim_{de,it}.ts
 // is translated with the source's placeholders; lupdate over today's sources adds no unfinished message
 // (so a new tr() text fails here until it is translated: run scripts/update-translations.sh); the
-// embedded .qm files load through app/gui/language.h and translate the real classes' texts; every
+// embedded .qm files load through app/i18n/language.h and translate the real classes' texts; every
 // context is one tr() looks up at run time; the task texts list in app/gui/task_texts.cpp covers every
-// text of the shipped task files.
+// text of the shipped task files. What the translations cannot see is checked on the programs: the task
+// list's titles, who raised an emergency stop, the --help of both executables and the screens' number
+// format in German.
 #include "app/gui/device_status.h"
-#include "app/gui/language.h"
 #include "app/gui/main_window.h"
 #include "app/gui/task_texts.h"
+#include "app/gui/trial_controller.h"
+#include "app/i18n/language.h"
+#include "tests/support/cli_process.h"
+#include "widgets/indicators/screen_number.h"
+#include "widgets/wizard/shoulder_page.h"
 #include "widgets/wizard/threshold_page.h"
 
 #include <QDir>
@@ -26,6 +32,8 @@
 #include <QtTest>
 
 using namespace reachstim::gui;
+using namespace reachstim::i18n;
+using reachstim::screenNumber;
 
 namespace {
 
@@ -123,6 +131,30 @@ QString problemOf(const Message& m) {
     }
   }
   return {};
+}
+
+// The environment of a program run in `locale` ("de_DE.UTF-8"): QLocale::system() reads these variables
+// itself, so the C locale need not be installed for the language to follow.
+QProcessEnvironment localeEnvironment(const QString& locale) {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  for (const char* name : {"LANGUAGE", "LANG", "LC_MESSAGES"}) {
+    env.remove(name);
+  }
+  env.insert("LC_ALL", locale);
+  env.insert("QT_QPA_PLATFORM", "offscreen");
+  return env;
+}
+
+// The lines of `translated` that equal a line of `english` (blank lines aside): text --help left English.
+QStringList untranslatedLines(const QByteArray& english, const QByteArray& translated) {
+  const QStringList source = QString::fromUtf8(english).split('\n');
+  QStringList same;
+  for (const QString& line : QString::fromUtf8(translated).split('\n')) {
+    if (!line.trimmed().isEmpty() && source.contains(line)) {
+      same << line;
+    }
+  }
+  return same;
 }
 
 QStringList problems(const TsFile& ts) {
@@ -298,6 +330,142 @@ class TstTranslations : public QObject {
     QCOMPARE(taskTextKey("no.such.key"), QString("no.such.key"));
   }
 
+  // The task list shows each task's title, translated (not its file name).
+  void theTaskListIsTranslated_data() { everyMessageIsTranslated_data(); }
+  void theTaskListIsTranslated() {
+    QFETCH(QString, language);
+    const QStringList names = TrialController::taskNames();
+    QVERIFY(names.size() >= 4);
+    QStringList english;
+    for (const QString& name : names) {
+      english << TrialController::taskTitle(name);
+    }
+    Translators translators;
+    QVERIFY(translators.install(language));
+    QStringList untranslated;
+    for (qsizetype i = 0; i < names.size(); ++i) {
+      const QString shown = TrialController::taskTitle(names[i]);
+      if (shown == names[i] || shown == english[i]) {
+        untranslated << names[i] + ": \"" + shown + "\"";
+      }
+    }
+    QVERIFY2(untranslated.isEmpty(),
+             qPrintable("task list entries not in " + language + ": " + untranslated.join(", ")));
+  }
+
+  // "Emergency stop (%1): ...": every source of a stop has its word in German (Italian keeps "software").
+  void everyEmergencyStopSourceIsTranslated() {
+    QStringList english;
+    for (std::uint8_t i = 0; i < reachstim::kEStopSourceCount; ++i) {
+      english << emergencyStopSourceText(static_cast<reachstim::EStopSource>(i));
+    }
+    QCOMPARE(english.value(2), QString("keyboard"));
+    Translators translators;
+    QVERIFY(translators.install("de"));
+    for (std::uint8_t i = 0; i < reachstim::kEStopSourceCount; ++i) {
+      const QString german = emergencyStopSourceText(static_cast<reachstim::EStopSource>(i));
+      QVERIFY2(!german.isEmpty() && german != english[i], qPrintable(english[i] + " -> " + german));
+    }
+    QCOMPARE(emergencyStopSourceText(reachstim::EStopSource::Keyboard), QString("Tastatur"));
+    QVERIFY(translators.install("it"));
+    QCOMPARE(emergencyStopSourceText(reachstim::EStopSource::Keyboard), QString("tastiera"));
+  }
+
+  // reachstim-cli's "help" and every "COMMAND --help" in the locale's language: no line stays English
+  // (the synopses and option names are not part of any line alone), and the usage line keeps the command.
+  void cliHelpFollowsTheLocale_data() {
+    QTest::addColumn<QString>("locale");
+    QTest::addColumn<QString>("usage");
+    QTest::newRow("de") << "de_DE.UTF-8"
+                        << "Aufruf: reachstim-cli";
+    QTest::newRow("it") << "it_IT.UTF-8"
+                        << "uso: reachstim-cli";
+  }
+  void cliHelpFollowsTheLocale() {
+    QFETCH(QString, locale);
+    QFETCH(QString, usage);
+    using reachstim::testing::runCli;
+    const auto englishList = runCli({"help"}, 60000, localeEnvironment("C"));
+    const auto list = runCli({"help"}, 60000, localeEnvironment(locale));
+    QCOMPARE(list.exitCode, 0);
+    QVERIFY2(list.out.startsWith(usage.toUtf8()), list.out.constData());
+    QStringList same = untranslatedLines(englishList.out, list.out);
+    QStringList commands;
+    for (const QString& line : QString::fromUtf8(englishList.out).split('\n')) {
+      if (line.startsWith("  ") && line.trimmed() != "help") {
+        commands << line.trimmed().section(' ', 0, 0);
+      }
+    }
+    commands.removeAll("help");
+    QVERIFY(commands.size() >= 10);
+    for (const QString& command : commands) {
+      const auto english = runCli({command, "--help"}, 60000, localeEnvironment("C"));
+      const auto translated = runCli({command, "--help"}, 60000, localeEnvironment(locale));
+      QVERIFY2(translated.exitCode == 0, translated.err.constData());
+      QVERIFY2(translated.out.startsWith((usage + " " + command).toUtf8()), translated.out.constData());
+      QVERIFY2(english.out.startsWith(("usage: reachstim-cli " + command).toUtf8()), english.out.constData());
+      same << untranslatedLines(english.out, translated.out);
+    }
+    QVERIFY2(same.isEmpty(),
+             qPrintable("--help lines left English under " + locale + ":\n  " + same.join("\n  ")));
+    // What other programs read stays English: the error line.
+    const auto error = runCli({"fk", "--bogus"}, 60000, localeEnvironment(locale));
+    QCOMPARE(error.exitCode, 2);
+    QVERIFY2(error.err.startsWith("reachstim-cli fk: unknown option --bogus"), error.err.constData());
+  }
+
+  // reachstim --help in the language of --language (the options are made after the translation loads).
+  void guiHelpIsTranslated() {
+    const QString gui = REACHSTIM_BINARY_DIR "/reachstim";
+    const auto english =
+        reachstim::testing::runProgram(gui, {"--language", "en", "--help"}, 60000, localeEnvironment("C"));
+    QVERIFY2(english.exitCode == 0, english.err.constData());
+    QVERIFY2(english.out.contains("Run faster than real time"), english.out.constData());
+    const auto german =
+        reachstim::testing::runProgram(gui, {"--language", "de", "--help"}, 60000, localeEnvironment("C"));
+    QVERIFY2(german.exitCode == 0, german.err.constData());
+    QStringList missing;
+    for (const char* text :
+         {"ReachStim am virtuellen Patienten", "Schneller als Echtzeit laufen (virtuelle Uhr).",
+          "Virtueller Patient S1..S5."}) {
+      if (!german.out.contains(text)) {
+        missing << text;
+      }
+    }
+    QVERIFY2(missing.isEmpty(),
+             qPrintable("not in reachstim --language de --help: " + missing.join(", ") + "\n" + german.out));
+    // "system" follows the locale.
+    const auto system = reachstim::testing::runProgram(gui, {"--language", "system", "--help"}, 60000,
+                                                       localeEnvironment("it_IT.UTF-8"));
+    QVERIFY2(system.out.contains("Paziente virtuale S1..S5."), system.out.constData());
+  }
+
+  // The screens write numbers in the language's locale ("0,42" in German), the files do not
+  // (QString::number).
+  void screensWriteNumbersInTheLanguagesLocale() {
+    QCOMPARE(screenLocale("de", QLocale::c()).decimalPoint(), QString(","));
+    QCOMPARE(screenLocale("de", QLocale(QLocale::German, QLocale::Switzerland)).territory(),
+             QLocale::Switzerland);
+    QCOMPARE(screenLocale("en", QLocale(QLocale::German, QLocale::Germany)).decimalPoint(), QString("."));
+    Translators translators;
+    QVERIFY(translators.install("de"));
+    QCOMPARE(screenNumber(0.42, 2), QString("0,42"));
+    QCOMPARE(screenNumber(1234.5, 1), QString("1234,5"));  // no group separator on the screens
+    QCOMPARE(QString::number(0.42, 'f', 2), QString("0.42"));
+    // A real screen: the wizard's shoulder page.
+    reachstim::wizard::ShoulderPage page;
+    reachstim::wizard::ShoulderModel model;
+    model.identified = model.accepted = true;
+    model.fit_percent = 97.5;
+    model.delay = 6;
+    page.setModel(model);
+    QCOMPARE(page.summary(), QString("Schultermodell: Anpassung 97,5 %, Totzeit 6 Abtastwerte"));
+    QVERIFY(translators.install("it"));
+    QCOMPARE(screenNumber(0.42, 2), QString("0,42"));
+    QVERIFY(translators.install("en"));
+    QCOMPARE(page.summary(), QString("Shoulder model: fit 97.5 %, delay 6 samples"));
+  }
+
   // lupdate cannot read JSON: app/gui/task_texts.cpp lists the task files' texts by hand.
   void theTaskTextListCoversEveryTaskFile() {
     const QDir dir(kSourceDir + "/resources/tasks");
@@ -341,5 +509,5 @@ class TstTranslations : public QObject {
   }
 };
 
-QTEST_GUILESS_MAIN(TstTranslations)
+QTEST_MAIN(TstTranslations)  // a QApplication: the number check shows a wizard page
 #include "tst_translations.moc"

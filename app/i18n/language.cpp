@@ -1,10 +1,10 @@
-#include "app/gui/language.h"
+#include "app/i18n/language.h"
 
 #include <QCoreApplication>
 #include <QLibraryInfo>
 #include <QRegularExpression>
 
-namespace reachstim::gui {
+namespace reachstim::i18n {
 
 namespace {
 const QStringList kTranslated = {"de", "it"};
@@ -39,14 +39,22 @@ QString qtTranslationName(const QString& language) {
   return "qtbase_" + language;
 }
 
+QLocale screenLocale(const QString& language, const QLocale& system) {
+  const QLocale own(language);
+  return system.language() == own.language() ? system : own;
+}
+
 Translators::~Translators() {
   remove();
 }
 
-bool Translators::install(const QString& language) {
+bool Translators::install(const QString& language, QtTexts qt) {
   remove();
   const QString resource = translationResource(language);
   if (resource.isEmpty()) {
+    if (language == "en") {
+      QLocale::setDefault(screenLocale(language, QLocale::system()));
+    }
     return language == "en";
   }
   hasApp_ = app_.load(resource) && QCoreApplication::installTranslator(&app_);
@@ -54,7 +62,9 @@ bool Translators::install(const QString& language) {
     return false;  // English throughout rather than Qt's dialogs in one language and ours in another
   }
   language_ = language;
-  hasQt_ = qt_.load(qtTranslationName(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)) &&
+  QLocale::setDefault(screenLocale(language, QLocale::system()));
+  hasQt_ = qt == QtTexts::Translated &&
+           qt_.load(qtTranslationName(language), QLibraryInfo::path(QLibraryInfo::TranslationsPath)) &&
            QCoreApplication::installTranslator(&qt_);
   return true;
 }
@@ -68,6 +78,7 @@ void Translators::remove() {
   }
   hasApp_ = hasQt_ = false;
   language_ = "en";
+  QLocale::setDefault(QLocale::system());
 }
 
-}  // namespace reachstim::gui
+}  // namespace reachstim::i18n
