@@ -2,6 +2,7 @@
 
 #include "app/reports/trial_files.h"
 #include "widgets/indicators/elided_label.h"
+#include "widgets/indicators/screen_number.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -9,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTextStream>
@@ -39,6 +41,14 @@ QStringList splitCsv(const QString& line) {
   }
   fields << field;
   return fields;
+}
+
+// A cell of movements.csv as the table shows it: a decimal number ("0.42322") in the screens' format
+// with its decimals kept ("0,42322" in German); anything else as it is.
+QString screenCell(const QString& cell) {
+  static const QRegularExpression decimal("^-?[0-9]+\\.([0-9]+)$");
+  const QRegularExpressionMatch m = decimal.match(cell);
+  return m.hasMatch() ? screenNumber(cell.toDouble(), static_cast<int>(m.capturedLength(1))) : cell;
 }
 
 }  // namespace
@@ -109,7 +119,7 @@ void ResultsPanel::refresh() {
     table_->setHorizontalHeaderLabels(rows.front());
     for (int r = 1; r < rows.size(); ++r) {
       for (int c = 0; c < rows[r].size(); ++c) {
-        table_->setItem(r - 1, c, new QTableWidgetItem(rows[r][c]));
+        table_->setItem(r - 1, c, new QTableWidgetItem(screenCell(rows[r][c])));
       }
     }
     table_->resizeColumnsToContents();
