@@ -34,8 +34,19 @@ inline CliRun runProgram(const QString& program, const QStringList& args, int ti
   return run;
 }
 
+// This process's environment in the C locale: reachstim-cli's --help follows the locale
+// (app/i18n/language.h), and the tests read its English.
+inline QProcessEnvironment englishEnvironment() {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  for (const char* name : {"LANGUAGE", "LANG", "LC_MESSAGES"}) {
+    env.remove(name);
+  }
+  env.insert("LC_ALL", "C.UTF-8");
+  return env;
+}
+
 inline CliRun runCli(const QStringList& args, int timeout_ms = 60000,
-                     const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment()) {
+                     const QProcessEnvironment& environment = englishEnvironment()) {
   return runProgram(REACHSTIM_BINARY_DIR "/reachstim-cli", args, timeout_ms, environment);
 }
 

@@ -10,6 +10,7 @@
 #include <qcustomplot.h>
 
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QtTest>
@@ -26,6 +27,9 @@ QPushButton* button(QWidget& page, const char* name) {
 class TstWizardPages : public QObject {
   Q_OBJECT
  private slots:
+  // The pages write numbers in the default locale (widgets/indicators/screen_number.h); these checks read
+  // English ones whatever the machine's locale.
+  void initTestCase() { QLocale::setDefault(QLocale(QLocale::English, QLocale::UnitedStates)); }
   void thresholdButtonsFollowTheProcedure() {
     ThresholdPage page;
     page.show();
