@@ -16,8 +16,11 @@ struct CliRun {
 };
 
 // Any program (pdfinfo, pdftoppm, ...), with its output captured.
-inline CliRun runProgram(const QString& program, const QStringList& args, int timeout_ms = 60000) {
+// `environment`: the program's environment (default: this process's).
+inline CliRun runProgram(const QString& program, const QStringList& args, int timeout_ms = 60000,
+                         const QProcessEnvironment& environment = QProcessEnvironment::systemEnvironment()) {
   QProcess process;
+  process.setProcessEnvironment(environment);
   process.start(program, args);
   CliRun run;
   if (!process.waitForFinished(timeout_ms)) {
@@ -31,8 +34,20 @@ inline CliRun runProgram(const QString& program, const QStringList& args, int ti
   return run;
 }
 
-inline CliRun runCli(const QStringList& args, int timeout_ms = 60000) {
-  return runProgram(REACHSTIM_BINARY_DIR "/reachstim-cli", args, timeout_ms);
+// This process's environment in the C locale: reachstim-cli's --help follows the locale
+// (app/i18n/language.h), and the tests read its English.
+inline QProcessEnvironment englishEnvironment() {
+  QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+  for (const char* name : {"LANGUAGE", "LANG", "LC_MESSAGES"}) {
+    env.remove(name);
+  }
+  env.insert("LC_ALL", "C.UTF-8");
+  return env;
+}
+
+inline CliRun runCli(const QStringList& args, int timeout_ms = 60000,
+                     const QProcessEnvironment& environment = englishEnvironment()) {
+  return runProgram(REACHSTIM_BINARY_DIR "/reachstim-cli", args, timeout_ms, environment);
 }
 
 }  // namespace reachstim::testing
