@@ -5,6 +5,7 @@
 //
 //   storage_crash_helper DB SIDECAR      prints "recording <trial id>" once the trial row exists
 #include "app/storage/recorder.h"
+#include "engine/common/c_format.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -56,7 +57,8 @@ int main(int argc, char** argv) {
       events->tryPush(Event::make(s.time_s, EventKind::Info, "second %d", k / 25));
     }
     char line[64];
-    const int n = std::snprintf(line, sizeof line, "%09d %12.3f\n", k, s.time_s);
+    const int n =
+        formatC(line, sizeof line, "%09d %12.3f\n", k, s.time_s);  // read back with toDouble: always '.'
     if (::pwrite(sidecar, line, static_cast<size_t>(n), 0) != n) {
       std::perror("storage_crash_helper: sidecar write");
     }
