@@ -66,7 +66,7 @@ class TestExoskeletonSpec : public QObject {
     int slave = -1;
     char name[128] = {};
     if (::openpty(&master, &slave, name, &raw, nullptr) != 0) {
-      QSKIP("no pseudo-terminal available (openpty failed)");
+      QFAIL("no pseudo-terminal available (openpty failed): these tests are the proof of the backend");
     }
     StillArm arm;
     exoboard::BoardFdRunner board(master, arm);

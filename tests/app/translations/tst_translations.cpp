@@ -199,7 +199,7 @@ class TstTranslations : public QObject {
   void theSourcesHaveNoUntranslatedText() {
     QFETCH(QString, language);
     if (!QFile::exists(kLupdate)) {
-      QSKIP("lupdate is not installed (package qt6-l10n-tools)");
+      QFAIL("lupdate is not installed: scripts/install-deps.sh installs qt6-l10n-tools");
     }
     QTemporaryDir tmp;
     QVERIFY(tmp.isValid());

@@ -158,7 +158,7 @@ class TestExoBoardLink : public QObject {
   void init() {
     pty_ = std::make_unique<Pty>();
     if (pty_->master < 0) {
-      QSKIP("no pseudo-terminal available (openpty failed)");
+      QFAIL("no pseudo-terminal available (openpty failed): these tests are the proof of the backend");
     }
     hardware_ = std::make_unique<FakeHardware>();
     board_ = std::make_unique<BoardFdRunner>(pty_->master, *hardware_);
