@@ -39,8 +39,6 @@ class HeadlessBedside {
   const char* faultReason() const { return step_.faultReason(); }
   // Only with usable() backends.
   ArmGuide& hands() { return *backends_.hands; }
-  // Null when the backend shows no cues.
-  const PatientCues* cues() const { return backends_.cues; }
 
  private:
   template <class Decide>

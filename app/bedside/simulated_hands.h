@@ -25,8 +25,6 @@ class SimulatedHands {
 
   explicit SimulatedHands(ArmGuide* guide) : guide_(guide) {}
 
-  // Tick thread. Whether there are hands to place the arm.
-  bool available() const { return guide_ != nullptr; }
   // Tick thread. Starts guiding to `pose`; `letGo` = lock the brakes and release once there.
   void place(const JointArray& pose, bool letGo, double now_s);
   // Tick thread. Locks the brakes, then lets go (the end of the 12-pose calibration).

@@ -61,8 +61,6 @@ class SupervisedStep {
   bool latched() const noexcept { return supervisor_->latched(); }
   // Tick thread; real-time safe. Why the supervisor latched last ("" if never).
   const char* faultReason() const noexcept { return supervisor_->lastFaultReason(); }
-  // Any thread; real-time safe.
-  const SafetyLimits& limits() const noexcept { return supervisor_->limits(); }
 
  private:
   SensorFrame read(double now_s) noexcept;
