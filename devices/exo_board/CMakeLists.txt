@@ -10,4 +10,4 @@ set_target_properties(reachstim_exoboard_core PROPERTIES AUTOMOC OFF)  # no Qt
 
 add_library(reachstim_exoboard STATIC exoboard_host.cpp)
 add_library(reachstim::exoboard ALIAS reachstim_exoboard)
-target_link_libraries(reachstim_exoboard PUBLIC reachstim::exoboard_core Qt6::Core Qt6::SerialPort)
+target_link_libraries(reachstim_exoboard PUBLIC reachstim::exoboard_core reachstim::serial Qt6::Core Qt6::SerialPort)

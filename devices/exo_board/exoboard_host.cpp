@@ -1,5 +1,9 @@
 #include "devices/exo_board/exoboard_host.h"
 
+#include "devices/serial/serial_settings.h"
+
+#include <QLoggingCategory>
+
 #include <QMetaObject>
 #include <QObject>
 #include <QSerialPort>
@@ -15,6 +19,8 @@
 namespace reachstim::exoboard {
 
 namespace {
+
+Q_LOGGING_CATEGORY(lcExoBoard, "reachstim.exoboard")
 
 constexpr std::uint8_t kAllLocked = 0x07;
 // Qt's output buffer is unbounded; past this the line is not draining and frames are dropped (counted).
@@ -46,14 +52,11 @@ class ExoBoardHost::Link {
   // Returns "" or why the port could not be opened.
   QString open() {
     port_ = new QSerialPort(host_.context_);
-    port_->setPortName(QString::fromStdString(host_.options_.port));
-    port_->setBaudRate(host_.options_.baud_rate);
-    port_->setDataBits(QSerialPort::Data8);
-    port_->setParity(QSerialPort::NoParity);
-    port_->setStopBits(QSerialPort::OneStop);
-    port_->setFlowControl(QSerialPort::NoFlowControl);
-    if (!port_->open(QIODevice::ReadWrite)) {
-      return port_->errorString();
+    const serial::SerialSettings line{host_.options_.baud_rate, QSerialPort::Data8, QSerialPort::NoParity,
+                                      QSerialPort::OneStop, QSerialPort::NoFlowControl};
+    if (const std::string bad = serial::openConfigured(*port_, host_.options_.port, line, lcExoBoard());
+        !bad.empty()) {
+      return QString::fromStdString(bad);
     }
     port_->clear();  // bytes buffered before we opened are old
     QObject::connect(port_, &QSerialPort::readyRead, host_.context_, [this] { onReadable(); });
@@ -316,7 +319,7 @@ Result<std::unique_ptr<ExoBoardHost>> ExoBoardHost::open(const HostOptions& opti
       host->context_, [&] { failure = host->link_->open(); }, Qt::BlockingQueuedConnection);
   const std::string where = "exoskeleton board on " + options.port;
   if (!failure.isEmpty()) {
-    return Error{where + ": cannot open the port (" + failure.toStdString() + ")"};
+    return Error{where + ": " + failure.toStdString()};
   }
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::milliseconds(options.connect_timeout_ms);

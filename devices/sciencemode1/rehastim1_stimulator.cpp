@@ -1,12 +1,12 @@
 #include "devices/sciencemode1/rehastim1_stimulator.h"
 
-#include "devices/sciencemode1/serial_latency.h"
+#include "devices/serial/serial_latency.h"
+#include "devices/serial/serial_settings.h"
 
 #include <QLoggingCategory>
 #include <QSerialPort>
 #include <QThread>
 
-#include <termios.h>
 #include <chrono>
 #include <future>
 
@@ -40,41 +40,9 @@ Rehastim1Stimulator::Rehastim1Stimulator(const Rehastim1Options& options) : opti
 
 namespace {
 
-// Configures `port` (open) for ScienceMode 1; "" or what failed. Flow control refused on a
-// pseudo-terminal is only logged: it has no modem lines.
-std::string configure(QSerialPort& port) {
-  const auto failed = [&](const char* what) {
-    return std::string("cannot set ") + what + ": " + port.errorString().toStdString();
-  };
-  if (!port.setBaudRate(QSerialPort::Baud115200)) {
-    return failed("115200 baud");
-  }
-  if (!port.setDataBits(QSerialPort::Data8)) {
-    return failed("8 data bits");
-  }
-  if (!port.setParity(QSerialPort::NoParity)) {
-    return failed("no parity");
-  }
-  if (!port.setStopBits(QSerialPort::TwoStop)) {
-    return failed("2 stop bits");
-  }
-  const bool pty = isPseudoTerminal(static_cast<int>(port.handle()));
-  if (!port.setFlowControl(QSerialPort::HardwareControl)) {
-    if (!pty) {
-      return failed("RTS/CTS flow control");
-    }
-    qCWarning(lcSm1) << "pseudo-terminal: RTS/CTS flow control refused (no modem lines):"
-                     << port.errorString();
-    port.clearError();
-  }
-  termios tio{};
-  if (::tcgetattr(static_cast<int>(port.handle()), &tio) == 0) {
-    qCInfo(lcSm1, "%s: 2 stop bits %s, RTS/CTS %s, parity %s%s", qPrintable(port.portName()),
-           (tio.c_cflag & CSTOPB) ? "on" : "off", (tio.c_cflag & CRTSCTS) ? "on" : "off",
-           (tio.c_cflag & PARENB) ? "on" : "off", pty ? " (pseudo-terminal)" : "");
-  }
-  return "";
-}
+// ScienceMode 1's line (docs/SCIENCEMODE.md 5.1).
+const serial::SerialSettings kSm1Line{115200, QSerialPort::Data8, QSerialPort::NoParity, QSerialPort::TwoStop,
+                                      QSerialPort::HardwareControl};
 
 }  // namespace
 
@@ -90,19 +58,15 @@ Result<std::unique_ptr<Rehastim1Stimulator>> Rehastim1Stimulator::open(const Reh
   std::future<std::string> result = opened.get_future();
   Rehastim1Stimulator* raw = self.get();
   self->thread_.reset(QThread::create([raw, &opened] {
-    QSerialPort port(QString::fromStdString(raw->options_.port));
+    QSerialPort port;
     Io io;
     io.port = &port;
-    if (!port.open(QIODevice::ReadWrite)) {
-      opened.set_value("cannot open " + raw->options_.port + ": " + port.errorString().toStdString());
-      return;
-    }
-    if (std::string bad = configure(port); !bad.empty()) {
-      opened.set_value(raw->options_.port + ": " + bad);
+    if (std::string bad = serial::openConfigured(port, raw->options_.port, kSm1Line, lcSm1()); !bad.empty()) {
+      opened.set_value(bad);
       return;
     }
     qCInfo(lcSm1) << raw->options_.port.c_str() << ":"
-                  << requestLowLatency(raw->options_.port, static_cast<int>(port.handle())).c_str();
+                  << serial::requestLowLatency(raw->options_.port, static_cast<int>(port.handle())).c_str();
     raw->ioLoop(io, opened);
   }));
   self->thread_->start();

@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace reachstim::sciencemode1 {
+namespace reachstim::serial {
 
 // `path` the device path as opened (symlinks such as /dev/serial/by-id/... are resolved), `fd` its
 // descriptor. Returns one line for the log saying what was tried and the value read back.
@@ -18,4 +18,4 @@ std::string requestLowLatency(const std::string& path, int fd);
 // Whether `fd` is the slave side of a pseudo-terminal (the tests' fake device): no modem lines there.
 bool isPseudoTerminal(int fd);
 
-}  // namespace reachstim::sciencemode1
+}  // namespace reachstim::serial

@@ -1,4 +1,4 @@
-#include "devices/sciencemode1/serial_latency.h"
+#include "devices/serial/serial_latency.h"
 
 #include <linux/serial.h>
 #include <sys/ioctl.h>
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <string>
 
-namespace reachstim::sciencemode1 {
+namespace reachstim::serial {
 
 namespace {
 
@@ -62,4 +62,4 @@ std::string requestLowLatency(const std::string& path, int fd) {
          (low ? "on" : "off");
 }
 
-}  // namespace reachstim::sciencemode1
+}  // namespace reachstim::serial
