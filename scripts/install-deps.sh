@@ -8,7 +8,7 @@ packages=(
   qt6-base-dev qt6-serialport-dev qt6-tools-dev qt6-l10n-tools qt6-translations-l10n libqt6sql6-sqlite
   libqcustomplot-dev libeigen3-dev libopencv-dev
   libmujoco-dev libqhull-dev libgl-dev
-  xvfb xauth python3-pandas poppler-utils locales
+  xvfb xauth python3-pandas poppler-utils locales dpkg-dev
 )
 
 missing=()
