@@ -13,7 +13,7 @@ add_library(reachstim_reports STATIC
   trial_summary.cpp
 )
 target_include_directories(reachstim_reports PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(reachstim_reports PUBLIC reachstim::trials reachstim_storage Qt6::Core)
+target_link_libraries(reachstim_reports PUBLIC reachstim::trials reachstim_storage reachstim_bedside_files Qt6::Core)
 
 # The PDF reports need Qt Gui (QPdfWriter, fonts): their own small library, so the one above (and the
 # headless runs that link it) stay free of Qt Gui.

@@ -1,5 +1,6 @@
 #include "app/reports/session_report.h"
 
+#include "app/bedside/files/calibration_json.h"
 #include "app/reports/report_text.h"
 
 #include <QJsonArray>
@@ -78,6 +79,54 @@ QStringList calibrationValues(const QJsonObject& result) {
   return out;
 }
 
+QString degrees(double rad) {
+  return number(rad * 180.0 / std::numbers::pi, 1);
+}
+
+QString poseText(const JointArray& pose) {
+  QStringList joints;
+  for (Joint j : kAllJoints) {
+    joints << QString::fromUtf8(name(j).data()) + " " + degrees(pose[index(j)]);
+  }
+  return joints.join(", ");
+}
+
+// What a therapist reads of a set-up: segment lengths and calibration RMS in cm, the shoulder model's
+// dead time and fit, each muscle's range in uC, the taught poses in deg. The matrices stay in the
+// appendix (and in calibration.json).
+QStringList setupSummary(const bedside::SetupResult& setup) {
+  const ArmGeometry& arm = setup.kinematics.params.arm;
+  const int delay = setup.shoulder.fit.model.delay;
+  QStringList out;
+  out << ReportText::tr("Arm: upper arm %1 cm, forearm %2 cm, forearm link rotation %3 deg")
+             .arg(cm(arm.l_u), cm(arm.l_f), degrees(arm.phi_f))
+      << ReportText::tr("Kinematic calibration: RMS %1 cm over the poses")
+             .arg(number(100.0 * setup.kinematics.rms_m, 2))
+      << ReportText::tr("Shoulder model: dead time %1 samples (%2 ms), fit %3 %")
+             .arg(delay)
+             .arg(delay * 40)
+             .arg(number(setup.shoulder.fit.fit_percent, 1));
+  for (Muscle m : kAllMuscles) {
+    const MuscleCalibration& c = muscle(setup.stimulation, m);
+    out << ReportText::tr("%1: threshold %2 uC, maximum %3 uC")
+               .arg(QString::fromUtf8(name(m).data()), number(c.threshold_uC, 2), number(c.max_uC, 2));
+  }
+  out << ReportText::tr("Rest pose (deg): %1").arg(poseText(setup.rest))
+      << ReportText::tr("Mouth pose (deg): %1").arg(poseText(setup.mouth));
+  if (setup.duration_s > 0.0) {
+    out << ReportText::tr("Set-up time: %1 s").arg(number(setup.duration_s, 0));
+  }
+  return out;
+}
+
+QString calibrationTitle(const storage::Calibration& c) {
+  return ReportText::tr("%1 (format %2, %3, %4)")
+      .arg(c.kind)
+      .arg(c.format_version)
+      .arg(c.good ? ReportText::tr("accepted") : ReportText::tr("rejected"))
+      .arg(c.created_at.toUTC().toString("yyyy-MM-dd HH:mm 'UTC'"));
+}
+
 }  // namespace
 
 std::vector<ReportPlot> trialPlots(const trials::TrialRecord& record) {
@@ -137,13 +186,18 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
     calibration.lines << ReportText::tr("No calibration stored with this session.");
   }
   for (const storage::Calibration& c : report.calibrations) {
-    calibration.lines << ReportText::tr("%1 (format %2, %3, %4)")
-                             .arg(c.kind)
-                             .arg(c.format_version)
-                             .arg(c.good ? ReportText::tr("accepted") : ReportText::tr("rejected"))
-                             .arg(c.created_at.toUTC().toString("yyyy-MM-dd HH:mm 'UTC'"));
-    for (const QString& value : calibrationValues(c.result)) {
-      calibration.lines << "    " + value;
+    calibration.lines << calibrationTitle(c);
+    QStringList lines{ReportText::tr("(its values are in the appendix)")};
+    if (auto setup = bedside::calibrationFromJson(c.result);
+        setup && c.kind == bedside::kStoredCalibrationKind) {
+      // calibrationFromJson reads a file to start a new session from (no set-up time of its own); the
+      // report wants the time this set-up took.
+      bedside::SetupResult read = *setup;
+      read.duration_s = c.result.value("setup_duration_s").toDouble();
+      lines = setupSummary(read);
+    }
+    for (const QString& line : lines) {
+      calibration.lines << "    " + line;
     }
   }
   sections.push_back(calibration);
@@ -184,6 +238,19 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
     }
     movements.plots = trialPlots(r);
     sections.push_back(movements);
+  }
+
+  // The raw values of every calibration, for the engineer (a summary above, all of them here).
+  if (!report.calibrations.empty()) {
+    ReportSection appendix;
+    appendix.heading = ReportText::tr("Appendix: calibration values");
+    for (const storage::Calibration& c : report.calibrations) {
+      appendix.lines << calibrationTitle(c);
+      for (const QString& value : calibrationValues(c.result)) {
+        appendix.lines << "    " + value;
+      }
+    }
+    sections.push_back(appendix);
   }
   return sections;
 }

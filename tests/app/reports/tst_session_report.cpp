@@ -8,6 +8,8 @@
 #include "app/storage/trial_record_io.h"
 #include "tests/app/storage/storage_test_support.h"
 
+#include <QFile>
+#include <QJsonDocument>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -52,6 +54,14 @@ class TstSessionReport : public QObject {
     Calibration rejected = good;
     rejected.good = false;
     (*store)->addCalibration(rejected);
+    // A real set-up, as the wizard stores it: calibration.json of a headless S1 set-up.
+    QFile fixture(QFINDTESTDATA("data/s1_setup_calibration.json"));
+    if (fixture.open(QIODevice::ReadOnly)) {
+      Calibration setup = good;
+      setup.format_version = 1;
+      setup.result = QJsonDocument::fromJson(fixture.readAll()).object();
+      (*store)->addCalibration(setup);
+    }
     TrialStart start;
     start.session_id = sessionId;
     for (int n = 1; n <= trials; ++n) {
@@ -69,17 +79,31 @@ class TstSessionReport : public QObject {
   void contentNamesPatientCalibrationAndEveryMovement() {
     const SessionReport report = sessionWith(2, "content.sqlite");
     const auto sections = sessionReportSections(report);
-    QCOMPARE(sections.size(), 3u + 2u);  // patient/session, calibration, trials, one per trial
+    QCOMPARE(sections.size(), 3u + 2u + 1u);  // patient/session, calibration, trials, one per trial, appendix
     QVERIFY(sections[0].lines.contains("Patient: P-0042"));
     QVERIFY(sections[0].lines.contains("Exoskeleton: spring 3"));
     const QString calibration = sections[1].lines.join('\n');
     QVERIFY2(calibration.contains("setup (format 2, accepted"), qPrintable(calibration));
     QVERIFY(calibration.contains("rejected"));
-    QVERIFY(calibration.contains("l_u = 0.3"));
-    QVERIFY(calibration.contains("thresholds_uC = [1.5, 2.5]"));
-    QVERIFY2(calibration.contains("stimulation.biceps: max_uC 6.5, threshold_uC 2.5"),
+    // The set-up in a therapist's units (values of data/s1_setup_calibration.json)...
+    QVERIFY2(calibration.contains("Arm: upper arm 33.9 cm, forearm 34.6 cm, forearm link rotation 20.0 deg"),
              qPrintable(calibration));
-    QVERIFY(calibration.contains("shoulder_model: b0 0.02, delay 5"));
+    QVERIFY(calibration.contains("Kinematic calibration: RMS 0.46 cm"));
+    QVERIFY(calibration.contains("Shoulder model: dead time 6 samples (240 ms), fit 99.0 %"));
+    QVERIFY(calibration.contains("biceps: threshold 2.28 uC, maximum 6.48 uC"));
+    QVERIFY(calibration.contains("deltoid_med: threshold 2.92 uC, maximum 8.32 uC"));
+    QVERIFY(calibration.contains("Set-up time: 144 s"));
+    // ... and no raw matrix: those are in the appendix, with what could not be read as a set-up.
+    QVERIFY(!calibration.contains("R_bar"));
+    QVERIFY(!calibration.contains("l_u = 0.3"));
+    QVERIFY(calibration.contains("(its values are in the appendix)"));
+    const QString appendix = sections.back().lines.join('\n');
+    QCOMPARE(sections.back().heading, QString("Appendix: calibration values"));
+    QVERIFY(appendix.contains("l_u = 0.3"));
+    QVERIFY(appendix.contains("thresholds_uC = [1.5, 2.5]"));
+    QVERIFY2(appendix.contains("stimulation.biceps: max_uC 6.5, threshold_uC 2.5"), qPrintable(appendix));
+    QVERIFY(appendix.contains("shoulder_model: b0 0.02, delay 5"));
+    QVERIFY(appendix.contains("shoulder_controller: R_bar ["));
     QCOMPARE(sections[2].tableRows.size(), 2u);
     QCOMPARE(sections[2].tableRows[0][2], QString("emergency_stop"));
     QCOMPARE(sections[2].tableRows[1][4], QString("8"));  // movements
