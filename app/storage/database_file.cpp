@@ -49,9 +49,21 @@ std::map<QString, int>& openCounts() {
 }  // namespace
 
 QString defaultDatabasePath() {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) + "/ReachStim";
   QDir().mkpath(dir);
-  return dir + "/reachstim.sqlite";
+  const QString path = dir + "/reachstim.sqlite";
+  // Before 0.1.0 the file lived in <AppDataLocation>, ~/.local/share/ReachStim/ReachStim (organisation and
+  // application both named ReachStim). Moved once, with its journal files, so no recorded trial is left
+  // behind; a file already in the new place is never overwritten.
+  const QString old = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/reachstim.sqlite";
+  if (old != path && QFileInfo::exists(old) && !QFileInfo::exists(path)) {
+    for (const char* suffix : {"-wal", "-shm", "-journal", ""}) {  // the database itself last
+      if (QFileInfo::exists(old + suffix)) {
+        QFile::rename(old + suffix, path + suffix);
+      }
+    }
+  }
+  return path;
 }
 
 Status checkDatabaseHeader(const QString& path) {

@@ -8,7 +8,9 @@
 
 namespace reachstim::storage {
 
-// Any thread; not RT-safe. <AppDataLocation>/reachstim.sqlite (the folder is created when missing).
+// Any thread; not RT-safe. <GenericDataLocation>/ReachStim/reachstim.sqlite, i.e.
+// ~/.local/share/ReachStim/reachstim.sqlite (the folder is created when missing). A database left in the
+// old place, <AppDataLocation>/reachstim.sqlite, is moved there first (the GUI's default only).
 QString defaultDatabasePath();
 
 // Any thread; not RT-safe. Reads only the first 100 bytes and the sizes of the file and its -wal: the

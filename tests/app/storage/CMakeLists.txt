@@ -14,3 +14,4 @@ add_dependencies(tst_storage_crash storage_crash_helper)
 reachstim_add_test(NAME tst_storage_cli SOURCES tst_storage_cli.cpp LIBRARIES reachstim_storage reachstim_reports
                    LABELS unit)
 add_dependencies(tst_storage_cli reachstim-cli)
+reachstim_add_test(NAME tst_data_folder SOURCES tst_data_folder.cpp LIBRARIES reachstim_storage LABELS unit)
