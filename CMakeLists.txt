@@ -27,6 +27,17 @@ qt_standard_project_setup()
 # clinical build (./run.sh on a fresh machine) leaves them out.
 option(REACHSTIM_BUILD_TESTS "Build the tests, the benchmarks and the tools (screenshots, scripted therapist)" OFF)
 
+# Fuzzing (scripts/fuzz.sh): clang's libFuzzer over every parser of outside input, all code built with
+# coverage instrumentation and the address and undefined-behaviour sanitizers.
+option(REACHSTIM_FUZZ "Build the libFuzzer targets (clang) into bin/fuzz_*" OFF)
+if(REACHSTIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "REACHSTIM_FUZZ needs clang (CXX=clang++-14); scripts/fuzz.sh configures it")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 include(cmake/ReachStimTest.cmake)
 enable_testing()
 
@@ -35,6 +46,9 @@ add_subdirectory(devices)
 add_subdirectory(widgets)
 add_subdirectory(app)
 include(cmake/Packaging.cmake)
+if(REACHSTIM_BUILD_TESTS OR REACHSTIM_FUZZ)
+  add_subdirectory(fuzz)  # libFuzzer targets, or their corpus replays as tests
+endif()
 if(REACHSTIM_BUILD_TESTS)
   add_subdirectory(tools)
   add_subdirectory(benchmarks)

@@ -17,12 +17,17 @@ std::vector<double> CsvTable::columnValues(int column) const {
 }
 
 Result<CsvTable> readNumericCsv(const QString& path, const QStringList& requiredColumns) {
-  const std::string where = "'" + path.toStdString() + "'";
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    return Error{"cannot read " + where + ": " + file.errorString().toStdString()};
+    return Error{"cannot read '" + path.toStdString() + "': " + file.errorString().toStdString()};
   }
-  QTextStream in(&file);
+  return parseNumericCsv(file.readAll(), path, requiredColumns);
+}
+
+Result<CsvTable> parseNumericCsv(const QByteArray& text, const QString& source,
+                                 const QStringList& requiredColumns) {
+  const std::string where = "'" + source.toStdString() + "'";
+  QTextStream in(text);
   CsvTable table;
   int lineNumber = 0;
   while (!in.atEnd()) {

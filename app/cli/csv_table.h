@@ -4,6 +4,7 @@
 
 #include "engine/common/result.h"
 
+#include <QByteArray>
 #include <QString>
 #include <QStringList>
 
@@ -23,5 +24,8 @@ struct CsvTable {
 // Reads a numeric CSV file whose header starts with `requiredColumns` (in that order; more columns may
 // follow). Errors name the file, the line and the cell. Empty lines are skipped.
 Result<CsvTable> readNumericCsv(const QString& path, const QStringList& requiredColumns);
+// The same for text already read; `source` names it in the errors.
+Result<CsvTable> parseNumericCsv(const QByteArray& text, const QString& source,
+                                 const QStringList& requiredColumns);
 
 }  // namespace reachstim::cli
