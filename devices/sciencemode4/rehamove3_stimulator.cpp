@@ -87,9 +87,12 @@ Result<std::unique_ptr<Rehamove3Stimulator>> Rehamove3Stimulator::open(const Reh
   if (options.port.empty()) {
     return Error{"RehaMove 3: no serial port given"};
   }
-  if (options.ack_timeout_ms <= 0 || options.init_timeout_ms <= 0 || options.keepalive_ms <= 0 ||
-      options.keepalive_ms >= 2000) {
-    return Error{"RehaMove 3: the timeouts must be positive and the keep-alive under the device's 2 s"};
+  if (options.ack_timeout_ms <= 0 || options.init_timeout_ms <= 0 || options.keepalive_ms <= 0) {
+    return Error{"RehaMove 3: the timeouts and the keep-alive interval must be positive"};
+  }
+  if (options.keepalive_ms >= 2000) {
+    qCWarning(lcSm4, "%s: a keep-alive every %d ms lets the device's 2 s watchdog stop the stimulation",
+              options.port.c_str(), options.keepalive_ms);
   }
   std::unique_ptr<Rehamove3Stimulator> self(new Rehamove3Stimulator(options));
   std::promise<std::string> opened;
@@ -176,11 +179,8 @@ void Rehamove3Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
       if (n <= 0) {
         break;
       }
-      for (qint64 i = 0; i < n; ++i) {
-        auto frame = io.finder.push(static_cast<std::uint8_t>(buf[i]));
-        if (!frame) {
-          continue;
-        }
+      io.finder.feed({reinterpret_cast<const std::uint8_t*>(buf), static_cast<std::size_t>(n)});
+      while (auto frame = io.finder.take()) {
         inspect(*frame);
         const bool answer = reply != nullptr && *reply == Reply::Missing && frame->packet_number == packet &&
                             (frame->command == ackOf(command) || frame->command == Command::GeneralError ||

@@ -42,8 +42,8 @@ inline constexpr int kDefaultKeepalive_ms = 1500;  // the device stops after 2 s
 struct Rehamove3Options {
   std::string port;  // serial device path, e.g. /dev/ttyUSB0 (RehaMove 3) or /dev/ttyACM0 (P24)
   int ack_timeout_ms = kDefaultAckTimeout_ms;
-  int init_timeout_ms = 500;  // Ml_init switches the high voltage on
-  int keepalive_ms = kDefaultKeepalive_ms;
+  int init_timeout_ms = 500;                // Ml_init switches the high voltage on
+  int keepalive_ms = kDefaultKeepalive_ms;  // 2000 or more lets the watchdog stop it (logged; tests only)
   // Refused above these (before encoding); the supervisor checks the same limits first.
   MuscleArray max_charge_uC{63.5, 63.5, 63.5, 63.5};
 };

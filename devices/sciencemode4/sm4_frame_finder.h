@@ -8,12 +8,17 @@
 // 0x0F; so start and stop bytes are only looked for where they can be: a start byte anywhere outside the
 // header's value bytes, the stop byte from index 9 on (data bytes are stuffed there).
 //
-// Threads: one owner; not thread-safe. push() allocates while a frame grows past the buffer's capacity.
+// A frame that fails is not simply dropped: its bytes after its start byte are searched again, so a
+// frame whose start byte was taken for a header value of a cut one is still found.
+//
+// Threads: one owner; not thread-safe. Allocates (the I/O thread's, never the tick's).
 
 #include "devices/sciencemode4/sm4_protocol.h"
 
 #include <cstdint>
+#include <deque>
 #include <optional>
+#include <span>
 #include <string>
 
 namespace reachstim::sciencemode4 {
@@ -21,16 +26,21 @@ namespace reachstim::sciencemode4 {
 class FrameFinder {
  public:
   FrameFinder() { buffer_.reserve(kMaxFrameSize); }
-  // The frame this byte completes, if it completes a valid one.
-  std::optional<Frame> push(std::uint8_t byte);
+  // Feeds bytes as they arrived; the frames they complete wait for take(), oldest first.
+  void feed(std::span<const std::uint8_t> bytes);
+  std::optional<Frame> take();
 
   std::uint64_t skipped() const { return skipped_; }    // bytes outside any frame
   std::uint64_t rejected() const { return rejected_; }  // started frames dropped (cut, length, CRC, size)
   const std::string& lastProblem() const { return lastProblem_; }
 
  private:
+  void step(std::uint8_t byte);
   void reject(std::string why);
 
+  Bytes input_;  // bytes still to look at (fed, or given back by a rejected frame)
+  std::size_t inputAt_ = 0;
+  std::deque<Frame> found_;
   Bytes buffer_;  // the frame being received, from its start byte; empty between frames
   std::uint64_t skipped_ = 0;
   std::uint64_t rejected_ = 0;

@@ -10,8 +10,9 @@ namespace {
 
 std::vector<Frame> feed(FrameFinder& finder, const Bytes& bytes) {
   std::vector<Frame> found;
-  for (std::uint8_t b : bytes) {
-    if (auto f = finder.push(b)) {
+  for (std::uint8_t b : bytes) {  // one byte at a time, as a slow line delivers them
+    finder.feed({&b, 1});
+    while (auto f = finder.take()) {
       found.push_back(std::move(*f));
     }
   }
@@ -52,6 +53,9 @@ class TstSm4FrameFinder : public QObject {
     QCOMPARE(int(found.size()), 1);
     QCOMPARE(found[0].packet_number, 4);
     QCOMPARE(finder.rejected(), std::uint64_t{1});
+    // Cut inside the header: the next start byte sits where a CRC value would; found on the second look.
+    const Bytes cutHeader(whole.begin(), whole.begin() + 6);
+    QCOMPARE(int(feed(finder, cutHeader + ack(6)).size()), 1);
     // Cut after the header: the data stop early at the next frame's start byte.
     const Bytes cutLate(whole.begin(), whole.end() - 2);
     QCOMPARE(int(feed(finder, cutLate + ack(5)).size()), 1);

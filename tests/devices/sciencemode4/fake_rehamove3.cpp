@@ -1,0 +1,258 @@
+#include "tests/devices/sciencemode4/fake_rehamove3.h"
+
+#include "devices/sciencemode4/sm4_frame_finder.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <termios.h>
+#include <unistd.h>
+
+namespace reachstim::sciencemode4::testing {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kWatchdog = std::chrono::milliseconds(2000);
+
+void writeAll(int fd, const Bytes& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n <= 0) {
+      return;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+}
+
+// Ml_update's data read field by field (SCIENCEMODE.md 7.4), independent of the encoder.
+bool parseUpdate(const Bytes& d, Received& r) {
+  if (d.empty()) {
+    return false;
+  }
+  std::size_t i = 1;
+  for (int ch = 0; ch < kDeviceChannels; ++ch) {
+    if (!((d[0] >> ch) & 1U)) {
+      continue;
+    }
+    if (i + 3 > d.size()) {
+      return false;
+    }
+    const int points = (d[i] >> 4) + 1;
+    const int period = (d[i + 1] << 8 | d[i + 2]) >> 1;
+    i += 3;
+    std::vector<Point> pts;
+    for (int p = 0; p < points; ++p) {
+      if (i + 4 > d.size()) {
+        return false;
+      }
+      const int t = (d[i] << 4) | (d[i + 1] >> 4);
+      const int c = ((d[i + 1] & 0x0F) << 6) | (d[i + 2] >> 2);
+      pts.push_back({t, (c - 300) / 2.0});
+      i += 4;
+    }
+    r.channels.emplace_back(ch + 1, pts);
+    r.periods_ms.push_back(period / 2.0);
+  }
+  return i == d.size();
+}
+
+}  // namespace
+
+FakeRehamove3::FakeRehamove3() {
+  termios raw{};
+  cfmakeraw(&raw);
+  char name[128] = {};
+  if (::openpty(&master_, &slave_, name, &raw, nullptr) != 0) {
+    master_ = slave_ = -1;
+    return;
+  }
+  path_ = name;
+  ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
+  thread_ = std::thread([this] { serve(); });
+}
+
+FakeRehamove3::~FakeRehamove3() {
+  quit_ = true;
+  if (thread_.joinable()) {
+    thread_.join();
+  }
+  if (master_ >= 0) {
+    ::close(master_);
+  }
+  if (slave_ >= 0) {
+    ::close(slave_);
+  }
+}
+
+void FakeRehamove3::setScript(Script script) {
+  std::lock_guard lock(mutex_);
+  script_ = std::move(script);
+}
+
+void FakeRehamove3::setChannelState(int channel, ChannelState state) {
+  std::lock_guard lock(mutex_);
+  states_[channel - 1] = static_cast<std::uint8_t>(state);
+}
+
+void FakeRehamove3::inject(const Bytes& bytes) {
+  std::lock_guard lock(mutex_);
+  toInject_.insert(toInject_.end(), bytes.begin(), bytes.end());
+}
+
+void FakeRehamove3::vanish() {
+  vanish_ = true;
+  while (!vanished_ && thread_.joinable()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+}
+
+std::vector<Received> FakeRehamove3::received() const {
+  std::lock_guard lock(mutex_);
+  return received_;
+}
+
+int FakeRehamove3::count(Command command) const {
+  std::lock_guard lock(mutex_);
+  int n = 0;
+  for (const Received& r : received_) {
+    n += r.command == command ? 1 : 0;
+  }
+  return n;
+}
+
+void FakeRehamove3::serve() {
+  FrameFinder finder;
+  std::vector<std::pair<Clock::time_point, Bytes>> late;
+  for (;;) {
+    if (quit_) {
+      return;
+    }
+    if (vanish_) {
+      ::close(master_);
+      master_ = -1;
+      vanished_ = true;
+      return;
+    }
+    {
+      std::lock_guard lock(mutex_);
+      if (!toInject_.empty()) {
+        writeAll(master_, toInject_);
+        toInject_.clear();
+      }
+      if (stimulating_ && Clock::now() - lastAlive_ > kWatchdog) {
+        stimulating_ = false;  // the device's own watchdog
+        ++watchdogExpiries_;
+      }
+    }
+    for (auto it = late.begin(); it != late.end();) {
+      if (Clock::now() >= it->first) {
+        writeAll(master_, it->second);
+        ++lateWritten_;
+        it = late.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    pollfd p{master_, POLLIN, 0};
+    if (::poll(&p, 1, 1) <= 0 || !(p.revents & POLLIN)) {
+      continue;
+    }
+    std::uint8_t buf[512];
+    const ssize_t n = ::read(master_, buf, sizeof buf);
+    if (n > 0) {
+      finder.feed({buf, static_cast<std::size_t>(n)});
+    }
+    while (auto frame = finder.take()) {
+      handle(*frame, late);
+    }
+  }
+}
+
+void FakeRehamove3::handle(const Frame& frame, std::vector<std::pair<Clock::time_point, Bytes>>& late) {
+  Received r;
+  r.command = frame.command;
+  r.packet_number = frame.packet_number;
+  r.data = frame.data;
+  std::lock_guard lock(mutex_);
+  std::uint8_t result = 0;
+  Bytes extra;  // after the result byte
+  switch (frame.command) {
+    case Command::MlInit:
+      initialised_ = true;
+      break;
+    case Command::MlUpdate:
+      if (!parseUpdate(frame.data, r)) {
+        result = static_cast<std::uint8_t>(ResultCode::ParameterError);
+      } else if (!initialised_) {
+        result = static_cast<std::uint8_t>(ResultCode::NotInitialized);
+        ++updatesWhileStopped_;
+      } else {
+        stimulating_ = !r.channels.empty();
+        lastAlive_ = Clock::now();
+      }
+      break;
+    case Command::MlStop:
+      initialised_ = false;
+      stimulating_ = false;
+      break;
+    case Command::MlGetCurrentData: {
+      lastAlive_ = Clock::now();
+      std::uint8_t active = 0;
+      for (const Received& prev : received_) {
+        if (prev.command == Command::MlUpdate) {
+          active = prev.data.empty() ? 0 : prev.data[0];
+        }
+      }
+      extra = {4, static_cast<std::uint8_t>(stimulating_ ? active : 0)};
+      for (int i = 0; i < kDeviceChannels; i += 2) {
+        extra.push_back(static_cast<std::uint8_t>(states_[i] | (states_[i + 1] << 4)));
+      }
+      break;
+    }
+    default:
+      break;
+  }
+  const int n = perKind_[static_cast<int>(frame.command) % 128]++;
+  received_.push_back(std::move(r));
+  const Answer answer = script_ ? script_(frame.command, n) : Answer{};
+  if (answer.reply == Reply::Refuse) {
+    result = answer.result;
+    extra.clear();
+  }
+  Bytes data{result};
+  data.insert(data.end(), extra.begin(), extra.end());
+  const Bytes ack = encodeFrame(frame.packet_number, ackOf(frame.command), data).value();
+  switch (answer.reply) {
+    case Reply::Ack:
+    case Reply::Refuse:
+      writeAll(master_, ack);
+      break;
+    case Reply::Silent:
+      break;
+    case Reply::Late:
+      late.emplace_back(Clock::now() + std::chrono::microseconds(lateDelay_us_.load()), ack);
+      break;
+    case Reply::GarbageThenAck: {
+      Bytes out{0x00, 0x0F, 0x55, 0x81, 0x42};
+      out.insert(out.end(), ack.begin(), ack.end());
+      writeAll(master_, out);
+      break;
+    }
+    case Reply::Truncated: {
+      Bytes out(ack.begin(), ack.begin() + static_cast<std::ptrdiff_t>(ack.size() / 2));
+      out.insert(out.end(), ack.begin(), ack.end());
+      writeAll(master_, out);
+      break;
+    }
+    case Reply::BitFlipped: {
+      Bytes out = ack;
+      out[10] ^= 0x08;  // the command byte: the CRC no longer matches
+      writeAll(master_, out);
+      break;
+    }
+  }
+}
+
+}  // namespace reachstim::sciencemode4::testing
