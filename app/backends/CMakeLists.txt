@@ -2,5 +2,5 @@
 # backends next). Both front ends link it; the bedside layer never does.
 add_library(reachstim_backends STATIC backend_factory.cpp exoskeleton_spec.cpp stimulator_spec.cpp)
 target_include_directories(reachstim_backends PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(reachstim_backends PUBLIC reachstim_bedside reachstim::sim reachstim::sciencemode1
+target_link_libraries(reachstim_backends PUBLIC reachstim_bedside reachstim::sim reachstim::sciencemode1 reachstim::sciencemode4
                       PRIVATE reachstim::exoboard)

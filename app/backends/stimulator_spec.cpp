@@ -1,6 +1,7 @@
 #include "app/backends/stimulator_spec.h"
 
 #include "devices/sciencemode1/rehastim1_stimulator.h"
+#include "devices/sciencemode4/rehamove3_stimulator.h"
 
 #include <memory>
 #include <utility>
@@ -14,13 +15,13 @@ std::string knownList() {
   for (const auto& k : knownStimulators()) {
     known += (known.empty() ? "" : ", ") + k;
   }
-  return "known: " + known + "; not implemented yet: rehastim2:PORT, rehamove3:PORT";
+  return "known: " + known + "; not implemented yet: rehastim2:PORT";
 }
 
 }  // namespace
 
 std::vector<std::string> knownStimulators() {
-  return {"rehastim1:PORT"};
+  return {"rehastim1:PORT", "rehamove3:PORT"};
 }
 
 Result<StimulatorSpec> parseStimulatorSpec(const std::string& spec) {
@@ -28,11 +29,11 @@ Result<StimulatorSpec> parseStimulatorSpec(const std::string& spec) {
   StimulatorSpec parsed;
   parsed.kind = spec.substr(0, colon);
   parsed.port = colon == std::string::npos ? std::string() : spec.substr(colon + 1);
-  if (parsed.kind == "rehastim2" || parsed.kind == "rehamove3") {
+  if (parsed.kind == "rehastim2") {
     return Error{"stimulator '" + spec + "': " + parsed.kind + " is not implemented yet (" + knownList() +
                  ")"};
   }
-  if (parsed.kind != "rehastim1") {
+  if (parsed.kind != "rehastim1" && parsed.kind != "rehamove3") {
     return Error{"unknown stimulator '" + spec + "' (" + knownList() + ")"};
   }
   if (parsed.port.empty()) {
@@ -46,13 +47,22 @@ Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::
   if (!parsed) {
     return Error{parsed.error()};
   }
-  sciencemode1::Rehastim1Options options;
-  options.port = parsed->port;
-  auto opened = sciencemode1::Rehastim1Stimulator::open(options);
-  if (!opened) {
-    return Error{opened.error()};
+  std::shared_ptr<Stimulator> stimulator;
+  if (parsed->kind == "rehamove3") {
+    auto opened = sciencemode4::Rehamove3Stimulator::open({.port = parsed->port});
+    if (!opened) {
+      return Error{opened.error()};
+    }
+    stimulator = std::move(opened.value());
+  } else {
+    sciencemode1::Rehastim1Options options;
+    options.port = parsed->port;
+    auto opened = sciencemode1::Rehastim1Stimulator::open(options);
+    if (!opened) {
+      return Error{opened.error()};
+    }
+    stimulator = std::move(opened.value());
   }
-  std::shared_ptr<Stimulator> stimulator = std::move(opened.value());
   // The stimulator goes first when the bundle goes (it sends Stop); then the rest of the devices.
   auto owner = std::make_shared<std::pair<std::shared_ptr<void>, std::shared_ptr<Stimulator>>>(
       std::move(backends.owner), stimulator);

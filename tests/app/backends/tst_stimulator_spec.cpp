@@ -3,6 +3,7 @@
 #include "app/backends/backend_factory.h"
 #include "app/backends/stimulator_spec.h"
 #include "tests/devices/sciencemode1/fake_rehastim1.h"
+#include "tests/devices/sciencemode4/fake_rehamove3.h"
 
 #include <QtTest>
 
@@ -18,7 +19,8 @@ class TstStimulatorSpec : public QObject {
     QVERIFY(spec.ok());
     QCOMPARE(spec->kind, std::string("rehastim1"));
     QCOMPARE(spec->port, std::string("/dev/ttyUSB0"));
-    QCOMPARE(knownStimulators(), std::vector<std::string>{"rehastim1:PORT"});
+    QCOMPARE(knownStimulators(), (std::vector<std::string>{"rehastim1:PORT", "rehamove3:PORT"}));
+    QCOMPARE(parseStimulatorSpec("rehamove3:/dev/ttyACM0")->kind, std::string("rehamove3"));
   }
 
   void refusesBadSpecs() {
@@ -32,7 +34,7 @@ class TstStimulatorSpec : public QObject {
       QVERIFY(!empty.ok());
       QVERIFY2(empty.error().find("no serial port") != std::string::npos, empty.error().c_str());
     }
-    for (const char* spec : {"rehastim2:/dev/ttyUSB0", "rehamove3:/dev/ttyUSB0"}) {
+    for (const char* spec : {"rehastim2:/dev/ttyUSB0"}) {
       auto later = parseStimulatorSpec(spec);
       QVERIFY(!later.ok());
       QVERIFY2(later.error().find("not implemented yet") != std::string::npos, later.error().c_str());
@@ -53,6 +55,17 @@ class TstStimulatorSpec : public QObject {
     QVERIFY(made->clock != nullptr);  // the rest is still the virtual patient
     QVERIFY(made->stimulator->send({1.0, 0.0, 0.0, 0.0}));
     QCOMPARE(peer.count(sciencemode1::Command::Update), 1);
+  }
+
+  void makeBackendsTakesARehamove3() {
+    sciencemode4::testing::FakeRehamove3 peer;
+    BackendOptions options;
+    options.stimulator = "rehamove3:" + peer.path();
+    auto made = makeBackends(options);
+    QVERIFY2(made.ok(), made.ok() ? "" : made.error().c_str());
+    QVERIFY(made->description.find("RehaMove 3") != std::string::npos);
+    QVERIFY(made->stimulator->send({1.0, 0.0, 0.0, 0.0}));
+    QCOMPARE(peer.count(sciencemode4::Command::MlUpdate), 1);
   }
 
   void makeBackendsReportsABadStimulator() {
