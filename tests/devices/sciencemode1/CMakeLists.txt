@@ -7,3 +7,4 @@ target_link_libraries(reachstim_fake_rehastim1 PUBLIC reachstim::sciencemode1 PR
 reachstim_add_test(NAME tst_sm1_protocol SOURCES tst_sm1_protocol.cpp LIBRARIES reachstim::sciencemode1)
 reachstim_add_test(NAME tst_rehastim1_stimulator SOURCES tst_rehastim1_stimulator.cpp
                    LIBRARIES reachstim_fake_rehastim1)
+reachstim_add_test(NAME tst_sm1_device SOURCES tst_sm1_device.cpp LIBRARIES reachstim::sciencemode1)

@@ -6,36 +6,11 @@
 #include <termios.h>
 #include <unistd.h>
 
-#include <bit>
-
 namespace reachstim::sciencemode1::testing {
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-// The frame's 7-bit groups as one MSB-first bit string; fields are read back from it in order.
-class BitReader {
- public:
-  explicit BitReader(const std::vector<std::uint8_t>& bytes) {
-    for (std::uint8_t b : bytes) {
-      for (int i = 6; i >= 0; --i) {
-        bits_.push_back((b >> i) & 1);
-      }
-    }
-  }
-  unsigned take(int n) {
-    unsigned v = 0;
-    for (int i = 0; i < n; ++i) {
-      v = (v << 1) | bits_.at(pos_++);
-    }
-    return v;
-  }
-
- private:
-  std::vector<int> bits_;
-  std::size_t pos_ = 0;
-};
 
 void writeAll(int fd, const std::vector<std::uint8_t>& bytes) {
   std::size_t done = 0;
@@ -142,33 +117,11 @@ void FakeRehastim1::serve() {
     }
     std::uint8_t buf[256];
     const ssize_t n = ::read(master_, buf, sizeof buf);
-    for (ssize_t i = 0; i < n; ++i) {
-      const std::uint8_t b = buf[i];
-      if (b & 0x80) {
-        if (!pending.empty()) {
-          ++malformed_;  // a new start byte inside a frame: the previous one was cut short
-        }
-        pending.assign(1, b);
-      } else if (pending.empty()) {
-        ++malformed_;  // a continuation byte without a start byte
-        continue;
-      } else {
-        pending.push_back(b);
-      }
-      const auto ident = static_cast<Command>((pending[0] >> 5) & 3);
-      std::size_t expected = 1;
-      {
-        std::lock_guard lock(mutex_);
-        expected = ident == Command::Init     ? 6
-                   : ident == Command::Update ? 1 + 3 * static_cast<std::size_t>(std::max(listChannels_, 1))
-                   : ident == Command::Stop   ? 1
-                                              : 4;
-      }
-      if (pending.size() == expected) {
-        const std::vector<std::uint8_t> frame = pending;
-        pending.clear();
-        handle(frame);
-      }
+    if (n > 0) {
+      const long long strayBefore = device_.counters().stray_bytes;
+      device_.receive({buf, static_cast<std::size_t>(n)},
+                      [this](const Sm1Device::Received& received) { handle(received); });
+      malformed_ += static_cast<int>(device_.counters().stray_bytes - strayBefore);
     }
     std::lock_guard lock(mutex_);
     if (!lateQueue_.empty()) {
@@ -180,67 +133,30 @@ void FakeRehastim1::serve() {
   }
 }
 
-void FakeRehastim1::handle(const std::vector<std::uint8_t>& bytes) {
-  Frame frame;
-  frame.bytes = bytes;
-  frame.command = static_cast<Command>((bytes[0] >> 5) & 3);
-  BitReader r(bytes);
-  r.take(2);  // ident
-  const unsigned check = r.take(frame.command == Command::Init ? 3 : 5);
-  std::lock_guard lock(mutex_);
-  bool accepted = true;  // what the device would say
-  switch (frame.command) {
-    case Command::Init: {
-      const unsigned n = r.take(3), stim = r.take(8), lf = r.take(8);
-      r.take(2);
-      const unsigned group = r.take(5), main = r.take(11);
-      frame.valid = check == (n + stim + lf + group + main) % 8 && stim != 0;
-      listChannels_ = frame.valid ? std::popcount(stim) : listChannels_;
-      accepted = frame.valid;
-      break;
-    }
-    case Command::Update: {
-      unsigned sum = 0;
-      for (int c = 0; c < std::max(listChannels_, 1); ++c) {
-        ChannelPulse p;
-        p.group = static_cast<PulseGroup>(r.take(2));
-        r.take(3);
-        p.pulse_width_us = static_cast<int>(r.take(9));
-        p.current_mA = static_cast<int>(r.take(7));
-        sum += static_cast<unsigned>(p.group) + p.pulse_width_us + p.current_mA;
-        frame.pulses.push_back(p);
-      }
-      frame.valid = check == sum % 32;
-      accepted = frame.valid && listChannels_ > 0;
-      if (listChannels_ == 0) {
-        ++updatesWhileStopped_;
-      }
-      break;
-    }
-    case Command::Stop:
-      frame.valid = check == 0;
-      listChannels_ = 0;
-      break;
-    case Command::SinglePulse: {
-      const unsigned number = r.take(3);
-      r.take(2);
-      ChannelPulse p;
-      p.pulse_width_us = static_cast<int>(r.take(9));
-      p.current_mA = static_cast<int>(r.take(7));
-      frame.pulses.push_back(p);
-      frame.valid = check == (number + p.pulse_width_us + p.current_mA) % 32;
-      accepted = frame.valid;
-      break;
-    }
-  }
-  if (!frame.valid) {
+void FakeRehastim1::handle(const Sm1Device::Received& received) {
+  if (received.truncated || !received.decoded.valid) {
     ++malformed_;
   }
+  if (received.truncated) {
+    writeAll(master_, {received.ack});  // the device refuses what was cut short (SCIENCEMODE.md 5.8)
+    return;
+  }
+  Frame frame;
+  frame.bytes.assign(received.bytes.begin(), received.bytes.end());
+  frame.command = received.decoded.command;
+  frame.valid = received.decoded.valid;
+  frame.pulses.assign(
+      received.decoded.pulses.begin(),
+      received.decoded.pulses.begin() + static_cast<std::ptrdiff_t>(received.decoded.pulse_count));
+  if (frame.command == Command::Update && !device_.running()) {
+    ++updatesWhileStopped_;
+  }
+  std::lock_guard lock(mutex_);
   const int n = perKind_[static_cast<int>(frame.command)]++;
   frames_.push_back(frame);
   const Reply reply = script_ ? script_(frame.command, n) : Reply::Ack;
   const auto ident = static_cast<std::uint8_t>(static_cast<unsigned>(frame.command) << 6);
-  const std::uint8_t ack = ident | (accepted ? 1 : 0);
+  const std::uint8_t ack = received.ack;                      // what the device would say
   const std::vector<std::uint8_t> garbage{0x55, 0x43, 0x7F};  // none is an acknowledgement of anything sent
   switch (reply) {
     case Reply::Ack:

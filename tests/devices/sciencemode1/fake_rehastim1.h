@@ -1,13 +1,15 @@
 #pragma once
-// A fake RehaStim 1 on the master side of a pseudo-terminal, for the backend's tests and benchmark. It
-// decodes what arrives with its own bit unpacker (independent of the encoder under test), checks the
-// framing and checksums, keeps the device's state (updates before an initialisation are refused, as the
-// device would) and answers each command as its script says. A pty carries no parity and no modem
-// lines, so nothing here exercises parity or RTS/CTS.
+// A fake RehaStim 1 on the master side of a pseudo-terminal, for the backend's tests and benchmark. What
+// arrives goes through the production device side (devices/sciencemode1/sm1_device.h, the emulator's
+// too), which decodes the fields, checks framing and checksums and keeps the device's state (updates
+// before an initialisation are refused, as the device would); the fake records every command and answers
+// it as its script says ("Ack": what the device answers). The decoder is tested on its own against the
+// golden bytes (tst_sm1_device), so it is no copy of the encoder under test. A pty carries no parity and no
+// modem lines, so nothing here exercises parity or RTS/CTS.
 //
 // Threads: its own thread serves the pty; the accessors are for any thread.
 
-#include "devices/sciencemode1/sm1_protocol.h"
+#include "devices/sciencemode1/sm1_device.h"
 
 #include <atomic>
 #include <chrono>
@@ -21,7 +23,7 @@
 namespace reachstim::sciencemode1::testing {
 
 enum class Reply {
-  Ack,             // positive acknowledgement at once
+  Ack,             // the device's acknowledgement at once (positive unless it refuses the command)
   Nack,            // negative acknowledgement at once
   Silent,          // nothing
   Late,            // positive acknowledgement after lateDelay
@@ -64,12 +66,13 @@ class FakeRehastim1 {
 
  private:
   void serve();
-  void handle(const std::vector<std::uint8_t>& frame);
+  void handle(const Sm1Device::Received& received);  // serve()'s thread
 
   int master_ = -1;
   int slave_ = -1;
   std::string path_;
   std::thread thread_;
+  Sm1Device device_;  // serve()'s thread only
   std::atomic<bool> quit_{false};
   std::atomic<bool> vanish_{false};
   std::atomic<bool> vanished_{false};
@@ -84,7 +87,6 @@ class FakeRehastim1 {
   std::vector<std::uint8_t> toInject_;
   std::vector<std::uint8_t> lateQueue_;  // late replies handle() leaves for serve() to schedule
   int perKind_[4] = {0, 0, 0, 0};
-  int listChannels_ = 0;  // channels of the initialised list; 0 = not initialised
 };
 
 }  // namespace reachstim::sciencemode1::testing
