@@ -4,7 +4,7 @@
 // Prints the simulated trial time, the wall time of the trials alone (set-up excluded) and their ratio.
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 #include "app/task_files/task_library.h"
 
 #include <chrono>
@@ -49,11 +49,11 @@ int main(int argc, char** argv) {
   std::array<double, 2> intensities{0, 0};
   const auto start = std::chrono::steady_clock::now();
   for (int t = 1; t <= trials; ++t) {
-    bedside::SimulatedTrialOptions options;
+    bedside::HeadlessTrialOptions options;
     options.subject = subjectName;
     options.trial = t;
     options.seed = static_cast<std::uint64_t>(t);
-    auto trial = bedside::runSimulatedTrial(backends::simulatedBackends(**patient), *setup, *task, options,
+    auto trial = bedside::runHeadlessTrial(backends::simulatedBackends(**patient), *setup, *task, options,
                                             intensities);
     if (!trial) {
       std::fprintf(stderr, "bench_headless_trial: %s\n", trial.error().c_str());

@@ -22,10 +22,35 @@ bedside::Backends simulatedBackends(sim::VirtualPatient& patient) {
 }
 
 std::vector<std::string> knownBackends() {
-  return {"sim"};
+  return {"sim", "hardware"};
 }
 
 namespace {
+
+// No camera is connected yet: a tracker that never sees the hand, so every tracker cell of the reports
+// stays empty (not zero) and no position is taken from it.
+class AbsentTracker final : public HandTracker {
+ public:
+  TrackerSample latest() override { return TrackerSample{}; }
+};
+
+// Only the devices the specs name: no clock (the world keeps its own time), no hands, no cues, no
+// objects, no tracker.
+Result<bedside::Backends> makeHardware(const BackendOptions& options) {
+  if (options.stimulator.empty() || options.exoskeleton.empty()) {
+    return Error{"the hardware backend needs --stimulator SPEC and --exoskeleton SPEC"};
+  }
+  auto tracker = std::make_shared<AbsentTracker>();
+  bedside::Backends b;
+  b.tracker = tracker.get();
+  b.owner = tracker;
+  b.description = "hardware (no tracker)";
+  auto withExo = withExoskeleton(b, options.exoskeleton);
+  if (!withExo) {
+    return withExo;
+  }
+  return withStimulator(std::move(withExo.value()), options.stimulator);
+}
 
 Result<bedside::Backends> makeSimulated(const BackendOptions& options) {
   auto subject = sim::subjectPreset(options.subject);
@@ -53,6 +78,9 @@ Result<bedside::Backends> makeBackends(const BackendOptions& options) {
       return simulated;
     }
     return withStimulator(std::move(simulated.value()), options.stimulator);
+  }
+  if (options.backend == "hardware") {
+    return makeHardware(options);
   }
   std::string known;
   for (const auto& name : knownBackends()) {

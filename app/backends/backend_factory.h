@@ -1,7 +1,9 @@
 #pragma once
-// The one place that turns a backend choice into devices: `--backend sim` (the default, and the only
-// backend today) is the virtual patient of devices/sim; the hardware backends (ScienceMode stimulators,
-// the exoskeleton board, cameras) join here. Front ends include this header, never a backend's own.
+// The one place that turns a backend choice into devices: `--backend sim` (the default) is the virtual
+// patient of devices/sim, whose stimulator or exoskeleton a device spec may replace; `hardware` is only
+// the devices of the stimulator and exoskeleton specs (both required), with no clock, hands, cues or
+// objects and, until a camera backend exists, a tracker that never sees the hand. Front ends include this
+// header, never a backend's own.
 //
 // Threads: any thread that is not the tick; allocates.
 

@@ -10,7 +10,7 @@ add_library(reachstim_bedside STATIC
   setup_activities.cpp
   simulated_hands.cpp
   simulated_setup.cpp
-  simulated_trial.cpp
+  headless_trial.cpp
   simulated_user.cpp
   threshold_poses.cpp
   supervised_activity.cpp

@@ -2,7 +2,7 @@
 // The person in the exoskeleton, simulated for demonstrations and tests on the virtual patient: answers
 // START and every confirmation after the time a gaze selection takes, and reports each hand action done
 // after the time a hand needs. The same policy, with the same timing, as the headless trial in
-// app/bedside/simulated_trial.cpp, so that a trial run from the GUI with the simulated user reproduces
+// app/bedside/headless_trial.cpp, so that a trial run from the GUI with the simulated user reproduces
 // the headless trial tick for tick. While paused it answers nothing.
 //
 // Tick thread only (between ArmSystem ticks, as the headless trial's predicate runs). ArmSystem::post()

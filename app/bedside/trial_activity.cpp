@@ -2,7 +2,7 @@
 
 #include "app/bedside/trial_outcome.h"
 
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 
 #include <algorithm>
 

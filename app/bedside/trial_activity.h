@@ -1,7 +1,7 @@
 #pragma once
 // A task trial as a session activity: the ArmSystem tick (task machine -> mover -> supervisor -> devices)
 // on the virtual patient, answered by the therapist's buttons, the gaze screen, or the simulated user.
-// Timing matches the headless trial (app/bedside/simulated_trial.cpp) exactly: ArmSystem tick, patient
+// Timing matches the headless trial (app/bedside/headless_trial.cpp) exactly: ArmSystem tick, patient
 // advance, then the user's answer, on a clock that starts at 0 with the activity. So with the same
 // SetupResult, seed and a fresh patient, the GUI's fast mode reproduces the headless report.
 //

@@ -25,6 +25,7 @@ target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_li
 # The headless trial on the virtual patient, shared by the trial and study commands (and their tests).
 add_library(reachstim_trial_lib STATIC
   trial_runner.cpp
+  hardware_trial.cpp
   database_recording.cpp
   database_session.cpp
 )
@@ -39,3 +40,7 @@ target_link_libraries(reachstim-cli PRIVATE reachstim_storage reachstim_reports)
 # Widgets) and run under a QGuiApplication on the offscreen platform that main() makes for them only.
 target_sources(reachstim-cli PRIVATE report_command.cpp progress_command.cpp stored_database.cpp)
 target_link_libraries(reachstim-cli PRIVATE reachstim_reports_pdf)
+
+# The virtual patient behind the real protocols on pseudo-terminals (app/emulator).
+target_sources(reachstim-cli PRIVATE emulate_command.cpp)
+target_link_libraries(reachstim-cli PRIVATE reachstim_emulator)

@@ -138,6 +138,10 @@ QString CommandOptions::value(const QString& name, const QString& fallback) cons
   return parser_.isSet(name) ? parser_.value(name) : fallback;
 }
 
+QStringList CommandOptions::values(const QString& name) const {
+  return parser_.values(name);
+}
+
 Result<QString> CommandOptions::required(const QString& name) const {
   if (!parser_.isSet(name)) {
     return Error{"missing required option --" + name.toStdString()};

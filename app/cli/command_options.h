@@ -44,6 +44,8 @@ class CommandOptions {
   // Getters, after parse(). Errors name the option.
   bool has(const QString& name) const;
   QString value(const QString& name, const QString& fallback = {}) const;
+  // Every value of an option given more than once, in order.
+  QStringList values(const QString& name) const;
   Result<QString> required(const QString& name) const;
   Result<double> number(const QString& name, double fallback) const;
   Result<double> requiredNumber(const QString& name) const;

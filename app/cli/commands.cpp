@@ -16,6 +16,7 @@ int runExportCommand(CommandOptions& options);
 int runDbCommand(CommandOptions& options);
 int runReportCommand(CommandOptions& options);
 int runProgressCommand(CommandOptions& options);
+int runEmulateCommand(CommandOptions& options);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -33,7 +34,8 @@ constexpr Command kCommands[] = {
      QT_TRANSLATE_NOOP("Cli", "9-parameter kinematic calibration"), runCalibrateCommand},
     {"trial",
      "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
-     "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] --out DIR",
+     "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] "
+     "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] --out DIR",
      QT_TRANSLATE_NOOP("Cli", "headless trials on a virtual patient, with their report files"),
      runTrialCommand},
     {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR",
@@ -47,6 +49,10 @@ constexpr Command kCommands[] = {
      QT_TRANSLATE_NOOP("Cli", "PDF session report (tables, angle/charge plots)"), runReportCommand, true},
     {"progress", "progress --db FILE --patient CODE --out DIR",
      QT_TRANSLATE_NOOP("Cli", "progress.csv and progress.pdf across sessions"), runProgressCommand, true},
+    {"emulate", "emulate --subject S1 [--seed N] --links DIR",
+     QT_TRANSLATE_NOOP(
+         "Cli", "the virtual patient behind a RehaStim 1 and the exoskeleton board on pseudo-terminals"),
+     runEmulateCommand},
 };
 }  // namespace
 

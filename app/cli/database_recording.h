@@ -3,7 +3,7 @@
 // same Recorder and queues the application uses. A failed write aborts the task at once (headless, nobody
 // is there to decide otherwise); what was recorded stays in the file.
 
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 #include "app/storage/recorder.h"
 
 #include <QString>

@@ -4,9 +4,12 @@
 //                    --out DIR
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
+// With --stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z ...] the task runs on
+// those devices instead, on the wall clock (hardware_trial.h).
 #include "app/bedside/files/calibration_json.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
+#include "app/cli/hardware_trial.h"
 #include "app/cli/trial_runner.h"
 #include "app/task_files/task_library.h"
 #include "devices/sim/subject.h"
@@ -42,6 +45,16 @@ int runTrialCommand(CommandOptions& args) {
       QCoreApplication::translate("Cli", "with --db: store the run as one session of this patient"));
   args.addOption("date", "YYYY-MM-DD",
                  QCoreApplication::translate("Cli", "with --patient: the session's date (default today)"));
+  args.addOption("stimulator", "SPEC",
+                 QCoreApplication::translate("Cli",
+                                             "run on this stimulator (rehastim1:PORT); needs --exoskeleton "
+                                             "and --calibration"));
+  args.addOption("exoskeleton", "SPEC",
+                 QCoreApplication::translate("Cli", "run on this exoskeleton (exoboard:PORT[@BAUD])"));
+  args.addOption(
+      "object", "NAME=X,Y,Z",
+      QCoreApplication::translate(
+          "Cli", "with hardware: where an object of the task stands (global frame, m); repeatable"));
   args.addOption("out", "DIR", QCoreApplication::translate("Cli", "folder for the report files"));
   if (auto exit = args.parse()) {
     return *exit;
@@ -95,6 +108,37 @@ int runTrialCommand(CommandOptions& args) {
       return fail(command, calibration.error());
     }
     options.calibration = *calibration;
+  }
+  for (const QString& given : args.values("object")) {
+    const qsizetype equals = given.indexOf('=');
+    auto position = parseTriple(equals > 0 ? given.mid(equals + 1) : QString());
+    if (equals <= 0 || !position) {
+      return fail(command, "--object must be NAME=X,Y,Z (global frame, m), not '" + given.toStdString() +
+                               "'" + (equals > 0 ? ": " + position.error() : std::string()));
+    }
+    options.objects[given.left(equals).toStdString()] = *position;
+  }
+  if (args.has("stimulator") || args.has("exoskeleton")) {
+    if (!args.has("stimulator") || !args.has("exoskeleton")) {
+      return fail(command, "a trial on hardware needs both --stimulator SPEC and --exoskeleton SPEC");
+    }
+    if (!options.calibration) {
+      return fail(command,
+                  "with --stimulator and --exoskeleton the trial starts from a set-up: give --calibration "
+                  "calibration.json (the set-up needs a therapist's hands)");
+    }
+    if (options.repeat != 1) {
+      return fail(command,
+                  "with hardware --repeat must be 1 (the rest between trials runs on the virtual clock)");
+    }
+    if (const auto missing = missingObjects(*task, options.objects); !missing.empty()) {
+      return fail(command, "task '" + task->name + "' needs the position of '" + missing.front() +
+                               "' (no camera): give --object " + missing.front() +
+                               "=X,Y,Z (global frame, m)");
+    }
+    return runHardwareTrial({args.value("stimulator").toStdString(), args.value("exoskeleton").toStdString(),
+                             subject->name, *out},
+                            *task, options);
   }
   auto run = runSubject(*subject, *task, options);
   if (!run) {

@@ -3,8 +3,8 @@
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/files/calibration_json.h"
 #include "app/bedside/headless_bedside.h"
+#include "app/bedside/headless_trial.h"
 #include "app/bedside/simulated_setup.h"
-#include "app/bedside/simulated_trial.h"
 #include "app/cli/database_recording.h"
 #include "app/cli/database_session.h"
 #include "app/reports/csv_writer.h"
@@ -91,8 +91,16 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
     }
     run.setup = *setup;
   }
+  return runTrials(backends, s.name, run.setup, task, options);
+}
+
+Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::string& subject,
+                             const bedside::SetupResult& setup, const tasks::TaskDefinition& task,
+                             const TrialRunOptions& options) {
+  SubjectRun run;
+  run.setup = setup;
   progress(QString("%1: set-up done in %2 s (calibration RMS %3 cm, shoulder delay %4, fit %5 %)")
-               .arg(QString::fromStdString(s.name))
+               .arg(QString::fromStdString(subject))
                .arg(run.setup.duration_s, 0, 'f', 0)
                .arg(run.setup.kinematics.rms_m * 100, 0, 'f', 2)
                .arg(run.setup.shoulder.fit.model.delay)
@@ -102,9 +110,9 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
   if (!options.database.isEmpty()) {
     std::int64_t sessionId = 0;
     if (!options.patient.isEmpty()) {
-      auto stored =
-          storeCliSession(options.database,
-                          {options.patient, options.session_date, QString::fromStdString(s.name)}, run.setup);
+      auto stored = storeCliSession(options.database,
+                                    {options.patient, options.session_date, QString::fromStdString(subject)},
+                                    run.setup);
       if (!stored) {
         return Error{stored.error()};
       }
@@ -118,14 +126,15 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
       bedside::HeadlessBedside(backends, bedside::setupSafetyLimits(run.setup.stimulation))
           .wait(options.rest_between_trials_s);
     }
-    bedside::SimulatedTrialOptions trialOptions;
-    trialOptions.subject = s.name;
+    bedside::HeadlessTrialOptions trialOptions;
+    trialOptions.subject = subject;
+    trialOptions.objects = options.objects;
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
     trialOptions.realtime = options.realtime;
     trialOptions.observer = recording ? &*recording : nullptr;
     trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);
-    auto trial = bedside::runSimulatedTrial(backends, run.setup, task, trialOptions, intensities);
+    auto trial = bedside::runHeadlessTrial(backends, run.setup, task, trialOptions, intensities);
     if (!trial) {
       return Error{trial.error()};
     }
@@ -134,7 +143,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
       total += m.active_s;
     }
     progress(QString("%1 trial %2/%3: %4, %5 movements, %6 s active")
-                 .arg(QString::fromStdString(s.name))
+                 .arg(QString::fromStdString(subject))
                  .arg(t)
                  .arg(options.repeat)
                  .arg(trials::name(trial->outcome))

@@ -1,7 +1,9 @@
 #pragma once
 // What `reachstim-cli trial` and `study` share: one subject on the virtual patient, set up once, then the
-// task repeated, with a rest between trials as in a clinical session. Progress lines go to stderr.
+// task repeated, with a rest between trials as in a clinical session; or, with hardware, the task on the
+// devices from a calibration (runTrials). Progress lines go to stderr.
 
+#include "app/bedside/backends.h"
 #include "app/bedside/setup_result.h"
 #include "devices/sim/subject.h"
 #include "engine/tasks/task_definition.h"
@@ -11,7 +13,9 @@
 #include <QJsonObject>
 #include <QString>
 
+#include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace reachstim::cli {
@@ -26,6 +30,8 @@ struct TrialRunOptions {
   QString database;    // record every trial into this SQLite file while it runs (empty: no recording)
   QString patient;     // with database: the run is one stored session of this patient (empty: none)
   QDate session_date;  // that session's date (invalid: today)
+  // Object positions (global frame, m) given on the command line; a backend without a camera has no other.
+  std::map<std::string, Eigen::Vector3d> objects;
 };
 
 struct SubjectRun {
@@ -35,6 +41,13 @@ struct SubjectRun {
 
 Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
                               const TrialRunOptions& options);
+
+// The task repeated on `backends`, which are already set up as `setup` says (hardware, or a virtual
+// patient after its set-up); `subject` names the trials. A trial that ends in the safe state is a result,
+// not an error.
+Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::string& subject,
+                             const bedside::SetupResult& setup, const tasks::TaskDefinition& task,
+                             const TrialRunOptions& options);
 
 // Writes movements.csv, timeseries.csv, events.csv, calibration.json, poses.csv, step_response.csv and
 // summary.json into `dir` (created if needed); the summary object is also returned for stdout.

@@ -37,6 +37,8 @@ forbid(app/gui "app/backends/" EXCEPT "^app/gui/main\\.cpp$")
 forbid(app/cli "app/gui/|widgets/|tools/|tests/")
 # The translations serve both front ends: Qt Core only, nothing of the application.
 forbid(app/i18n "app/(bedside|backends|cli|gui|reports|settings|storage|task_files)/|widgets/|devices/|QtGui|QtWidgets")
+# The emulator puts the virtual patient behind the devices' own protocols: devices only, no Qt.
+forbid(app/emulator "Q|app/(bedside|backends|cli|gui|i18n|reports|settings|storage|task_files)/|widgets/")
 # Storage stores (Qt Sql), reports report.
 forbid(app/storage "app/reports/|app/gui/|app/cli/|app/bedside/|QtGui|QPdfWriter|QPainter")
 forbid(app/reports "app/gui/|app/cli/")

@@ -9,7 +9,7 @@
 // Nobody drains the telemetry ring: the runner must keep ticking and count every refused push.
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 #include "app/task_files/task_library.h"
 #include "engine/runtime/realtime_runner.h"
 

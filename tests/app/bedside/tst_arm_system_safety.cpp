@@ -7,7 +7,7 @@
 // a SafetyFault event.
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 #include "app/task_files/task_library.h"
 #include "engine/runtime/virtual_clock_runner.h"
 

@@ -2,7 +2,7 @@
 // drinking task through the ArmSystem tick, and the safety guarantees that must hold in every tick.
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/simulated_setup.h"
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 #include "app/task_files/task_library.h"
 #include "engine/kinematics/arm_geometry.h"
 #include "engine/runtime/virtual_clock_runner.h"
@@ -51,9 +51,9 @@ class TstSimulatedTrial : public QObject {
   }
 
   void drinkingTrialCompletesWithinTheCalibratedBounds() {
-    bedside::SimulatedTrialOptions options;
+    bedside::HeadlessTrialOptions options;
     std::array<double, 2> intensities{0, 0};
-    auto trial = bedside::runSimulatedTrial(backends::simulatedBackends(*patient_), setup_, drinking_,
+    auto trial = bedside::runHeadlessTrial(backends::simulatedBackends(*patient_), setup_, drinking_,
                                             options, intensities);
     QVERIFY2(trial.ok(), trial.ok() ? "" : trial.error().c_str());
     QCOMPARE(int(trial->outcome), int(trials::TrialOutcome::Completed));
@@ -110,9 +110,9 @@ class TstSimulatedTrial : public QObject {
     for (const auto& step : definition->steps) {
       moves += step.kind == tasks::StepKind::Move ? 1 : 0;
     }
-    bedside::SimulatedTrialOptions options;
+    bedside::HeadlessTrialOptions options;
     std::array<double, 2> intensities{0, 0};
-    auto trial = bedside::runSimulatedTrial(backends::simulatedBackends(*patient_), setup_, *definition,
+    auto trial = bedside::runHeadlessTrial(backends::simulatedBackends(*patient_), setup_, *definition,
                                             options, intensities);
     QVERIFY2(trial.ok(), trial.ok() ? "" : trial.error().c_str());
     QCOMPARE(int(trial->outcome), int(trials::TrialOutcome::Completed));

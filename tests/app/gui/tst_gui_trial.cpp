@@ -11,7 +11,7 @@
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/files/calibration_json.h"
 #include "app/bedside/simulated_setup.h"
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 #include "app/gui/bedside_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/results_panel.h"
@@ -77,12 +77,12 @@ class TstGuiTrial : public QObject {
     auto task = task_files::loadTaskResource("drinking");
     QVERIFY(task.ok());
     auto patient = freshPatient();
-    bedside::SimulatedTrialOptions options;
+    bedside::HeadlessTrialOptions options;
     options.subject = "S1";
     options.trial = 1;
     options.seed = kSeed;
     std::array<double, 2> intensities{0, 0};
-    auto headless = bedside::runSimulatedTrial(backends::simulatedBackends(*patient), *setup, *task, options,
+    auto headless = bedside::runHeadlessTrial(backends::simulatedBackends(*patient), *setup, *task, options,
                                                intensities);
     QVERIFY(headless.ok());
     QCOMPARE(int(headless->outcome), int(trials::TrialOutcome::Completed));

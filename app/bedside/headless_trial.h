@@ -1,14 +1,18 @@
 #pragma once
-// One task trial on the virtual patient under a virtual clock, with the user's answers simulated: START
-// and confirmations are given after a short dwell (the time a gaze selection takes), hand actions after
-// the time a hand needs to open or close. The ArmSystem tick runs exactly as it does in real time.
-// Calling thread only; allocates.
+// One task trial without a screen, with the user's answers simulated: START and confirmations are given
+// after a short dwell (the time a gaze selection takes), hand actions after the time a hand needs to open
+// or close. The devices are any Backends bundle: the virtual patient under its virtual clock (or at 25 Hz
+// wall clock with `realtime`), or hardware (no clock: always on the wall clock through the real-time
+// runner). The ArmSystem tick runs exactly as it does in real time. Calling thread only; allocates.
 
 #include "app/bedside/arm_system.h"
 #include "app/bedside/backends.h"
 #include "app/bedside/setup_result.h"
 #include "engine/tasks/task_definition.h"
 #include "engine/trials/trial_record.h"
+
+#include <map>
+#include <string>
 
 namespace reachstim::bedside {
 
@@ -22,7 +26,7 @@ class TrialObserver {
   virtual Result<bool> finished(const trials::TrialRecord& record) = 0;
 };
 
-struct SimulatedTrialOptions {
+struct HeadlessTrialOptions {
   std::string subject = "S1";
   int trial = 1;
   bool slip_correction = true;
@@ -31,20 +35,26 @@ struct SimulatedTrialOptions {
   double max_trial_s = 600.0;   // a trial that has not ended by then is aborted
   std::uint64_t seed = 1;       // where the objects stand on the table
   bool realtime = false;        // 25 Hz wall clock through the RealtimeRunner instead of the virtual clock
+                                // (implied when the backends have no clock)
+  // Where objects stand (global frame, m), taken as given: for a backend without an ObjectLocator, and
+  // over what the camera sees otherwise.
+  std::map<std::string, Eigen::Vector3d> objects;
   TrialObserver* observer = nullptr;  // with an observer the tick also fills the recorder's queues
 };
 
 // The global-frame positions of the task's objects as the calibrated tracker reports them, from where the
-// camera sees them (null `objects`: no object is known). Allocates.
+// camera sees them (null `objects`: no object is known); `known` positions are taken as they are and
+// override the camera. Allocates.
 tasks::TaskContext taskContextFor(const ObjectLocator* objects, const SetupResult& setup,
-                                  const tasks::TaskDefinition& task, std::uint64_t seed);
+                                  const tasks::TaskDefinition& task, std::uint64_t seed,
+                                  const std::map<std::string, Eigen::Vector3d>& known = {});
 
 ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection);
 
 // Runs the task once; `intensities` carries the controllers' stored intensities into the next trial.
-Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const SetupResult& setup,
-                                              const tasks::TaskDefinition& task,
-                                              const SimulatedTrialOptions& options,
-                                              std::array<double, 2>& intensities);
+Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const SetupResult& setup,
+                                             const tasks::TaskDefinition& task,
+                                             const HeadlessTrialOptions& options,
+                                             std::array<double, 2>& intensities);
 
 }  // namespace reachstim::bedside

@@ -1,4 +1,4 @@
-#include "app/bedside/simulated_trial.h"
+#include "app/bedside/headless_trial.h"
 
 #include "app/bedside/trial_outcome.h"
 
@@ -37,13 +37,18 @@ class Plant final : public TickHandler {
 }  // namespace
 
 tasks::TaskContext taskContextFor(const ObjectLocator* objects, const SetupResult& setup,
-                                  const tasks::TaskDefinition& task, std::uint64_t seed) {
+                                  const tasks::TaskDefinition& task, std::uint64_t seed,
+                                  const std::map<std::string, Eigen::Vector3d>& known) {
   tasks::TaskContext context;
   context.poses = {{"rest", setup.rest}, {"mouth", setup.mouth}};
   std::vector<std::string> names;
   for (const auto& step : task.steps) {
-    if (step.kind == tasks::StepKind::Move && step.target.kind == tasks::TargetKind::Object &&
-        std::find(names.begin(), names.end(), step.target.name) == names.end()) {
+    if (step.kind != tasks::StepKind::Move || step.target.kind != tasks::TargetKind::Object) {
+      continue;
+    }
+    if (const auto it = known.find(step.target.name); it != known.end()) {
+      context.objects[it->first] = it->second;
+    } else if (std::find(names.begin(), names.end(), step.target.name) == names.end()) {
       names.push_back(step.target.name);
     }
   }
@@ -81,10 +86,10 @@ ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection) {
   return s;
 }
 
-Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const SetupResult& setup,
-                                              const tasks::TaskDefinition& task,
-                                              const SimulatedTrialOptions& options,
-                                              std::array<double, 2>& intensities) {
+Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const SetupResult& setup,
+                                             const tasks::TaskDefinition& task,
+                                             const HeadlessTrialOptions& options,
+                                             std::array<double, 2>& intensities) {
   ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction);
   systemSetup.recording = options.observer != nullptr;
   if (intensities[0] > 0.0) {
@@ -97,7 +102,8 @@ Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const Se
   EmergencyStop emergencyStop;
   auto system = std::make_unique<ArmSystem>(*backends.stimulator, *backends.exoskeleton, *backends.tracker,
                                             emergencyStop, systemSetup);
-  auto loaded = system->load(task, taskContextFor(backends.objects, setup, task, options.seed));
+  auto loaded =
+      system->load(task, taskContextFor(backends.objects, setup, task, options.seed, options.objects));
   if (!loaded) {
     return Error{"task '" + task.name + "': " + loaded.error()};
   }
@@ -162,7 +168,8 @@ Result<trials::TrialRecord> runSimulatedTrial(const Backends& backends, const Se
     started = started || system->taskState() != tasks::TaskState::Standby;
     return started && taskEnded(system->taskState());
   };
-  if (options.realtime) {
+  // Hardware keeps its own time: without a clock to advance there is only the wall clock.
+  if (options.realtime || backends.clock == nullptr) {
     // 25 Hz on the wall clock through the real-time runner; this thread drains and answers meanwhile.
     RealtimeRunner runner;
     if (auto ok = runner.start(plant); !ok) {
