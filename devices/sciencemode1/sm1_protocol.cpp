@@ -1,9 +1,8 @@
 #include "devices/sciencemode1/sm1_protocol.h"
 
-#include "engine/stimulation/charge_mapping.h"
+#include "engine/stimulation/device_pulse.h"
 
 #include <bit>
-#include <cmath>
 #include <string>
 
 namespace reachstim::sciencemode1 {
@@ -196,28 +195,15 @@ Ack decodeAck(std::uint8_t byte, Command command) {
 }
 
 Result<ChannelPulse> pulseForCharge(double charge_uC, double max_charge_uC) {
-  if (std::isnan(charge_uC) || std::isnan(max_charge_uC)) {
-    return Error{"charge is not a number"};
+  constexpr stimulation::DeviceSteps kSteps{kPulseWidthMin_us, kPulseWidthMax_us, kCurrentStep_mA,
+                                            kCurrentMax_mA};
+  auto split = stimulation::devicePulseForCharge(charge_uC, max_charge_uC, kSteps);
+  if (!split) {
+    return Error{split.error()};
   }
-  if (charge_uC < 0.0) {
-    return Error{"charge " + toText(charge_uC) + " uC is negative"};
-  }
-  if (charge_uC > max_charge_uC) {
-    return Error{"charge " + toText(charge_uC) + " uC is above the calibrated maximum " +
-                 toText(max_charge_uC) + " uC"};
-  }
-  if (charge_uC > stimulation::maxCharge_uC()) {
-    return Error{"charge " + toText(charge_uC) + " uC is above the device limit " +
-                 toText(stimulation::maxCharge_uC()) + " uC"};
-  }
-  const stimulation::PulseParams split = stimulation::chargeToPulse(charge_uC);
   ChannelPulse pulse;
-  pulse.pulse_width_us = static_cast<int>(std::floor(split.pulse_width_us));
-  pulse.current_mA = std::min(
-      kCurrentMax_mA, static_cast<int>(std::floor(split.current_mA / kCurrentStep_mA)) * kCurrentStep_mA);
-  if (pulse.pulse_width_us < kPulseWidthMin_us || pulse.current_mA == 0) {
-    return ChannelPulse{};
-  }
+  pulse.pulse_width_us = split->pulse_width_us;
+  pulse.current_mA = split->current_mA;
   return pulse;
 }
 

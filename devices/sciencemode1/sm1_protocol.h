@@ -86,9 +86,9 @@ enum class Ack { Positive, Negative, Unknown };
 // OK); anything else, including another command's acknowledgement, is Unknown.
 Ack decodeAck(std::uint8_t byte, Command command);
 
-// The device pulse for a charge (uC) by the paper 2.3 equal split (engine/stimulation), rounded DOWN to
-// the device steps, so the device never delivers more than commanded. A charge too small for the
-// shortest pulse (pulse width under 20 us or current under 2 mA, i.e. under about 0.1 uC) is sent as no
+// The device pulse for a charge (uC) by the paper 2.3 equal split (engine/stimulation/device_pulse.h),
+// rounded DOWN to the device steps, so the device never delivers more than commanded. A charge too small for
+// the shortest pulse (pulse width under 20 us or current under 2 mA, i.e. under about 0.1 uC) is sent as no
 // pulse. Refused: NaN charge or limit, a negative charge, a charge above `max_charge_uC` (the calibrated
 // maximum) or above the device's 63.5 uC.
 Result<ChannelPulse> pulseForCharge(double charge_uC, double max_charge_uC);

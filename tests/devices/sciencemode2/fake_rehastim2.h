@@ -1,0 +1,115 @@
+#pragma once
+// A fake RehaStim 2 on the master side of a pseudo-terminal, for the backend's tests. It frames,
+// stuffs and checks the CRC with its own code (independent of the protocol unit under test), and
+// behaves as the protocol document describes the device: it sends Init every init interval (500 ms)
+// until an InitAck answers it; once connected, a valid packet must arrive at least every watchdog time
+// (1.2 s), else it stops stimulating, resets its modes and sends Init again; an update before the
+// channel list initialisation is answered "wrong mode"; a StimulationError stops the list. Each command
+// is answered as its script says. A pty carries no parity and no modem lines: nothing here exercises
+// 8E1.
+//
+// Threads: its own thread serves the pty; the accessors are for any thread.
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace reachstim::sciencemode2::testing {
+
+enum class Reply {
+  Ack,             // the acknowledgement the device would send, at once
+  Nack,            // result -2 (parameter error) at once
+  Silent,          // nothing
+  Late,            // the acknowledgement after the late delay
+  GarbageThenAck,  // bytes outside any frame, then the acknowledgement
+  Truncated,       // the first half of the acknowledgement, and nothing more
+  BitFlipped,      // the acknowledgement with one bit flipped in its packet number
+};
+
+struct ReceivedPacket {
+  std::uint8_t number = 0;
+  std::uint8_t command = 0;
+  std::vector<std::uint8_t> data;  // unstuffed
+};
+
+class FakeRehastim2 {
+ public:
+  // The script decides the reply to the n-th command (0-based) of each id; the default acknowledges.
+  using Script = std::function<Reply(std::uint8_t command, int n)>;
+
+  explicit FakeRehastim2(std::chrono::milliseconds init_interval = std::chrono::milliseconds(500),
+                         std::chrono::milliseconds watchdog = std::chrono::milliseconds(1200));
+  ~FakeRehastim2();
+  FakeRehastim2(const FakeRehastim2&) = delete;
+  FakeRehastim2& operator=(const FakeRehastim2&) = delete;
+
+  bool ok() const { return master_ >= 0; }
+  const std::string& path() const { return path_; }
+
+  void setScript(Script script);
+  void setLateDelay(std::chrono::milliseconds delay) { lateDelay_us_ = delay.count() * 1000; }
+  // Sends StimulationError with `code` (-1 emergency switch, -2 electrode, -3 module) and stops the list.
+  void stimulationError(int code);
+  void inject(const std::vector<std::uint8_t>& bytes);
+  // Whether it sends Init while not connected (a device that is off or not in ScienceMode does not).
+  void setSendsInit(bool sends) { sendsInit_ = sends; }
+  // Closes the master side, as if the USB cable were pulled; returns once closed.
+  void vanish();
+
+  std::vector<ReceivedPacket> packets() const;
+  int count(std::uint8_t command) const;
+  int malformed() const { return malformed_.load(); }
+  bool connected() const { return connected_.load(); }
+  // The list runs and an update with pulses was accepted since its initialisation.
+  bool stimulating() const { return listChannels_.load() > 0 && pulsing_.load(); }
+  int initsSent() const { return initsSent_.load(); }
+  int lastInitNumber() const { return lastInitNumber_.load(); }
+  int watchdogExpiries() const { return watchdogExpiries_.load(); }
+  int updatesRefusedWrongMode() const { return wrongMode_.load(); }
+  // The pulses of the last accepted update: per list channel, {mode, pulse width us, current mA}.
+  std::vector<std::array<int, 3>> lastPulses() const;
+
+ private:
+  void serve();
+  void handle(const std::vector<std::uint8_t>& body);  // between start and stop byte
+  void reply(std::uint8_t number, std::uint8_t command, std::vector<std::uint8_t> data, Reply how);
+  void writeAll(const std::vector<std::uint8_t>& bytes);
+
+  int master_ = -1;
+  int slave_ = -1;
+  std::string path_;
+  const std::chrono::milliseconds initInterval_;
+  const std::chrono::milliseconds watchdog_;
+  std::thread thread_;
+  std::atomic<bool> quit_{false};
+  std::atomic<bool> vanish_{false};
+  std::atomic<bool> vanished_{false};
+  std::atomic<long long> lateDelay_us_{300000};
+  std::atomic<int> malformed_{0};
+  std::atomic<bool> connected_{false};
+  std::atomic<int> listChannels_{0};
+  std::atomic<bool> pulsing_{false};
+  std::atomic<int> initsSent_{0};
+  std::atomic<int> lastInitNumber_{-1};
+  std::atomic<bool> sendsInit_{true};
+  std::atomic<int> watchdogExpiries_{0};
+  std::atomic<int> wrongMode_{0};
+
+  mutable std::mutex mutex_;  // guards the members below
+  Script script_;
+  std::vector<ReceivedPacket> packets_;
+  std::vector<std::uint8_t> toSend_;  // injected bytes and queued device packets for serve()
+  std::vector<std::pair<std::chrono::steady_clock::time_point, std::vector<std::uint8_t>>> late_;
+  std::vector<std::array<int, 3>> lastPulses_;
+  int perCommand_[256] = {};
+  std::uint8_t deviceNumber_ = 0;
+  std::chrono::steady_clock::time_point lastValid_;
+};
+
+}  // namespace reachstim::sciencemode2::testing
