@@ -3,4 +3,5 @@
 add_library(reachstim_backends STATIC backend_factory.cpp exoskeleton_spec.cpp stimulator_spec.cpp)
 target_include_directories(reachstim_backends PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_backends PUBLIC reachstim_bedside reachstim::sim reachstim::sciencemode1
+                      reachstim::sciencemode2
                       PRIVATE reachstim::exoboard)

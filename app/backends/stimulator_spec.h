@@ -2,7 +2,8 @@
 // `--stimulator SPEC`: a real stimulator in place of the backend's own, e.g. the virtual arm with a
 // RehaStim 1 on the bench. SPEC is KIND:PORT; the kinds are listed by knownStimulators().
 //   rehastim1:PORT   RehaStim 1 over ScienceMode 1 (devices/sciencemode1), PORT a serial device path
-//   rehastim2:PORT, rehamove3:PORT   not implemented yet (refused with that message)
+//   rehastim2:PORT   RehaStim 2 over ScienceMode 2 (devices/sciencemode2)
+//   rehamove3:PORT   not implemented yet (refused with that message)
 //
 // Threads: any thread that is not the tick; allocates.
 
@@ -15,7 +16,7 @@
 namespace reachstim::backends {
 
 struct StimulatorSpec {
-  std::string kind;  // "rehastim1"
+  std::string kind;  // "rehastim1", "rehastim2"
   std::string port;  // "/dev/ttyUSB0"
 };
 

@@ -1,6 +1,6 @@
-# The backends factory's --stimulator spec (the RehaStim 1 against the fake device of tests/devices).
+# The backends factory's --stimulator spec (the RehaStim 1 and 2 against the fake devices of tests/devices).
 reachstim_add_test(NAME tst_stimulator_spec SOURCES tst_stimulator_spec.cpp
-                   LIBRARIES reachstim_backends reachstim_fake_rehastim1 LABELS sim)
+                   LIBRARIES reachstim_backends reachstim_fake_rehastim1 reachstim_fake_rehastim2 LABELS sim)
 # The backends factory's device specs (the virtual patient with the exoskeleton board on a pty).
 reachstim_add_test(NAME tst_exoskeleton_spec SOURCES tst_exoskeleton_spec.cpp
                    LIBRARIES reachstim_backends reachstim::exoboard util LABELS sim)

@@ -1,8 +1,9 @@
-// --stimulator SPEC: parsing, the errors, and makeBackends() putting a RehaStim 1 (on a fake device on a
-// pseudo-terminal) in place of the virtual patient's stimulator.
+// --stimulator SPEC: parsing, the errors, and makeBackends() putting a RehaStim 1 or 2 (on a fake device
+// on a pseudo-terminal) in place of the virtual patient's stimulator.
 #include "app/backends/backend_factory.h"
 #include "app/backends/stimulator_spec.h"
 #include "tests/devices/sciencemode1/fake_rehastim1.h"
+#include "tests/devices/sciencemode2/fake_rehastim2.h"
 
 #include <QtTest>
 
@@ -18,7 +19,18 @@ class TstStimulatorSpec : public QObject {
     QVERIFY(spec.ok());
     QCOMPARE(spec->kind, std::string("rehastim1"));
     QCOMPARE(spec->port, std::string("/dev/ttyUSB0"));
-    QCOMPARE(knownStimulators(), std::vector<std::string>{"rehastim1:PORT"});
+    QCOMPARE(knownStimulators(), (std::vector<std::string>{"rehastim1:PORT", "rehastim2:PORT"}));
+  }
+
+  void parsesRehastim2() {
+    auto spec = parseStimulatorSpec("rehastim2:/dev/serial/by-id/usb-FTDI-if00");
+    QVERIFY(spec.ok());
+    QCOMPARE(spec->kind, std::string("rehastim2"));
+    QCOMPARE(spec->port, std::string("/dev/serial/by-id/usb-FTDI-if00"));
+    auto empty = parseStimulatorSpec("rehastim2:");
+    QVERIFY(!empty.ok());
+    QVERIFY2(empty.error().find("no serial port (e.g. rehastim2:") != std::string::npos,
+             empty.error().c_str());
   }
 
   void refusesBadSpecs() {
@@ -32,11 +44,9 @@ class TstStimulatorSpec : public QObject {
       QVERIFY(!empty.ok());
       QVERIFY2(empty.error().find("no serial port") != std::string::npos, empty.error().c_str());
     }
-    for (const char* spec : {"rehastim2:/dev/ttyUSB0", "rehamove3:/dev/ttyUSB0"}) {
-      auto later = parseStimulatorSpec(spec);
-      QVERIFY(!later.ok());
-      QVERIFY2(later.error().find("not implemented yet") != std::string::npos, later.error().c_str());
-    }
+    auto later = parseStimulatorSpec("rehamove3:/dev/ttyUSB0");
+    QVERIFY(!later.ok());
+    QVERIFY2(later.error().find("not implemented yet") != std::string::npos, later.error().c_str());
   }
 
   void makeBackendsReplacesTheStimulator() {
@@ -53,6 +63,23 @@ class TstStimulatorSpec : public QObject {
     QVERIFY(made->clock != nullptr);  // the rest is still the virtual patient
     QVERIFY(made->stimulator->send({1.0, 0.0, 0.0, 0.0}));
     QCOMPARE(peer.count(sciencemode1::Command::Update), 1);
+  }
+
+  void makeBackendsPutsARehastim2InPlace() {
+    sciencemode2::testing::FakeRehastim2 peer(std::chrono::milliseconds(40));
+    QVERIFY(peer.ok());
+    BackendOptions options;
+    options.stimulator = "rehastim2:" + peer.path();
+    auto made = makeBackends(options);
+    QVERIFY2(made.ok(), made.ok() ? "" : made.error().c_str());
+    QVERIFY(made->description.find("RehaStim 2") != std::string::npos);
+    QVERIFY(made->cues == nullptr);
+    QVERIFY(made->stimulator->send({1.0, 0.0, 0.0, 0.0}));
+    QTRY_COMPARE(peer.count(32), 1);  // StartChannelListMode
+    options.stimulator = "rehastim2:/dev/does-not-exist-sm2";
+    auto bad = makeBackends(options);
+    QVERIFY(!bad.ok());
+    QVERIFY2(bad.error().find("RehaStim 2") != std::string::npos, bad.error().c_str());
   }
 
   void makeBackendsReportsABadStimulator() {
