@@ -1,5 +1,6 @@
 #include "devices/sciencemode1/rehastim1_stimulator.h"
 
+#include "devices/serial/port_failure.h"
 #include "devices/serial/serial_latency.h"
 #include "devices/serial/serial_settings.h"
 
@@ -94,19 +95,13 @@ void Rehastim1Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
 
   // False (and io.vanished says why) when the port is gone; a timeout is not an error.
   const auto portOk = [&]() {
-    const QSerialPort::SerialPortError e = port.error();
-    if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) {
-      port.clearError();
-      return true;
+    if (std::string failure = serial::portFailure(port); !failure.empty()) {
+      if (io.vanished.empty()) {
+        io.vanished = failure;
+      }
+      return false;
     }
-    if (io.vanished.empty()) {
-      const char* kind = e == QSerialPort::ResourceError ? "device removed"
-                         : e == QSerialPort::ReadError   ? "read failed or end of file"
-                         : e == QSerialPort::WriteError  ? "write failed"
-                                                         : "port error";
-      io.vanished = std::string("the port vanished: ") + kind + " (" + port.errorString().toStdString() + ")";
-    }
-    return false;
+    return true;
   };
   // Reads whatever waits on the line; none of it answers anything we are about to send.
   const auto drain = [&]() {

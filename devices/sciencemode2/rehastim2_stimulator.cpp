@@ -1,5 +1,6 @@
 #include "devices/sciencemode2/rehastim2_stimulator.h"
 
+#include "devices/serial/port_failure.h"
 #include "devices/serial/serial_latency.h"
 #include "devices/serial/serial_settings.h"
 
@@ -159,19 +160,13 @@ void Rehastim2Stimulator::Io::sendWatchdog() {
 }
 
 bool Rehastim2Stimulator::Io::portOk() {
-  const QSerialPort::SerialPortError e = port_.error();
-  if (e == QSerialPort::NoError || e == QSerialPort::TimeoutError) {
-    port_.clearError();
-    return true;
+  if (std::string failure = serial::portFailure(port_); !failure.empty()) {
+    if (vanished_.empty()) {
+      vanished_ = failure;
+    }
+    return false;
   }
-  if (vanished_.empty()) {
-    const char* kind = e == QSerialPort::ResourceError ? "device removed"
-                       : e == QSerialPort::ReadError   ? "read failed or end of file"
-                       : e == QSerialPort::WriteError  ? "write failed"
-                                                       : "port error";
-    vanished_ = std::string("the port vanished: ") + kind + " (" + port_.errorString().toStdString() + ")";
-  }
-  return false;
+  return true;
 }
 
 void Rehastim2Stimulator::Io::pump(milliseconds longest) {

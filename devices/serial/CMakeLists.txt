@@ -1,6 +1,6 @@
 # What every serial-line device backend shares: opening the port with checked settings, and the FTDI
-# latency timer (docs/SCIENCEMODE.md 5.1, 5.6), and a wakeable wait on a port (6.5).
-add_library(reachstim_serial STATIC serial_settings.cpp serial_latency.cpp port_waiter.cpp)
+# latency timer (docs/SCIENCEMODE.md 5.1, 5.6), telling a vanished port, and a wakeable wait on a port (6.5).
+add_library(reachstim_serial STATIC serial_settings.cpp serial_latency.cpp port_waiter.cpp port_failure.cpp)
 add_library(reachstim::serial ALIAS reachstim_serial)
 target_include_directories(reachstim_serial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_serial PUBLIC Qt6::Core Qt6::SerialPort)

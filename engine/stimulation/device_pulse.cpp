@@ -1,5 +1,6 @@
 #include "engine/stimulation/device_pulse.h"
 
+#include "engine/common/c_format.h"
 #include "engine/stimulation/charge_mapping.h"
 
 #include <algorithm>
@@ -10,13 +11,9 @@ namespace reachstim::stimulation {
 
 namespace {
 
+// Short and locale-independent: "20.1", "63.5".
 std::string toText(double x) {
-  std::string s = std::to_string(x);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') {
-    s.pop_back();
-  }
-  return s;
+  return formatC("%g", x);
 }
 
 }  // namespace
