@@ -242,7 +242,7 @@ void FakeRehastim2::handle(const std::vector<std::uint8_t>& body) {
     ++malformed_;
     return;
   }
-  ReceivedPacket packet{plain[0], plain[1], {plain.begin() + 2, plain.end()}};
+  ReceivedPacket packet{plain[0], plain[1], {plain.begin() + 2, plain.end()}, Clock::now()};
   std::lock_guard lock(mutex_);
   lastValid_ = Clock::now();  // any valid packet resets the watchdog
   packets_.push_back(packet);

@@ -35,7 +35,8 @@ enum class Reply {
 struct ReceivedPacket {
   std::uint8_t number = 0;
   std::uint8_t command = 0;
-  std::vector<std::uint8_t> data;  // unstuffed
+  std::vector<std::uint8_t> data;                  // unstuffed
+  std::chrono::steady_clock::time_point received;  // when its stop byte was read
 };
 
 class FakeRehastim2 {
