@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <bitset>
 #include <chrono>
+#include <future>
 #include <optional>
 #include <vector>
 
@@ -59,7 +60,7 @@ class Rehastim2Stimulator::Io {
 
   std::uint8_t nextNumber() { return number_++; }  // wraps at 256, as the one-byte field does
   bool write(const Bytes& frame);
-  void sendTracked(Command command, const Bytes& frame, std::uint8_t number);
+  bool sendTracked(Command command, const Bytes& frame, std::uint8_t number);
   void sendInit();
   void sendUpdate(const std::array<ChannelPulse, kMuscleCount>& pulses);
   void sendStop();
@@ -115,9 +116,9 @@ bool Rehastim2Stimulator::Io::write(const Bytes& frame) {
   return vanished_.empty();
 }
 
-void Rehastim2Stimulator::Io::sendTracked(Command command, const Bytes& frame, std::uint8_t number) {
+bool Rehastim2Stimulator::Io::sendTracked(Command command, const Bytes& frame, std::uint8_t number) {
   if (!write(frame)) {
-    return;
+    return false;
   }
   s_.counters_.sent.fetch_add(1);
   missed_.reset(number);
@@ -126,6 +127,7 @@ void Rehastim2Stimulator::Io::sendTracked(Command command, const Bytes& frame, s
     awaiting_ = true;
     awaitingSince_ = lastWrite_;
   }
+  return true;
 }
 
 void Rehastim2Stimulator::Io::sendInit() {
@@ -149,8 +151,9 @@ void Rehastim2Stimulator::Io::sendStop() {
   pending_.reset();
   listInitialised_ = false;
   initNumber_ = -1;  // an initialisation still unanswered is void once the Stop is behind it
-  sendTracked(Command::StopChannelListMode, encodeStopChannelListMode(n), n);
-  s_.counters_.stops.fetch_add(1);
+  if (sendTracked(Command::StopChannelListMode, encodeStopChannelListMode(n), n)) {
+    s_.counters_.stops.fetch_add(1);
+  }
 }
 
 void Rehastim2Stimulator::Io::sendWatchdog() {
