@@ -1,8 +1,10 @@
 #include "app/backends/stimulator_spec.h"
 
 #include "devices/sciencemode1/rehastim1_stimulator.h"
+#include "devices/sciencemode2/rehastim2_stimulator.h"
 #include "devices/sciencemode4/rehamove3_stimulator.h"
 
+#include <algorithm>
 #include <memory>
 #include <utility>
 
@@ -15,13 +17,29 @@ std::string knownList() {
   for (const auto& k : knownStimulators()) {
     known += (known.empty() ? "" : ", ") + k;
   }
-  return "known: " + known + "; not implemented yet: rehastim2:PORT";
+  return "known: " + known;
+}
+
+// Opens one backend with its own options type: the timeouts given replace the device's defaults.
+template <typename Backend, typename Options>
+Result<std::shared_ptr<Stimulator>> openBackend(Options options, const std::string& port,
+                                                const StimulatorOpenOptions& open) {
+  options.port = port;
+  if (open.ack_timeout_ms > 0) {
+    options.ack_timeout_ms = open.ack_timeout_ms;
+    options.init_timeout_ms = std::max(options.init_timeout_ms, open.ack_timeout_ms);
+  }
+  auto opened = Backend::open(options);
+  if (!opened) {
+    return Error{opened.error()};
+  }
+  return std::shared_ptr<Stimulator>(std::move(opened.value()));
 }
 
 }  // namespace
 
 std::vector<std::string> knownStimulators() {
-  return {"rehastim1:PORT", "rehamove3:PORT"};
+  return {"rehastim1:PORT", "rehastim2:PORT", "rehamove3:PORT"};
 }
 
 Result<StimulatorSpec> parseStimulatorSpec(const std::string& spec) {
@@ -29,40 +47,41 @@ Result<StimulatorSpec> parseStimulatorSpec(const std::string& spec) {
   StimulatorSpec parsed;
   parsed.kind = spec.substr(0, colon);
   parsed.port = colon == std::string::npos ? std::string() : spec.substr(colon + 1);
-  if (parsed.kind == "rehastim2") {
-    return Error{"stimulator '" + spec + "': " + parsed.kind + " is not implemented yet (" + knownList() +
-                 ")"};
-  }
-  if (parsed.kind != "rehastim1" && parsed.kind != "rehamove3") {
+  if (parsed.kind != "rehastim1" && parsed.kind != "rehastim2" && parsed.kind != "rehamove3") {
     return Error{"unknown stimulator '" + spec + "' (" + knownList() + ")"};
   }
   if (parsed.port.empty()) {
-    return Error{"stimulator '" + spec + "' names no serial port (e.g. rehastim1:/dev/ttyUSB0)"};
+    return Error{"stimulator '" + spec + "' names no serial port (e.g. " + parsed.kind + ":/dev/ttyUSB0)"};
   }
   return parsed;
 }
 
-Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec) {
+Result<std::shared_ptr<Stimulator>> openStimulator(const std::string& spec,
+                                                   const StimulatorOpenOptions& open) {
   auto parsed = parseStimulatorSpec(spec);
   if (!parsed) {
     return Error{parsed.error()};
   }
-  std::shared_ptr<Stimulator> stimulator;
-  if (parsed->kind == "rehamove3") {
-    auto opened = sciencemode4::Rehamove3Stimulator::open({.port = parsed->port});
-    if (!opened) {
-      return Error{opened.error()};
-    }
-    stimulator = std::move(opened.value());
-  } else {
-    sciencemode1::Rehastim1Options options;
-    options.port = parsed->port;
-    auto opened = sciencemode1::Rehastim1Stimulator::open(options);
-    if (!opened) {
-      return Error{opened.error()};
-    }
-    stimulator = std::move(opened.value());
+  if (open.ack_timeout_ms < 0) {
+    return Error{"stimulator '" + spec + "': the acknowledgement timeout must not be negative"};
   }
+  if (parsed->kind == "rehastim2") {
+    return openBackend<sciencemode2::Rehastim2Stimulator>(sciencemode2::Rehastim2Options{}, parsed->port,
+                                                          open);
+  }
+  if (parsed->kind == "rehamove3") {
+    return openBackend<sciencemode4::Rehamove3Stimulator>(sciencemode4::Rehamove3Options{}, parsed->port,
+                                                          open);
+  }
+  return openBackend<sciencemode1::Rehastim1Stimulator>(sciencemode1::Rehastim1Options{}, parsed->port, open);
+}
+
+Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec) {
+  auto opened = openStimulator(spec);
+  if (!opened) {
+    return Error{opened.error()};
+  }
+  std::shared_ptr<Stimulator> stimulator = std::move(opened.value());
   // The stimulator goes first when the bundle goes (it sends Stop); then the rest of the devices.
   auto owner = std::make_shared<std::pair<std::shared_ptr<void>, std::shared_ptr<Stimulator>>>(
       std::move(backends.owner), stimulator);

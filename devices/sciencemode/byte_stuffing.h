@@ -1,5 +1,5 @@
 #pragma once
-// The byte stuffing ScienceMode 2 and ScienceMode 3/4 share (docs/SCIENCEMODE.md 6): a frame starts
+// The byte stuffing ScienceMode 2 and ScienceMode 3/4 share (docs/SCIENCEMODE.md 6.2, 7.2): a frame starts
 // with 0xF0 and ends with 0x0F, so inside it any 0xF0, 0x0F or 0x81 is sent as the stuffing byte 0x81
 // followed by the byte XOR the key 0x55 (0xF0 -> 81 A5). Which bytes of a frame are stuffed, and what
 // the checksum covers, differ per protocol and live with each protocol.

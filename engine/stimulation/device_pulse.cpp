@@ -1,5 +1,7 @@
 #include "engine/stimulation/device_pulse.h"
 
+#include "engine/common/c_format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -8,13 +10,9 @@ namespace reachstim::stimulation {
 
 namespace {
 
+// Short and locale-independent: "20.1", "63.5".
 std::string toText(double x) {
-  std::string s = std::to_string(x);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') {
-    s.pop_back();
-  }
-  return s;
+  return formatC("%g", x);
 }
 
 double floorTo(double x, double step) {
@@ -40,7 +38,8 @@ Result<PulseParams> devicePulseForCharge(double charge_uC, double max_charge_uC,
   }
   const PulseParams split = chargeToPulse(charge_uC);
   PulseParams pulse;
-  pulse.pulse_width_us = floorTo(split.pulse_width_us, steps.pulse_width_step_us);
+  pulse.pulse_width_us =
+      std::min(steps.pulse_width_max_us, floorTo(split.pulse_width_us, steps.pulse_width_step_us));
   pulse.current_mA = std::min(floorTo(steps.current_max_mA, steps.current_step_mA),
                               floorTo(split.current_mA, steps.current_step_mA));
   if (pulse.pulse_width_us < steps.pulse_width_min_us || pulse.current_mA <= 0.0) {

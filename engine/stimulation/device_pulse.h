@@ -15,7 +15,8 @@ struct DeviceSteps {
   double pulse_width_min_us = 20.0;  // shorter pulses are sent as no pulse
   double pulse_width_step_us = 1.0;
   double current_step_mA = 2.0;
-  double current_max_mA = 126.0;  // the split's current is rounded down to at most this
+  double current_max_mA = 126.0;      // the split's current is rounded down to at most this
+  double pulse_width_max_us = 500.0;  // and its pulse width cut to at most this
 };
 
 // Refused: NaN charge or limit, a negative charge, a charge above `max_charge_uC` or above
