@@ -12,6 +12,7 @@ add_library(reachstim_bedside STATIC
   simulated_setup.cpp
   simulated_trial.cpp
   simulated_user.cpp
+  stop_reactions.cpp
   threshold_poses.cpp
   supervised_activity.cpp
   supervised_step.cpp

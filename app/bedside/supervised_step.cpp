@@ -1,5 +1,7 @@
 #include "app/bedside/supervised_step.h"
 
+#include "app/bedside/stop_reactions.h"
+
 namespace reachstim::bedside {
 
 SupervisedStep::SupervisedStep(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTracker& tracker,
@@ -8,7 +10,9 @@ SupervisedStep::SupervisedStep(Stimulator& stimulator, Exoskeleton& exoskeleton,
       exoskeleton_(exoskeleton),
       tracker_(tracker),
       emergencyStop_(emergencyStop),
-      supervisor_(std::make_unique<SafetySupervisor>(limits, emergencyStop)) {}
+      supervisor_(std::make_unique<SafetySupervisor>(limits, emergencyStop)) {
+  addStopReactions(emergencyStop_, stimulator_, &exoskeleton_);
+}
 
 void SupervisedStep::setLimits(const SafetyLimits& limits) {
   const bool wasLatched = supervisor_->latched();
@@ -46,6 +50,12 @@ void SupervisedStep::run(const TickContext& context, StepClient& client) noexcep
     stimulator_.stopAll();  // a stimulator that stopped acknowledging may not have applied the zeros
   }
   exoskeleton_.setBrakes(out.command.brakes_lock);
+  if (!out.latched && emergencyStop_.raised()) {
+    // Raised after the supervisor looked: its reactions may have run before the writes above, which
+    // would undo them until the next tick. Repeat them after the writes.
+    stimulator_.stopAll();
+    exoskeleton_.lockAllBrakes();
+  }
 
   TelemetryRecord record;
   record.time_s = context.now_s;

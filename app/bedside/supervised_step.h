@@ -7,6 +7,11 @@
 // the headless set-up (HeadlessBedside) and the GUI's set-up activities (SupervisedActivity) all run
 // through run(); nothing else writes to a stimulator.
 //
+// The emergency stop: the constructor registers the devices' any-thread stops (Stimulator::stopAll(),
+// Exoskeleton::lockAllBrakes()) as reactions of the EmergencyStop, so whoever raises it stops the
+// devices from its own thread at once; the step then latches in the tick that sees the flag, as every
+// other fault does. A stop raised while a step is writing is repeated after its writes.
+//
 // Threads: construction and setLimits() outside the tick; run() and the rest on the tick thread only,
 // real-time safe.
 
@@ -45,7 +50,8 @@ class StepClient {
 
 class SupervisedStep {
  public:
-  // Outside the tick. The devices and the stop flag must outlive the step.
+  // Outside the tick. The stop flag must outlive the step, and the devices every raise of the flag (its
+  // reactions call them).
   SupervisedStep(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTracker& tracker,
                  EmergencyStop& emergencyStop, const SafetyLimits& limits);
 

@@ -7,8 +7,10 @@
 // Wiring (nothing here blocks on the tick, and the tick never waits for the GUI):
 //   GUI -> tick   start(): the next activity through ActivityLoop's atomic hand-over slot;
 //                 commands: Activity::post() into the activity's CommandMailbox;
-//                 emergencyStop(): EmergencyStop::raise(), polled by the supervisor at the start of every
-//                 tick, so it takes effect in the tick running now or the next one (<= 40 ms).
+//                 emergencyStop(): EmergencyStop::raise(), which stops the stimulator and locks the
+//                 brakes from the GUI thread at once (the reactions SupervisedStep registered), and is
+//                 polled by the supervisor at the start of every tick, which latches in the tick running
+//                 now or the next one (<= 40 ms).
 //   tick -> GUI   per-activity SPSC queues (telemetry, events) and a LatestValue status box, drained in
 //                 batches by one ~30 Hz QTimer here, which appends them to the activity's log and emits
 //                 one signal per kind and pass. No queued signal ever leaves the tick thread.

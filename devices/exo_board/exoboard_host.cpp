@@ -372,13 +372,17 @@ ExoskeletonReading ExoBoardHost::read() {
 }
 
 void ExoBoardHost::setBrakes(const BrakeArray& lock) {
+  // Compared with the request itself, not a copy of the tick's own: lockAllBrakes() may have changed it.
   const std::uint8_t mask = toMask(lock);
-  if (mask == lastRequested_) {
-    return;
+  if (wantedLock_.exchange(mask, std::memory_order_acq_rel) != mask) {
+    ::eventfd_write(wakeFd_, 1);  // non-blocking (EFD_NONBLOCK); the I/O thread drains it
   }
-  lastRequested_ = mask;
-  wantedLock_.store(mask, std::memory_order_release);
-  ::eventfd_write(wakeFd_, 1);  // non-blocking (EFD_NONBLOCK); the I/O thread drains it
+}
+
+void ExoBoardHost::lockAllBrakes() {
+  if (wantedLock_.exchange(kAllLocked, std::memory_order_acq_rel) != kAllLocked) {
+    ::eventfd_write(wakeFd_, 1);
+  }
 }
 
 std::string ExoBoardHost::description() const {

@@ -10,6 +10,8 @@
 // non-blocking write(2) of 8 bytes to an eventfd that wakes the I/O thread (bounded: it cannot block,
 // and fails only if the counter would overflow, which the I/O thread's drain prevents). Because the
 // heartbeat comes from the I/O thread, a hung host process stops it and the board locks the brakes.
+// lockAllBrakes() (the emergency stop's immediate path, any thread) is the same atomic store and wake:
+// the I/O thread sends the brake-lock command as soon as it wakes, not at the next tick.
 // open() and the destructor run on any thread but the tick and the I/O thread, and may block (bounded
 // by HostOptions::connect_timeout_ms, resp. ~100 ms).
 
@@ -69,6 +71,9 @@ class ExoBoardHost final : public Exoskeleton {
   ExoskeletonReading read() override;
   // Tick thread only; real-time safe (see Threads above). true = lock.
   void setBrakes(const BrakeArray& lock) override;
+  // Any thread, concurrently with the tick; real-time safe and async-signal-safe (an atomic exchange
+  // and a write(2) to the eventfd). The I/O thread sends "all locked" at once.
+  void lockAllBrakes() override;
 
   // Any thread; not real-time safe. "exoskeleton board on /dev/ttyACM0 (protocol 1.0, firmware 1.0)",
   // and why it is down when it is.
@@ -99,13 +104,12 @@ class ExoBoardHost final : public Exoskeleton {
   // I/O thread -> tick.
   LatestValue<Published> latest_;
   std::atomic<bool> disconnected_{false};
-  // Tick -> I/O thread.
+  // Tick (and lockAllBrakes()) -> I/O thread.
   std::atomic<std::uint8_t> wantedLock_{0x07};
 
   // Tick thread's own state.
   Published last_{};
   bool haveSample_ = false;
-  std::uint8_t lastRequested_ = 0x07;
 
   mutable std::mutex mutex_;  // guards what the I/O thread shares with description() and counters()
   HostCounters counters_;

@@ -25,6 +25,10 @@ class Exoskeleton {
   virtual ExoskeletonReading read() = 0;
   // true = lock. Real-time thread only; real-time safe.
   virtual void setBrakes(const BrakeArray& lock) = 0;
+  // Locks every brake at once: the emergency stop's immediate path (EmergencyStop::raise() on the
+  // requesting thread), ahead of the tick's own setBrakes(). A later setBrakes() overrides it.
+  // Any thread (concurrently with the tick); real-time safe; never blocks.
+  virtual void lockAllBrakes() = 0;
 };
 
 }  // namespace reachstim

@@ -51,9 +51,24 @@ bool VirtualPatient::send(const MuscleArray& charge_uC) {
 }
 
 void VirtualPatient::stopAll() {
-  for (Muscle m : kAllMuscles) {
-    output_uC_[index(m)] = 0.0;
-    muscles_[index(m)].command(time(), 0.0);
+  stopRequested_.store(true, std::memory_order_release);
+}
+
+void VirtualPatient::lockAllBrakes() {
+  lockRequested_.store(true, std::memory_order_release);
+}
+
+void VirtualPatient::applyEmergencyRequests() {
+  if (stopRequested_.exchange(false, std::memory_order_acq_rel)) {
+    for (Muscle m : kAllMuscles) {
+      output_uC_[index(m)] = 0.0;
+      muscles_[index(m)].command(time(), 0.0);
+    }
+  }
+  if (lockRequested_.exchange(false, std::memory_order_acq_rel)) {
+    for (BrakeCoil& coil : coils_) {
+      coil.command(true);
+    }
   }
 }
 
@@ -143,6 +158,7 @@ JointArray VirtualPatient::supportTorque(const JointArray& q, const JointArray& 
 }
 
 void VirtualPatient::physicsStep() {
+  applyEmergencyRequests();
   const double h = options_.step_s;
   const double t_end = static_cast<double>(steps_ + 1) * h;
   arm_->setExtraDamping(guide_.damping());

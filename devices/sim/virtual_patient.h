@@ -6,8 +6,11 @@
 // a tracker that sees the exoskeleton's non-rigid deflection (hand_kinematics.h).
 //
 // Threads: ONE thread drives a VirtualPatient (the tick thread, or a test's main thread). Every method,
-// including the device interfaces and the truth accessors, must be called from that thread. Nothing
-// allocates after create(): advance() and all interface methods are real-time safe.
+// including the device interfaces and the truth accessors, must be called from that thread, except the
+// two emergency paths stopAll() and lockAllBrakes(), which any thread may call: they set an atomic
+// request that the model applies before its next physics step (so a send() or setBrakes() of a tick
+// that was already under way cannot undo them). Nothing allocates after create(): advance() and all
+// interface methods are real-time safe.
 //
 // Typical tick: read() / latest() -> controller -> send() / setBrakes() -> advance(kSamplePeriod).
 
@@ -29,6 +32,7 @@
 #include "engine/common/result.h"
 
 #include <array>
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -60,7 +64,8 @@ class VirtualPatient final : public Stimulator,
   // --- Stimulator (tick thread; real-time safe) ---
   // Charges (uC) are clamped to [0, 63.5]; NaN counts as 0. Takes effect after the stimulator latency.
   bool send(const MuscleArray& charge_uC) override;
-  void stopAll() override;                   // always works, even while not acknowledging
+  // Any thread: zero output from the next physics step on; always works, even while not acknowledging.
+  void stopAll() override;
   std::string description() const override;  // not real-time safe (builds a string)
 
   // --- Exoskeleton (tick thread; real-time safe) ---
@@ -68,6 +73,8 @@ class VirtualPatient final : public Stimulator,
   ExoskeletonReading read() override;
   // Coils follow with 30 ms engage / 45 ms release delays.
   void setBrakes(const BrakeArray& lock) override;
+  // Any thread: every coil commanded to lock before the next physics step.
+  void lockAllBrakes() override;
 
   // --- HandTracker (tick thread; real-time safe) ---
   // The newest 30 Hz frame delivered ~50 ms after capture; time_s = capture time.
@@ -120,6 +127,7 @@ class VirtualPatient final : public Stimulator,
   VirtualPatient(const SubjectParams& subject, const VirtualPatientOptions& options,
                  std::unique_ptr<ArmDynamics> arm);
   void physicsStep();
+  void applyEmergencyRequests();  // the requests of stopAll() and lockAllBrakes(), on the model's thread
   JointArray supportTorque(const JointArray& q, const JointArray& gravity) const;
 
   SubjectParams subject_;
@@ -137,6 +145,8 @@ class VirtualPatient final : public Stimulator,
   MuscleArray output_uC_{};
   JointArray friction_torque_{};
   ExoskeletonReading last_reading_{};
+  std::atomic<bool> stopRequested_{false};
+  std::atomic<bool> lockRequested_{false};
 };
 
 }  // namespace reachstim::sim

@@ -217,6 +217,7 @@ class TestExoBoardBoard : public QObject {
     struct Exo : Exoskeleton {
       ExoskeletonReading read() override { return reading; }
       void setBrakes(const BrakeArray& lock) override { brakes = lock; }
+      void lockAllBrakes() override { brakes = {true, true, true}; }
       ExoskeletonReading reading;
       BrakeArray brakes{};
     } exo;

@@ -268,6 +268,27 @@ class TestExoBoardLink : public QObject {
     QVERIFY(hardware_->brakes() == kAllLocked);
   }
 
+  // The emergency stop's immediate path: another thread locks every brake while the tick has one
+  // released; the board drives the lock without any further tick, and the tick's next request (the same
+  // release as before) still goes out afterwards.
+  void lockAllBrakesFromAnotherThread() {
+    board_->start();
+    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    QVERIFY2(opened, opened ? "" : opened.error().c_str());
+    ExoBoardHost& host = *opened.value();
+    const BrakeArray elbowFree{true, true, false};
+    host.setBrakes(elbowFree);
+    QVERIFY(QTest::qWaitFor([&] { return hardware_->brakes() == elbowFree; }, 1000));
+
+    std::thread other([&] { host.lockAllBrakes(); });
+    other.join();
+    QVERIFY(QTest::qWaitFor([&] { return hardware_->brakes() == kAllLocked; }, 1000));
+    QVERIFY(QTest::qWaitFor([&] { return host.read().brakes_locked == kAllLocked; }, 1000));
+
+    host.setBrakes(elbowFree);
+    QVERIFY(QTest::qWaitFor([&] { return hardware_->brakes() == elbowFree; }, 1000));
+  }
+
   void boardLocksWhenTheHostsHeartbeatStops() {
     board_->start();
     RawHost raw(pty_->slave);

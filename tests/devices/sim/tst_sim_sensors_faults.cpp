@@ -5,6 +5,8 @@
 
 #include <QtTest>
 
+#include <thread>
+
 using namespace reachstim;
 using namespace reachstim::sim;
 using namespace reachstim::sim::test;
@@ -140,10 +142,39 @@ class TstSimSensorsFaults : public QObject {
     QVERIFY(!vp->send(only(Muscle::Biceps, 6.0)));
     QCOMPARE(vp->appliedCharge()[index(Muscle::Biceps)], 3.0);  // the device kept its last output
     vp->stopAll();                                              // the emergency path still works
+    vp->advance(0.004);                                         // applied before the next physics step
     QCOMPARE(vp->appliedCharge()[index(Muscle::Biceps)], 0.0);
     vp->advance(1.0);
     QCOMPARE(vp->muscleTorque(Muscle::Biceps), 0.0);
     QVERIFY(vp->description().find("S2") != std::string::npos);
+  }
+
+  // The emergency stop's immediate path: another thread stops the output and locks the brakes while
+  // a tick is under way; what that tick still sends cannot undo it.
+  void emergencyPathsFromAnotherThread() {
+    auto vp = makePatient(preset("S1"));
+    QVERIFY(vp);
+    vp->setBrakes({false, false, false});
+    QVERIFY(vp->send(only(Muscle::Biceps, 8.0)));
+    vp->advance(0.2);
+    QVERIFY(vp->brakeHoldingFraction(Joint::Elbow) == 0.0);
+    std::thread other([&] {
+      vp->stopAll();
+      vp->lockAllBrakes();
+    });
+    other.join();
+    QVERIFY(vp->send(only(Muscle::Biceps, 8.0)));  // the tick that was already deciding
+    vp->setBrakes({false, false, false});
+    vp->advance(0.004);
+    QCOMPARE(vp->appliedCharge()[index(Muscle::Biceps)], 0.0);
+    vp->advance(0.1);  // the coils engage within 30 ms
+    for (Joint j : kAllJoints) {
+      QCOMPARE(vp->brakeHoldingFraction(j), 1.0);
+    }
+    QVERIFY(vp->read().brakes_locked == (BrakeArray{true, true, true}));
+    vp->setBrakes({false, true, true});  // a later command overrides it again
+    vp->advance(0.2);
+    QVERIFY(vp->brakeHoldingFraction(Joint::ShoulderElevation) < 1.0);
   }
 
   void brakeFailingOpenLetsTheArmFall() {

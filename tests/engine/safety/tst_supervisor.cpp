@@ -64,7 +64,7 @@ bool same(const ActuatorCommand& a, const ActuatorCommand& b) {
 
 EmergencyStop* g_signalEStop = nullptr;
 extern "C" void onSignal(int) {
-  g_signalEStop->raise(EStopSource::Keyboard);  // what a SIGINT handler in the CLI would do
+  g_signalEStop->raiseFromSignalHandler(EStopSource::Keyboard);  // what a SIGINT handler may do
 }
 
 }  // namespace
