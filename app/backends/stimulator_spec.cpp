@@ -2,6 +2,7 @@
 
 #include "devices/sciencemode1/rehastim1_stimulator.h"
 
+#include <algorithm>
 #include <memory>
 #include <utility>
 
@@ -41,14 +42,30 @@ Result<StimulatorSpec> parseStimulatorSpec(const std::string& spec) {
   return parsed;
 }
 
-Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec) {
+Result<std::shared_ptr<Stimulator>> openStimulator(const std::string& spec,
+                                                   const StimulatorOpenOptions& open) {
   auto parsed = parseStimulatorSpec(spec);
   if (!parsed) {
     return Error{parsed.error()};
   }
+  if (open.ack_timeout_ms < 0) {
+    return Error{"stimulator '" + spec + "': the acknowledgement timeout must not be negative"};
+  }
   sciencemode1::Rehastim1Options options;
   options.port = parsed->port;
+  if (open.ack_timeout_ms > 0) {
+    options.ack_timeout_ms = open.ack_timeout_ms;
+    options.init_timeout_ms = std::max(options.init_timeout_ms, open.ack_timeout_ms);
+  }
   auto opened = sciencemode1::Rehastim1Stimulator::open(options);
+  if (!opened) {
+    return Error{opened.error()};
+  }
+  return std::shared_ptr<Stimulator>(std::move(opened.value()));
+}
+
+Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec) {
+  auto opened = openStimulator(spec);
   if (!opened) {
     return Error{opened.error()};
   }

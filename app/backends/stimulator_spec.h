@@ -9,6 +9,7 @@
 #include "app/bedside/backends.h"
 #include "engine/common/result.h"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,13 @@ struct StimulatorSpec {
 std::vector<std::string> knownStimulators();
 // Splits and checks `spec`; the error names the spec and lists the known kinds.
 Result<StimulatorSpec> parseStimulatorSpec(const std::string& spec);
+// How a stimulator is opened beyond its spec.
+struct StimulatorOpenOptions {
+  int ack_timeout_ms = 0;  // the acknowledgement wait of one command; 0: the device's default
+};
+// The stimulator `spec` names, opened and initialised; the error names the spec and what was wrong.
+Result<std::shared_ptr<Stimulator>> openStimulator(const std::string& spec,
+                                                   const StimulatorOpenOptions& options = {});
 // `backends` with its stimulator replaced by the one `spec` names (opened and initialised). The patient
 // cues go too: the virtual patient no longer receives the charges, so what it shows would be wrong.
 Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec);

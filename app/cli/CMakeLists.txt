@@ -39,3 +39,6 @@ target_link_libraries(reachstim-cli PRIVATE reachstim_storage reachstim_reports)
 # Widgets) and run under a QGuiApplication on the offscreen platform that main() makes for them only.
 target_sources(reachstim-cli PRIVATE report_command.cpp progress_command.cpp stored_database.cpp)
 target_link_libraries(reachstim-cli PRIVATE reachstim_reports_pdf)
+
+# Bench stimulation of one channel on a real stimulator (the backends factory's device specs).
+target_sources(reachstim-cli PRIVATE stim_command.cpp)

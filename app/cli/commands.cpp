@@ -16,6 +16,7 @@ int runExportCommand(CommandOptions& options);
 int runDbCommand(CommandOptions& options);
 int runReportCommand(CommandOptions& options);
 int runProgressCommand(CommandOptions& options);
+int runStimCommand(CommandOptions& options);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -47,6 +48,9 @@ constexpr Command kCommands[] = {
      QT_TRANSLATE_NOOP("Cli", "PDF session report (tables, angle/charge plots)"), runReportCommand, true},
     {"progress", "progress --db FILE --patient CODE --out DIR",
      QT_TRANSLATE_NOOP("Cli", "progress.csv and progress.pdf across sessions"), runProgressCommand, true},
+    {"stim", "stim --device rehastim1:PORT --channel N --charge Q --seconds S [--ack-timeout-ms MS]",
+     QT_TRANSLATE_NOOP("Cli", "bench check of one channel on a real stimulator (ramp, hold, Stop)"),
+     runStimCommand},
 };
 }  // namespace
 

@@ -80,6 +80,10 @@ class Rehastim1Stimulator final : public Stimulator {
 
   // Any thread; real-time safe.
   AckCounts counts() const;
+  std::optional<StimulatorAcks> acknowledgements() const override {
+    const AckCounts c = counts();
+    return StimulatorAcks{c.sent, c.acked, c.nacked, c.missing};
+  }
   bool connected() const { return connected_.load(std::memory_order_acquire); }
   // Tick thread only. The pulses of the last update, per Muscle (what was sent, after rounding).
   const std::array<ChannelPulse, kMuscleCount>& lastSent() const { return lastSent_; }
