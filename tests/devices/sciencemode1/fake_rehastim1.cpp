@@ -107,6 +107,11 @@ int FakeRehastim1::count(Command command) const {
   return n;
 }
 
+std::chrono::steady_clock::time_point FakeRehastim1::lastReceived(Command command) const {
+  std::lock_guard lock(mutex_);
+  return lastReceived_[static_cast<int>(command)];
+}
+
 void FakeRehastim1::serve() {
   std::vector<std::uint8_t> pending;  // bytes of the frame being received
   std::vector<std::pair<Clock::time_point, std::uint8_t>> late;
@@ -182,6 +187,7 @@ void FakeRehastim1::serve() {
 
 void FakeRehastim1::handle(const std::vector<std::uint8_t>& bytes) {
   Frame frame;
+  frame.received = Clock::now();
   frame.bytes = bytes;
   frame.command = static_cast<Command>((bytes[0] >> 5) & 3);
   BitReader r(bytes);
@@ -236,6 +242,7 @@ void FakeRehastim1::handle(const std::vector<std::uint8_t>& bytes) {
   if (!frame.valid) {
     ++malformed_;
   }
+  lastReceived_[static_cast<int>(frame.command)] = frame.received;
   const int n = perKind_[static_cast<int>(frame.command)]++;
   frames_.push_back(frame);
   const Reply reply = script_ ? script_(frame.command, n) : Reply::Ack;

@@ -34,6 +34,8 @@ struct Frame {
   std::vector<std::uint8_t> bytes;
   bool valid = false;                // framing and checksum as specified
   std::vector<ChannelPulse> pulses;  // Update: per listed channel; SinglePulse: one
+  // When its last byte was read from the line.
+  std::chrono::steady_clock::time_point received;
 };
 
 class FakeRehastim1 {
@@ -58,6 +60,8 @@ class FakeRehastim1 {
 
   std::vector<Frame> frames() const;
   int count(Command command) const;
+  // When the newest frame of `command` arrived (its last byte read); the epoch before the first.
+  std::chrono::steady_clock::time_point lastReceived(Command command) const;
   int malformed() const { return malformed_.load(); }
   int updatesWhileStopped() const { return updatesWhileStopped_.load(); }
   int lateWritten() const { return lateWritten_.load(); }
@@ -84,6 +88,7 @@ class FakeRehastim1 {
   std::vector<std::uint8_t> toInject_;
   std::vector<std::uint8_t> lateQueue_;  // late replies handle() leaves for serve() to schedule
   int perKind_[4] = {0, 0, 0, 0};
+  std::chrono::steady_clock::time_point lastReceived_[4] = {};
   int listChannels_ = 0;  // channels of the initialised list; 0 = not initialised
 };
 
