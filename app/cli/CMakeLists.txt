@@ -44,3 +44,5 @@ target_link_libraries(reachstim-cli PRIVATE reachstim_reports_pdf)
 # The virtual patient behind the real protocols on pseudo-terminals (app/emulator).
 target_sources(reachstim-cli PRIVATE emulate_command.cpp)
 target_link_libraries(reachstim-cli PRIVATE reachstim_emulator)
+# Bench stimulation of one channel on a real stimulator (the backends factory's device specs).
+target_sources(reachstim-cli PRIVATE stim_command.cpp)

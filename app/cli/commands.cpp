@@ -17,6 +17,7 @@ int runDbCommand(CommandOptions& options);
 int runReportCommand(CommandOptions& options);
 int runProgressCommand(CommandOptions& options);
 int runEmulateCommand(CommandOptions& options);
+int runStimCommand(CommandOptions& options);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -53,6 +54,9 @@ constexpr Command kCommands[] = {
      QT_TRANSLATE_NOOP(
          "Cli", "the virtual patient behind a RehaStim 1 and the exoskeleton board on pseudo-terminals"),
      runEmulateCommand},
+    {"stim", "stim --device rehastim1:PORT --channel N --charge Q --seconds S [--ack-timeout-ms MS]",
+     QT_TRANSLATE_NOOP("Cli", "bench check of one channel on a real stimulator (ramp, hold, Stop)"),
+     runStimCommand},
 };
 }  // namespace
 

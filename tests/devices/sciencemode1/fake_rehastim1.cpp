@@ -82,6 +82,11 @@ int FakeRehastim1::count(Command command) const {
   return n;
 }
 
+std::chrono::steady_clock::time_point FakeRehastim1::lastReceived(Command command) const {
+  std::lock_guard lock(mutex_);
+  return lastReceived_[static_cast<int>(command)];
+}
+
 void FakeRehastim1::serve() {
   std::vector<std::uint8_t> pending;  // bytes of the frame being received
   std::vector<std::pair<Clock::time_point, std::uint8_t>> late;
@@ -142,6 +147,7 @@ void FakeRehastim1::handle(const Sm1Device::Received& received) {
     return;
   }
   Frame frame;
+  frame.received = Clock::now();
   frame.bytes.assign(received.bytes.begin(), received.bytes.end());
   frame.command = received.decoded.command;
   frame.valid = received.decoded.valid;
@@ -152,6 +158,7 @@ void FakeRehastim1::handle(const Sm1Device::Received& received) {
     ++updatesWhileStopped_;
   }
   std::lock_guard lock(mutex_);
+  lastReceived_[static_cast<int>(frame.command)] = frame.received;
   const int n = perKind_[static_cast<int>(frame.command)]++;
   frames_.push_back(frame);
   const Reply reply = script_ ? script_(frame.command, n) : Reply::Ack;
