@@ -10,3 +10,9 @@ target_link_libraries(reachstim_scripted_therapist PUBLIC reachstim_gui_lib)
 qt_add_executable(reachstim-screenshots screenshots/screenshots_main.cpp)
 target_link_libraries(reachstim-screenshots PRIVATE reachstim_scripted_therapist reachstim_backends
                       reachstim_trial_lib)
+
+# The arm-drop probe: set-up and trial on the virtual patient stopped at a chosen moment, then 2 s watched
+# (docs/SAFETY.md "The arm never falls"; tests/app/bedside/tst_arm_never_falls, benchmarks/bench_arm_drop).
+add_library(reachstim_arm_drop_probe STATIC arm_drop/arm_drop_probe.cpp)
+target_include_directories(reachstim_arm_drop_probe PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachstim_arm_drop_probe PUBLIC reachstim_backends)

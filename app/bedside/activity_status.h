@@ -27,6 +27,7 @@ struct ThresholdStatus {
   bool patient_says_max = false;     // the virtual patient says "that's enough" (its tolerance)
   bool contraction_visible = false;  // the ramped muscle visibly contracts (what the therapist sees)
   bool at_search_limit = false;
+  bool holding = false;  // the joint moved far enough; its brake holds it while the ramp goes on
   std::array<bool, kMuscleCount> threshold_found{};
   std::array<bool, kMuscleCount> maximum_found{};
   StimulationCalibration found{};

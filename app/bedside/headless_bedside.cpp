@@ -24,7 +24,8 @@ bool HeadlessBedside::placeArm(const JointArray& pose, double speed_rad_s, doubl
   bool settled = false;
   for (double t = 0.0; t < timeout_s; t += kSamplePeriod) {
     if (!tick([&](const SensorFrame&) { return released; })) {
-      break;
+      hands().releaseGuide();  // a stop: the brakes hold the arm, the hands let go (as SupervisedActivity)
+      return false;
     }
     if (hands().guideSettled()) {
       settled = true;

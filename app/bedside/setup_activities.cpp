@@ -62,7 +62,7 @@ ActuatorCommand ThresholdActivity::propose(const SensorFrame& frame, double) noe
 }
 
 int ThresholdActivity::activeJoint() const noexcept {
-  return procedure_.state() == setup::ThresholdProcedure::State::Ramping
+  return procedure_.state() == setup::ThresholdProcedure::State::Ramping && !procedure_.holding()
              ? static_cast<int>(index(setup::jointOf(procedure_.muscle())))
              : -1;
 }
@@ -82,6 +82,7 @@ void ThresholdActivity::fill(ActivityStatus& status) const noexcept {
   t.contraction_visible = ramping && cues && cues->activation(m) > SimulatedSetupOptions{}.visible_activation;
   t.patient_says_max = ramping && cues && procedure_.charge() >= cues->toleratedCharge_uC(m);
   t.at_search_limit = procedure_.charge() >= config_.search_limit_uC - 1e-9;
+  t.holding = ramping && procedure_.holding();
   for (Muscle each : kAllMuscles) {
     t.threshold_found[index(each)] = procedure_.thresholdFound(each);
     t.maximum_found[index(each)] = procedure_.maximumFound(each);

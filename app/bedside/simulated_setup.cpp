@@ -17,6 +17,20 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// After the supervisor latched: the brakes locked and the stimulation stopped in that tick, and the
+// simulated hands let go at once, as in the wizard (SupervisedActivity); the set-up ends with the reason.
+Error safetyStop(HeadlessBedside& bedside, const char* during) {
+  bedside.hands().releaseGuide();
+  return Error{std::string("safety stop ") + during + ": " + bedside.faultReason()};
+}
+
+void announce(const SimulatedSetupOptions& options, const std::string& phase,
+              const HeadlessBedside& bedside) {
+  if (options.phase_started) {
+    options.phase_started(phase, bedside.time());
+  }
+}
+
 // The order the therapist ramps the muscles in: the medial deltoid first (the shoulder cannot be controlled
 // without its onset).
 constexpr Muscle kRampOrder[] = {Muscle::DeltoidMedial, Muscle::DeltoidAnterior, Muscle::DeltoidPosterior,
@@ -26,6 +40,7 @@ Result<StimulationCalibration> findThresholds(HeadlessBedside& bedside, const Pa
                                               const SimulatedSetupOptions& options) {
   setup::ThresholdProcedure procedure;
   for (const Muscle m : kRampOrder) {
+    announce(options, "thresholds " + std::string(name(m)), bedside);
     if (!bedside.placeArm(thresholdPose(m), options.guide_speed_rad_s)) {
       return Error{"the therapist could not place the arm for the " + std::string(name(m)) + " threshold"};
     }
@@ -70,6 +85,7 @@ Result<StimulationCalibration> findThresholds(HeadlessBedside& bedside, const Pa
 
 Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const SimulatedSetupOptions& options,
                                              std::vector<CalibrationPose>& recorded) {
+  announce(options, "poses", bedside);
   setup::PoseCalibrationProcedure procedure;
   procedure.configure(suggestedCalibrationPoses());
   for (int attempt = 0; attempt < 2 && !procedure.allRecorded(); ++attempt) {
@@ -81,12 +97,16 @@ Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const Sim
       bedside.hands().guideTo({s[0], s[1], s[2]}, options.guide_speed_rad_s);
       ActuatorCommand free = ActuatorCommand::safe();
       free.brakes_lock = {false, false, false};
-      for (double t = 0; t < 20.0 && !bedside.hands().guideSettled(); t += kSamplePeriod) {
-        bedside.tick([&](const SensorFrame&) { return free; });
+      bool running = true;
+      for (double t = 0; running && t < 20.0 && !bedside.hands().guideSettled(); t += kSamplePeriod) {
+        running = bedside.tick([&](const SensorFrame&) { return free; });
       }
       procedure.record(i);  // the therapist holds the arm still while it records
-      while (procedure.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording) {
-        bedside.tick([&](const SensorFrame& frame) { return procedure.step(frame); });
+      while (running && procedure.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording) {
+        running = bedside.tick([&](const SensorFrame& frame) { return procedure.step(frame); });
+      }
+      if (!running) {
+        return safetyStop(bedside, "while recording the poses");
       }
     }
   }
@@ -98,6 +118,7 @@ Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const Sim
 
 Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const MuscleCalibration& dm,
                                                 const SimulatedSetupOptions& options) {
+  announce(options, "step response", bedside);
   if (!bedside.placeArm(options.rest, options.guide_speed_rad_s)) {
     return Error{"the therapist could not place the arm for the step response"};
   }
@@ -113,17 +134,21 @@ Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const 
   return procedure;
 }
 
-Result<JointArray> teach(HeadlessBedside& bedside, const JointArray& pose,
+Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const JointArray& pose,
                          const SimulatedSetupOptions& options) {
+  announce(options, std::string("teach ") + what, bedside);
   if (!bedside.placeArm(pose, options.guide_speed_rad_s)) {
     return Error{"the therapist could not place the arm for teach-in"};
   }
   setup::PoseAverager averager;
   while (!averager.complete()) {
-    bedside.tick([&](const SensorFrame& frame) {
+    const bool running = bedside.tick([&](const SensorFrame& frame) {
       averager.add(frame);
       return ActuatorCommand::safe();
     });
+    if (!running) {
+      return safetyStop(bedside, "during teach-in");
+    }
   }
   const Eigen::Vector3d mean = averager.meanAngles();
   return JointArray{mean[0], mean[1], mean[2]};
@@ -185,8 +210,8 @@ Result<SetupResult> runSimulatedSetup(const Backends& backends, const SimulatedS
   }
   result.shoulder = *identified;
 
-  auto mouth = teach(bedside, options.mouth, options);
-  auto rest = teach(bedside, options.rest, options);
+  auto mouth = teach(bedside, "mouth", options.mouth, options);
+  auto rest = teach(bedside, "rest", options.rest, options);
   if (!mouth || !rest) {
     return Error{!mouth ? mouth.error() : rest.error()};
   }

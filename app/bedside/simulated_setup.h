@@ -10,6 +10,8 @@
 #include "engine/common/result.h"
 #include "engine/safety/supervisor.h"
 
+#include <functional>
+
 namespace reachstim::bedside {
 
 struct SimulatedSetupOptions {
@@ -18,6 +20,9 @@ struct SimulatedSetupOptions {
   double visible_activation = 0.03;   // 3 % of the fibres contracting is visible under the skin
   JointArray rest{0.26, 0.0, 1.2};    // where the therapist teaches the rest pose (hand on the table)
   JointArray mouth{0.61, 0.87, 2.2};  // in front of the mouth (inward rotation, elbow flexed)
+  // Called as each phase begins ("thresholds DeltoidMedial", "poses", "step response", "teach mouth",
+  // ...) with the bedside time, so a probe can tell which phase a moment belongs to. Optional.
+  std::function<void(const std::string& phase, double time_s)> phase_started;
 };
 
 // The set-up's safety limits, for the headless bedside and the GUI wizard alike: the exoskeleton's joint

@@ -9,3 +9,5 @@ reachstim_add_test(NAME tst_arm_system_allocations SOURCES tst_arm_system_alloca
 set_target_properties(tst_arm_system_allocations PROPERTIES ENABLE_EXPORTS ON)
 reachstim_add_test(NAME tst_activity_loop SOURCES tst_activity_loop.cpp LIBRARIES reachstim_backends LABELS unit)
 reachstim_add_test(NAME tst_setup_faults SOURCES tst_setup_faults.cpp LIBRARIES reachstim_backends LABELS sim TIMEOUT 120)
+reachstim_add_test(NAME tst_arm_never_falls SOURCES tst_arm_never_falls.cpp
+                   LIBRARIES reachstim_arm_drop_probe reachstim::tasks_io LABELS sim TIMEOUT 240)

@@ -1,0 +1,50 @@
+#pragma once
+// The arm-drop probe (docs/SAFETY.md "The arm never falls"): on the virtual patient, the whole headless
+// set-up and one task trial, stopped at a chosen moment, then 2 s of what the arm does with zero charge and
+// every brake locked. How far each joint moves in those 2 s is the figure.
+//
+// The stop goes through the real safety path: at the stop moment the elbow encoder starts reading NaN, so
+// the SafetySupervisor latches in the very next tick and writes zero charge and locked brakes in it, the same
+// tick-exact stop an emergency stop gets (ARCHITECTURE.md "Safety is part of the tick"). The set-up or the
+// trial then ends as it does after any fault; the probe keeps the world running with the safe command until
+// 2 s have passed. Deterministic: a subject's runs are identical up to the stop, so a reference run without a
+// stop gives the phase every stop moment belongs to.
+//
+// Calling thread only; allocates; not real-time.
+
+#include "engine/common/arm.h"
+#include "engine/common/result.h"
+#include "engine/tasks/task_definition.h"
+
+#include <string>
+#include <vector>
+
+namespace reachstim::armdrop {
+
+inline constexpr double kWatch_s = 2.0;  // the "in the 2 s after it"
+
+// One phase of the run on the patient's clock (the set-up starts at 0, the trial follows it).
+struct PhaseSpan {
+  std::string name;  // "thresholds deltoid_med", "poses", ..., "trial 4 mouth", "trial (between movements)"
+  double start_s = 0.0;
+  double end_s = 0.0;
+};
+
+// The phases of `subject`'s run without a stop. An error if the subject is unknown or the run fails.
+Result<std::vector<PhaseSpan>> referencePhases(const std::string& subject, const tasks::TaskDefinition& task);
+
+struct StopOutcome {
+  bool stopped = false;        // false: the run ended before the stop moment
+  double stop_s = 0.0;         // the tick that wrote the safe command
+  JointArray moved_rad{};      // per joint, the largest |angle - angle at the stop| within kWatch_s (truth)
+  JointArray angle_at_stop{};  // true angles at the stop
+  std::string ended;           // how the run ended ("set-up: safety stop ...", "trial: emergency_stop", ...)
+};
+
+// Runs `subject`'s set-up and trial with a stop at `stop_s` (patient clock).
+Result<StopOutcome> stopAt(const std::string& subject, const tasks::TaskDefinition& task, double stop_s);
+
+// The phase `t_s` falls in ("" if none).
+std::string phaseAt(const std::vector<PhaseSpan>& phases, double t_s);
+
+}  // namespace reachstim::armdrop
