@@ -21,11 +21,18 @@ bool isSafe(const ActuatorCommand& c) {
   return c.charge_uC == MuscleArray{0, 0, 0, 0} && c.brakes_lock == BrakeArray{true, true, true};
 }
 
+// The arm at rest in mid-range, as the therapist places it for a ramp.
+SensorFrame placed(double theta_u_deg = 30.0, double phi_u_deg = 10.0, double theta_f_deg = 60.0) {
+  SensorFrame f;
+  f.angles = {theta_u_deg * kDegree, phi_u_deg * kDegree, theta_f_deg * kDegree};
+  return f;
+}
+
 // Ramps for `ticks` ticks and returns the last command.
 ActuatorCommand ramp(ThresholdProcedure& p, int ticks) {
   ActuatorCommand last;
   for (int i = 0; i < ticks; ++i) {
-    last = p.step(SensorFrame{});
+    last = p.step(placed());
   }
   return last;
 }
@@ -80,7 +87,7 @@ class TstThresholdProcedure : public QObject {
     QCOMPARE(p.muscle(), m);
     double previous = 0.0;
     for (int k = 1; k <= 50; ++k) {
-      const ActuatorCommand c = p.step(SensorFrame{});
+      const ActuatorCommand c = p.step(placed());
       // 2 uC/s at 25 Hz: 0.08 uC per tick.
       QVERIFY(std::abs(c.charge_uC[index(m)] - 0.08 * k) < 1e-9);
       QVERIFY(c.charge_uC[index(m)] > previous);
@@ -188,6 +195,55 @@ class TstThresholdProcedure : public QObject {
     for (int i = 0; i < 30; ++i) {
       QCOMPARE(a.step(bad).charge_uC, b.step(SensorFrame{}).charge_uC);
     }
+  }
+
+  // docs/SAFETY.md "The arm never falls": the ramp must not throw the free arm.
+  void theJointLocksOnceItHasMovedFifteenDegreesAndTheRampGoesOn() {
+    ThresholdProcedure p;
+    p.start(Muscle::DeltoidMedial);
+    const std::size_t u = index(Joint::ShoulderElevation);
+    QVERIFY(!p.step(placed(20.0)).brakes_lock[u]);
+    QVERIFY(!p.step(placed(34.0)).brakes_lock[u]);  // 14 deg: still free
+    QVERIFY(!p.holding());
+    const ActuatorCommand locked = p.step(placed(35.5));
+    QVERIFY(locked.brakes_lock[u]);
+    QVERIFY(p.holding());
+    const double charge = locked.charge_uC[index(Muscle::DeltoidMedial)];
+    QVERIFY(charge > 0.0);
+    // Stays locked even if the joint comes back, and the charge keeps rising.
+    const ActuatorCommand later = p.step(placed(35.5));
+    QVERIFY(later.brakes_lock[u]);
+    QVERIFY(later.charge_uC[index(Muscle::DeltoidMedial)] > charge);
+    // Sinking 15 deg counts too (a muscle too weak to lift the arm): the next ramp locks as well.
+    p.start(Muscle::DeltoidMedial);
+    p.step(placed(30.0));
+    QVERIFY(p.step(placed(14.0)).brakes_lock[u]);
+  }
+
+  void theJointLocksBeforeTheEndOfItsRange() {
+    ThresholdProcedure p;
+    p.start(Muscle::Biceps);
+    const std::size_t f = index(Joint::Elbow);
+    QVERIFY(!p.step(placed(30.0, 0.0, 138.0)).brakes_lock[f]);
+    QVERIFY(p.step(placed(30.0, 0.0, 146.0)).brakes_lock[f]);  // 150 deg range: 4 deg from its end
+  }
+
+  void aMuscleThatSlipsItsLockedBrakeEndsItsRampThere() {
+    ThresholdProcedure p;
+    p.start(Muscle::Biceps);
+    const std::size_t f = index(Joint::Elbow);
+    p.step(placed(30.0, 0.0, 20.0));
+    p.step(placed(30.0, 0.0, 36.0));  // locked here
+    for (int i = 0; i < 10; ++i) {
+      QVERIFY(p.step(placed(30.0, 0.0, 37.0)).brakes_lock[f]);  // came to rest 1 deg on, held
+    }
+    QCOMPARE(p.state(), State::Ramping);
+    const double charge = p.charge();
+    QVERIFY(isSafe(p.step(placed(30.0, 0.0, 38.6))));  // 1.6 deg through the brake
+    QCOMPARE(p.state(), State::Idle);
+    QVERIFY(p.maximumFound(Muscle::Biceps));
+    QVERIFY(p.brakeLimited(Muscle::Biceps));
+    QVERIFY(std::abs(p.result()[index(Muscle::Biceps)].max_uC - charge) < 1e-12);
   }
 
   void completeNeedsEveryMaximumAndTheMedialDeltoidOnset() {
