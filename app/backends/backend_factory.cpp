@@ -18,6 +18,11 @@ bedside::Backends simulatedBackends(sim::VirtualPatient& patient) {
   b.cues = &patient;
   b.objects = &patient;
   b.description = patient.description();
+  for (auto& reporter : b.reporters) {
+    reporter = [description = b.description] {
+      return bedside::DeviceReport{"virtual patient", "", true, description};
+    };
+  }
   return b;
 }
 

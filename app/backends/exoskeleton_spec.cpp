@@ -63,7 +63,15 @@ Result<bedside::Backends> withExoskeleton(Result<bedside::Backends> bundle, cons
   };
   auto owners = std::make_shared<Owners>(Owners{bundle->owner, std::move(opened.value())});
   bedside::Backends replaced = bundle.value();
-  replaced.exoskeleton = owners->exoskeleton.get();
+  exoboard::ExoBoardHost* host = owners->exoskeleton.get();
+  replaced.exoskeleton = host;
+  // The simulated hands would move the virtual arm, which these encoders do not read: the therapist's own
+  // hands place the real one (the wizard's "release brakes for placement").
+  replaced.hands = nullptr;
+  replaced.reporters[static_cast<std::size_t>(bedside::DeviceRole::Exoskeleton)] = [host,
+                                                                                    port = options->port] {
+    return bedside::DeviceReport{"exoskeleton board", port, host->connected(), host->description()};
+  };
   replaced.description += "; exoskeleton: " + owners->exoskeleton->description();
   replaced.owner = owners;
   return replaced;

@@ -19,8 +19,9 @@ namespace reachstim::backends {
 // The exoskeleton specs this build knows, for --help texts and error messages.
 std::vector<std::string> knownExoskeletonSpecs();
 
-// `bundle` with its exoskeleton replaced by the device of `spec`; the bundle unchanged when `spec` is
-// empty or `bundle` is an error. The error names the spec and what was wrong (unknown kind, bad baud
+// `bundle` with its exoskeleton replaced by the device of `spec` (and its report, device_report.h), and
+// without the simulated hands (they move the virtual arm, not this one); the bundle unchanged when `spec`
+// is empty or `bundle` is an error. The error names the spec and what was wrong (unknown kind, bad baud
 // rate, the port or the board not answering).
 Result<bedside::Backends> withExoskeleton(Result<bedside::Backends> bundle, const std::string& spec);
 

@@ -52,12 +52,17 @@ Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::
   if (!opened) {
     return Error{opened.error()};
   }
+  sciencemode1::Rehastim1Stimulator* device = opened.value().get();
   std::shared_ptr<Stimulator> stimulator = std::move(opened.value());
   // The stimulator goes first when the bundle goes (it sends Stop); then the rest of the devices.
   auto owner = std::make_shared<std::pair<std::shared_ptr<void>, std::shared_ptr<Stimulator>>>(
       std::move(backends.owner), stimulator);
   backends.stimulator = stimulator.get();
   backends.cues = nullptr;
+  backends.reporters[static_cast<std::size_t>(bedside::DeviceRole::Stimulator)] = [device,
+                                                                                   port = parsed->port] {
+    return bedside::DeviceReport{"RehaStim 1", port, device->connected(), device->description()};
+  };
   backends.description += ", " + stimulator->description();
   backends.owner = std::move(owner);
   return backends;

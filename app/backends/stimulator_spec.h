@@ -23,7 +23,8 @@ struct StimulatorSpec {
 std::vector<std::string> knownStimulators();
 // Splits and checks `spec`; the error names the spec and lists the known kinds.
 Result<StimulatorSpec> parseStimulatorSpec(const std::string& spec);
-// `backends` with its stimulator replaced by the one `spec` names (opened and initialised). The patient
+// `backends` with its stimulator replaced by the one `spec` names (opened and initialised), with its
+// report (device_report.h). The patient
 // cues go too: the virtual patient no longer receives the charges, so what it shows would be wrong.
 Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec);
 

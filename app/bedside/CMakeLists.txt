@@ -7,6 +7,7 @@ add_library(reachstim_bedside STATIC
   activity_loop.cpp
   arm_system.cpp
   headless_bedside.cpp
+  placement_brakes.cpp
   setup_activities.cpp
   simulated_hands.cpp
   simulated_setup.cpp

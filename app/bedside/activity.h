@@ -33,6 +33,10 @@ enum class SetupCommand : std::uint16_t {
   StartStep,
   StopStep,
   Teach,  // argument = kTeachRest / kTeachMouth: average the held pose
+  // Without simulated hands (a real exoskeleton): the therapist places the arm by hand
+  // (placement_brakes.h). Ignored by a backend that has the hands.
+  ReleaseBrakesForPlacement,
+  LockBrakesAfterPlacement,
 };
 
 // Any thread; real-time safe.

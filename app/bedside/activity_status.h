@@ -83,11 +83,15 @@ struct ActivityStatus {
   bool tracker_fresh = false;
   JointArray angles{};
   MuscleArray charge_uC{};
-  BrakeArray brakes_locked{true, true, true};
+  BrakeArray brakes_locked{true, true, true};    // as commanded in this tick
+  BrakeArray brakes_reported{true, true, true};  // as the exoskeleton reported them at the start of it
   HandsState hands = HandsState::Off;
   bool hands_timed_out = false;
-  std::uint32_t commands = 0;    // therapist commands taken from the mailbox so far
-  std::array<char, 96> fault{};  // the latched fault's reason
+  bool placement_released = false;     // the therapist released the brakes for placement
+  double placement_remaining_s = 0.0;  // until they lock again by themselves
+  bool placement_timed_out = false;    // the last release ended by the timeout
+  std::uint32_t commands = 0;          // therapist commands taken from the mailbox so far
+  std::array<char, 96> fault{};        // the latched fault's reason
   ThresholdStatus thresholds;
   PoseStatus poses;
   StepStatus step;

@@ -7,6 +7,7 @@
 //
 // Threads: built and destroyed outside the tick; the devices are then used by the tick thread only.
 
+#include "app/bedside/device_report.h"
 #include "devices/interfaces/arm_guide.h"
 #include "devices/interfaces/exoskeleton.h"
 #include "devices/interfaces/hand_tracker.h"
@@ -30,6 +31,7 @@ struct Backends {
   PatientCues* cues = nullptr;       // visible contraction, tolerated charge
   ObjectLocator* objects = nullptr;  // where the camera sees the task's objects
   std::string description;           // for the therapist ("virtual patient S1 (seed 1)")
+  DeviceReporters reporters;         // per device, for the status header (device_report.h)
   std::shared_ptr<void> owner;       // keeps the devices alive; empty when the caller owns them
 
   bool complete() const { return stimulator && exoskeleton && tracker; }

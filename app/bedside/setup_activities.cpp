@@ -123,6 +123,11 @@ ActuatorCommand PoseActivity::propose(const SensorFrame& frame, double) noexcept
     recording = recording || procedure_.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording;
   }
   const ActuatorCommand free = procedure_.step(frame);  // brakes released: the hands move the arm
+  if (!backends_.hands) {
+    // The therapist's own hands: the brakes hold the arm unless released for placement (which then
+    // overrides this proposal in SupervisedActivity::decide).
+    return ActuatorCommand::safe();
+  }
   // Nobody holds the arm: the brakes hold it instead of letting it sink.
   return recording || hands_.state() != HandsState::Off ? free : ActuatorCommand::safe();
 }
@@ -177,6 +182,12 @@ void StepActivity::handle(const Command& command, const SensorFrame&, double now
 
 ActuatorCommand StepActivity::propose(const SensorFrame& frame, double) noexcept {
   return procedure_.step(frame);
+}
+
+bool StepActivity::busy() const noexcept {
+  using S = setup::StepResponseProcedure::State;
+  const S state = procedure_.state();
+  return state == S::RampingIn || state == S::Holding || state == S::Stepping;
 }
 
 int StepActivity::activeJoint() const noexcept {

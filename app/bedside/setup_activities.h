@@ -34,6 +34,7 @@ class ThresholdActivity final : public SupervisedActivity {
   void onSafetyStop() noexcept override { procedure_.stop(); }
   void fill(ActivityStatus& status) const noexcept override;
   int activeJoint() const noexcept override;
+  bool busy() const noexcept override { return activeJoint() >= 0; }
 
   setup::ThresholdConfig config_;  // before procedure_, which is built from it
   setup::ThresholdProcedure procedure_;
@@ -41,7 +42,9 @@ class ThresholdActivity final : public SupervisedActivity {
   double lastAngle_ = 0.0;
 };
 
-// The 12-pose kinematic calibration (paper 2.4.1): the hands hold the arm at a pose, record, next.
+// The 12-pose kinematic calibration (paper 2.4.1): the hands hold the arm at a pose, record, next. Without
+// simulated hands the therapist releases the brakes for placement (placement_brakes.h) and records with
+// the brakes locked again (the arm held still by them) or still released (held still by hand).
 class PoseActivity final : public SupervisedActivity {
  public:
   // GUI thread; allocates. `suggested`: at most kMaxPoses poses.
@@ -72,6 +75,7 @@ class StepActivity final : public SupervisedActivity {
   void onSafetyStop() noexcept override { procedure_.stop(); }
   void fill(ActivityStatus& status) const noexcept override;
   int activeJoint() const noexcept override;
+  bool busy() const noexcept override;
 
   setup::StepResponseProcedure procedure_;
   MuscleCalibration medialDeltoid_;
@@ -88,6 +92,7 @@ class TeachActivity final : public SupervisedActivity {
   void handle(const Command& command, const SensorFrame& frame, double now_s) noexcept override;
   ActuatorCommand propose(const SensorFrame& frame, double now_s) noexcept override;
   void fill(ActivityStatus& status) const noexcept override;
+  bool busy() const noexcept override { return taught_.teaching >= 0; }
 
   setup::PoseAverager averager_;
   TeachStatus taught_;

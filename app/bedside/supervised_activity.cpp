@@ -26,6 +26,22 @@ void SupervisedActivity::run(const TickContext& local) noexcept {
   step_.run(local, *this);
 }
 
+bool SupervisedActivity::placementCommand(const Command& command, double now_s) noexcept {
+  switch (static_cast<SetupCommand>(command.kind)) {
+    case SetupCommand::ReleaseBrakesForPlacement:
+      // With simulated hands the hands place the arm; a busy procedure keeps its brakes.
+      if (!backends_.hands && !busy()) {
+        placement_.release(now_s);
+      }
+      return true;
+    case SetupCommand::LockBrakesAfterPlacement:
+      placement_.lock();
+      return true;
+    default:
+      return false;
+  }
+}
+
 ActuatorCommand SupervisedActivity::decide(const SensorFrame& frame, const TickContext& local) noexcept {
   const double now = local.now_s;
   if (frame.tracker.valid) {
@@ -39,11 +55,17 @@ ActuatorCommand SupervisedActivity::decide(const SensorFrame& frame, const TickC
       step_.therapistReset();
       events_->tryPush(Event::make(now, EventKind::Info, "therapist reset"));
     } else if (!step_.latched()) {
-      handle(commands[i], frame, now);
+      if (!placementCommand(commands[i], now)) {
+        handle(commands[i], frame, now);
+      }
     }
+  }
+  if (busy()) {
+    placement_.lock();  // a ramp or a recording that started decides the brakes itself
   }
   ActuatorCommand proposed = propose(frame, now);
   hands_.step(now, proposed);
+  placement_.step(now, proposed);
   return proposed;
 }
 
@@ -55,6 +77,7 @@ void SupervisedActivity::publish(const SupervisedOutput& output, TelemetryRecord
   }
   if (output.newly_latched) {
     onSafetyStop();
+    placement_.lock();  // the safe command locked the brakes in this tick; they stay locked after a reset
     if (backends_.hands) {
       backends_.hands->releaseGuide();  // the brakes hold the arm; the simulated hands let go
     }
@@ -73,6 +96,10 @@ void SupervisedActivity::publish(const SupervisedOutput& output, TelemetryRecord
   status.brakes_locked = output.command.brakes_lock;
   status.hands = hands_.state();
   status.hands_timed_out = hands_.timedOut();
+  status.brakes_reported = output.frame.brakes_locked;
+  status.placement_released = placement_.released();
+  status.placement_remaining_s = placement_.remaining_s(now);
+  status.placement_timed_out = placement_.timedOut();
   status.commands = commands_;
   if (output.latched) {
     std::snprintf(status.fault.data(), status.fault.size(), "%s", step_.faultReason());

@@ -1,6 +1,7 @@
 #pragma once
 // The tick of every set-up activity, one SupervisedStep driven by the therapist's clicks: read the
-// devices, apply the commands that arrived, let the simulated hands or the procedure propose the outputs,
+// devices, apply the commands that arrived, let the simulated hands (virtual patient) or the therapist's
+// brake release for placement (hardware, placement_brakes.h) or the procedure propose the outputs,
 // pass them through the safety supervisor, write charges and brakes, publish one telemetry record and the
 // status. Subclasses only decide.
 //
@@ -8,6 +9,7 @@
 
 #include "app/bedside/activity.h"
 #include "app/bedside/backends.h"
+#include "app/bedside/placement_brakes.h"
 #include "app/bedside/simulated_hands.h"
 #include "app/bedside/supervised_step.h"
 #include "engine/runtime/spsc_queue.h"
@@ -47,12 +49,17 @@ class SupervisedActivity : public Activity, private StepClient {
   virtual void fill(ActivityStatus& status) const noexcept = 0;
   // index(Joint) the procedure works on this tick (telemetry active_joint), -1 for none.
   virtual int activeJoint() const noexcept { return -1; }
+  // Whether the procedure is stimulating or measuring, so the brakes may not be released for placement.
+  virtual bool busy() const noexcept { return false; }
 
   const Backends backends_;
   SimulatedHands hands_;
+  PlacementBrakes placement_;  // only without simulated hands (real hardware)
 
  private:
   void run(const TickContext& local) noexcept final;
+  // The placement brake commands, common to every set-up activity; false for any other command.
+  bool placementCommand(const Command& command, double now_s) noexcept;
   ActuatorCommand decide(const SensorFrame& frame, const TickContext& local) noexcept override;
   void publish(const SupervisedOutput& output, TelemetryRecord& record,
                const TickContext& local) noexcept override;

@@ -1,7 +1,11 @@
-// reachstim: the clinician's application, on the virtual patient (--backend sim, the default).
-//   reachstim [--backend sim] [--stimulator rehastim1:PORT] [--fast [--factor N]] [--subject S1..S5]
-//             [--seed N] [--language system|en|de|it] [--db FILE]
-// Options given here override the stored preferences for this run only.
+// reachstim: the clinician's application, on the virtual patient (--backend sim, the default), or on
+// real devices in its place.
+//   reachstim [--backend sim] [--stimulator rehastim1:PORT] [--exoskeleton exoboard:PORT[@BAUD]]
+//             [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it] [--db FILE]
+// Options given here override the stored preferences for this run only. A device spec that is wrong or
+// a device that cannot be opened ends the program before any window opens (exit code 2, the reason on
+// stderr and, on a display, in a message box): starting anyway on other devices than the therapist
+// chose would be worse than not starting (app/gui/README.md "Real devices").
 #include "app/backends/backend_factory.h"
 #include "app/gui/main_window.h"
 #include "app/i18n/language.h"
@@ -11,6 +15,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QLocale>
+#include <QMessageBox>
 
 #include <cstdio>
 
@@ -37,11 +42,16 @@ struct Options {
       "stimulator",
       QApplication::translate("main", "A real stimulator in place of the backend's own: rehastim1:PORT."),
       "spec"};
+  QCommandLineOption exoskeleton{
+      "exoskeleton",
+      QApplication::translate("main",
+                              "A real exoskeleton in place of the backend's own: exoboard:PORT[@BAUD]."),
+      "spec"};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription(QApplication::translate("main", "ReachStim on the virtual patient"));
     parser.addHelpOption();
-    parser.addOptions({backend, stimulator, fast, factor, subject, seed, db, language});
+    parser.addOptions({backend, stimulator, exoskeleton, fast, factor, subject, seed, db, language});
   }
 };
 
@@ -79,7 +89,7 @@ int main(int argc, char** argv) {
   const Options o;
   o.addTo(parser);
   parser.process(app);
-  const auto& [fast, factor, subject, seed, db, language, backend, stimulator] = o;
+  const auto& [fast, factor, subject, seed, db, language, backend, stimulator, exoskeleton] = o;
 
   reachstim::gui::BedsideOptions options;
   options.subject = parser.isSet(subject) ? parser.value(subject) : settings.subject();
@@ -97,13 +107,20 @@ int main(int argc, char** argv) {
   devices.backend = (parser.isSet(backend) ? parser.value(backend) : settings.backend()).toStdString();
   devices.stimulator =
       (parser.isSet(stimulator) ? parser.value(stimulator) : settings.stimulator()).toStdString();
+  devices.exoskeleton =
+      (parser.isSet(exoskeleton) ? parser.value(exoskeleton) : settings.exoskeleton()).toStdString();
   devices.subject = options.subject.toStdString();
   devices.seed = options.seed;
   auto backends = reachstim::backends::makeBackends(devices);
   if (!backends) {
-    std::fprintf(stderr, "%s\n",
-                 qPrintable(QApplication::translate("main", "The devices could not be opened: %1")
-                                .arg(QString::fromStdString(backends.error()))));
+    const QString message = QApplication::translate("main", "The devices could not be opened: %1")
+                                .arg(QString::fromStdString(backends.error()));
+    std::fprintf(stderr, "%s\n", qPrintable(message));
+    // Started from a desktop launcher nobody reads stderr; headless (tests, CI) nobody could click.
+    const QString platform = QGuiApplication::platformName();
+    if (platform != "offscreen" && platform != "minimal") {
+      QMessageBox::critical(nullptr, QApplication::translate("main", "ReachStim"), message);
+    }
     return 2;
   }
 

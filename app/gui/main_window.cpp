@@ -28,6 +28,7 @@
 #include <QSplitter>
 #include <QStatusBar>
 #include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 
 namespace reachstim::gui {
@@ -118,6 +119,12 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::BedsideOption
   connect(controller_.get(), &gui::BedsideController::statusChanged, this, &MainWindow::onStatus);
   connect(controller_.get(), &gui::BedsideController::activityStarted, this, &MainWindow::onActivityStarted);
   connect(controller_.get(), &gui::BedsideController::drained, monitor_, &plots::MonitorView::refresh);
+  // The devices' own reports, a few times a second (each takes the device's lock for a string copy).
+  auto* devicePoll = new QTimer(this);
+  devicePoll->setInterval(kDevicePollMs);
+  connect(devicePoll, &QTimer::timeout, this, &MainWindow::pollDevices);
+  devicePoll->start();
+  reports_ = gui::pollReports(controller_->backends().reporters);
 
   resize(1400, 900);
   if (const QByteArray geometry = settings_.windowGeometry(); !geometry.isEmpty()) {
@@ -224,10 +231,30 @@ void MainWindow::onActivityStarted() {
   monitor_->setCalibration(ranges);
 }
 
+void MainWindow::pollDevices() {
+  reports_ = gui::pollReports(controller_->backends().reporters);
+  onStatus();
+}
+
 void MainWindow::onStatus() {
   const auto& current = controller_->current();
-  devices_->show(gui::deriveHealth(controller_->ok(), current ? &current->log() : nullptr,
-                                   gazeScreen_ && gazeScreen_->isVisible()));
+  gui::DeviceInputs inputs;
+  inputs.backendOk = controller_->ok();
+  inputs.simulated = controller_->backends().clock != nullptr;
+  inputs.reports = reports_;
+  inputs.log = current ? &current->log() : nullptr;
+  inputs.gazeScreenOpen = gazeScreen_ && gazeScreen_->isVisible();
+  const gui::DeviceHealth health = gui::deriveHealth(inputs);
+  for (int d = 0; d < gui::DeviceHealth::kCount; ++d) {
+    const auto i = static_cast<std::size_t>(d);
+    if (health.state[i] == gui::Health::Lost && devices_->health().state[i] != gui::Health::Lost) {
+      // Once, when it happens; the header keeps saying it.
+      statusBar()->showMessage(tr("%1 lost (%2): stimulation off, brakes locked. Reconnect it and restart "
+                                  "ReachStim.")
+                                   .arg(gui::DeviceStatusPanel::deviceName(d), health.why[i]));
+    }
+  }
+  devices_->show(health);
   reset_->setEnabled(controller_->emergencyStopRaised() || devices_->health().latched);
   showMovementTarget(current ? &current->log() : nullptr);
 }

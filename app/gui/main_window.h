@@ -6,11 +6,13 @@
 //
 // Threading: GUI thread only.
 
+#include "app/bedside/device_report.h"
 #include "app/gui/bedside_controller.h"
 #include "app/settings/app_settings.h"
 
 #include <QMainWindow>
 
+#include <array>
 #include <memory>
 
 class QPushButton;
@@ -47,6 +49,7 @@ class MainWindow : public QMainWindow {
   Q_OBJECT
  public:
   enum Tab { kSetupTab, kTrialTab, kResultsTab, kProgressTab };
+  static constexpr int kDevicePollMs = 250;  // how often the header asks the devices how they are
 
   // GUI thread. `settings` must outlive the window; geometry is restored from it and saved on close.
   // `backends`: the devices (backends::makeBackends), taken over by the window's BedsideController.
@@ -60,6 +63,7 @@ class MainWindow : public QMainWindow {
   gui::TrialController& trialSession() { return *trials_; }
   gui::GuiRecording& recording() { return *recording_; }
   gui::RecordingPanel* recordingPanel() const { return recordingPanel_; }
+  gui::DeviceStatusPanel* devicePanel() const { return devices_; }
   gui::SetupTab* setupTab() const { return setupTab_; }
   gui::TrialPanel* trialPanel() const { return trialPanel_; }
   gui::ResultsPanel* resultsPanel() const { return results_; }
@@ -82,6 +86,7 @@ class MainWindow : public QMainWindow {
   void onTelemetry(int first, int count);
   void onEvents(int first, int count);
   void onStatus();
+  void pollDevices();
   // The arm view's target: where the running movement takes the hand (none between movements).
   void showMovementTarget(const bedside::ActivityLog* log);
   void onActivityStarted();
@@ -107,6 +112,7 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<GazeScreen> gazeScreen_;
   gui::GazeLink* gazeLink_ = nullptr;
   std::uint64_t lastStopTick_ = 0;
+  std::array<bedside::DeviceReport, bedside::kDeviceRoles> reports_{};  // polled every kDevicePollMs
 };
 
 }  // namespace reachstim::gui

@@ -30,9 +30,12 @@ SetupController::SetupController(BedsideController& controller, QObject* parent)
 
 wizard::PreflightModel SetupController::preflight() const {
   wizard::PreflightModel model;
-  model.backend = tr("virtual patient %1 (%2)")
-                      .arg(controller_.options().subject)
-                      .arg(controller_.realTime() ? tr("real time, 25 Hz") : tr("fast mode"));
+  const QString pace = controller_.realTime() ? tr("real time, 25 Hz") : tr("fast mode");
+  // Only the virtual patient's whole bundle has the hands and the cues; with a real device, say which.
+  model.backend =
+      simulatedHands() && controller_.backends().cues
+          ? tr("virtual patient %1 (%2)").arg(controller_.options().subject).arg(pace)
+          : QString("%1 (%2)").arg(QString::fromStdString(controller_.backends().description), pace);
   if (!controller_.ok()) {
     model.problems << controller_.error();
   }
@@ -136,6 +139,13 @@ void SetupController::guideToPose(int pose) {
 }
 void SetupController::recordPose(int pose) {
   post(bedside::makeCommand(bedside::SetupCommand::RecordPose, pose));
+}
+void SetupController::placementBrakes(bool release) {
+  post(bedside::makeCommand(release ? bedside::SetupCommand::ReleaseBrakesForPlacement
+                                    : bedside::SetupCommand::LockBrakesAfterPlacement));
+}
+bool SetupController::simulatedHands() const {
+  return controller_.backends().hands != nullptr;
 }
 
 void SetupController::placeArmForStep() {
@@ -352,6 +362,9 @@ void SetupController::updatePoses(const bedside::ActivityStatus& status) {
     model.forearm_m = fit_->params.arm.l_f;
     model.humeralRotation_deg = fit_->params.arm.phi_f * 180.0 / M_PI;
   }
+  model.placementReleased = status.placement_released;
+  model.placementRemaining_s = status.placement_remaining_s;
+  model.placementTimedOut = status.placement_timed_out;
   model.latched = status.latched;
   model.pending = posted_ > status.commands;
   emit posesChanged(model);

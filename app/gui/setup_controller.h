@@ -50,6 +50,10 @@ class SetupController : public QObject {
   // 12 poses.
   void guideToPose(int pose);
   void recordPose(int pose);
+  // Without simulated hands: release the brakes for placement by hand (true) or lock them (false).
+  void placementBrakes(bool release);
+  // GUI thread. Whether the backend has the simulated therapist's hands (else the therapist's own).
+  bool simulatedHands() const;
   // Step response.
   void placeArmForStep();
   void startStep();

@@ -41,6 +41,7 @@ SetupWizard::SetupWizard(SetupController& session, const QString& exportDir, QWi
   connect(thresholds_, &ThresholdPage::acceptRequested, &session_, &SetupController::acceptThresholds);
   connect(poses_, &PosePage::guideRequested, &session_, &SetupController::guideToPose);
   connect(poses_, &PosePage::recordRequested, &session_, &SetupController::recordPose);
+  connect(poses_, &PosePage::placementBrakesRequested, &session_, &SetupController::placementBrakes);
   connect(poses_, &PosePage::acceptRequested, &session_, &SetupController::acceptPoses);
   connect(shoulder_, &ShoulderPage::placeArmRequested, &session_, &SetupController::placeArmForStep);
   connect(shoulder_, &ShoulderPage::recordRequested, &session_, &SetupController::startStep);
@@ -59,6 +60,10 @@ SetupWizard::SetupWizard(SetupController& session, const QString& exportDir, QWi
       static_cast<wizard::SetupPage*>(page(id))->setStimulating(on);
     }
   });
+  for (int id : pageIds()) {
+    // The simulated hands' buttons only where the backend has them (hardware: the therapist's hands).
+    static_cast<wizard::SetupPage*>(page(id))->setSimulatedHands(session_.simulatedHands());
+  }
   connect(this, &QWizard::currentIdChanged, this, &SetupWizard::onPageChanged);
   preflight_->setModel(session_.preflight());
 }

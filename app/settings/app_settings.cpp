@@ -20,6 +20,7 @@ constexpr const char* kRunMode = "session/run_mode";
 constexpr const char* kFastFactor = "session/fast_factor";
 constexpr const char* kBackend = "devices/backend";
 constexpr const char* kStimulator = "devices/stimulator";
+constexpr const char* kExoskeleton = "devices/exoskeleton";
 constexpr const char* kSubject = "session/subject";
 constexpr const char* kSeed = "session/seed";
 constexpr const char* kExportDir = "reports/export_dir";
@@ -150,6 +151,14 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        {},
        "",
        "a real stimulator in place of the backend's own (rehastim1:PORT); empty = the backend's own"},
+      {kExoskeleton,
+       SettingType::String,
+       QString(),
+       {},
+       {},
+       {},
+       "",
+       "a real exoskeleton in place of the backend's own (exoboard:PORT[@BAUD]); empty = the backend's own"},
       {kSubject,
        SettingType::String,
        "S1",
@@ -273,6 +282,12 @@ QString AppSettings::stimulator() const {
 }
 void AppSettings::setStimulator(const QString& spec) {
   setValue(kStimulator, spec);
+}
+QString AppSettings::exoskeleton() const {
+  return value(kExoskeleton).toString();
+}
+void AppSettings::setExoskeleton(const QString& spec) {
+  setValue(kExoskeleton, spec);
 }
 QString AppSettings::subject() const {
   return value(kSubject).toString();

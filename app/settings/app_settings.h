@@ -76,6 +76,8 @@ class AppSettings {
   void setBackend(const QString& backend);
   QString stimulator() const;  // --stimulator: "" (the backend's own) or e.g. "rehastim1:/dev/ttyUSB0"
   void setStimulator(const QString& spec);
+  QString exoskeleton() const;  // --exoskeleton: "" (the backend's own) or e.g. "exoboard:/dev/ttyACM0"
+  void setExoskeleton(const QString& spec);
   QString subject() const;  // virtual patient preset
   void setSubject(const QString& subject);
   int seed() const;  // virtual patient noise and object placement

@@ -70,13 +70,24 @@ PosePage::PosePage(QWidget* parent) : SetupPage(parent) {
   guide_->setObjectName("guideButton");
   record_ = new QPushButton(tr("Record pose"), this);
   record_->setObjectName("recordButton");
-  for (QPushButton* b : {guide_, record_}) {
+  placement_ = new QPushButton(tr("Release brakes for placement"), this);
+  placement_->setObjectName("releaseBrakesButton");
+  placement_->setCheckable(true);
+  for (QPushButton* b : {guide_, placement_, record_}) {
     b->setAutoDefault(false);
     buttons->addWidget(b);
   }
   layout->addLayout(buttons);
+  placementState_ = new QLabel(this);
+  placementState_->setObjectName("placementLabel");
+  placementState_->setWordWrap(true);
+  layout->addWidget(placementState_);
   connect(guide_, &QPushButton::clicked, this, [this] { emit guideRequested(selected_); });
+  // The button shows what the tick reports (refresh() sets it back); a click only asks.
+  connect(placement_, &QPushButton::clicked, this,
+          [this](bool checked) { emit placementBrakesRequested(checked); });
   connect(record_, &QPushButton::clicked, this, [this] { emit recordRequested(selected_); });
+  simulatedHandsChanged();
   refresh();
 }
 
@@ -115,6 +126,8 @@ void PosePage::setModel(const PoseModel& model) {
 
 void PosePage::simulatedHandsChanged() {
   guide_->setVisible(simulatedHands());
+  placement_->setVisible(!simulatedHands());
+  placementState_->setVisible(!simulatedHands());
 }
 
 void PosePage::refresh() {
@@ -128,6 +141,22 @@ void PosePage::refresh() {
   const bool redo = valid && model_.poses[selected_].state == PoseRow::State::Recorded;
   guide_->setEnabled(valid && idle);
   record_->setEnabled(valid && idle);
+  placement_->setChecked(model_.placementReleased);
+  placement_->setText(model_.placementReleased ? tr("Lock brakes (arm placed)")
+                                               : tr("Release brakes for placement"));
+  // Locking is always allowed; releasing only when nothing else holds the arm.
+  placement_->setEnabled(model_.placementReleased || (!model_.latched && !model_.pending));
+  if (model_.latched) {
+    placementState_->setText(tr("Brakes locked (safety stop)."));
+  } else if (model_.placementReleased) {
+    placementState_->setText(
+        tr("<b>Brakes released:</b> move the arm by hand. They lock again in %1 s, or press Lock.")
+            .arg(screenNumber(model_.placementRemaining_s, 0)));
+  } else if (model_.placementTimedOut) {
+    placementState_->setText(tr("Brakes locked again after the time-out: release them again to go on."));
+  } else {
+    placementState_->setText(tr("Brakes locked."));
+  }
   record_->setText(redo ? tr("Redo pose %1").arg(selected_ + 1) : tr("Record pose %1").arg(selected_ + 1));
   if (model_.latched) {
     next_->setText(tr("Safety stop: every brake is locked. Reset in the main window."));

@@ -1,7 +1,9 @@
 #pragma once
 // Wizard step 2, the 12-pose kinematic calibration (paper 2.4.1): the page says where the arm goes next
 // (the suggested pose), shows the workspace coverage, records the held pose, lets any pose be redone,
-// and shows the fit's RMS with a warning above the threshold.
+// and shows the fit's RMS with a warning above the threshold. The arm is placed by the simulated hands
+// (virtual patient) or, without them, by the therapist after "Release brakes for placement" (a toggle
+// with its state and the seconds until the brakes lock again by themselves).
 //
 // Threading: GUI thread only, every method.
 
@@ -33,6 +35,9 @@ class PosePage : public SetupPage {
  signals:
   void guideRequested(int pose);   // the simulated hands move the arm to the suggested pose and hold it
   void recordRequested(int pose);  // the arm is held still at the pose: record (again)
+  // Without simulated hands: release the brakes so the therapist places the arm by hand (true), or lock
+  // them again (false).
+  void placementBrakesRequested(bool release);
 
  protected:
   bool stepComplete() const override { return model_.hasFit && model_.recording < 0; }
@@ -49,6 +54,8 @@ class PosePage : public SetupPage {
   QLabel* fit_ = nullptr;
   QPushButton* guide_ = nullptr;
   QPushButton* record_ = nullptr;
+  QPushButton* placement_ = nullptr;  // checkable: checked while the brakes are released
+  QLabel* placementState_ = nullptr;
 };
 
 }  // namespace reachstim::wizard

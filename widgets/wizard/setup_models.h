@@ -54,6 +54,10 @@ struct PoseModel {
   double rmsWarning_m = 0.02;  // above this the page warns (the paper's subjects: 0.4-1.8 cm)
   QString fitError;            // why the fit was refused (empty when it worked)
   double upperArm_m = 0.0, forearm_m = 0.0, humeralRotation_deg = 0.0;
+  // Without simulated hands: the brakes released for placement by the therapist's own hands.
+  bool placementReleased = false;
+  double placementRemaining_s = 0.0;  // until they lock again by themselves
+  bool placementTimedOut = false;     // the last release ended by the timeout
   bool latched = false;
   bool pending = false;
 };

@@ -8,3 +8,9 @@ reachstim_add_test(NAME tst_device_status SOURCES tst_device_status.cpp LIBRARIE
 reachstim_add_test(NAME tst_gui_recording SOURCES tst_gui_recording.cpp LIBRARIES reachstim_scripted_therapist reachstim_backends
                    LABELS gui sim TIMEOUT 300)
 reachstim_add_test(NAME tst_gaze_tasks SOURCES tst_gaze_tasks.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
+reachstim_add_test(NAME tst_placement_brakes SOURCES tst_placement_brakes.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
+# The GUI on the RehaStim 1 and exoskeleton board backends over pseudo-terminals: ports shown, a pulled
+# device shown lost in the safe state.
+reachstim_add_test(NAME tst_device_lost SOURCES tst_device_lost.cpp
+                   LIBRARIES reachstim_gui_lib reachstim_backends reachstim_fake_rehastim1 reachstim::exoboard util
+                   LABELS gui)

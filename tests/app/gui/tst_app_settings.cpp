@@ -53,6 +53,17 @@ class TstAppSettings : public QObject {
     QCOMPARE(s.windowGeometry(), QByteArray("geometry"));
   }
 
+  void deviceSpecsAreStoredUnderDevices() {
+    AppSettings s(iniFile("devices.ini"));
+    QVERIFY(s.exoskeleton().isEmpty());  // the backend's own
+    s.setExoskeleton("exoboard:/dev/ttyACM0");
+    s.setStimulator("rehastim1:/dev/ttyUSB0");
+    s.sync();
+    QSettings raw(dir_.filePath("devices.ini"), QSettings::IniFormat);
+    QCOMPARE(raw.value("devices/exoskeleton").toString(), QString("exoboard:/dev/ttyACM0"));
+    QCOMPARE(raw.value("devices/stimulator").toString(), QString("rehastim1:/dev/ttyUSB0"));
+  }
+
   void aHandEditedFileCannotLeaveTheSchema() {
     {
       QSettings raw(dir_.filePath("edited.ini"), QSettings::IniFormat);
