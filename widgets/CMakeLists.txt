@@ -12,6 +12,7 @@ add_library(reachstim_widgets STATIC
   wizard/setup_page.cpp
   wizard/intro_pages.cpp
   wizard/threshold_page.cpp
+  wizard/placement_control.cpp
   wizard/pose_page.cpp
   wizard/pose_coverage_view.cpp
   wizard/shoulder_page.cpp

@@ -161,8 +161,8 @@ void DeviceStatusPanel::show(const DeviceHealth& health) {
     }
     label->setText(
         health.source[i].isEmpty()
-            ? tr("<span style='color:%1'>&#9679;</span> %2: %3").arg(colour(h), deviceName(d), state)
-            : tr("<span style='color:%1'>&#9679;</span> %2: %3 — %4")
+            ? QString("<span style='color:%1'>&#9679;</span> %2: %3").arg(colour(h), deviceName(d), state)
+            : QString("<span style='color:%1'>&#9679;</span> %2: %3 — %4")
                   .arg(colour(h), deviceName(d), health.source[i].toHtmlEscaped(), state));
     if (h == Health::Lost) {
       lost << tr("%1 lost: %2").arg(deviceName(d), health.why[i].toHtmlEscaped());

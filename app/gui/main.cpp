@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
     // Started from a desktop launcher nobody reads stderr; headless (tests, CI) nobody could click.
     const QString platform = QGuiApplication::platformName();
     if (platform != "offscreen" && platform != "minimal") {
-      QMessageBox::critical(nullptr, QApplication::translate("main", "ReachStim"), message);
+      QMessageBox::critical(nullptr, QApplication::applicationName(), message);
     }
     return 2;
   }

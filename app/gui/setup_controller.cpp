@@ -362,9 +362,7 @@ void SetupController::updatePoses(const bedside::ActivityStatus& status) {
     model.forearm_m = fit_->params.arm.l_f;
     model.humeralRotation_deg = fit_->params.arm.phi_f * 180.0 / M_PI;
   }
-  model.placementReleased = status.placement_released;
-  model.placementRemaining_s = status.placement_remaining_s;
-  model.placementTimedOut = status.placement_timed_out;
+  model.placement = placementModel(status);
   model.latched = status.latched;
   model.pending = posted_ > status.commands;
   emit posesChanged(model);

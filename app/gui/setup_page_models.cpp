@@ -48,6 +48,10 @@ wizard::ThresholdModel thresholdModel(const bedside::ActivityStatus& status, dou
   return model;
 }
 
+wizard::PlacementModel placementModel(const bedside::ActivityStatus& status) {
+  return {status.placement_released, status.placement_remaining_s, status.placement_timed_out};
+}
+
 wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status) {
   wizard::TeachInModel model;
   model.taught = status.teach.taught;
@@ -58,6 +62,7 @@ wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status) {
   }
   model.teaching = status.teach.teaching;
   model.hands = toHands(status.hands);
+  model.placement = placementModel(status);
   model.latched = status.latched;
   return model;
 }

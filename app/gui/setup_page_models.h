@@ -16,6 +16,7 @@ namespace reachstim::gui {
 
 wizard::Hands toHands(bedside::HandsState state);
 wizard::ThresholdModel thresholdModel(const bedside::ActivityStatus& status, double searchLimit_uC);
+wizard::PlacementModel placementModel(const bedside::ActivityStatus& status);
 wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status);
 // One row per suggested pose: its angles, its state, where the hand is with the nominal geometry.
 QVector<wizard::PoseRow> poseRows(const bedside::PoseStatus& poses,

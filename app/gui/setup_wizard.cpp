@@ -49,6 +49,7 @@ SetupWizard::SetupWizard(SetupController& session, const QString& exportDir, QWi
   connect(shoulder_, &ShoulderPage::acceptRequestedByTherapist, &session_, &SetupController::acceptShoulder);
   connect(teachIn_, &TeachInPage::guideRequested, &session_, &SetupController::guideToTeachPose);
   connect(teachIn_, &TeachInPage::teachRequested, &session_, &SetupController::teach);
+  connect(teachIn_, &TeachInPage::placementBrakesRequested, &session_, &SetupController::placementBrakes);
   connect(teachIn_, &TeachInPage::acceptRequested, &session_, &SetupController::acceptTeachIn);
 
   connect(&session_, &SetupController::thresholdsChanged, thresholds_, &ThresholdPage::setModel);

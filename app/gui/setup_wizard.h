@@ -16,7 +16,6 @@
 
 #include <QWizard>
 
-
 namespace reachstim::gui {
 
 class SetupWizard : public QWizard {

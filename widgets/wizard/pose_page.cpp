@@ -1,6 +1,7 @@
 #include "widgets/wizard/pose_page.h"
 
 #include "widgets/indicators/screen_number.h"
+#include "widgets/wizard/placement_control.h"
 #include "widgets/wizard/pose_coverage_view.h"
 
 #include <QHBoxLayout>
@@ -70,22 +71,15 @@ PosePage::PosePage(QWidget* parent) : SetupPage(parent) {
   guide_->setObjectName("guideButton");
   record_ = new QPushButton(tr("Record pose"), this);
   record_->setObjectName("recordButton");
-  placement_ = new QPushButton(tr("Release brakes for placement"), this);
-  placement_->setObjectName("releaseBrakesButton");
-  placement_->setCheckable(true);
-  for (QPushButton* b : {guide_, placement_, record_}) {
+  for (QPushButton* b : {guide_, record_}) {
     b->setAutoDefault(false);
     buttons->addWidget(b);
   }
   layout->addLayout(buttons);
-  placementState_ = new QLabel(this);
-  placementState_->setObjectName("placementLabel");
-  placementState_->setWordWrap(true);
-  layout->addWidget(placementState_);
+  placement_ = new PlacementControl(this);
+  layout->addWidget(placement_);
   connect(guide_, &QPushButton::clicked, this, [this] { emit guideRequested(selected_); });
-  // The button shows what the tick reports (refresh() sets it back); a click only asks.
-  connect(placement_, &QPushButton::clicked, this,
-          [this](bool checked) { emit placementBrakesRequested(checked); });
+  connect(placement_, &PlacementControl::placementBrakesRequested, this, &PosePage::placementBrakesRequested);
   connect(record_, &QPushButton::clicked, this, [this] { emit recordRequested(selected_); });
   simulatedHandsChanged();
   refresh();
@@ -127,7 +121,6 @@ void PosePage::setModel(const PoseModel& model) {
 void PosePage::simulatedHandsChanged() {
   guide_->setVisible(simulatedHands());
   placement_->setVisible(!simulatedHands());
-  placementState_->setVisible(!simulatedHands());
 }
 
 void PosePage::refresh() {
@@ -141,23 +134,8 @@ void PosePage::refresh() {
   const bool redo = valid && model_.poses[selected_].state == PoseRow::State::Recorded;
   guide_->setEnabled(valid && idle);
   record_->setEnabled(valid && idle);
-  placement_->setChecked(model_.placementReleased);
-  placement_->setText(model_.placementReleased ? tr("Lock brakes (arm placed)")
-                                               : tr("Release brakes for placement"));
-  // Locking is always allowed; releasing only when nothing else holds the arm.
-  placement_->setEnabled(model_.placementReleased || (!model_.latched && !model_.pending));
-  if (model_.latched) {
-    placementState_->setText(tr("Brakes locked (safety stop)."));
-  } else if (model_.placementReleased) {
-    placementState_->setText(
-        tr("<b>Brakes released:</b> move the arm by hand. They lock again in %1 s, or press Lock.")
-            .arg(screenNumber(model_.placementRemaining_s, 0)));
-  } else if (model_.placementTimedOut) {
-    placementState_->setText(tr("Brakes locked again after the time-out: release them again to go on."));
-  } else {
-    placementState_->setText(tr("Brakes locked."));
-  }
   record_->setText(redo ? tr("Redo pose %1").arg(selected_ + 1) : tr("Record pose %1").arg(selected_ + 1));
+  placement_->setModel(model_.placement, model_.latched, model_.pending);
   if (model_.latched) {
     next_->setText(tr("Safety stop: every brake is locked. Reset in the main window."));
   } else if (model_.recording >= 0) {

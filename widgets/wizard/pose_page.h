@@ -16,6 +16,7 @@ class QTableWidget;
 
 namespace reachstim::wizard {
 
+class PlacementControl;
 class PoseCoverageView;
 
 class PosePage : public SetupPage {
@@ -54,8 +55,7 @@ class PosePage : public SetupPage {
   QLabel* fit_ = nullptr;
   QPushButton* guide_ = nullptr;
   QPushButton* record_ = nullptr;
-  QPushButton* placement_ = nullptr;  // checkable: checked while the brakes are released
-  QLabel* placementState_ = nullptr;
+  PlacementControl* placement_ = nullptr;  // without simulated hands
 };
 
 }  // namespace reachstim::wizard

@@ -44,6 +44,13 @@ struct PoseRow {
   std::array<double, 3> hand_g{};  // where the hand is at the suggested pose (nominal geometry), m
 };
 
+// Without simulated hands: the brakes released for placement by the therapist's own hands.
+struct PlacementModel {
+  bool released = false;
+  double remaining_s = 0.0;  // until they lock again by themselves
+  bool timedOut = false;     // the last release ended by the timeout
+};
+
 struct PoseModel {
   QVector<PoseRow> poses;
   int next = -1;       // first pose not yet recorded
@@ -54,10 +61,7 @@ struct PoseModel {
   double rmsWarning_m = 0.02;  // above this the page warns (the paper's subjects: 0.4-1.8 cm)
   QString fitError;            // why the fit was refused (empty when it worked)
   double upperArm_m = 0.0, forearm_m = 0.0, humeralRotation_deg = 0.0;
-  // Without simulated hands: the brakes released for placement by the therapist's own hands.
-  bool placementReleased = false;
-  double placementRemaining_s = 0.0;  // until they lock again by themselves
-  bool placementTimedOut = false;     // the last release ended by the timeout
+  PlacementModel placement;
   bool latched = false;
   bool pending = false;
 };
@@ -85,6 +89,7 @@ struct TeachInModel {
   std::array<std::array<double, 3>, 2> angles_deg{};
   int teaching = -1;  // 0 rest, 1 mouth while averaging
   Hands hands = Hands::Off;
+  PlacementModel placement;
   bool latched = false;
   bool pending = false;
 };

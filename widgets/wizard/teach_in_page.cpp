@@ -1,6 +1,7 @@
 #include "widgets/wizard/teach_in_page.h"
 
 #include "widgets/indicators/screen_number.h"
+#include "widgets/wizard/placement_control.h"
 
 #include <QGridLayout>
 #include <QLabel>
@@ -34,7 +35,12 @@ TeachInPage::TeachInPage(QWidget* parent) : SetupPage(parent) {
     connect(guide_[pose], &QPushButton::clicked, this, [this, pose] { emit guideRequested(pose); });
     connect(teach_[pose], &QPushButton::clicked, this, [this, pose] { emit teachRequested(pose); });
   }
-  layout->setRowStretch(2, 1);
+  placement_ = new PlacementControl(this);
+  layout->addWidget(placement_, 2, 0, 1, 3);
+  connect(placement_, &PlacementControl::placementBrakesRequested, this,
+          &TeachInPage::placementBrakesRequested);
+  layout->setRowStretch(3, 1);
+  simulatedHandsChanged();
   refresh();
 }
 
@@ -51,11 +57,13 @@ void TeachInPage::simulatedHandsChanged() {
   for (QPushButton* b : guide_) {
     b->setVisible(simulatedHands());
   }
+  placement_->setVisible(!simulatedHands());
 }
 
 void TeachInPage::refresh() {
   const bool handsBusy = model_.hands == Hands::Guiding || model_.hands == Hands::Locking;
   const bool idle = model_.teaching < 0 && !handsBusy && !model_.latched && !model_.pending;
+  placement_->setModel(model_.placement, model_.latched, model_.pending);
   for (int pose : {kRest, kMouth}) {
     guide_[pose]->setEnabled(idle);
     teach_[pose]->setEnabled(idle);

@@ -1,6 +1,7 @@
 #pragma once
 // Wizard step 4, teach-in: the therapist puts the arm at the user's mouth and at rest (hand on the table);
-// each pose is averaged over one second of encoder readings with the brakes locked.
+// each pose is averaged over one second of encoder readings with the brakes locked. Without simulated
+// hands the therapist places the arm after "Release brakes for placement" (PlacementControl).
 //
 // Threading: GUI thread only, every method.
 
@@ -13,6 +14,8 @@ class QLabel;
 class QPushButton;
 
 namespace reachstim::wizard {
+
+class PlacementControl;
 
 class TeachInPage : public SetupPage {
   Q_OBJECT
@@ -30,6 +33,8 @@ class TeachInPage : public SetupPage {
  signals:
   void guideRequested(int pose);  // kRest / kMouth: the simulated hands put the arm there
   void teachRequested(int pose);  // record the held pose
+  // Without simulated hands: release the brakes for placement by hand (true) or lock them (false).
+  void placementBrakesRequested(bool release);
 
  protected:
   bool stepComplete() const override {
@@ -44,6 +49,7 @@ class TeachInPage : public SetupPage {
   std::array<QPushButton*, 2> guide_{};
   std::array<QPushButton*, 2> teach_{};
   std::array<QLabel*, 2> state_{};
+  PlacementControl* placement_ = nullptr;  // without simulated hands
 };
 
 }  // namespace reachstim::wizard

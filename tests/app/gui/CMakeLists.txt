@@ -10,7 +10,8 @@ reachstim_add_test(NAME tst_gui_recording SOURCES tst_gui_recording.cpp LIBRARIE
 reachstim_add_test(NAME tst_gaze_tasks SOURCES tst_gaze_tasks.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
 reachstim_add_test(NAME tst_placement_brakes SOURCES tst_placement_brakes.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
 # The GUI on the RehaStim 1 and exoskeleton board backends over pseudo-terminals: ports shown, a pulled
-# device shown lost in the safe state.
+# device shown lost in the safe state; a device that cannot be opened ends `reachstim` with the reason.
 reachstim_add_test(NAME tst_device_lost SOURCES tst_device_lost.cpp
                    LIBRARIES reachstim_gui_lib reachstim_backends reachstim_fake_rehastim1 reachstim::exoboard util
                    LABELS gui)
+add_dependencies(tst_device_lost reachstim)

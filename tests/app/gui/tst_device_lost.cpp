@@ -11,6 +11,7 @@
 #include "app/gui/setup_controller.h"
 #include "devices/exo_board/exoboard_board.h"
 #include "tests/devices/sciencemode1/fake_rehastim1.h"
+#include "tests/support/cli_process.h"
 
 #include <QStatusBar>
 #include <QTemporaryDir>
@@ -127,6 +128,27 @@ class TstDeviceLost : public QObject {
   }
 
  private slots:
+  // A device that cannot be opened ends the program before any window opens, with the reason (main.cpp).
+  void aDeviceThatCannotBeOpenedEndsTheProgram() {
+    QProcessEnvironment env = testing::englishEnvironment();
+    env.insert("XDG_CONFIG_HOME", dir_.filePath("config"));  // no stored device specs of the user
+    env.insert("XDG_DATA_HOME", dir_.filePath("data"));
+    const QString gui = QString(REACHSTIM_BINARY_DIR) + "/reachstim";
+    const auto missing =
+        testing::runProgram(gui, {"--exoskeleton", "exoboard:/dev/no-such-exoboard"}, 60000, env);
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY2(missing.err.contains("The devices could not be opened") &&
+                 missing.err.contains("/dev/no-such-exoboard"),
+             missing.err.constData());
+    const auto unknown = testing::runProgram(gui, {"--exoskeleton", "exo:/dev/ttyACM0"}, 60000, env);
+    QCOMPARE(unknown.exitCode, 2);
+    QVERIFY2(unknown.err.contains("unknown exoskeleton 'exo:/dev/ttyACM0'"), unknown.err.constData());
+    const auto stimulator =
+        testing::runProgram(gui, {"--stimulator", "rehastim1:/dev/no-such-rehastim"}, 60000, env);
+    QCOMPARE(stimulator.exitCode, 2);
+    QVERIFY2(stimulator.err.contains("/dev/no-such-rehastim"), stimulator.err.constData());
+  }
+
   void theExoskeletonPulledIsShownLost() {
     Bedside b;
     open(b, "exo");

@@ -74,7 +74,7 @@ class TstPlacementBrakes : public QObject {
     QVERIFY2(b.controller.ok(), qPrintable(b.controller.error()));
     QVERIFY(!b.session.simulatedHands());
     QVERIFY(b.button() && b.guide());
-    QVERIFY(!b.button()->isHidden());
+    QVERIFY(b.button()->isVisibleTo(b.wizard.posePage()));
     QVERIFY(b.guide()->isHidden());  // no simulated hands to move the arm
     QVERIFY(
         QTest::qWaitFor([&] { return b.log().hasStatus && allLocked(b.status().brakes_reported); }, 10000));
@@ -160,10 +160,27 @@ class TstPlacementBrakes : public QObject {
     QVERIFY(allLocked(b.status().brakes_reported));
   }
 
+  // The teach-in page has the same control; starting to teach locks the brakes (the averaging decides).
+  void teachInReleasesUntilTheTeachingStarts() {
+    Bench b(fast());
+    b.session.enterTeachIn();
+    QVERIFY(QTest::qWaitFor(
+        [&] { return b.log().hasStatus && b.status().kind == bedside::ActivityKind::TeachIn; }, 10000));
+    auto* release = b.wizard.teachInPage()->findChild<QPushButton*>("releaseBrakesButton");
+    QVERIFY(release && release->isVisibleTo(b.wizard.teachInPage()));
+    release->click();
+    QVERIFY(QTest::qWaitFor([&] { return noneLocked(b.status().brakes_reported); }, 10000));
+    b.wizard.teachInPage()->findChild<QPushButton*>("teach_mouth")->click();
+    QVERIFY(QTest::qWaitFor([&] { return b.status().teach.taught[bedside::kTeachMouth]; }, 10000));
+    QVERIFY(!b.status().placement_released);
+    QVERIFY(allLocked(b.status().brakes_reported));
+    QVERIFY(!release->isChecked());
+  }
+
   void withSimulatedHandsTheReleaseIsIgnored() {
     Bench b(fast(), true);
     QVERIFY(b.session.simulatedHands());
-    QVERIFY(b.button()->isHidden());
+    QVERIFY(!b.button()->isVisibleTo(b.wizard.posePage()));
     QVERIFY(!b.guide()->isHidden());
     QVERIFY(QTest::qWaitFor([&] { return b.log().hasStatus; }, 10000));
     const std::uint32_t before = b.status().commands;

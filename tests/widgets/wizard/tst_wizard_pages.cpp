@@ -147,8 +147,43 @@ class TstWizardPages : public QObject {
     model.taught[TeachInPage::kRest] = true;
     page.setModel(model);
     QVERIFY(page.isComplete());
+    QVERIFY(!button(page, "releaseBrakesButton")->isVisibleTo(&page));
     page.setSimulatedHands(false);
     QVERIFY(button(page, "guide_rest")->isHidden());
+    QVERIFY(button(page, "releaseBrakesButton")->isVisibleTo(&page));
+    QSignalSpy release(&page, &TeachInPage::placementBrakesRequested);
+    QTest::mouseClick(button(page, "releaseBrakesButton"), Qt::LeftButton);
+    QCOMPARE(release.count(), 1);
+  }
+
+  // Without simulated hands the page offers the brake release; the button shows the reported state.
+  void poseBrakeReleaseWithoutSimulatedHands() {
+    PosePage page;
+    QVERIFY(!button(page, "releaseBrakesButton")->isVisibleTo(&page));  // the virtual patient's hands by default
+    page.setSimulatedHands(false);
+    QVERIFY(button(page, "releaseBrakesButton")->isVisibleTo(&page));
+    QVERIFY(button(page, "guideButton")->isHidden());
+    QSignalSpy asked(&page, &PosePage::placementBrakesRequested);
+    QTest::mouseClick(button(page, "releaseBrakesButton"), Qt::LeftButton);
+    QCOMPARE(asked.count(), 1);
+    QCOMPARE(asked.at(0).at(0).toBool(), true);
+    PoseModel model;
+    model.placement.released = true;
+    model.placement.remaining_s = 27.4;
+    page.setModel(model);
+    QVERIFY(button(page, "releaseBrakesButton")->isChecked());
+    QVERIFY(page.findChild<QLabel*>("placementLabel")->text().contains("27 s"));
+    QTest::mouseClick(button(page, "releaseBrakesButton"), Qt::LeftButton);
+    QCOMPARE(asked.at(1).at(0).toBool(), false);
+    model.placement.released = false;
+    model.placement.timedOut = true;
+    page.setModel(model);
+    QVERIFY(!button(page, "releaseBrakesButton")->isChecked());
+    QVERIFY(page.findChild<QLabel*>("placementLabel")->text().contains("time-out"));
+    model.placement.timedOut = false;
+    model.latched = true;
+    page.setModel(model);
+    QVERIFY(!button(page, "releaseBrakesButton")->isEnabled());  // nothing to release in the safe state
   }
 
   void preflightProblemsBlockTheStart() {
