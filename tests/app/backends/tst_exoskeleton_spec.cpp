@@ -47,6 +47,8 @@ class TestExoskeletonSpec : public QObject {
     QVERIFY2(made, made ? "" : made.error().c_str());
     QVERIFY(sameDevice(made->exoskeleton, made->stimulator));
     QVERIFY(!mentions(made->description, "exoskeleton board"));
+    QVERIFY(made->hands != nullptr);  // the virtual patient's own hands stay
+    QCOMPARE(made->reporters[1]().name, std::string("virtual patient"));
   }
 
   void badSpecsAreClearErrors() {
@@ -83,6 +85,15 @@ class TestExoskeletonSpec : public QObject {
       QVERIFY(!sameDevice(made->exoskeleton, made->stimulator));
       QVERIFY(QTest::qWaitFor([&] { return made->exoskeleton->read().valid; }, 1000));
       QCOMPARE(made->exoskeleton->read().angles[1], 0.25);
+      // The simulated hands would move the virtual arm: gone. The header's report names board and port.
+      QVERIFY(made->hands == nullptr);
+      const auto& reporter = made->reporters[static_cast<std::size_t>(bedside::DeviceRole::Exoskeleton)];
+      QVERIFY(reporter);
+      const bedside::DeviceReport report = reporter();
+      QCOMPARE(report.name, std::string("exoskeleton board"));
+      QCOMPARE(report.port, std::string(name));
+      QVERIFY(report.connected);
+      QVERIFY2(mentions(report.detail, "exoskeleton board on /dev/"), report.detail.c_str());
     }
     board.stop();
     ::close(master);
