@@ -159,7 +159,8 @@ class TstWizardPages : public QObject {
   // Without simulated hands the page offers the brake release; the button shows the reported state.
   void poseBrakeReleaseWithoutSimulatedHands() {
     PosePage page;
-    QVERIFY(!button(page, "releaseBrakesButton")->isVisibleTo(&page));  // the virtual patient's hands by default
+    QVERIFY(
+        !button(page, "releaseBrakesButton")->isVisibleTo(&page));  // the virtual patient's hands by default
     page.setSimulatedHands(false);
     QVERIFY(button(page, "releaseBrakesButton")->isVisibleTo(&page));
     QVERIFY(button(page, "guideButton")->isHidden());
