@@ -36,6 +36,11 @@ Result<std::shared_ptr<Stimulator>> openBackend(Options options, const std::stri
   return std::shared_ptr<Stimulator>(std::move(opened.value()));
 }
 
+// What the therapist calls the device of a spec kind.
+std::string deviceName(const std::string& kind) {
+  return kind == "rehastim2" ? "RehaStim 2" : kind == "rehamove3" ? "RehaMove 3" : "RehaStim 1";
+}
+
 }  // namespace
 
 std::vector<std::string> knownStimulators() {
@@ -77,6 +82,7 @@ Result<std::shared_ptr<Stimulator>> openStimulator(const std::string& spec,
 }
 
 Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec) {
+  auto parsed = parseStimulatorSpec(spec);
   auto opened = openStimulator(spec);
   if (!opened) {
     return Error{opened.error()};
@@ -87,6 +93,11 @@ Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::
       std::move(backends.owner), stimulator);
   backends.stimulator = stimulator.get();
   backends.cues = nullptr;
+  const Stimulator* device = stimulator.get();
+  backends.reporters[static_cast<std::size_t>(bedside::DeviceRole::Stimulator)] =
+      [device, name = deviceName(parsed->kind), port = parsed->port] {
+        return bedside::DeviceReport{name, port, device->connected(), device->description()};
+      };
   backends.description += ", " + stimulator->description();
   backends.owner = std::move(owner);
   return backends;

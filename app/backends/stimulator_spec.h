@@ -32,7 +32,8 @@ struct StimulatorOpenOptions {
 // The stimulator `spec` names, opened and initialised; the error names the spec and what was wrong.
 Result<std::shared_ptr<Stimulator>> openStimulator(const std::string& spec,
                                                    const StimulatorOpenOptions& options = {});
-// `backends` with its stimulator replaced by the one `spec` names (opened and initialised). The patient
+// `backends` with its stimulator replaced by the one `spec` names (opened and initialised), with its
+// report (device_report.h). The patient
 // cues go too: the virtual patient no longer receives the charges, so what it shows would be wrong.
 Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::string& spec);
 

@@ -41,6 +41,7 @@ SetupWizard::SetupWizard(SetupController& session, const QString& exportDir, QWi
   connect(thresholds_, &ThresholdPage::acceptRequested, &session_, &SetupController::acceptThresholds);
   connect(poses_, &PosePage::guideRequested, &session_, &SetupController::guideToPose);
   connect(poses_, &PosePage::recordRequested, &session_, &SetupController::recordPose);
+  connect(poses_, &PosePage::placementBrakesRequested, &session_, &SetupController::placementBrakes);
   connect(poses_, &PosePage::acceptRequested, &session_, &SetupController::acceptPoses);
   connect(shoulder_, &ShoulderPage::placeArmRequested, &session_, &SetupController::placeArmForStep);
   connect(shoulder_, &ShoulderPage::recordRequested, &session_, &SetupController::startStep);
@@ -48,6 +49,7 @@ SetupWizard::SetupWizard(SetupController& session, const QString& exportDir, QWi
   connect(shoulder_, &ShoulderPage::acceptRequestedByTherapist, &session_, &SetupController::acceptShoulder);
   connect(teachIn_, &TeachInPage::guideRequested, &session_, &SetupController::guideToTeachPose);
   connect(teachIn_, &TeachInPage::teachRequested, &session_, &SetupController::teach);
+  connect(teachIn_, &TeachInPage::placementBrakesRequested, &session_, &SetupController::placementBrakes);
   connect(teachIn_, &TeachInPage::acceptRequested, &session_, &SetupController::acceptTeachIn);
 
   connect(&session_, &SetupController::thresholdsChanged, thresholds_, &ThresholdPage::setModel);
@@ -59,6 +61,10 @@ SetupWizard::SetupWizard(SetupController& session, const QString& exportDir, QWi
       static_cast<wizard::SetupPage*>(page(id))->setStimulating(on);
     }
   });
+  for (int id : pageIds()) {
+    // The simulated hands' buttons only where the backend has them (hardware: the therapist's hands).
+    static_cast<wizard::SetupPage*>(page(id))->setSimulatedHands(session_.simulatedHands());
+  }
   connect(this, &QWizard::currentIdChanged, this, &SetupWizard::onPageChanged);
   preflight_->setModel(session_.preflight());
 }

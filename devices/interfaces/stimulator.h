@@ -46,6 +46,9 @@ class Stimulator {
   // The acknowledgement counts of a device that acknowledges every command; nullopt for one that
   // does not count them (the virtual patient). Any thread; real-time safe.
   virtual std::optional<StimulatorAcks> acknowledgements() const { return std::nullopt; }
+  // false once the device is gone (its port vanished); a device without a link is always there. Any
+  // thread; real-time safe.
+  virtual bool connected() const { return true; }
 };
 
 }  // namespace reachstim

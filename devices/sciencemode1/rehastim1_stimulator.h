@@ -84,7 +84,7 @@ class Rehastim1Stimulator final : public Stimulator {
     const AckCounts c = counts();
     return StimulatorAcks{c.sent, c.acked, c.nacked, c.missing};
   }
-  bool connected() const { return connected_.load(std::memory_order_acquire); }
+  bool connected() const override { return connected_.load(std::memory_order_acquire); }
   // Tick thread only. The pulses of the last update, per Muscle (what was sent, after rounding).
   const std::array<ChannelPulse, kMuscleCount>& lastSent() const { return lastSent_; }
 

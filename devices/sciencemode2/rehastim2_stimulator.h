@@ -88,7 +88,7 @@ class Rehastim2Stimulator final : public Stimulator {
 
   // Any thread; real-time safe.
   Sm2Counts counts() const;
-  bool connected() const { return connected_.load(std::memory_order_acquire); }
+  bool connected() const override { return connected_.load(std::memory_order_acquire); }
   // True after a StimulationError or a device restart: send() stays false until the backend is reopened.
   bool faulted() const { return faulted_.load(std::memory_order_acquire); }
   // Tick thread only. The pulses of the last update, per Muscle (what was sent, after rounding).

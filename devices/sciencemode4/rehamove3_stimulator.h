@@ -83,7 +83,7 @@ class Rehamove3Stimulator final : public Stimulator {
 
   // Any thread; real-time safe.
   AckCounts counts() const;
-  bool connected() const { return connected_.load(std::memory_order_acquire); }
+  bool connected() const override { return connected_.load(std::memory_order_acquire); }
   // Whether the device reported an electrode error, a pulse timeout or a low current (a safety stop).
   bool deviceFault() const { return fault_.load(std::memory_order_acquire); }
   // Tick thread only. The pulse per Muscle of the last send().

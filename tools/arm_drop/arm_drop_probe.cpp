@@ -1,8 +1,8 @@
 #include "tools/arm_drop/arm_drop_probe.h"
 
 #include "app/backends/simulated_backends.h"
+#include "app/bedside/headless_trial.h"
 #include "app/bedside/simulated_setup.h"
-#include "app/bedside/simulated_trial.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,11 +85,11 @@ Result<Run> run(const std::string& subjectName, const tasks::TaskDefinition& tas
   if (!setup) {
     result.outcome.ended = "set-up: " + setup.error();
   } else {
-    bedside::SimulatedTrialOptions trialOptions;
+    bedside::HeadlessTrialOptions trialOptions;
     trialOptions.subject = subjectName;
     std::array<double, 2> intensities{0.0, 0.0};
     const double trialStart = patient.time();
-    auto trial = bedside::runSimulatedTrial(backends, *setup, task, trialOptions, intensities);
+    auto trial = bedside::runHeadlessTrial(backends, *setup, task, trialOptions, intensities);
     if (!trial) {
       return Error{"trial: " + trial.error()};
     }

@@ -1,6 +1,7 @@
 #include "widgets/wizard/pose_page.h"
 
 #include "widgets/indicators/screen_number.h"
+#include "widgets/wizard/placement_control.h"
 #include "widgets/wizard/pose_coverage_view.h"
 
 #include <QHBoxLayout>
@@ -75,8 +76,12 @@ PosePage::PosePage(QWidget* parent) : SetupPage(parent) {
     buttons->addWidget(b);
   }
   layout->addLayout(buttons);
+  placement_ = new PlacementControl(this);
+  layout->addWidget(placement_);
   connect(guide_, &QPushButton::clicked, this, [this] { emit guideRequested(selected_); });
+  connect(placement_, &PlacementControl::placementBrakesRequested, this, &PosePage::placementBrakesRequested);
   connect(record_, &QPushButton::clicked, this, [this] { emit recordRequested(selected_); });
+  simulatedHandsChanged();
   refresh();
 }
 
@@ -115,6 +120,7 @@ void PosePage::setModel(const PoseModel& model) {
 
 void PosePage::simulatedHandsChanged() {
   guide_->setVisible(simulatedHands());
+  placement_->setVisible(!simulatedHands());
 }
 
 void PosePage::refresh() {
@@ -129,6 +135,7 @@ void PosePage::refresh() {
   guide_->setEnabled(valid && idle);
   record_->setEnabled(valid && idle);
   record_->setText(redo ? tr("Redo pose %1").arg(selected_ + 1) : tr("Record pose %1").arg(selected_ + 1));
+  placement_->setModel(model_.placement, model_.latched, model_.pending);
   if (model_.latched) {
     next_->setText(tr("Safety stop: every brake is locked. Reset in the main window."));
   } else if (model_.recording >= 0) {
