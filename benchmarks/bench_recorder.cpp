@@ -11,7 +11,7 @@
 // 3. One hour of 25 Hz trial in virtual time (90,000 samples, an event every 2 s, 200 ms batches):
 //    the file's size after close, in MB per hour.
 #include "app/storage/recorder.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -69,7 +69,7 @@ void storeRate(const QString& dir, std::int64_t total) {
   std::mt19937 rng(1);
   for (std::size_t batch : {5u, 25u, 250u, 2500u}) {
     const QString path = QString("%1/append-%2.sqlite").arg(dir).arg(batch);
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     if (!store) {
       std::printf("open failed: %s\n", store.error().c_str());
       return;
@@ -100,7 +100,7 @@ void recorderRate(const QString& dir, std::int64_t total) {
   auto telemetry = std::make_unique<SpscQueue<TelemetryRecord, Capacity>>();
   auto events = std::make_unique<SpscQueue<Event, 512>>();
   const QString path = QString("%1/recorder-%2.sqlite").arg(dir).arg(Capacity);
-  Recorder recorder(sqliteStore(path), *telemetry, *events);
+  Recorder recorder(storeAt(path), *telemetry, *events);
   if (auto id = recorder.beginTrial(benchStart()); !id) {
     std::printf("begin failed: %s\n", id.error().c_str());
     return;
@@ -131,7 +131,7 @@ void sizePerHour(const QString& dir) {
   constexpr std::int64_t kBatch = 5;  // 200 ms at 25 Hz
   std::mt19937 rng(3);
   {
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     if (!store) {
       std::printf("open failed: %s\n", store.error().c_str());
       return;

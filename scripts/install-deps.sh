@@ -5,10 +5,10 @@ set -euo pipefail
 
 packages=(
   cmake g++ ninja-build
-  qt6-base-dev qt6-serialport-dev qt6-tools-dev qt6-l10n-tools qt6-translations-l10n libqt6sql6-sqlite
+  qt6-base-dev qt6-serialport-dev qt6-tools-dev qt6-l10n-tools qt6-translations-l10n libqt6sql6-sqlite libqt6sql6-psql
   libqcustomplot-dev libeigen3-dev libopencv-dev
   libmujoco-dev libqhull-dev libgl-dev
-  xvfb xauth python3-pandas poppler-utils locales
+  xvfb xauth python3-pandas poppler-utils locales postgresql
 )
 
 missing=()

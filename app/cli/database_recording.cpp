@@ -1,9 +1,11 @@
 #include "app/cli/database_recording.h"
 
+#include "app/storage/store_location.h"
+
 namespace reachstim::cli {
 
 Result<bool> DatabaseRecording::started(bedside::ArmSystem& system, const trials::TrialRecord& header) {
-  recorder_ = std::make_unique<storage::Recorder>(storage::sqliteStore(path_), system.recordTelemetry(),
+  recorder_ = std::make_unique<storage::Recorder>(storage::storeAt(path_), system.recordTelemetry(),
                                                   system.recordEvents());
   recorder_->onWriteFailure([&system](const std::string&) { system.post(bedside::TaskCommand::Abort); });
   storage::TrialStart start;
@@ -14,7 +16,7 @@ Result<bool> DatabaseRecording::started(bedside::ArmSystem& system, const trials
   auto id = recorder_->beginTrial(start);
   if (!id) {
     recorder_.reset();
-    return Error{"database '" + path_.toStdString() + "': " + id.error()};
+    return Error{"database '" + storage::displayLocation(path_).toStdString() + "': " + id.error()};
   }
   lastTrialId_ = *id;
   return true;
@@ -28,10 +30,10 @@ Result<bool> DatabaseRecording::finished(const trials::TrialRecord& record) {
   const std::string lastError = recorder_->lastError();
   recorder_.reset();
   if (!status) {
-    return Error{"database '" + path_.toStdString() + "': " + status.error()};
+    return Error{"database '" + storage::displayLocation(path_).toStdString() + "': " + status.error()};
   }
   if (!lastError.empty()) {
-    return Error{"database '" + path_.toStdString() + "': " + lastError};
+    return Error{"database '" + storage::displayLocation(path_).toStdString() + "': " + lastError};
   }
   return true;
 }

@@ -1,16 +1,17 @@
 #include "app/cli/database_session.h"
 
 #include "app/bedside/files/calibration_json.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
+#include "app/storage/store_location.h"
 
 namespace reachstim::cli {
 
 Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,
                                      const bedside::SetupResult& setup) {
   const auto fail = [&](const std::string& what) {
-    return Error{"database '" + databasePath.toStdString() + "': " + what};
+    return Error{"database '" + storage::displayLocation(databasePath).toStdString() + "': " + what};
   };
-  auto store = storage::SqliteTrialStore::open(databasePath);
+  auto store = storage::SqlTrialStore::open(databasePath);
   if (!store) {
     return fail(store.error());
   }
@@ -26,7 +27,12 @@ Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSessi
     patient.code = session.patient_code;
     auto added = (*store)->addPatient(patient);
     if (!added) {
-      return fail(added.error());
+      // Another workstation may have added the same code meanwhile (codes are unique in the database).
+      auto again = (*store)->patientByCode(session.patient_code);
+      if (!again || !again->has_value()) {
+        return fail(added.error());
+      }
+      added = (*again)->id;
     }
     patientId = *added;
   }

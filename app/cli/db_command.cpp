@@ -5,7 +5,8 @@
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
 #include "app/storage/schema.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
+#include "app/storage/store_location.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -19,11 +20,11 @@ constexpr int kExitCheckFailed = 1;
 
 int check(const QString& path) {
   QJsonObject json;
-  json["db"] = QFileInfo(path).absoluteFilePath();
+  json["db"] = storage::absoluteLocation(path);
   json["latest_schema_version"] = storage::kLatestSchemaVersion;
   storage::OpenOptions options;
   options.mode = storage::OpenMode::ReadOnly;
-  auto store = storage::SqliteTrialStore::open(path, options);
+  auto store = storage::SqlTrialStore::open(path, options);
   if (!store) {
     json["ok"] = false;
     json["schema_version"] = QJsonValue();
@@ -78,7 +79,7 @@ int runDbCommand(CommandOptions& args) {
   if (!db) {
     return fail(command, db.error());
   }
-  if (!QFileInfo(*db).isFile()) {
+  if (!storage::mayExist(*db)) {
     return fail(command, "no database at '" + db->toStdString() + "'");
   }
   return check(*db);

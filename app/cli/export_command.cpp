@@ -10,7 +10,8 @@
 #include "app/reports/trial_export.h"
 #include "app/storage/database_file.h"
 #include "app/storage/schema.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
+#include "app/storage/store_location.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -57,12 +58,12 @@ int runExportCommand(CommandOptions& args) {
   if (!requested) {
     return fail(command, requested.error());
   }
-  if (!QFileInfo(*db).isFile()) {
+  if (!storage::mayExist(*db)) {
     return fail(command, "no database at '" + db->toStdString() + "'");
   }
   storage::OpenOptions options;
-  options.mode = storage::checkWritable(*db) ? storage::OpenMode::ReadWrite : storage::OpenMode::ReadOnly;
-  auto store = storage::SqliteTrialStore::open(*db, options);
+  options.mode = storage::mayWrite(*db) ? storage::OpenMode::ReadWrite : storage::OpenMode::ReadOnly;
+  auto store = storage::SqlTrialStore::open(*db, options);
   if (!store) {
     return fail(command, store.error());
   }
@@ -81,7 +82,7 @@ int runExportCommand(CommandOptions& args) {
     return fail(command, exported.error());
   }
   QJsonObject json = *exported;
-  json["db"] = QFileInfo(*db).absoluteFilePath();
+  json["db"] = storage::absoluteLocation(*db);
   json["out"] = QFileInfo(*out).absoluteFilePath();
   return printJson(json);
 }

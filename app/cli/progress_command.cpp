@@ -8,6 +8,7 @@
 #include "app/cli/stored_database.h"
 #include "app/reports/progress_report.h"
 #include "app/reports/session_report_pdf.h"
+#include "app/storage/store_location.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -56,7 +57,7 @@ int runProgressCommand(CommandOptions& args) {
     return fail(command, pages.error());
   }
   QJsonObject json;
-  json["db"] = QFileInfo(*db).absoluteFilePath();
+  json["db"] = storage::absoluteLocation(*db);
   json["patient_code"] = *patient;
   json["sessions"] = static_cast<qint64>(rows->size());
   json["pages"] = *pages;

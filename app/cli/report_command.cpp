@@ -7,6 +7,7 @@
 #include "app/cli/command_options.h"
 #include "app/cli/stored_database.h"
 #include "app/reports/session_report_pdf.h"
+#include "app/storage/store_location.h"
 
 #include <QCoreApplication>
 #include <QFileInfo>
@@ -17,7 +18,7 @@ namespace reachstim::cli {
 
 namespace {
 
-Result<std::int64_t> sessionId(storage::SqliteTrialStore& store, const QString& text) {
+Result<std::int64_t> sessionId(storage::SqlTrialStore& store, const QString& text) {
   if (text == "last") {
     auto trials = store.trials();
     if (!trials) {
@@ -28,7 +29,8 @@ Result<std::int64_t> sessionId(storage::SqliteTrialStore& store, const QString& 
       newest = std::max(newest, t.session_id);
     }
     if (newest == 0) {
-      return Error{"no session with a trial in '" + store.path().toStdString() + "'"};
+      return Error{"no session with a trial in '" + storage::displayLocation(store.path()).toStdString() +
+                   "'"};
     }
     return newest;
   }
@@ -82,7 +84,7 @@ int runReportCommand(CommandOptions& args) {
     return fail(command, pages.error());
   }
   QJsonObject json;
-  json["db"] = QFileInfo(*db).absoluteFilePath();
+  json["db"] = storage::absoluteLocation(*db);
   json["session_id"] = static_cast<qint64>(*id);
   json["date"] = report->session.date.toString(Qt::ISODate);
   json["patient_code"] = report->patient.code;

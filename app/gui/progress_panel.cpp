@@ -2,7 +2,7 @@
 
 #include "app/reports/progress_report.h"
 #include "app/reports/session_report_pdf.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -60,7 +60,7 @@ void ProgressPanel::report(const QString& text) {
 storage::Status ProgressPanel::reload() {
   storage::OpenOptions options;
   options.mode = storage::OpenMode::ReadOnly;
-  auto store = storage::SqliteTrialStore::open(databasePath_, options);
+  auto store = storage::SqlTrialStore::open(databasePath_, options);
   auto rows = store ? reports::patientProgress(**store, patientCode_)
                     : Result<std::vector<reports::SessionProgress>>(Error{store.error()});
   if (!rows) {

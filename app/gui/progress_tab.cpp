@@ -3,7 +3,7 @@
 #include "app/gui/progress_panel.h"
 #include "app/reports/session_export.h"
 #include "app/reports/session_report_pdf.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 
 #include <QFileDialog>
 #include <QHBoxLayout>
@@ -64,7 +64,7 @@ Result<int> ProgressTab::writeSessionReport(const QString& path) {
   }
   storage::OpenOptions options;
   options.mode = storage::OpenMode::ReadOnly;
-  auto store = storage::SqliteTrialStore::open(records_.path(), options);
+  auto store = storage::SqlTrialStore::open(records_.path(), options);
   if (!store) {
     return Error{store.error()};
   }

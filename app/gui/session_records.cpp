@@ -9,7 +9,7 @@ SessionRecords::SessionRecords(const QString& path, QObject* parent) : QObject(p
     problem_ = tr("no database file was chosen");
     return;
   }
-  auto opened = storage::SqliteTrialStore::open(path_);
+  auto opened = storage::SqlTrialStore::open(path_);
   if (!opened) {
     problem_ = QString::fromStdString(opened.error());
     return;
@@ -108,7 +108,7 @@ Result<bedside::SetupResult> SessionRecords::loadLastGoodCalibration() {
 }
 
 storage::StoreFactory SessionRecords::recorderStore() const {
-  return recorderStore_ ? recorderStore_ : storage::sqliteStore(path_);
+  return recorderStore_ ? recorderStore_ : storage::storeAt(path_);
 }
 
 }  // namespace reachstim::gui

@@ -15,7 +15,7 @@
 #include "app/bedside/files/calibration_json.h"
 #include "app/bedside/setup_result.h"
 #include "app/storage/recorder.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 
 #include <QObject>
 #include <QString>
@@ -82,7 +82,7 @@ class SessionRecords : public QObject {
   QString path_;
   QString problem_;
   int interrupted_ = 0;
-  std::unique_ptr<storage::SqliteTrialStore> store_;
+  std::unique_ptr<storage::SqlTrialStore> store_;
   std::optional<storage::Patient> patient_;
   std::optional<storage::SessionInfo> session_;
   storage::StoreFactory recorderStore_;

@@ -1,4 +1,5 @@
-# Persistence: patients, sessions, calibrations and trials in one SQLite file (QSQLITE), and the recorder
+# Persistence: patients, sessions, calibrations and trials in a SQLite file (QSQLITE) or on a PostgreSQL
+# server (QPSQL), and the recorder
 # thread that drains the tick's queues into it. Qt Core + Sql; what is made of the stored rows (report
 # files, PDF reports, progress figures) is app/reports.
 add_library(reachstim_storage STATIC
@@ -6,9 +7,11 @@ add_library(reachstim_storage STATIC
   recorder.cpp
   recording_lock.cpp
   schema.cpp
+  server_store.cpp
+  store_location.cpp
   sql_helpers.cpp
-  sqlite_patient_rows.cpp
-  sqlite_trial_store.cpp
+  sql_patient_rows.cpp
+  sql_trial_store.cpp
   trial_record_io.cpp
   trial_rows.cpp
 )

@@ -3,6 +3,7 @@
 #include <pthread.h>
 
 #include <algorithm>
+#include <optional>
 
 namespace reachstim::storage {
 
@@ -12,9 +13,9 @@ constexpr std::size_t kDrainChunk = 1024;  // records copied out of a queue per 
 
 }  // namespace
 
-StoreFactory sqliteStore(const QString& path, const OpenOptions& options) {
-  return [path, options]() -> Result<std::unique_ptr<TrialStore>> {
-    auto store = SqliteTrialStore::open(path, options);
+StoreFactory storeAt(const QString& location, const OpenOptions& options) {
+  return [location, options]() -> Result<std::unique_ptr<TrialStore>> {
+    auto store = SqlTrialStore::open(location, options);
     if (!store) {
       return Error{store.error()};
     }
@@ -50,6 +51,7 @@ Result<std::int64_t> Recorder::beginTrial(const TrialStart& start) {
   finished_ = std::promise<Status>();
   failureReported_ = false;
   writeFailed_.store(false);
+  waitingForServer_.store(false);
   samplesWritten_.store(0);
   eventsWritten_.store(0);
   samplesDroppedAtBegin_.store(telemetry_->dropped());
@@ -118,10 +120,14 @@ void Recorder::run(TrialStart start, std::promise<Result<std::int64_t>> begun) {
   begun.set_value(*id);
 
   auto lastDurable = std::chrono::steady_clock::now();
+  std::optional<std::chrono::steady_clock::time_point> finishAt;  // when the finish was first seen
   bool more = false;  // the last drain stopped at the backlog bound: go on without waiting
   while (true) {
     bool finishing = false;
-    {
+    if (finishAt) {
+      std::this_thread::sleep_for(options_.batch_period);  // waiting for the server to come back
+      finishing = true;
+    } else {
       std::unique_lock lock(mutex_);
       if (!more) {
         wake_.wait_for(lock, options_.batch_period, [this] { return finishRequested_; });
@@ -139,6 +145,13 @@ void Recorder::run(TrialStart start, std::promise<Result<std::int64_t>> begun) {
       lastDurable = now;
     }
     if (finishing && !more) {
+      const bool unwritten = !pendingSamples_.empty() || !pendingEvents_.empty();
+      if (!finishAt) {
+        finishAt = now;
+      }
+      if (unwritten && waitingForServer() && now - *finishAt < options_.finish_retry) {
+        continue;
+      }
       break;
     }
   }
@@ -185,8 +198,22 @@ void Recorder::writePending(TrialStore& store) {
   }
   auto written = store.appendTelemetry(trialId(), pendingSamples_, pendingEvents_);
   if (!written) {
+    const bool roomLeft =
+        pendingSamples_.size() < options_.max_backlog && pendingEvents_.size() < options_.max_backlog;
+    if (store.connectionLost() && roomLeft) {
+      // Not a failure yet: the trial goes on and the records wait here until the server is back.
+      std::lock_guard lock(mutex_);
+      lastError_ = "the server is unreachable; " + std::to_string(pendingSamples_.size()) + " samples and " +
+                   std::to_string(pendingEvents_.size()) + " events wait in memory: " + written.error();
+      waitingForServer_.store(true, std::memory_order_release);
+      return;
+    }
     reportFailure(written.error());
     return;  // kept for the next batch
+  }
+  if (waitingForServer_.exchange(false) && !writeFailed()) {
+    std::lock_guard lock(mutex_);
+    lastError_.clear();  // everything that waited is written now
   }
   samplesWritten_.fetch_add(pendingSamples_.size(), std::memory_order_relaxed);
   eventsWritten_.fetch_add(pendingEvents_.size(), std::memory_order_relaxed);

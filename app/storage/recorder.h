@@ -5,7 +5,7 @@
 // into a full queue is counted by the queue (SpscQueue::dropped) and reported here, never silent.
 //
 // Life of one trial (RAII, like LabRecorder's recording object):
-//   Recorder recorder(sqliteStore(path), system.telemetry(), system.events());
+//   Recorder recorder(storeAt(path), system.telemetry(), system.events());
 //   auto id = recorder.beginTrial(start);     // the trial row exists, marked running
 //   ... the runner ticks; the recorder drains ...
 //   auto done = recorder.finishTrial(outcome, movements);  // the rest drained, trial closed
@@ -15,14 +15,17 @@
 // A failed write (disk full, file gone read-only) sets writeFailed(), keeps the unwritten records in
 // memory (up to RecorderOptions::max_backlog; beyond that they stay in the queue, which counts what it
 // must refuse), retries every batch, and calls the failure callback once, so the application can stop
-// stimulation safely.
+// stimulation safely. A server that went away is different: the trial goes on, the records wait in that
+// same backlog while the store reconnects at every batch, waitingForServer() and lastError() say so, and
+// only a backlog that is full (nothing more can be kept) counts as a failed write. finishTrial() waits up
+// to RecorderOptions::finish_retry for the server before it says what could not be written.
 //
 // Threads: construct, beginTrial(), finishTrial() and the destructor on one control thread (never the
 // tick); the accessors from any thread. The queues' consumer side belongs to the recorder thread
 // between beginTrial() and finishTrial(). The process needs a QCoreApplication (Qt loads QSQLITE).
 
 #include "app/storage/record_source.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_store.h"
 
 #include <atomic>
@@ -40,14 +43,15 @@ namespace reachstim::storage {
 // Opens the store on the recorder thread (Qt SQL connections belong to the thread that made them).
 using StoreFactory = std::function<Result<std::unique_ptr<TrialStore>>()>;
 
-// Any thread; not RT-safe. A factory that opens `path` with SqliteTrialStore::open.
-StoreFactory sqliteStore(const QString& path, const OpenOptions& options = {});
+// Any thread; not RT-safe. A factory that opens `path` with SqlTrialStore::open.
+StoreFactory storeAt(const QString& location, const OpenOptions& options = {});
 
 struct RecorderOptions {
   std::chrono::milliseconds batch_period{200};     // one transaction per batch
   std::chrono::milliseconds durable_period{1000};  // TrialStore::makeDurable()
   std::size_t max_backlog = 25 * 600;              // records held in memory (one batch at most, or the
                                                    // backlog while writes fail): 10 min at 25 Hz
+  std::chrono::milliseconds finish_retry{10000};   // finishTrial() waits this long for a lost server
 };
 
 class Recorder {
@@ -80,12 +84,15 @@ class Recorder {
   bool recording() const { return recording_.load(std::memory_order_acquire); }
   std::int64_t trialId() const { return trialId_.load(std::memory_order_acquire); }
   bool writeFailed() const { return writeFailed_.load(std::memory_order_acquire); }
+  // Any thread; real-time safe. The server is unreachable; the records wait in memory meanwhile.
+  bool waitingForServer() const { return waitingForServer_.load(std::memory_order_acquire); }
   std::uint64_t samplesWritten() const { return samplesWritten_.load(std::memory_order_relaxed); }
   std::uint64_t eventsWritten() const { return eventsWritten_.load(std::memory_order_relaxed); }
   // Any thread; real-time safe. Records lost during this trial: pushes the full queue refused.
   std::uint64_t samplesDropped() const;
   std::uint64_t eventsDropped() const;
-  // Any thread; not RT-safe (copies under a mutex). Empty while no write failed.
+  // Any thread; not RT-safe (copies under a mutex). Empty while no write failed and the server (if any)
+  // is reachable.
   std::string lastError() const;
 
  private:
@@ -119,6 +126,7 @@ class Recorder {
   std::atomic<bool> recording_{false};
   std::atomic<std::int64_t> trialId_{0};
   std::atomic<bool> writeFailed_{false};
+  std::atomic<bool> waitingForServer_{false};
   std::atomic<std::uint64_t> samplesWritten_{0};
   std::atomic<std::uint64_t> eventsWritten_{0};
   std::atomic<std::uint64_t> samplesDroppedAtBegin_{0};  // the queues count from their construction

@@ -16,6 +16,10 @@ Error errorOf(const QSqlError& error, const QString& what) {
 
 }  // namespace
 
+Dialect dialectOf(const QSqlDatabase& db) {
+  return db.driverName() == "QPSQL" ? Dialect::Postgres : Dialect::Sqlite;
+}
+
 Status exec(QSqlQuery& query, const QString& sql) {
   if (!query.exec(sql)) {
     return errorOf(query.lastError(), sql);
@@ -37,6 +41,18 @@ Status prepare(QSqlQuery& query, const QString& sql) {
   return Done{};
 }
 
+Result<std::int64_t> execInsert(QSqlQuery& query) {
+  if (auto done = exec(query); !done) {
+    return Error{done.error()};
+  }
+  if (!query.next()) {
+    return Error{"the insert returned no id (" + query.lastQuery().left(80).toStdString() + ")"};
+  }
+  const std::int64_t id = query.value(0).toLongLong();
+  query.finish();
+  return id;
+}
+
 Transaction::~Transaction() {
   if (open_) {
     QSqlQuery(db_).exec("ROLLBACK");
@@ -45,7 +61,7 @@ Transaction::~Transaction() {
 
 Status Transaction::begin() {
   QSqlQuery query(db_);
-  auto begun = exec(query, "BEGIN IMMEDIATE");
+  auto begun = exec(query, dialectOf(db_) == Dialect::Sqlite ? "BEGIN IMMEDIATE" : "BEGIN");
   open_ = begun.ok();
   return begun;
 }

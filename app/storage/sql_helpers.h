@@ -10,15 +10,24 @@
 
 namespace reachstim::storage {
 
+// The two SQL dialects the stores speak: the QSQLITE file and the QPSQL server.
+enum class Dialect { Sqlite, Postgres };
+// Any thread; not RT-safe. From the connection's driver.
+Dialect dialectOf(const QSqlDatabase& db);
+
 // Owning thread of the query; not RT-safe. Runs `sql` directly.
 Status exec(QSqlQuery& query, const QString& sql);
 // Owning thread of the query; not RT-safe. Runs the prepared statement with its bound values.
 Status exec(QSqlQuery& query);
 // Owning thread of the query; not RT-safe.
 Status prepare(QSqlQuery& query, const QString& sql);
+// Owning thread of the query; not RT-safe. Runs a prepared "INSERT ... RETURNING id" (both dialects:
+// QPSQL has no lastInsertId for tables without OIDs) and returns the id.
+Result<std::int64_t> execInsert(QSqlQuery& query);
 
-// A write transaction that takes the write lock at once (BEGIN IMMEDIATE: a second writer waits for
-// the busy timeout instead of failing half-way) and rolls back unless committed.
+// A write transaction that rolls back unless committed. On SQLite it takes the write lock at once
+// (BEGIN IMMEDIATE: a second writer waits for the busy timeout instead of failing half-way); the server
+// has row-level locking and takes what it needs statement by statement.
 class Transaction {
  public:
   explicit Transaction(QSqlDatabase& db) : db_(db) {}

@@ -1,7 +1,7 @@
 #pragma once
-// The narrow storage interface the application uses: patients, sessions, calibrations and trials. The
-// SQLite file (SqliteTrialStore) is the one implementation today; a shared server (QPSQL) for a
-// multi-workstation clinic would be a second one behind the same calls (README.md in this folder).
+// The narrow storage interface the application uses: patients, sessions, calibrations and trials.
+// SqlTrialStore implements it on a SQLite file or on a PostgreSQL server; nothing above app/storage knows
+// which (README.md in this folder).
 //
 // Threads: an instance belongs to the thread that opened it (Qt SQL connections may not cross threads);
 // open one instance per thread. No method is real-time safe: they all do I/O.
@@ -52,6 +52,9 @@ class TrialStore {
   // Owning thread; not RT-safe. Makes what is committed survive a power cut (the recorder calls it once a
   // second; commits alone already survive a killed process).
   virtual Status makeDurable() = 0;
+  // Owning thread; RT-safe (a plain read). True after a call failed because the connection to a server
+  // broke: the next call reconnects, so the failure may pass (a file's failures do not).
+  virtual bool connectionLost() const { return false; }
 
   // Owning thread; not RT-safe. All trials (sessionId = 0) or those of one session, in id order.
   virtual Result<std::vector<TrialInfo>> trials(std::int64_t sessionId = 0) = 0;

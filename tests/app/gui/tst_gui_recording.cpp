@@ -143,7 +143,7 @@ class TstGuiRecording : public QObject {
     auto fail = std::make_shared<std::atomic<bool>>(false);
     window.recording().records().setRecorderStore(
         [db, fail]() -> Result<std::unique_ptr<storage::TrialStore>> {
-          auto inner = storage::sqliteStore(db)();
+          auto inner = storage::storeAt(db)();
           if (!inner) {
             return Error{inner.error()};
           }
@@ -364,7 +364,7 @@ class TstGuiRecording : public QObject {
 
   void aReadOnlyFileIsNotWritten() {
     const QString db = dir_.filePath("archived.sqlite");
-    { QVERIFY(storage::SqliteTrialStore::open(db).ok()); }
+    { QVERIFY(storage::SqlTrialStore::open(db).ok()); }
     QFile::setPermissions(db, QFileDevice::ReadOwner | QFileDevice::ReadGroup | QFileDevice::ReadOther);
     const QByteArray bytes = contents(db);
     {
@@ -382,7 +382,7 @@ class TstGuiRecording : public QObject {
   void anInterruptedTrialOfAnEarlierRunIsReportedOnce() {
     const QString db = dir_.filePath("interrupted.sqlite");
     {
-      auto store = storage::SqliteTrialStore::open(db);
+      auto store = storage::SqlTrialStore::open(db);
       QVERIFY(store.ok());
       storage::TrialStart start;
       start.subject = "S1";

@@ -3,7 +3,7 @@
 // same inputs (expectedFigures), without the statistics code under test. Plus a second patient, so
 // that rows of another patient would show up.
 
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 
 #include <QJsonObject>
@@ -116,7 +116,7 @@ T must(Result<T> result) {
 // Builds the database; returns the session ids in order.
 inline std::vector<std::int64_t> buildDatabase(const QString& path,
                                                const std::vector<SessionSpec>& sessions) {
-  auto store = must(SqliteTrialStore::open(path));
+  auto store = must(SqlTrialStore::open(path));
   const std::int64_t patient = must(store->addPatient(Patient{0, kPatient, QString(""), {}}));
   const std::int64_t other = must(store->addPatient(Patient{0, "P-0099", QString(""), {}}));
   std::vector<std::int64_t> ids;

@@ -135,7 +135,7 @@ class TstProgress : public QObject {
   }
 
   void progressMatchesTheFiguresWorkedOutFromTheTrials() {
-    auto opened = SqliteTrialStore::open(db_, OpenOptions{OpenMode::ReadOnly});
+    auto opened = SqlTrialStore::open(db_, OpenOptions{OpenMode::ReadOnly});
     QVERIFY2(opened.ok(), opened.error().c_str());
     auto store = std::move(opened.value());
     auto rows = patientProgress(*store, kPatient);

@@ -4,7 +4,7 @@
 // needs a QGuiApplication for its fonts (the offscreen platform is set by reachstim_add_test).
 #include "app/reports/report_plot_painter.h"
 #include "app/reports/session_report_pdf.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "tests/app/storage/storage_test_support.h"
 
@@ -30,7 +30,7 @@ class TstSessionReport : public QObject {
   QTemporaryDir dir_;
 
   SessionReport sessionWith(int trials, const QString& file) {
-    auto store = SqliteTrialStore::open(dir_.filePath(file));
+    auto store = SqlTrialStore::open(dir_.filePath(file));
     const std::int64_t patient =
         (*store)->addPatient(Patient{0, "P-0042", "prefers the left side", {}}).value();
     const std::int64_t sessionId =

@@ -3,7 +3,7 @@
 #include "app/reports/session_export.h"
 #include "app/reports/trial_export.h"
 #include "app/reports/trial_files.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "tests/app/storage/storage_test_support.h"
 
@@ -34,7 +34,7 @@ class TstTrialExport : public QObject {
     QVERIFY(reports::writeTimeseriesCsv(direct + "/timeseries.csv", {trial}, &error));
     QVERIFY(reports::writeEventsCsv(direct + "/events.csv", {trial}, &error));
 
-    auto store = SqliteTrialStore::open(dir_.filePath("export.sqlite"));
+    auto store = SqlTrialStore::open(dir_.filePath("export.sqlite"));
     QVERIFY2(store.ok(), store.error().c_str());
     auto id = saveTrialRecord(**store, trial);
     QVERIFY2(id.ok(), id.error().c_str());
@@ -64,7 +64,7 @@ class TstTrialExport : public QObject {
   }
 
   void everyOutcomeIsNamedAsTheContractSays() {
-    auto store = SqliteTrialStore::open(dir_.filePath("outcomes.sqlite"));
+    auto store = SqlTrialStore::open(dir_.filePath("outcomes.sqlite"));
     QVERIFY(store.ok());
     using trials::TrialOutcome;
     const std::pair<TrialOutcome, const char*> cases[] = {{TrialOutcome::Completed, "completed"},
@@ -84,7 +84,7 @@ class TstTrialExport : public QObject {
   }
 
   void sessionExportPutsAllItsTrialsInOneMovementsFile() {
-    auto store = SqliteTrialStore::open(dir_.filePath("session.sqlite"));
+    auto store = SqlTrialStore::open(dir_.filePath("session.sqlite"));
     QVERIFY(store.ok());
     auto patient = (*store)->addPatient(Patient{0, "P-0042", "", {}});
     QVERIFY(patient.ok());

@@ -14,3 +14,8 @@ add_dependencies(tst_storage_crash storage_crash_helper)
 reachstim_add_test(NAME tst_storage_cli SOURCES tst_storage_cli.cpp LIBRARIES reachstim_storage reachstim_reports
                    LABELS unit)
 add_dependencies(tst_storage_cli reachstim-cli)
+
+# A real PostgreSQL server started by the test (tests/support/postgres_server.h; Debian postgresql).
+reachstim_add_test(NAME tst_storage_postgres SOURCES tst_storage_postgres.cpp
+                   LIBRARIES reachstim_storage reachstim_reports LABELS slow)
+add_dependencies(tst_storage_postgres storage_crash_helper reachstim-cli)

@@ -43,8 +43,8 @@ TelemetryRecord sampleAt(int k) {
   return s;
 }
 
-std::unique_ptr<SqliteTrialStore> openStore(const QString& path) {
-  auto store = SqliteTrialStore::open(path);
+std::unique_ptr<SqlTrialStore> openStore(const QString& path) {
+  auto store = SqlTrialStore::open(path);
   return store ? std::move(store.value()) : nullptr;
 }
 
@@ -59,7 +59,7 @@ class TstRecorder : public QObject {
     const QString path = dir_.filePath("record.sqlite");
     auto telemetry = std::make_unique<Telemetry>();
     auto events = std::make_unique<Events>();
-    Recorder recorder(sqliteStore(path), *telemetry, *events, fast());
+    Recorder recorder(storeAt(path), *telemetry, *events, fast());
     QVERIFY(!recorder.recording());
     auto id = recorder.beginTrial(startOf("S2"));
     QVERIFY2(id.ok(), id.error().c_str());
@@ -110,7 +110,7 @@ class TstRecorder : public QObject {
     Events events;
     RecorderOptions options = fast();
     options.max_backlog = 64;
-    Recorder recorder(sqliteStore(path), *telemetry, events, options);
+    Recorder recorder(storeAt(path), *telemetry, events, options);
     QVERIFY(recorder.beginTrial(startOf("S1")).ok());
     std::uint64_t refused = 0;
     for (int k = 0; k < 5000;) {
@@ -135,7 +135,7 @@ class TstRecorder : public QObject {
     const QString path = dir_.filePath("virtual-clock.sqlite");
     auto telemetry = std::make_unique<SpscQueue<TelemetryRecord, 128>>();
     Events events;
-    Recorder recorder(sqliteStore(path), *telemetry, events, fast());
+    Recorder recorder(storeAt(path), *telemetry, events, fast());
     QVERIFY(recorder.beginTrial(startOf("S1")).ok());
     for (int k = 0; k < 3000; ++k) {
       pushWaiting(*telemetry, sampleAt(k));
@@ -155,7 +155,7 @@ class TstRecorder : public QObject {
     Events events;
     RecorderOptions slow;
     slow.batch_period = 1h;  // nothing drains before finishTrial: the producer overruns the ring
-    Recorder recorder(sqliteStore(path), tiny, events, slow);
+    Recorder recorder(storeAt(path), tiny, events, slow);
     QVERIFY(recorder.beginTrial(startOf("S3")).ok());
     for (int k = 0; k < 100; ++k) {
       tiny.tryPush(sampleAt(k));  // never blocks: 84 pushes are refused
@@ -178,7 +178,7 @@ class TstRecorder : public QObject {
     capped.max_page_count = 60;  // the disk fills after a few thousand samples
     auto telemetry = std::make_unique<Telemetry>();
     Events events;
-    Recorder recorder(sqliteStore(path, capped), *telemetry, events, fast());
+    Recorder recorder(storeAt(path, capped), *telemetry, events, fast());
     std::atomic<int> calls{0};
     std::string message;
     recorder.onWriteFailure([&](const std::string& m) {
@@ -218,7 +218,7 @@ class TstRecorder : public QObject {
     Events events;
     std::int64_t id = 0;
     {
-      Recorder recorder(sqliteStore(path), telemetry, events, fast());
+      Recorder recorder(storeAt(path), telemetry, events, fast());
       id = recorder.beginTrial(startOf("S5")).value();
       for (int k = 0; k < 10; ++k) {
         telemetry.tryPush(sampleAt(k));
@@ -237,7 +237,7 @@ class TstRecorder : public QObject {
     const QString path = dir_.filePath("live.sqlite");
     Telemetry telemetry;
     Events events;
-    Recorder recorder(sqliteStore(path), telemetry, events, fast());
+    Recorder recorder(storeAt(path), telemetry, events, fast());
     auto id = recorder.beginTrial(startOf("S1"));
     QVERIFY(id.ok());
     telemetry.tryPush(sampleAt(0));
@@ -256,7 +256,7 @@ class TstRecorder : public QObject {
     QVERIFY(storage_test::writeBytes(path, QByteArray(4096, 'x')));
     Telemetry telemetry;
     Events events;
-    Recorder recorder(sqliteStore(path), telemetry, events, fast());
+    Recorder recorder(storeAt(path), telemetry, events, fast());
     auto id = recorder.beginTrial(startOf("S1"));
     QVERIFY(!id.ok());
     QVERIFY2(QString::fromStdString(id.error()).contains("not a SQLite database"), id.error().c_str());

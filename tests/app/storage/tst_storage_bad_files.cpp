@@ -1,7 +1,7 @@
 // Files the store must refuse without crashing and without touching them: garbage, a truncated database,
 // a damaged schema page, a read-only file or folder, a path that cannot exist; and a full disk
 // (emulated with PRAGMA max_page_count), after which what was committed is still there.
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "storage_test_support.h"
 
@@ -38,7 +38,7 @@ class TstStorageBadFiles : public QObject {
   // A closed, fully checkpointed database holding one trial of `samples` samples.
   QString goodDatabase(const QString& name, int samples = 2000) {
     const QString path = dir_.filePath(name);
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     if (!store || !saveTrialRecord(**store, storage_test::richTrial(samples))) {
       return {};
     }
@@ -50,7 +50,7 @@ class TstStorageBadFiles : public QObject {
     for (OpenMode mode : {OpenMode::ReadWrite, OpenMode::ReadOnly}) {
       OpenOptions options;
       options.mode = mode;
-      auto store = SqliteTrialStore::open(path, options);
+      auto store = SqlTrialStore::open(path, options);
       QVERIFY(!store.ok());
       QVERIFY2(contains(store.error(), message), store.error().c_str());
       QVERIFY2(contains(store.error(), "left untouched"), store.error().c_str());
@@ -92,7 +92,7 @@ class TstStorageBadFiles : public QObject {
     bytes.replace(100, 4096 - 100, garbage(4096 - 100, 11));  // page 1 after the header: sqlite_master
     QVERIFY(storage_test::writeBytes(path, bytes));
     const QByteArray before = storage_test::fileBytes(path);
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     QVERIFY(!store.ok());
     QVERIFY2(contains(store.error(), "left untouched"), store.error().c_str());
     QCOMPARE(storage_test::fileBytes(path), before);
@@ -103,12 +103,12 @@ class TstStorageBadFiles : public QObject {
     QVERIFY(!path.isEmpty());
     QVERIFY(QFile::setPermissions(path, QFile::ReadOwner | QFile::ReadGroup | QFile::ReadOther));
     const QByteArray before = storage_test::fileBytes(path);
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     QVERIFY(!store.ok());
     QVERIFY2(contains(store.error(), "read-only"), store.error().c_str());
     OpenOptions readOnly;
     readOnly.mode = OpenMode::ReadOnly;
-    auto reader = SqliteTrialStore::open(path, readOnly);
+    auto reader = SqlTrialStore::open(path, readOnly);
     QVERIFY2(reader.ok(), reader.error().c_str());
     auto trial = (*reader)->loadTrial(1);
     QVERIFY2(trial.ok(), trial.error().c_str());
@@ -125,7 +125,7 @@ class TstStorageBadFiles : public QObject {
     QVERIFY(QDir().mkpath(folder));
     QVERIFY(QFile::setPermissions(folder,
                                   QFile::ReadOwner | QFile::ExeOwner | QFile::ReadOther | QFile::ExeOther));
-    auto inLocked = SqliteTrialStore::open(folder + "/new.sqlite");
+    auto inLocked = SqlTrialStore::open(folder + "/new.sqlite");
     QVERIFY(!inLocked.ok());
     QVERIFY2(contains(inLocked.error(), "read-only"), inLocked.error().c_str());
     QVERIFY(!QFileInfo::exists(folder + "/new.sqlite"));
@@ -133,28 +133,28 @@ class TstStorageBadFiles : public QObject {
 
     const QString file = dir_.filePath("plain-file");
     QVERIFY(storage_test::writeBytes(file, "x"));
-    auto underFile = SqliteTrialStore::open(file + "/db.sqlite");
+    auto underFile = SqlTrialStore::open(file + "/db.sqlite");
     QVERIFY(!underFile.ok());
     QVERIFY2(contains(underFile.error(), "not a folder"), underFile.error().c_str());
 
-    auto aFolder = SqliteTrialStore::open(dir_.path());
+    auto aFolder = SqlTrialStore::open(dir_.path());
     QVERIFY(!aFolder.ok());
     QVERIFY2(contains(aFolder.error(), "not a file"), aFolder.error().c_str());
 
-    QVERIFY(!SqliteTrialStore::open("").ok());
+    QVERIFY(!SqlTrialStore::open("").ok());
     OpenOptions readOnly;
     readOnly.mode = OpenMode::ReadOnly;
-    auto missing = SqliteTrialStore::open(dir_.filePath("missing.sqlite"), readOnly);
+    auto missing = SqlTrialStore::open(dir_.filePath("missing.sqlite"), readOnly);
     QVERIFY(!missing.ok());
     QVERIFY(!QFileInfo::exists(dir_.filePath("missing.sqlite")));
   }
 
   void fullDiskFailsTheBatchAndKeepsWhatWasCommitted() {
     const QString path = dir_.filePath("full.sqlite");
-    { QVERIFY(SqliteTrialStore::open(path).ok()); }
+    { QVERIFY(SqlTrialStore::open(path).ok()); }
     OpenOptions capped;
     capped.max_page_count = 40;  // 160 kB: a few thousand samples
-    auto store = SqliteTrialStore::open(path, capped);
+    auto store = SqlTrialStore::open(path, capped);
     QVERIFY2(store.ok(), store.error().c_str());
     TrialStart start;
     start.subject = "S1";
@@ -178,7 +178,7 @@ class TstStorageBadFiles : public QObject {
     QVERIFY(!(*store)->appendTelemetry(*id, trial.samples, {}).ok());
     store = Error{"closed"};
     // Without the cap (space freed), the trial is recovered as interrupted with every committed sample.
-    auto reopened = SqliteTrialStore::open(path);
+    auto reopened = SqlTrialStore::open(path);
     QVERIFY2(reopened.ok(), reopened.error().c_str());
     QCOMPARE((*reopened)->recoveredTrials(), 1);
     auto loaded = (*reopened)->loadTrial(*id);

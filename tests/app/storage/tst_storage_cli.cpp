@@ -2,7 +2,7 @@
 // line on stderr and exit code 2; db check exits 1 for a damaged file and never changes it.
 #include "app/reports/trial_files.h"
 #include "app/storage/schema.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "storage_test_support.h"
 #include "tests/support/cli_process.h"
@@ -43,7 +43,7 @@ class TstStorageCli : public QObject {
  private slots:
   void initTestCase() {
     db_ = dir_.filePath("clinic.sqlite");
-    auto store = SqliteTrialStore::open(db_);
+    auto store = SqlTrialStore::open(db_);
     QVERIFY2(store.ok(), store.error().c_str());
     completedId_ = saveTrialRecord(**store, trial_).value();
     // A recording whose process "died": begun, samples written, never finished, lock released.
@@ -113,7 +113,7 @@ class TstStorageCli : public QObject {
     const QString path = dir_.filePath("sessions.sqlite");
     std::int64_t sessionId = 0;
     {
-      auto store = SqliteTrialStore::open(path);
+      auto store = SqlTrialStore::open(path);
       QVERIFY(store.ok());
       auto patient = (*store)->addPatient(Patient{0, "P-1", "", {}});
       sessionId = (*store)->addSession(SessionInfo{0, *patient, QDate(2026, 4, 1), "", "", ""}).value();
@@ -150,7 +150,7 @@ class TstStorageCli : public QObject {
     // A page in the middle of the samples overwritten: the header and schema still read fine.
     const QString damaged = dir_.filePath("damaged.sqlite");
     {
-      auto store = SqliteTrialStore::open(damaged);
+      auto store = SqlTrialStore::open(damaged);
       QVERIFY(store.ok());
       QVERIFY(saveTrialRecord(**store, storage_test::richTrial(3000)).ok());
     }

@@ -2,7 +2,7 @@
 // sample written, and the samples cover the run up to less than one second before the kill. The helper
 // writes the last produced sample to a sidecar file, so the check compares produced with stored data
 // instead of relying on timing.
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "storage_test_support.h"
 
 #include <QProcess>
@@ -44,11 +44,11 @@ class TstStorageCrash : public QObject {
     {
       OpenOptions readOnly;
       readOnly.mode = OpenMode::ReadOnly;
-      auto viewer = SqliteTrialStore::open(db, readOnly);
+      auto viewer = SqlTrialStore::open(db, readOnly);
       QVERIFY2(viewer.ok(), viewer.error().c_str());
       QVERIFY((*viewer)->trialInfo(trialId)->running);
     }
-    auto store = SqliteTrialStore::open(db);
+    auto store = SqlTrialStore::open(db);
     QVERIFY2(store.ok(), store.error().c_str());
     QCOMPARE((*store)->recoveredTrials(), 1);
     auto info = (*store)->trialInfo(trialId);

@@ -1,6 +1,6 @@
 // A TrialRecord through the database and back, field by field; telemetry appended in several batches;
 // patients, sessions and the "last good calibration" a new session starts from.
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "storage_test_support.h"
 
@@ -71,13 +71,13 @@ class TstStorageRoundTrip : public QObject {
     const trials::TrialRecord trial = storage_test::richTrial();
     std::int64_t id = 0;
     {
-      auto store = SqliteTrialStore::open(path);
+      auto store = SqlTrialStore::open(path);
       QVERIFY2(store.ok(), store.error().c_str());
       auto saved = saveTrialRecord(**store, trial);
       QVERIFY2(saved.ok(), saved.error().c_str());
       id = *saved;
     }
-    auto store = SqliteTrialStore::open(path);  // a new connection: nothing comes from a cache
+    auto store = SqlTrialStore::open(path);  // a new connection: nothing comes from a cache
     QVERIFY(store.ok());
     auto loaded = loadTrialRecord(**store, id);
     QVERIFY2(loaded.ok(), loaded.error().c_str());
@@ -93,7 +93,7 @@ class TstStorageRoundTrip : public QObject {
   }
 
   void telemetryInBatchesKeepsItsOrder() {
-    auto store = SqliteTrialStore::open(dir_.filePath("batches.sqlite"));
+    auto store = SqlTrialStore::open(dir_.filePath("batches.sqlite"));
     QVERIFY(store.ok());
     const trials::TrialRecord trial = storage_test::richTrial(100);
     TrialStart start;
@@ -133,7 +133,7 @@ class TstStorageRoundTrip : public QObject {
   }
 
   void patientsSessionsAndTheLastGoodCalibration() {
-    auto store = SqliteTrialStore::open(dir_.filePath("patients.sqlite"));
+    auto store = SqlTrialStore::open(dir_.filePath("patients.sqlite"));
     QVERIFY(store.ok());
     Patient p;
     p.code = "P-0042";

@@ -2,7 +2,7 @@
 // version 1 is upgraded on open with its data kept; files from a newer ReachStim or another program are
 // refused and left byte-identical.
 #include "app/storage/schema.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "storage_test_support.h"
 
@@ -60,7 +60,7 @@ class TstStorageSchema : public QObject {
   void freshFileHasEveryTableAtTheLatestVersion() {
     const QString path = dir_.filePath("fresh.sqlite");
     {
-      auto store = SqliteTrialStore::open(path);
+      auto store = SqlTrialStore::open(path);
       QVERIFY2(store.ok(), store.error().c_str());
       QCOMPARE((*store)->schemaVersion(), kLatestSchemaVersion);
       RawDb raw(path);  // a second connection while the store is open: WAL allows it
@@ -75,7 +75,7 @@ class TstStorageSchema : public QObject {
       QVERIFY(raw.column("SELECT name FROM pragma_table_info('trials')").contains("samples_dropped"));
     }
     // Reopening applies nothing twice.
-    auto again = SqliteTrialStore::open(path);
+    auto again = SqlTrialStore::open(path);
     QVERIFY2(again.ok(), again.error().c_str());
     QCOMPARE((*again)->schemaVersion(), kLatestSchemaVersion);
     RawDb raw(path);
@@ -84,7 +84,7 @@ class TstStorageSchema : public QObject {
 
   void synchronousIsNormalOnTheStoreConnection() {
     // synchronous is per connection: check it through the store's own connection name.
-    auto store = SqliteTrialStore::open(dir_.filePath("sync.sqlite"));
+    auto store = SqlTrialStore::open(dir_.filePath("sync.sqlite"));
     QVERIFY(store.ok());
     bool found = false;
     for (const QString& name : QSqlDatabase::connectionNames()) {
@@ -103,7 +103,7 @@ class TstStorageSchema : public QObject {
     {
       OpenOptions v1;
       v1.target_version = 1;
-      auto old = SqliteTrialStore::open(path, v1);
+      auto old = SqlTrialStore::open(path, v1);
       QVERIFY2(old.ok(), old.error().c_str());
       QCOMPARE((*old)->schemaVersion(), 1);
     }
@@ -116,7 +116,7 @@ class TstStorageSchema : public QObject {
                    "VALUES ('P-7', 4, 'drinking', '2026-01-05T10:00:00.000Z', 0, 'aborted', 0.04)"));
       QVERIFY(raw.exec("INSERT INTO samples (trial_id, seq, time_s, theta_u) VALUES (1, 0, 0.04, 0.5)"));
     }
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     QVERIFY2(store.ok(), store.error().c_str());
     QCOMPARE((*store)->schemaVersion(), 2);
     auto info = (*store)->trialInfo(1);
@@ -135,14 +135,14 @@ class TstStorageSchema : public QObject {
 
   void newerFileIsRefusedAndUntouched() {
     const QString path = dir_.filePath("newer.sqlite");
-    { QVERIFY(SqliteTrialStore::open(path).ok()); }
+    { QVERIFY(SqlTrialStore::open(path).ok()); }
     {
       RawDb raw(path);
       QVERIFY(raw.exec("INSERT INTO schema_migrations VALUES (99, 'from the future', 'x')"));
       QVERIFY(raw.exec("PRAGMA wal_checkpoint(TRUNCATE)"));
     }
     const QByteArray before = storage_test::fileBytes(path);
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     QVERIFY(!store.ok());
     QVERIFY2(QString::fromStdString(store.error()).contains("newer ReachStim"), store.error().c_str());
     QCOMPARE(storage_test::fileBytes(path), before);
@@ -156,7 +156,7 @@ class TstStorageSchema : public QObject {
       QVERIFY(raw.exec("INSERT INTO addresses VALUES ('not ours')"));
     }
     const QByteArray before = storage_test::fileBytes(path);
-    auto store = SqliteTrialStore::open(path);
+    auto store = SqlTrialStore::open(path);
     QVERIFY(!store.ok());
     QVERIFY2(QString::fromStdString(store.error()).contains("another program"), store.error().c_str());
     QCOMPARE(storage_test::fileBytes(path), before);

@@ -1,6 +1,6 @@
-// SqliteTrialStore: patients, sessions and calibrations (the rows around the trials).
+// SqlTrialStore: patients, sessions and calibrations (the rows around the trials).
 #include "app/storage/sql_helpers.h"
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 
 #include <QJsonDocument>
 #include <QSqlQuery>
@@ -75,12 +75,13 @@ QString textOrEmpty(const QString& text) {
 
 }  // namespace
 
-Result<std::int64_t> SqliteTrialStore::addPatient(const Patient& patient) {
+Result<std::int64_t> SqlTrialStore::addPatient(const Patient& patient) {
   if (patient.code.trimmed().isEmpty()) {
     return Error{"a patient needs a (pseudonymised) code"};
   }
   QSqlQuery query(db_);
-  if (auto prepared = prepare(query, "INSERT INTO patients (code, notes, created_at) VALUES (?, ?, ?)");
+  if (auto prepared =
+          prepare(query, "INSERT INTO patients (code, notes, created_at) VALUES (?, ?, ?) RETURNING id");
       !prepared) {
     return Error{prepared.error()};
   }
@@ -88,13 +89,14 @@ Result<std::int64_t> SqliteTrialStore::addPatient(const Patient& patient) {
   query.addBindValue(textOrEmpty(patient.notes));
   query.addBindValue(
       isoText(patient.created_at.isValid() ? patient.created_at : QDateTime::currentDateTimeUtc()));
-  if (auto done = exec(query); !done) {
-    return Error{"cannot add patient '" + patient.code.toStdString() + "': " + done.error()};
+  auto id = execInsert(query);
+  if (!id) {
+    return Error{"cannot add patient '" + patient.code.toStdString() + "': " + id.error()};
   }
-  return query.lastInsertId().toLongLong();
+  return *id;
 }
 
-Result<std::optional<Patient>> SqliteTrialStore::patientByCode(const QString& code) {
+Result<std::optional<Patient>> SqlTrialStore::patientByCode(const QString& code) {
   QSqlQuery query(db_);
   if (auto prepared = prepare(query, QString(kPatientColumns) + " WHERE code = ?"); !prepared) {
     return Error{prepared.error()};
@@ -109,7 +111,7 @@ Result<std::optional<Patient>> SqliteTrialStore::patientByCode(const QString& co
   return std::optional<Patient>{readPatient(query)};
 }
 
-Result<Patient> SqliteTrialStore::patientById(std::int64_t patientId) {
+Result<Patient> SqlTrialStore::patientById(std::int64_t patientId) {
   QSqlQuery query(db_);
   if (auto done = selectById(query, QString(kPatientColumns) + " WHERE id = ?", patientId); !done) {
     return Error{done.error()};
@@ -120,11 +122,11 @@ Result<Patient> SqliteTrialStore::patientById(std::int64_t patientId) {
   return readPatient(query);
 }
 
-Result<std::int64_t> SqliteTrialStore::addSession(const SessionInfo& session) {
+Result<std::int64_t> SqlTrialStore::addSession(const SessionInfo& session) {
   QSqlQuery query(db_);
   if (auto prepared = prepare(query,
                               "INSERT INTO sessions (patient_id, date, therapist, exoskeleton_notes, "
-                              "electrode_notes) VALUES (?, ?, ?, ?, ?)");
+                              "electrode_notes) VALUES (?, ?, ?, ?, ?) RETURNING id");
       !prepared) {
     return Error{prepared.error()};
   }
@@ -133,13 +135,14 @@ Result<std::int64_t> SqliteTrialStore::addSession(const SessionInfo& session) {
   query.addBindValue(textOrEmpty(session.therapist));
   query.addBindValue(textOrEmpty(session.exoskeleton_notes));
   query.addBindValue(textOrEmpty(session.electrode_notes));
-  if (auto done = exec(query); !done) {
-    return Error{"cannot add the session: " + done.error()};
+  auto id = execInsert(query);
+  if (!id) {
+    return Error{"cannot add the session: " + id.error()};
   }
-  return query.lastInsertId().toLongLong();
+  return *id;
 }
 
-Result<std::vector<SessionInfo>> SqliteTrialStore::sessionsOf(std::int64_t patientId) {
+Result<std::vector<SessionInfo>> SqlTrialStore::sessionsOf(std::int64_t patientId) {
   QSqlQuery query(db_);
   if (auto done =
           selectById(query, QString(kSessionColumns) + " WHERE patient_id = ? ORDER BY date, id", patientId);
@@ -153,7 +156,7 @@ Result<std::vector<SessionInfo>> SqliteTrialStore::sessionsOf(std::int64_t patie
   return out;
 }
 
-Result<SessionInfo> SqliteTrialStore::sessionById(std::int64_t sessionId) {
+Result<SessionInfo> SqlTrialStore::sessionById(std::int64_t sessionId) {
   QSqlQuery query(db_);
   if (auto done = selectById(query, QString(kSessionColumns) + " WHERE id = ?", sessionId); !done) {
     return Error{done.error()};
@@ -164,7 +167,7 @@ Result<SessionInfo> SqliteTrialStore::sessionById(std::int64_t sessionId) {
   return readSession(query);
 }
 
-Result<std::int64_t> SqliteTrialStore::addCalibration(const Calibration& c) {
+Result<std::int64_t> SqlTrialStore::addCalibration(const Calibration& c) {
   if (c.kind.isEmpty()) {
     return Error{"a calibration needs a kind"};
   }
@@ -172,7 +175,7 @@ Result<std::int64_t> SqliteTrialStore::addCalibration(const Calibration& c) {
   if (auto prepared =
           prepare(query,
                   "INSERT INTO calibrations (session_id, kind, format_version, good, result_json, "
-                  "created_at) VALUES (?, ?, ?, ?, ?, ?)");
+                  "created_at) VALUES (?, ?, ?, ?, ?, ?) RETURNING id");
       !prepared) {
     return Error{prepared.error()};
   }
@@ -182,14 +185,15 @@ Result<std::int64_t> SqliteTrialStore::addCalibration(const Calibration& c) {
   query.addBindValue(c.good ? 1 : 0);
   query.addBindValue(QString::fromUtf8(QJsonDocument(c.result).toJson(QJsonDocument::Compact)));
   query.addBindValue(isoText(c.created_at.isValid() ? c.created_at : QDateTime::currentDateTimeUtc()));
-  if (auto done = exec(query); !done) {
-    return Error{"cannot store the calibration: " + done.error()};
+  auto id = execInsert(query);
+  if (!id) {
+    return Error{"cannot store the calibration: " + id.error()};
   }
-  return query.lastInsertId().toLongLong();
+  return *id;
 }
 
-Result<std::optional<Calibration>> SqliteTrialStore::lastGoodCalibration(std::int64_t patientId,
-                                                                         const QString& kind) {
+Result<std::optional<Calibration>> SqlTrialStore::lastGoodCalibration(std::int64_t patientId,
+                                                                      const QString& kind) {
   QSqlQuery query(db_);
   if (auto prepared =
           prepare(query, QString(kCalibrationColumns) +
@@ -213,7 +217,7 @@ Result<std::optional<Calibration>> SqliteTrialStore::lastGoodCalibration(std::in
   return std::optional<Calibration>{*c};
 }
 
-Result<std::vector<Calibration>> SqliteTrialStore::calibrationsOf(std::int64_t sessionId) {
+Result<std::vector<Calibration>> SqlTrialStore::calibrationsOf(std::int64_t sessionId) {
   QSqlQuery query(db_);
   if (auto done = selectById(query, QString(kCalibrationColumns) + " WHERE c.session_id = ? ORDER BY c.id",
                              sessionId);

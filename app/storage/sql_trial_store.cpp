@@ -1,4 +1,4 @@
-#include "app/storage/sqlite_trial_store.h"
+#include "app/storage/sql_trial_store.h"
 
 #include "app/storage/database_file.h"
 #include "app/storage/schema.h"
@@ -24,7 +24,7 @@ QString newConnectionName() {
 }
 
 std::string quoted(const QString& path) {
-  return "'" + path.toStdString() + "'";
+  return "'" + displayLocation(path).toStdString() + "'";
 }
 
 const char* const kTrialColumns =
@@ -55,10 +55,10 @@ Result<TrialInfo> readTrialRow(const QSqlQuery& q) {
 
 }  // namespace
 
-SqliteTrialStore::SqliteTrialStore(QString path, QString connection)
+SqlTrialStore::SqlTrialStore(QString path, QString connection)
     : path_(std::move(path)), connection_(std::move(connection)) {}
 
-SqliteTrialStore::~SqliteTrialStore() {
+SqlTrialStore::~SqlTrialStore() {
   if (db_.isValid()) {
     db_.close();
   }
@@ -69,12 +69,23 @@ SqliteTrialStore::~SqliteTrialStore() {
   }
 }
 
-Result<std::unique_ptr<SqliteTrialStore>> SqliteTrialStore::open(const QString& path,
-                                                                 const OpenOptions& options) {
+Result<std::unique_ptr<SqlTrialStore>> SqlTrialStore::open(const QString& path, const OpenOptions& options) {
   if (path.isEmpty()) {
     return Error{"no database path given"};
   }
   const bool readOnly = options.mode == OpenMode::ReadOnly;
+  if (isServerUrl(path)) {
+    std::unique_ptr<SqlTrialStore> store(new SqlTrialStore(path, newConnectionName()));
+    store->dialect_ = Dialect::Postgres;
+    store->readOnly_ = readOnly;
+    if (auto connected = store->connectServer(options); !connected) {
+      return Error{connected.error()};
+    }
+    if (auto ready = store->openSchema(options); !ready) {
+      return Error{ready.error()};
+    }
+    return store;
+  }
   if (readOnly && !QFileInfo::exists(path)) {
     return Error{"no database at " + quoted(path)};
   }
@@ -86,16 +97,31 @@ Result<std::unique_ptr<SqliteTrialStore>> SqliteTrialStore::open(const QString& 
   if (auto acquired = OpenFiles::acquire(path); !acquired) {
     return Error{acquired.error()};
   }
-  std::unique_ptr<SqliteTrialStore> store(new SqliteTrialStore(path, newConnectionName()));
+  std::unique_ptr<SqlTrialStore> store(new SqlTrialStore(path, newConnectionName()));
   store->registered_ = true;
   store->readOnly_ = readOnly;
   if (auto configured = store->configure(options); !configured) {
     return Error{configured.error()};
   }
+  if (auto ready = store->openSchema(options); !ready) {
+    return Error{ready.error()};
+  }
+  if (options.max_page_count > 0 && !readOnly) {
+    QSqlQuery query(store->db_);
+    if (auto done = exec(query, QString("PRAGMA max_page_count = %1").arg(options.max_page_count)); !done) {
+      return Error{done.error()};
+    }
+  }
   return store;
 }
 
-Status SqliteTrialStore::configure(const OpenOptions& options) {
+std::string SqlTrialStore::quotedLocation() const {
+  return quoted(path_);
+}
+
+// The SQLite connection: the file checks were made by open().
+Status SqlTrialStore::configure(const OpenOptions& options) {
+  (void)options;
   db_ = QSqlDatabase::addDatabase("QSQLITE", connection_);
   if (!db_.isValid()) {
     return Error{"the Qt SQLite driver (QSQLITE) is not available"};
@@ -109,50 +135,70 @@ Status SqliteTrialStore::configure(const OpenOptions& options) {
   if (!db_.open()) {
     return Error{"cannot open " + quoted(path_) + ": " + db_.lastError().text().toStdString()};
   }
+  return Done{};
+}
+
+// Both dialects: read the version, refuse what is foreign or newer, then (read-write) migrate and recover.
+Status SqlTrialStore::openSchema(const OpenOptions& options) {
   // Reading the schema is the first access: a damaged file fails here, before anything is written.
   auto version = schemaVersionOf(db_);
   if (!version) {
     return Error{"cannot read " + quoted(path_) + " (" + version.error() + "); it was left untouched"};
   }
   if (*version < 0) {
-    return Error{quoted(path_) + " is a SQLite database of another program; it was left untouched"};
+    return Error{quoted(path_) +
+                 " holds tables of another program (no schema_migrations); it was left "
+                 "untouched"};
   }
   version_ = *version;
-  if (version_ > kLatestSchemaVersion && !readOnly_) {
+  const auto newer = [&] {
     return Error{quoted(path_) + " was written by a newer ReachStim (schema " + std::to_string(version_) +
                  ", this one knows " + std::to_string(kLatestSchemaVersion) + "); it was left untouched"};
+  };
+  if (version_ > kLatestSchemaVersion && !readOnly_) {
+    return newer();
   }
   if (readOnly_) {
     return Done{};
   }
   QSqlQuery query(db_);
-  if (auto wal = exec(query, "PRAGMA journal_mode = WAL");
-      !wal || !query.next() || query.value(0).toString().toLower() != "wal") {
-    return Error{"cannot switch " + quoted(path_) + " to WAL mode" + (wal ? "" : ": " + wal.error())};
-  }
-  for (const char* pragma : {"PRAGMA synchronous = NORMAL", "PRAGMA foreign_keys = ON"}) {
-    if (auto done = exec(query, pragma); !done) {
-      return done;
+  if (dialect_ == Dialect::Sqlite) {
+    if (auto wal = exec(query, "PRAGMA journal_mode = WAL");
+        !wal || !query.next() || query.value(0).toString().toLower() != "wal") {
+      return Error{"cannot switch " + quoted(path_) + " to WAL mode" + (wal ? "" : ": " + wal.error())};
     }
+    for (const char* pragma : {"PRAGMA synchronous = NORMAL", "PRAGMA foreign_keys = ON"}) {
+      if (auto done = exec(query, pragma); !done) {
+        return done;
+      }
+    }
+  } else {
+    // Two workstations starting together: one migrates, the other waits and then finds the new version.
+    if (auto locked = exec(query, QString("SELECT pg_advisory_lock(%1, 0)").arg(kServerLockClass)); !locked) {
+      return locked;
+    }
+    version = schemaVersionOf(db_);
+    if (!version) {
+      return Error{version.error()};
+    }
+    version_ = *version;
   }
   const int target = options.target_version < 0 ? kLatestSchemaVersion : options.target_version;
-  auto migrated = migrate(db_, version_, target);
+  auto migrated = version_ > kLatestSchemaVersion ? Result<int>(newer()) : migrate(db_, version_, target);
+  if (dialect_ == Dialect::Postgres) {
+    exec(query, QString("SELECT pg_advisory_unlock(%1, 0)").arg(kServerLockClass));
+  }
   if (!migrated) {
-    return Error{"upgrading " + quoted(path_) + " failed: " + migrated.error()};
+    return Error{"upgrading " + quoted(path_) + " failed (nothing of it was kept): " + migrated.error()};
   }
   version_ = *migrated;
-  if (auto recovered = recoverDeadRecordings(); !recovered) {
-    return recovered;
-  }
-  if (options.max_page_count > 0) {
-    if (auto done = exec(query, QString("PRAGMA max_page_count = %1").arg(options.max_page_count)); !done) {
-      return done;
-    }
-  }
-  return Done{};
+  return recoverDeadRecordings();
 }
 
-Status SqliteTrialStore::recoverDeadRecordings() {
+Status SqlTrialStore::recoverDeadRecordings() {
+  if (dialect_ == Dialect::Postgres) {
+    return recoverDeadServerRecordings();
+  }
   auto lock = RecordingLock::tryExclusive(path_);
   if (!lock) {
     return Done{};  // a live recorder holds it: its running trial is not dead; try again next open
@@ -172,40 +218,68 @@ Status SqliteTrialStore::recoverDeadRecordings() {
   return transaction.commit();
 }
 
-Result<std::int64_t> SqliteTrialStore::beginTrial(const TrialStart& start) {
-  if (!recordingLock_) {
+Result<std::int64_t> SqlTrialStore::beginTrial(const TrialStart& start) {
+  if (dialect_ == Dialect::Sqlite && !recordingLock_) {
     auto lock = RecordingLock::shared(path_);
     if (!lock) {
       return Error{lock.error()};
     }
     recordingLock_ = std::move(lock.value());
   }
-  QSqlQuery query(db_);
-  auto prepared = prepare(query,
-                          "INSERT INTO trials (session_id, subject, trial_number, task, started_at, running, "
-                          "outcome) VALUES (?, ?, ?, ?, ?, 1, 'interrupted')");
-  if (prepared) {
+  if (auto reconnected = reconnectIfLost(); !reconnected) {
+    return Error{reconnected.error()};
+  }
+  // On the server the row and its lock become visible together: no open elsewhere can see the trial
+  // running without its lock and take it for dead.
+  Transaction transaction(db_);
+  auto inserted = [&]() -> Result<std::int64_t> {
+    if (auto begun = transaction.begin(); !begun) {
+      return Error{begun.error()};
+    }
+    QSqlQuery query(db_);
+    if (auto prepared = prepare(query,
+                                "INSERT INTO trials (session_id, subject, trial_number, task, started_at, "
+                                "running, outcome) VALUES (?, ?, ?, ?, ?, 1, 'interrupted') RETURNING id");
+        !prepared) {
+      return Error{prepared.error()};
+    }
     query.addBindValue(start.session_id > 0 ? QVariant::fromValue(start.session_id)
                                             : QVariant(QMetaType::fromType<qlonglong>()));
     query.addBindValue(start.subject);
     query.addBindValue(start.trial_number);
     query.addBindValue(start.task);
     query.addBindValue(isoText(start.started_at));
-  }
-  auto inserted = prepared ? exec(query) : prepared;
+    auto id = execInsert(query);
+    if (!id) {
+      return id;
+    }
+    if (dialect_ == Dialect::Postgres) {
+      if (auto locked = lockTrial(*id); !locked) {
+        return Error{locked.error()};
+      }
+    }
+    if (auto committed = transaction.commit(); !committed) {
+      if (dialect_ == Dialect::Postgres) {
+        unlockTrial(*id);
+      }
+      return Error{committed.error()};
+    }
+    return id;
+  }();
   if (!inserted) {
+    noteFailure();
     if (openTrials_ == 0) {
       recordingLock_.reset();
     }
     return Error{"cannot start the trial in " + quoted(path_) + ": " + inserted.error()};
   }
-  const std::int64_t id = query.lastInsertId().toLongLong();
+  const std::int64_t id = *inserted;
   ++openTrials_;
   nextSeq_[id] = {0, 0};
   return id;
 }
 
-Result<std::pair<std::int64_t, std::int64_t>> SqliteTrialStore::nextSequence(std::int64_t trialId) {
+Result<std::pair<std::int64_t, std::int64_t>> SqlTrialStore::nextSequence(std::int64_t trialId) {
   if (auto it = nextSeq_.find(trialId); it != nextSeq_.end()) {
     return it->second;
   }
@@ -221,15 +295,44 @@ Result<std::pair<std::int64_t, std::int64_t>> SqliteTrialStore::nextSequence(std
   return next;
 }
 
-Status SqliteTrialStore::appendTelemetry(std::int64_t trialId, std::span<const TelemetryRecord> samples,
-                                         std::span<const Event> events) {
+Status SqlTrialStore::appendTelemetry(std::int64_t trialId, std::span<const TelemetryRecord> samples,
+                                      std::span<const Event> events) {
   if (samples.empty() && events.empty()) {
     return Done{};
+  }
+  if (auto reconnected = reconnectIfLost(); !reconnected) {
+    return reconnected;
   }
   auto next = nextSequence(trialId);
   if (!next) {
     return Error{next.error()};
   }
+  if (reconnected_) {
+    // The connection broke during the last try: its COMMIT may have reached the server.
+    auto stored = alreadyStored(trialId, samples.size(), events.size());
+    if (!stored) {
+      noteFailure();
+      return Error{stored.error()};
+    }
+    reconnected_ = false;
+    if (*stored) {
+      return Done{};
+    }
+    next = nextSequence(trialId);
+  }
+  auto written = writeTelemetry(trialId, *next, samples, events);
+  if (!written) {
+    noteFailure();
+    return written;
+  }
+  nextSeq_[trialId] = {next->first + static_cast<std::int64_t>(samples.size()),
+                       next->second + static_cast<std::int64_t>(events.size())};
+  return Done{};
+}
+
+Status SqlTrialStore::writeTelemetry(std::int64_t trialId, std::pair<std::int64_t, std::int64_t> next,
+                                     std::span<const TelemetryRecord> samples,
+                                     std::span<const Event> events) {
   Transaction transaction(db_);
   if (auto begun = transaction.begin(); !begun) {
     return begun;
@@ -239,7 +342,7 @@ Status SqliteTrialStore::appendTelemetry(std::int64_t trialId, std::span<const T
     if (auto prepared = prepare(query, kInsertSampleSql); !prepared) {
       return prepared;
     }
-    std::int64_t seq = next->first;
+    std::int64_t seq = next.first;
     for (const TelemetryRecord& sample : samples) {
       bindSample(query, trialId, seq++, sample);
       if (auto done = exec(query); !done) {
@@ -251,7 +354,7 @@ Status SqliteTrialStore::appendTelemetry(std::int64_t trialId, std::span<const T
     if (auto prepared = prepare(query, kInsertEventSql); !prepared) {
       return prepared;
     }
-    std::int64_t seq = next->second;
+    std::int64_t seq = next.second;
     for (const Event& event : events) {
       bindEvent(query, trialId, seq++, event);
       if (auto done = exec(query); !done) {
@@ -260,15 +363,28 @@ Status SqliteTrialStore::appendTelemetry(std::int64_t trialId, std::span<const T
     }
   }
   query.finish();
-  if (auto committed = transaction.commit(); !committed) {
-    return committed;
+  return transaction.commit();
+}
+
+Status SqlTrialStore::finishTrial(std::int64_t trialId, const TrialEnd& end) {
+  if (auto reconnected = reconnectIfLost(); !reconnected) {
+    return reconnected;
   }
-  nextSeq_[trialId] = {next->first + static_cast<std::int64_t>(samples.size()),
-                       next->second + static_cast<std::int64_t>(events.size())};
+  auto closed = closeTrial(trialId, end);
+  if (!closed) {
+    noteFailure();
+    return closed;
+  }
+  if (dialect_ == Dialect::Postgres) {
+    unlockTrial(trialId);
+  }
+  if (nextSeq_.erase(trialId) > 0 && --openTrials_ == 0) {
+    recordingLock_.reset();
+  }
   return Done{};
 }
 
-Status SqliteTrialStore::finishTrial(std::int64_t trialId, const TrialEnd& end) {
+Status SqlTrialStore::closeTrial(std::int64_t trialId, const TrialEnd& end) {
   Transaction transaction(db_);
   if (auto begun = transaction.begin(); !begun) {
     return begun;
@@ -302,21 +418,18 @@ Status SqliteTrialStore::finishTrial(std::int64_t trialId, const TrialEnd& end) 
   if (query.numRowsAffected() != 1) {
     return Error{"trial " + std::to_string(trialId) + " is not running (finished or marked interrupted)"};
   }
-  if (auto committed = transaction.commit(); !committed) {
-    return committed;
-  }
-  if (nextSeq_.erase(trialId) > 0 && --openTrials_ == 0) {
-    recordingLock_.reset();
-  }
-  return Done{};
+  return transaction.commit();
 }
 
-Status SqliteTrialStore::makeDurable() {
+Status SqlTrialStore::makeDurable() {
+  if (dialect_ == Dialect::Postgres) {
+    return Done{};  // a server commit is durable when it returns
+  }
   QSqlQuery query(db_);
   return exec(query, "PRAGMA wal_checkpoint(PASSIVE)");
 }
 
-Result<std::vector<TrialInfo>> SqliteTrialStore::trials(std::int64_t sessionId) {
+Result<std::vector<TrialInfo>> SqlTrialStore::trials(std::int64_t sessionId) {
   QSqlQuery query(db_);
   const QString sql =
       QString(kTrialColumns) + (sessionId > 0 ? " WHERE session_id = ? ORDER BY id" : " ORDER BY id");
@@ -340,7 +453,7 @@ Result<std::vector<TrialInfo>> SqliteTrialStore::trials(std::int64_t sessionId) 
   return out;
 }
 
-Result<TrialInfo> SqliteTrialStore::trialInfo(std::int64_t trialId) {
+Result<TrialInfo> SqlTrialStore::trialInfo(std::int64_t trialId) {
   QSqlQuery query(db_);
   if (auto prepared = prepare(query, QString(kTrialColumns) + " WHERE id = ?"); !prepared) {
     return Error{prepared.error()};
@@ -371,7 +484,7 @@ Result<TrialInfo> SqliteTrialStore::trialInfo(std::int64_t trialId) {
   return info;
 }
 
-Result<trials::TrialRecord> SqliteTrialStore::loadTrial(std::int64_t trialId) {
+Result<trials::TrialRecord> SqlTrialStore::loadTrial(std::int64_t trialId) {
   auto info = trialInfo(trialId);
   if (!info) {
     return Error{info.error()};
@@ -421,7 +534,7 @@ Result<trials::TrialRecord> SqliteTrialStore::loadTrial(std::int64_t trialId) {
   return record;
 }
 
-Result<std::int64_t> SqliteTrialStore::lastTrialId() {
+Result<std::int64_t> SqlTrialStore::lastTrialId() {
   QSqlQuery query(db_);
   if (auto done = exec(query, "SELECT MAX(id) FROM trials"); !done) {
     return Error{done.error()};
@@ -432,8 +545,18 @@ Result<std::int64_t> SqliteTrialStore::lastTrialId() {
   return query.value(0).toLongLong();
 }
 
-Result<QStringList> SqliteTrialStore::integrityCheck() {
+Result<QStringList> SqlTrialStore::integrityCheck() {
   QSqlQuery query(db_);
+  if (dialect_ == Dialect::Postgres) {
+    QStringList problems;
+    for (const char* table : {"schema_migrations", "patients", "sessions", "calibrations", "trials",
+                              "samples", "events", "movements"}) {
+      if (auto done = exec(query, QString("SELECT COUNT(*) FROM %1").arg(table)); !done) {
+        problems << QString::fromStdString(done.error());
+      }
+    }
+    return problems.isEmpty() ? QStringList{"ok"} : problems;
+  }
   if (auto done = exec(query, "PRAGMA integrity_check"); !done) {
     return Error{done.error()};
   }
