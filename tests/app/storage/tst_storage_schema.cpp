@@ -1,16 +1,20 @@
-// Schema migrations: a fresh file gets every table at the latest version in WAL mode; a file left at
-// version 1 is upgraded on open with its data kept; files from a newer ReachStim or another program are
+// Schema migrations: a fresh file gets every table at the latest version in WAL mode; a frozen file of
+// version 1 (tests/data) is upgraded on open with its data kept, a failed upgrade is undone as a whole,
+// and an old file that is read-only is refused; files from a newer ReachStim or another program are
 // refused and left byte-identical.
 #include "app/storage/schema.h"
 #include "app/storage/sql_trial_store.h"
 #include "app/storage/trial_record_io.h"
 #include "storage_test_support.h"
+#include "tests/support/cli_process.h"
 
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QSqlRecord>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <cmath>
 
 using namespace reachstim;
 using namespace reachstim::storage;
@@ -98,39 +102,104 @@ class TstStorageSchema : public QObject {
     QVERIFY(found);
   }
 
-  void versionOneFileIsUpgradedWithItsDataKept() {
-    const QString path = dir_.filePath("old.sqlite");
+  // A working copy of a frozen file from tests/data (the committed file itself is never opened).
+  QString frozenCopy(const QString& name, const QString& as) {
+    const QString path = dir_.filePath(as);
+    QFile::remove(path);
+    return QFile::copy(REACHSTIM_SOURCE_DIR "/tests/data/" + name, path) &&
+                   QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner)
+               ? path
+               : QString();
+  }
+
+  void migrationOneIsStillTheReleasedOne() {
+    // The frozen file was made from the released migration 1 (tests/data/make_schema_v1.py); the code must
+    // still make exactly those tables, or a released migration was edited.
+    const QString frozen = frozenCopy("schema_v1.sqlite", "frozen-schema.sqlite");
+    QVERIFY(!frozen.isEmpty());
+    const QString made = dir_.filePath("made-v1.sqlite");
     {
       OpenOptions v1;
       v1.target_version = 1;
-      auto old = SqlTrialStore::open(path, v1);
+      auto old = SqlTrialStore::open(made, v1);
       QVERIFY2(old.ok(), old.error().c_str());
       QCOMPARE((*old)->schemaVersion(), 1);
     }
-    {
-      RawDb raw(path);
-      QVERIFY(!raw.column("SELECT name FROM pragma_table_info('trials')").contains("samples_dropped"));
-      // A trial as a version-1 ReachStim wrote it.
-      QVERIFY(
-          raw.exec("INSERT INTO trials (subject, trial_number, task, started_at, running, outcome, end_s) "
-                   "VALUES ('P-7', 4, 'drinking', '2026-01-05T10:00:00.000Z', 0, 'aborted', 0.04)"));
-      QVERIFY(raw.exec("INSERT INTO samples (trial_id, seq, time_s, theta_u) VALUES (1, 0, 0.04, 0.5)"));
-    }
+    const QString tables = "SELECT type || ' ' || name || ': ' || sql FROM sqlite_master ORDER BY name";
+    const QStringList want = RawDb(frozen).column(tables);
+    QCOMPARE(want.size(), 9);  // 8 tables and the schema_migrations key's index
+    QCOMPARE(RawDb(made).column(tables), want);
+  }
+
+  void frozenVersionOneFileIsUpgradedWithItsDataKept() {
+    const QString path = frozenCopy("schema_v1.sqlite", "old.sqlite");
+    QVERIFY(!path.isEmpty());
     auto store = SqlTrialStore::open(path);
     QVERIFY2(store.ok(), store.error().c_str());
     QCOMPARE((*store)->schemaVersion(), 2);
+    QCOMPARE((*store)->recoveredTrials(), 1);  // the version-1 program was killed during trial 2
     auto info = (*store)->trialInfo(1);
     QVERIFY2(info.ok(), info.error().c_str());
-    QCOMPARE(info->subject, QString("P-7"));
-    QCOMPARE(info->outcome, trials::TrialOutcome::Aborted);
-    QCOMPARE(info->samples, 1);
+    QCOMPARE(info->subject, QString("P-V1"));
+    QCOMPARE(info->outcome, trials::TrialOutcome::Completed);
+    QCOMPARE(info->samples, 50);
     QCOMPARE(info->samples_dropped, 0u);  // the new column's default for old rows
     auto record = (*store)->loadTrial(1);
     QVERIFY2(record.ok(), record.error().c_str());
-    QCOMPARE(record->samples.size(), 1u);
-    QCOMPARE(record->samples[0].angles[0], 0.5);
+    QCOMPARE(record->samples.size(), 50u);
+    QCOMPARE(record->samples[49].angles[0], 0.49);
+    QVERIFY(std::isnan(record->samples[0].reference[2]));
+    QCOMPARE(record->events.size(), 2u);
+    QCOMPARE(record->movements.size(), 1u);
+    QCOMPARE(record->movements[0].outcome, motion::MovementOutcome::Reached);
+    auto killed = (*store)->trialInfo(2);
+    QVERIFY(killed.ok() && !killed->running);
+    QCOMPARE(killed->outcome, trials::TrialOutcome::Interrupted);
+    QCOMPARE(killed->end_s, 0.36);
+    auto calibration = (*store)->lastGoodCalibration(1, "setup");
+    QVERIFY(calibration.ok() && calibration->has_value());
+    QCOMPARE((**calibration).result["rms_m"].toDouble(), 0.0125);
     RawDb raw(path);
     QCOMPARE(raw.column("SELECT version FROM schema_migrations ORDER BY version"), QStringList({"1", "2"}));
+  }
+
+  void aFailedMigrationIsRolledBackAsAWhole() {
+    const QString path = frozenCopy("schema_v1.sqlite", "failing.sqlite");
+    QVERIFY(!path.isEmpty());
+    // Migration 2 adds two columns and then creates this index: it now fails half-way.
+    { QVERIFY(RawDb(path).exec("CREATE INDEX trials_by_session ON trials(subject)")); }
+    auto store = SqlTrialStore::open(path);
+    QVERIFY(!store.ok());
+    QVERIFY2(QString::fromStdString(store.error()).contains("upgrading"), store.error().c_str());
+    QVERIFY2(QString::fromStdString(store.error()).contains("trials_by_session"), store.error().c_str());
+    RawDb raw(path);
+    QCOMPARE(raw.column("SELECT version FROM schema_migrations ORDER BY version"), QStringList({"1"}));
+    const QStringList columns = raw.column("SELECT name FROM pragma_table_info('trials')");
+    QVERIFY(!columns.contains("samples_dropped"));  // the first statements of the migration are undone too
+    QVERIFY(!columns.contains("events_dropped"));
+    QCOMPARE(raw.scalar("SELECT COUNT(*) FROM samples").toInt(), 60);
+    QCOMPARE(raw.scalar("SELECT running FROM trials WHERE id = 2").toInt(), 1);  // nothing else happened
+  }
+
+  void anOldFileThatIsReadOnlyIsRefusedAndUntouched() {
+    const QString path = frozenCopy("schema_v1.sqlite", "archived.sqlite");
+    QVERIFY(!path.isEmpty());
+    QVERIFY(QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::ReadGroup));
+    const QByteArray before = storage_test::fileBytes(path);
+    const QString pdf = dir_.filePath("archived.pdf");
+    const auto report =
+        reachstim::testing::runCli({"report", "--db", path, "--session", "last", "--out", pdf});
+    QCOMPARE(report.exitCode, 2);
+    QVERIFY2(report.err.contains("old schema version 1"), report.err.constData());
+    const auto exported = reachstim::testing::runCli(
+        {"export", "--db", path, "--trial", "1", "--out", dir_.filePath("archived")});
+    QCOMPARE(exported.exitCode, 2);
+    QVERIFY2(exported.err.contains("old schema version 1 and is read-only"), exported.err.constData());
+    const auto check = reachstim::testing::runCli({"db", "check", "--db", path});
+    QCOMPARE(check.exitCode, 1);
+    QCOMPARE(check.json()["schema_version"].toInt(), 1);
+    QCOMPARE(storage_test::fileBytes(path), before);
+    QVERIFY(!QFile::exists(pdf));
   }
 
   void newerFileIsRefusedAndUntouched() {
