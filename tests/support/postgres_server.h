@@ -40,8 +40,10 @@ class PostgresServer {
     }
   }
 
-  // Makes the cluster and starts it; false with *error set when any step fails.
-  bool start(QString* error) {
+  // Makes the cluster and starts it; false with *error set when any step fails. Tests run without fsync
+  // (faster on a loaded machine; nothing they check needs the disk); `durable` keeps the server's default.
+  bool start(QString* error, bool durable = false) {
+    durable_ = durable;
     const QString bin = binDir();
     if (!QFile::exists(bin + "/initdb") || !QFile::exists(bin + "/pg_ctl")) {
       *error = "no PostgreSQL server programs in " + bin + " (install the Debian package postgresql)";
@@ -194,6 +196,7 @@ class PostgresServer {
 
   QString folder_;
   int port_ = 0;
+  bool durable_ = false;
 };
 
 }  // namespace reachstim::testing
