@@ -30,8 +30,7 @@ std::string lastErrorText(const QSqlDatabase& db) {
 
 }  // namespace
 
-Status SqlTrialStore::connectServer(const OpenOptions& options) {
-  (void)options;
+Status SqlTrialStore::connectServer() {
   auto address = parseServerUrl(path_);
   if (!address) {
     return Error{address.error()};
@@ -49,12 +48,30 @@ Status SqlTrialStore::connectServer(const OpenOptions& options) {
   if (!db_.open()) {
     return Error{"cannot connect to " + quotedLocation() + ": " + lastErrorText(db_)};
   }
+  return setUpSession();
+}
+
+Status SqlTrialStore::setUpSession() {
   QSqlQuery query(db_);
-  if (readOnly_) {
-    // The server itself then refuses any write of this connection.
-    return exec(query, "SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY");
+  if (auto quiet = exec(query, "SET client_min_messages = warning"); !quiet || !readOnly_) {
+    return quiet;
   }
-  return exec(query, "SET client_min_messages = warning");
+  // The server itself then refuses any write of this connection.
+  return exec(query, "SET SESSION CHARACTERISTICS AS TRANSACTION READ ONLY");
+}
+
+Status SqlTrialStore::ensureConnected() {
+  if (dialect_ != Dialect::Postgres) {
+    return Done{};
+  }
+  if (!connectionLost_) {
+    QSqlQuery ping(db_);
+    if (ping.exec("SELECT 1")) {
+      return Done{};
+    }
+    connectionLost_ = true;
+  }
+  return reconnectIfLost();
 }
 
 Status SqlTrialStore::recoverDeadServerRecordings() {
@@ -126,10 +143,10 @@ Status SqlTrialStore::reconnectIfLost() {
   if (!db_.open()) {
     return Error{"the server " + quotedLocation() + " cannot be reached: " + lastErrorText(db_)};
   }
-  QSqlQuery query(db_);
-  if (auto set = exec(query, "SET client_min_messages = warning"); !set) {
+  if (auto set = setUpSession(); !set) {
     return set;
   }
+  QSqlQuery query(db_);
   const std::set<std::int64_t> open = lockedTrials_;
   for (std::int64_t id : open) {
     if (auto locked = lockTrial(id); !locked) {

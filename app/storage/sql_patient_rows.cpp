@@ -76,6 +76,9 @@ QString textOrEmpty(const QString& text) {
 }  // namespace
 
 Result<std::int64_t> SqlTrialStore::addPatient(const Patient& patient) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   if (patient.code.trimmed().isEmpty()) {
     return Error{"a patient needs a (pseudonymised) code"};
   }
@@ -97,6 +100,9 @@ Result<std::int64_t> SqlTrialStore::addPatient(const Patient& patient) {
 }
 
 Result<std::optional<Patient>> SqlTrialStore::patientByCode(const QString& code) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto prepared = prepare(query, QString(kPatientColumns) + " WHERE code = ?"); !prepared) {
     return Error{prepared.error()};
@@ -112,6 +118,9 @@ Result<std::optional<Patient>> SqlTrialStore::patientByCode(const QString& code)
 }
 
 Result<Patient> SqlTrialStore::patientById(std::int64_t patientId) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto done = selectById(query, QString(kPatientColumns) + " WHERE id = ?", patientId); !done) {
     return Error{done.error()};
@@ -123,6 +132,9 @@ Result<Patient> SqlTrialStore::patientById(std::int64_t patientId) {
 }
 
 Result<std::int64_t> SqlTrialStore::addSession(const SessionInfo& session) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto prepared = prepare(query,
                               "INSERT INTO sessions (patient_id, date, therapist, exoskeleton_notes, "
@@ -143,6 +155,9 @@ Result<std::int64_t> SqlTrialStore::addSession(const SessionInfo& session) {
 }
 
 Result<std::vector<SessionInfo>> SqlTrialStore::sessionsOf(std::int64_t patientId) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto done =
           selectById(query, QString(kSessionColumns) + " WHERE patient_id = ? ORDER BY date, id", patientId);
@@ -157,6 +172,9 @@ Result<std::vector<SessionInfo>> SqlTrialStore::sessionsOf(std::int64_t patientI
 }
 
 Result<SessionInfo> SqlTrialStore::sessionById(std::int64_t sessionId) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto done = selectById(query, QString(kSessionColumns) + " WHERE id = ?", sessionId); !done) {
     return Error{done.error()};
@@ -168,6 +186,9 @@ Result<SessionInfo> SqlTrialStore::sessionById(std::int64_t sessionId) {
 }
 
 Result<std::int64_t> SqlTrialStore::addCalibration(const Calibration& c) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   if (c.kind.isEmpty()) {
     return Error{"a calibration needs a kind"};
   }
@@ -194,6 +215,9 @@ Result<std::int64_t> SqlTrialStore::addCalibration(const Calibration& c) {
 
 Result<std::optional<Calibration>> SqlTrialStore::lastGoodCalibration(std::int64_t patientId,
                                                                       const QString& kind) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto prepared =
           prepare(query, QString(kCalibrationColumns) +
@@ -218,6 +242,9 @@ Result<std::optional<Calibration>> SqlTrialStore::lastGoodCalibration(std::int64
 }
 
 Result<std::vector<Calibration>> SqlTrialStore::calibrationsOf(std::int64_t sessionId) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto done = selectById(query, QString(kCalibrationColumns) + " WHERE c.session_id = ? ORDER BY c.id",
                              sessionId);

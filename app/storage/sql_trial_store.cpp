@@ -78,7 +78,7 @@ Result<std::unique_ptr<SqlTrialStore>> SqlTrialStore::open(const QString& path, 
     std::unique_ptr<SqlTrialStore> store(new SqlTrialStore(path, newConnectionName()));
     store->dialect_ = Dialect::Postgres;
     store->readOnly_ = readOnly;
-    if (auto connected = store->connectServer(options); !connected) {
+    if (auto connected = store->connectServer(); !connected) {
       return Error{connected.error()};
     }
     if (auto ready = store->openSchema(options); !ready) {
@@ -100,7 +100,7 @@ Result<std::unique_ptr<SqlTrialStore>> SqlTrialStore::open(const QString& path, 
   std::unique_ptr<SqlTrialStore> store(new SqlTrialStore(path, newConnectionName()));
   store->registered_ = true;
   store->readOnly_ = readOnly;
-  if (auto configured = store->configure(options); !configured) {
+  if (auto configured = store->openFile(); !configured) {
     return Error{configured.error()};
   }
   if (auto ready = store->openSchema(options); !ready) {
@@ -120,8 +120,7 @@ std::string SqlTrialStore::quotedLocation() const {
 }
 
 // The SQLite connection: the file checks were made by open().
-Status SqlTrialStore::configure(const OpenOptions& options) {
-  (void)options;
+Status SqlTrialStore::openFile() {
   db_ = QSqlDatabase::addDatabase("QSQLITE", connection_);
   if (!db_.isValid()) {
     return Error{"the Qt SQLite driver (QSQLITE) is not available"};
@@ -184,9 +183,13 @@ Status SqlTrialStore::openSchema(const OpenOptions& options) {
     version_ = *version;
   }
   const int target = options.target_version < 0 ? kLatestSchemaVersion : options.target_version;
-  auto migrated = version_ > kLatestSchemaVersion ? Result<int>(newer()) : migrate(db_, version_, target);
+  const bool tooNew = version_ > kLatestSchemaVersion;  // another workstation upgraded meanwhile
+  auto migrated = tooNew ? Result<int>(version_) : migrate(db_, version_, target);
   if (dialect_ == Dialect::Postgres) {
     exec(query, QString("SELECT pg_advisory_unlock(%1, 0)").arg(kServerLockClass));
+  }
+  if (tooNew) {
+    return newer();
   }
   if (!migrated) {
     return Error{"upgrading " + quoted(path_) + " failed (nothing of it was kept): " + migrated.error()};
@@ -430,6 +433,9 @@ Status SqlTrialStore::makeDurable() {
 }
 
 Result<std::vector<TrialInfo>> SqlTrialStore::trials(std::int64_t sessionId) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   const QString sql =
       QString(kTrialColumns) + (sessionId > 0 ? " WHERE session_id = ? ORDER BY id" : " ORDER BY id");
@@ -454,6 +460,9 @@ Result<std::vector<TrialInfo>> SqlTrialStore::trials(std::int64_t sessionId) {
 }
 
 Result<TrialInfo> SqlTrialStore::trialInfo(std::int64_t trialId) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto prepared = prepare(query, QString(kTrialColumns) + " WHERE id = ?"); !prepared) {
     return Error{prepared.error()};
@@ -485,6 +494,9 @@ Result<TrialInfo> SqlTrialStore::trialInfo(std::int64_t trialId) {
 }
 
 Result<trials::TrialRecord> SqlTrialStore::loadTrial(std::int64_t trialId) {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   auto info = trialInfo(trialId);
   if (!info) {
     return Error{info.error()};
@@ -535,6 +547,9 @@ Result<trials::TrialRecord> SqlTrialStore::loadTrial(std::int64_t trialId) {
 }
 
 Result<std::int64_t> SqlTrialStore::lastTrialId() {
+  if (auto connected = ensureConnected(); !connected) {
+    return Error{connected.error()};
+  }
   QSqlQuery query(db_);
   if (auto done = exec(query, "SELECT MAX(id) FROM trials"); !done) {
     return Error{done.error()};

@@ -102,7 +102,7 @@ class SqlTrialStore final : public TrialStore {
   static constexpr int kServerLockClass = 0x52535452;
 
   SqlTrialStore(QString path, QString connection);
-  Status configure(const OpenOptions& options);
+  Status openFile();
   Status openSchema(const OpenOptions& options);
   Status recoverDeadRecordings();
   Result<std::pair<std::int64_t, std::int64_t>> nextSequence(std::int64_t trialId);
@@ -111,11 +111,15 @@ class SqlTrialStore final : public TrialStore {
   Status closeTrial(std::int64_t trialId, const TrialEnd& end);
   std::string quotedLocation() const;
   // Server only (server_store.cpp).
-  Status connectServer(const OpenOptions& options);
+  Status connectServer();
   Status recoverDeadServerRecordings();
   Status lockTrial(std::int64_t trialId);
   void unlockTrial(std::int64_t trialId);
+  Status setUpSession();
   Status reconnectIfLost();
+  // Reads and single inserts: a server connection that broke meanwhile (a GUI open for hours across a
+  // server restart) is reopened first, at the cost of one round trip.
+  Status ensureConnected();
   void noteFailure();
   Result<bool> alreadyStored(std::int64_t trialId, std::size_t samples, std::size_t events);
 

@@ -211,6 +211,8 @@ class TstStoragePostgres : public QObject {
     QProcess helper;
     const qint64 trialId = startHelper(helper, {url, sidecar, "6"});
     QVERIFY2(trialId > 0, helper.readAllStandardError());
+    auto viewer = SqlTrialStore::open(url);  // a GUI's connection, open across the restart
+    QVERIFY2(viewer.ok(), viewer.error().c_str());
     QTest::qWait(1500);
     QVERIFY(server_.stop());
     QTest::qWait(1500);  // the recorder keeps the samples and retries meanwhile
@@ -231,6 +233,9 @@ class TstStoragePostgres : public QObject {
       QCOMPARE(trial->samples[k].time_s, static_cast<double>(k) * kSamplePeriod);
     }
     QCOMPARE(trial->samples.back().time_s, lastProduced_s);
+    auto seen = (*viewer)->trialInfo(trialId);  // reconnected by itself
+    QVERIFY2(seen.ok(), seen.error().c_str());
+    QCOMPARE(seen->samples, static_cast<std::int64_t>(producedCount));
     QCOMPARE(static_cast<int>(trial->events.size()), (producedCount + 24) / 25);
   }
 
