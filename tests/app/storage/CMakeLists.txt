@@ -4,6 +4,8 @@ reachstim_add_test(NAME tst_storage_round_trip SOURCES tst_storage_round_trip.cp
                    LABELS unit)
 reachstim_add_test(NAME tst_storage_bad_files SOURCES tst_storage_bad_files.cpp LIBRARIES reachstim_storage
                    LABELS unit)
+reachstim_add_test(NAME tst_store_location SOURCES tst_store_location.cpp LIBRARIES reachstim_storage
+                   LABELS unit)
 reachstim_add_test(NAME tst_recorder SOURCES tst_recorder.cpp LIBRARIES reachstim_storage LABELS unit)
 
 # The SIGKILL test runs a helper that records until it is killed.

@@ -132,6 +132,20 @@ class TstStoragePostgres : public QObject {
       QVERIFY(run.waitForFinished(120000));
       QVERIFY2(run.exitStatus() == QProcess::NormalExit && run.exitCode() == 0, run.readAllStandardError());
     }
+    // The commands that read take the URL as they take a file, and never print the password.
+    const auto check = reachstim::testing::runCli({"db", "check", "--db", url});
+    QVERIFY2(check.exitCode == 0, check.out.constData());
+    QCOMPARE(check.json()["integrity"].toString(), QString("ok"));
+    QCOMPARE(check.json()["trials"].toInt(), 4);
+    QVERIFY(!check.out.contains(PostgresServer::kPassword));
+    const auto report = reachstim::testing::runCli(
+        {"report", "--db", url, "--session", "last", "--out", dir_.filePath("workstations.pdf")});
+    QVERIFY2(report.exitCode == 0, report.err.constData());
+    const auto progress = reachstim::testing::runCli(
+        {"progress", "--db", url, "--patient", "P-0100", "--out", dir_.filePath("progress")});
+    QVERIFY2(progress.exitCode == 0, progress.err.constData());
+    QCOMPARE(progress.json()["db"].toString(), QString(url).remove(QString(":") + PostgresServer::kPassword));
+
     auto store = SqlTrialStore::open(url);
     QVERIFY2(store.ok(), store.error().c_str());
     auto patient = (*store)->patientByCode("P-0100");
