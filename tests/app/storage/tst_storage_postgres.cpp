@@ -1,6 +1,7 @@
 // The store on a real PostgreSQL server that the test starts itself (tests/support/postgres_server.h):
-// the same export as from a SQLite file, two workstations recording at once, a workstation killed
-// mid-trial, the server restarted mid-trial, a wrong password, nothing listening, a newer schema.
+// the same export as from a SQLite file, unique patient codes, two workstations recording at once, a
+// workstation killed mid-trial, the server restarted mid-trial, a server that stays away (what could not
+// be written is said), a wrong password, nothing listening, a newer schema.
 #include "app/reports/trial_export.h"
 #include "app/storage/schema.h"
 #include "app/storage/sql_trial_store.h"
@@ -251,6 +252,32 @@ class TstStoragePostgres : public QObject {
     QVERIFY2(seen.ok(), seen.error().c_str());
     QCOMPARE(seen->samples, static_cast<std::int64_t>(producedCount));
     QCOMPARE(static_cast<int>(trial->events.size()), (producedCount + 24) / 25);
+  }
+
+  void aServerThatStaysAwaySaysWhatCouldNotBeWritten() {
+    const QString url = newDatabase();
+    const QString sidecar = dir_.filePath("away.txt");
+    QProcess helper;
+    const qint64 trialId = startHelper(helper, {url, sidecar, "3"});
+    QVERIFY2(trialId > 0, helper.readAllStandardError());
+    QTest::qWait(1000);
+    QVERIFY(server_.stop());
+    // The trial runs to its end; the recorder then waits RecorderOptions::finish_retry (10 s) in vain.
+    QVERIFY(helper.waitForFinished(60000));
+    const QByteArray said = helper.readAllStandardError();
+    QCOMPARE(helper.exitCode(), 1);
+    QVERIFY2(said.contains("samples and") && said.contains("could not be written") &&
+                 said.contains("server is unreachable"),
+             said.constData());
+    QString error;
+    QVERIFY2(server_.startServer(&error), qPrintable(error));
+    auto store = SqlTrialStore::open(url);  // the helper is gone: its trial is found interrupted
+    QVERIFY2(store.ok(), store.error().c_str());
+    QCOMPARE((*store)->recoveredTrials(), 1);
+    auto info = (*store)->trialInfo(trialId);
+    QVERIFY(info.ok());
+    QCOMPARE(info->outcome, trials::TrialOutcome::Interrupted);
+    QVERIFY(info->samples > 0 && info->samples < produced(sidecar).first);
   }
 
   void aWrongPasswordIsRefusedWithoutRepeatingIt() {
