@@ -39,9 +39,9 @@ set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # reachstim_VERSION_amd64.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # Shared-library dependencies come from dpkg-shlibdeps; Qt's plug-ins are loaded at run time, so the
-# database drivers are named by hand.
+# database drivers (SQLite files, PostgreSQL servers) are named by hand.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6sql6-sqlite")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libqt6sql6-sqlite, libqt6sql6-psql")
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "NMES arm neuroprosthesis with a lockable passive exoskeleton\n\
  ReachStim moves the arm of a person with high tetraplegia by neuromuscular\n\

@@ -20,7 +20,7 @@ endif()
 run(dpkg-deb --field ${deb} Package Version Architecture Depends)
 set(fields "${output}")
 foreach(expected "Package: reachstim" "Version: ${VERSION}" "Architecture: amd64" "libqt6widgets6"
-                 "libqt6serialport6" "libqt6sql6-sqlite" "libqcustomplot" "libmujoco")
+                 "libqt6serialport6" "libqt6sql6-sqlite" "libqt6sql6-psql" "libqcustomplot" "libmujoco")
   string(FIND "${fields}" "${expected}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "the package's control fields lack '${expected}':\n${fields}")
