@@ -30,6 +30,7 @@ struct ThresholdStatus {
   bool holding = false;  // the joint moved far enough; its brake holds it while the ramp goes on
   std::array<bool, kMuscleCount> threshold_found{};
   std::array<bool, kMuscleCount> maximum_found{};
+  std::array<bool, kMuscleCount> brake_limited{};  // its maximum is where it slipped its locked brake
   StimulationCalibration found{};
   bool complete = false;  // ThresholdProcedure::complete()
 };

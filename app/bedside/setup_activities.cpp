@@ -86,6 +86,7 @@ void ThresholdActivity::fill(ActivityStatus& status) const noexcept {
   for (Muscle each : kAllMuscles) {
     t.threshold_found[index(each)] = procedure_.thresholdFound(each);
     t.maximum_found[index(each)] = procedure_.maximumFound(each);
+    t.brake_limited[index(each)] = procedure_.brakeLimited(each);
   }
   t.found = procedure_.result();
   t.complete = procedure_.complete();

@@ -191,7 +191,7 @@ int runStimCommand(CommandOptions& args) {
   const QString& command = args.command();
   args.addOption(
       "device", "SPEC",
-      QCoreApplication::translate("Cli", "the stimulator: rehastim1:PORT (rehastim2:PORT, rehamove3:PORT)"));
+      QCoreApplication::translate("Cli", "the stimulator: rehastim1:PORT, rehastim2:PORT or rehamove3:PORT"));
   args.addOption("channel", "N",
                  QCoreApplication::translate("Cli",
                                              "1 biceps, 2 anterior deltoid, 3 posterior deltoid, "

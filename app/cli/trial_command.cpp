@@ -45,10 +45,12 @@ int runTrialCommand(CommandOptions& args) {
       QCoreApplication::translate("Cli", "with --db: store the run as one session of this patient"));
   args.addOption("date", "YYYY-MM-DD",
                  QCoreApplication::translate("Cli", "with --patient: the session's date (default today)"));
-  args.addOption("stimulator", "SPEC",
-                 QCoreApplication::translate("Cli",
-                                             "run on this stimulator (rehastim1:PORT); needs --exoskeleton "
-                                             "and --calibration"));
+  args.addOption(
+      "stimulator", "SPEC",
+      QCoreApplication::translate(
+          "Cli",
+          "run on this stimulator (rehastim1:PORT, rehastim2:PORT or rehamove3:PORT); needs --exoskeleton "
+          "and --calibration"));
   args.addOption("exoskeleton", "SPEC",
                  QCoreApplication::translate("Cli", "run on this exoskeleton (exoboard:PORT[@BAUD])"));
   args.addOption(

@@ -1,6 +1,7 @@
 // reachstim: the clinician's application, on the virtual patient (--backend sim, the default), or on
 // real devices in its place.
-//   reachstim [--backend sim] [--stimulator rehastim1:PORT] [--exoskeleton exoboard:PORT[@BAUD]]
+//   reachstim [--backend sim] [--stimulator rehastim1:PORT|rehastim2:PORT|rehamove3:PORT] [--exoskeleton
+//   exoboard:PORT[@BAUD]]
 //             [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it] [--db FILE]
 // Options given here override the stored preferences for this run only. A device spec that is wrong or
 // a device that cannot be opened ends the program before any window opens (exit code 2, the reason on
@@ -38,10 +39,11 @@ struct Options {
   QCommandLineOption backend{
       "backend", QApplication::translate("main", "The devices: sim (the virtual patient, the default)."),
       "spec"};
-  QCommandLineOption stimulator{
-      "stimulator",
-      QApplication::translate("main", "A real stimulator in place of the backend's own: rehastim1:PORT."),
-      "spec"};
+  QCommandLineOption stimulator{"stimulator",
+                                QApplication::translate("main",
+                                                        "A real stimulator in place of the backend's own: "
+                                                        "rehastim1:PORT, rehastim2:PORT or rehamove3:PORT."),
+                                "spec"};
   QCommandLineOption exoskeleton{
       "exoskeleton",
       QApplication::translate("main",

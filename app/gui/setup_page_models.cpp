@@ -33,6 +33,7 @@ wizard::ThresholdModel thresholdModel(const bedside::ActivityStatus& status, dou
   wizard::ThresholdModel model;
   model.onsetFound = t.threshold_found;
   model.maximumFound = t.maximum_found;
+  model.brakeLimited = t.brake_limited;
   model.values = t.found;
   model.rampingMuscle =
       t.state == static_cast<int>(setup::ThresholdProcedure::State::Ramping) ? t.muscle : -1;
@@ -42,6 +43,7 @@ wizard::ThresholdModel thresholdModel(const bedside::ActivityStatus& status, dou
   model.patientSaysMax = t.patient_says_max;
   model.contractionVisible = t.contraction_visible;
   model.atSearchLimit = t.at_search_limit;
+  model.holding = t.holding;
   model.hands = toHands(status.hands);
   model.complete = t.complete;
   model.latched = status.latched;

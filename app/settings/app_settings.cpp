@@ -150,7 +150,8 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        {},
        {},
        "",
-       "a real stimulator in place of the backend's own (rehastim1:PORT); empty = the backend's own"},
+       "a real stimulator in place of the backend's own (rehastim1:PORT, rehastim2:PORT or rehamove3:PORT); "
+       "empty = the backend's own"},
       {kExoskeleton,
        SettingType::String,
        QString(),

@@ -103,12 +103,20 @@ Result<bool> ScriptedTherapist::thresholds() {
       }
       moment("thresholds_ramping");  // after the click: a slow observer must not shift the onset
     }
-    if (!waitFor([&] { return page->model().patientSaysMax || page->model().atSearchLimit; },
-                 kStepTimeout_s)) {
+    // The patient's limit, the search limit, or the procedure's own end where the muscle slips its
+    // locked brake (the maximum is then set: nothing to press).
+    if (!waitFor(
+            [&] {
+              const auto& model = page->model();
+              return model.patientSaysMax || model.atSearchLimit || model.rampingMuscle < 0;
+            },
+            kStepTimeout_s)) {
       return Error{"the patient never said enough"};
     }
-    if (auto ok = press(named(page, "maximumButton"), pace_.react_s, "maximum tolerated"); !ok) {
-      return ok;
+    if (page->model().rampingMuscle >= 0) {
+      if (auto ok = press(named(page, "maximumButton"), pace_.react_s, "maximum tolerated"); !ok) {
+        return ok;
+      }
     }
     if (!waitFor([&] { return page->model().rampingMuscle < 0; }, kStepTimeout_s)) {
       return Error{"the ramp did not end"};

@@ -24,6 +24,7 @@ struct PreflightModel {
 struct ThresholdModel {
   std::array<bool, kMuscleCount> onsetFound{};
   std::array<bool, kMuscleCount> maximumFound{};
+  std::array<bool, kMuscleCount> brakeLimited{};  // the maximum is where the muscle slipped its locked brake
   StimulationCalibration values{};
   int rampingMuscle = -1;  // index(Muscle) being ramped, -1 when none
   double charge_uC = 0.0;
@@ -32,6 +33,7 @@ struct ThresholdModel {
   bool patientSaysMax = false;      // the (virtual) patient reports the limit of tolerance
   bool contractionVisible = false;  // the (virtual) muscle visibly contracts under the skin
   bool atSearchLimit = false;
+  bool holding = false;  // the joint moved far enough: its brake holds it while the ramp goes on
   Hands hands = Hands::Off;
   bool complete = false;  // every maximum and the medial deltoid's onset found
   bool latched = false;   // the safety supervisor stopped everything

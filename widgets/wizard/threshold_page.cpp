@@ -160,7 +160,11 @@ void ThresholdPage::refresh() {
   for (int row = 0; row < static_cast<int>(kMuscleCount); ++row) {
     const std::size_t m = index(kThresholdOrder[static_cast<std::size_t>(row)]);
     table_->item(row, 2)->setText(model_.onsetFound[m] ? charge(model_.values[m].threshold_uC) : tr("—"));
-    table_->item(row, 3)->setText(model_.maximumFound[m] ? charge(model_.values[m].max_uC) : tr("—"));
+    // A maximum set where the muscle slipped its locked brake is marked: the muscle is stronger than
+    // the brake at that charge, so the controllers never ask for more (docs/SAFETY.md).
+    const QString maximum = model_.maximumFound[m] ? charge(model_.values[m].max_uC) : tr("—");
+    table_->item(row, 3)->setText(
+        model_.maximumFound[m] && model_.brakeLimited[m] ? tr("%1 (brake)").arg(maximum) : maximum);
   }
   const bool ramping = model_.rampingMuscle >= 0;
   const bool handsBusy = model_.hands == Hands::Guiding || model_.hands == Hands::Locking;
@@ -180,10 +184,19 @@ void ThresholdPage::refresh() {
         tr("Safety stop: stimulation is off and every brake is locked. Reset in the main window."));
   } else if (handsBusy) {
     hint_->setText(tr("The therapist is moving the arm…"));
+  } else if (model_.holding && ramping) {
+    hint_->setText(
+        tr("The contraction is seen: the brake holds the joint while the ramp goes on to the "
+           "maximum tolerated charge."));
   } else if (model_.atSearchLimit && ramping) {
     hint_->setText(tr("The search limit is reached: press \"Maximum tolerated\" or Stop."));
   } else if (model_.complete) {
     hint_->setText(tr("All muscles done. Redo one by selecting it, or go on."));
+  } else if (model_.maximumFound[static_cast<std::size_t>(selected_)] &&
+             model_.brakeLimited[static_cast<std::size_t>(selected_)]) {
+    hint_->setText(
+        tr("The ramp ended where the muscle began to push the joint through its locked brake: "
+           "that charge is its maximum (marked \"brake\")."));
   } else {
     hint_->setText(tr("Selected: %1.").arg(muscleName(kAllMuscles[static_cast<std::size_t>(selected_)])));
   }

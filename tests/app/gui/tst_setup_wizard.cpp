@@ -90,9 +90,17 @@ class TstSetupWizard : public QObject {
       if (!thresholds->model().patientSaysMax) {
         QVERIFY(press(named(thresholds, "visibleButton")));
       }
+      // The patient's limit, the search limit, or the ramp's own end where the muscle slips its
+      // locked brake (then the maximum is set and marked, nothing to press).
       QVERIFY(QTest::qWaitFor(
-          [&] { return thresholds->model().patientSaysMax || thresholds->model().atSearchLimit; }, 60000));
-      QVERIFY(press(named(thresholds, "maximumButton")));
+          [&] {
+            const auto& model = thresholds->model();
+            return model.patientSaysMax || model.atSearchLimit || model.rampingMuscle < 0;
+          },
+          60000));
+      if (thresholds->model().rampingMuscle >= 0) {
+        QVERIFY(press(named(thresholds, "maximumButton")));
+      }
       QVERIFY(QTest::qWaitFor([&] { return thresholds->model().rampingMuscle < 0; }, kWaitMs));
     }
     QVERIFY(thresholds->model().complete);
