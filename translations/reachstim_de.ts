@@ -227,6 +227,50 @@
         <source>with --patient: the session&apos;s date (default today)</source>
         <translation>mit --patient: das Datum der Sitzung (Standard heute)</translation>
     </message>
+    <message>
+        <source>the virtual patient behind a RehaStim 1 and the exoskeleton board on pseudo-terminals</source>
+        <translation>der virtuelle Patient hinter einem RehaStim 1 und der Exoskelett-Platine auf Pseudo-Terminals</translation>
+    </message>
+    <message>
+        <source>bench check of one channel on a real stimulator (ramp, hold, Stop)</source>
+        <translation>Prüfung eines Kanals an einem echten Stimulator (Rampe, Halten, Stopp)</translation>
+    </message>
+    <message>
+        <source>folder for the files rehastim1 and exoboard, each holding its device&apos;s path</source>
+        <translation>Ordner für die Dateien rehastim1 und exoboard, jede mit dem Pfad ihres Geräts</translation>
+    </message>
+    <message>
+        <source>the stimulator: rehastim1:PORT, rehastim2:PORT or rehamove3:PORT</source>
+        <translation>der Stimulator: rehastim1:PORT, rehastim2:PORT oder rehamove3:PORT</translation>
+    </message>
+    <message>
+        <source>1 biceps, 2 anterior deltoid, 3 posterior deltoid, 4 medial deltoid</source>
+        <translation>1 Bizeps, 2 vorderer Deltamuskel, 3 hinterer Deltamuskel, 4 mittlerer Deltamuskel</translation>
+    </message>
+    <message>
+        <source>charge to ramp up to and hold (uC, at most 40)</source>
+        <translation>Ladung, bis zu der hochgefahren und die gehalten wird (uC, höchstens 40)</translation>
+    </message>
+    <message>
+        <source>length of the run, ramp included (s)</source>
+        <translation>Dauer des Laufs, Rampe eingeschlossen (s)</translation>
+    </message>
+    <message>
+        <source>acknowledgement wait per command (default: the device&apos;s)</source>
+        <translation>Wartezeit auf die Quittung je Befehl (Vorgabe: die des Geräts)</translation>
+    </message>
+    <message>
+        <source>run on this stimulator (rehastim1:PORT, rehastim2:PORT or rehamove3:PORT); needs --exoskeleton and --calibration</source>
+        <translation>an diesem Stimulator ausführen (rehastim1:PORT, rehastim2:PORT oder rehamove3:PORT); braucht --exoskeleton und --calibration</translation>
+    </message>
+    <message>
+        <source>run on this exoskeleton (exoboard:PORT[@BAUD])</source>
+        <translation>an diesem Exoskelett ausführen (exoboard:PORT[@BAUD])</translation>
+    </message>
+    <message>
+        <source>with hardware: where an object of the task stands (global frame, m); repeatable</source>
+        <translation>mit Hardware: wo ein Gegenstand der Aufgabe steht (globales System, m); wiederholbar</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -505,8 +549,12 @@
         <translation>Die Geräte konnten nicht geöffnet werden: %1</translation>
     </message>
     <message>
-        <source>A real stimulator in place of the backend&apos;s own: rehastim1:PORT.</source>
-        <translation>Ein echter Stimulator anstelle des Stimulators des Backends: rehastim1:PORT.</translation>
+        <source>A real stimulator in place of the backend&apos;s own: rehastim1:PORT, rehastim2:PORT or rehamove3:PORT.</source>
+        <translation>Ein echter Stimulator statt des eigenen des Backends: rehastim1:PORT, rehastim2:PORT oder rehamove3:PORT.</translation>
+    </message>
+    <message>
+        <source>A real exoskeleton in place of the backend&apos;s own: exoboard:PORT[@BAUD].</source>
+        <translation>Ein echtes Exoskelett statt des eigenen des Backends: exoboard:PORT[@BAUD].</translation>
     </message>
 </context>
 <context>
@@ -679,6 +727,26 @@ Der Therapeut startet das System neu.</translation>
         <source>Gaze</source>
         <translation>Blick</translation>
     </message>
+    <message>
+        <source>LOST</source>
+        <translation>GETRENNT</translation>
+    </message>
+    <message>
+        <source>no valid encoder angles</source>
+        <translation>keine gültigen Winkel der Encoder</translation>
+    </message>
+    <message>
+        <source>not acknowledging</source>
+        <translation>quittiert nicht</translation>
+    </message>
+    <message>
+        <source>hand not seen</source>
+        <translation>Hand nicht gesehen</translation>
+    </message>
+    <message>
+        <source>%1 lost: %2</source>
+        <translation>%1 getrennt: %2</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::GazeLink</name>
@@ -826,6 +894,10 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>4  Progress</source>
         <translation>4  Verlauf</translation>
+    </message>
+    <message>
+        <source>%1 lost (%2): stimulation off, brakes locked. Reconnect it and restart ReachStim.</source>
+        <translation>%1 getrennt (%2): Stimulation aus, Bremsen fest. Neu verbinden und ReachStim neu starten.</translation>
     </message>
 </context>
 <context>
@@ -1626,6 +1698,69 @@ Der Therapeut startet das System neu.</translation>
         <source>dose uC*s</source>
         <translation>Dosis uC*s</translation>
     </message>
+    <message>
+        <source>Arm: upper arm %1 cm, forearm %2 cm, forearm link rotation %3 deg</source>
+        <translation>Arm: Oberarm %1 cm, Unterarm %2 cm, Drehung des Unterarmglieds %3 Grad</translation>
+    </message>
+    <message>
+        <source>Kinematic calibration: RMS %1 cm over the poses</source>
+        <translation>Kinematische Kalibrierung: RMS %1 cm über die Posen</translation>
+    </message>
+    <message>
+        <source>Shoulder model: dead time %1 samples (%2 ms), fit %3 %</source>
+        <translation>Schultermodell: Totzeit %1 Abtastwerte (%2 ms), Anpassung %3 %</translation>
+    </message>
+    <message>
+        <source>%1: threshold %2 uC, maximum %3 uC</source>
+        <translation>%1: Schwelle %2 uC, Maximum %3 uC</translation>
+    </message>
+    <message>
+        <source>Rest pose (deg): %1</source>
+        <translation>Ruheposition (Grad): %1</translation>
+    </message>
+    <message>
+        <source>Mouth pose (deg): %1</source>
+        <translation>Mundposition (Grad): %1</translation>
+    </message>
+    <message>
+        <source>Set-up time: %1 s</source>
+        <translation>Dauer der Einrichtung: %1 s</translation>
+    </message>
+    <message>
+        <source>(its values are in the appendix)</source>
+        <translation>(seine Werte stehen im Anhang)</translation>
+    </message>
+    <message>
+        <source>Appendix: calibration values</source>
+        <translation>Anhang: Kalibrierwerte</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::PlacementControl</name>
+    <message>
+        <source>Release brakes for placement</source>
+        <translation>Bremsen zum Positionieren lösen</translation>
+    </message>
+    <message>
+        <source>Lock brakes (arm placed)</source>
+        <translation>Bremsen feststellen (Arm platziert)</translation>
+    </message>
+    <message>
+        <source>Brakes locked (safety stop).</source>
+        <translation>Bremsen fest (Sicherheitsstopp).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Brakes released:&lt;/b&gt; move the arm by hand. They lock again in %1 s, or press Lock.</source>
+        <translation>&lt;b&gt;Bremsen gelöst:&lt;/b&gt; den Arm von Hand bewegen. Sie werden in %1 s wieder fest, oder Feststellen drücken.</translation>
+    </message>
+    <message>
+        <source>Brakes locked again after the time-out: release them again to go on.</source>
+        <translation>Bremsen nach Ablauf der Zeit wieder fest: zum Weitermachen erneut lösen.</translation>
+    </message>
+    <message>
+        <source>Brakes locked.</source>
+        <translation>Bremsen fest.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::wizard::PoseCoverageView</name>
@@ -2054,6 +2189,18 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>%1; the muscle visibly contracts.</source>
         <translation>%1; der Muskel kontrahiert sichtbar.</translation>
+    </message>
+    <message>
+        <source>%1 (brake)</source>
+        <translation>%1 (Bremse)</translation>
+    </message>
+    <message>
+        <source>The contraction is seen: the brake holds the joint while the ramp goes on to the maximum tolerated charge.</source>
+        <translation>Die Kontraktion ist sichtbar: die Bremse hält das Gelenk, während die Rampe bis zur maximal tolerierten Ladung weiterläuft.</translation>
+    </message>
+    <message>
+        <source>The ramp ended where the muscle began to push the joint through its locked brake: that charge is its maximum (marked &quot;brake&quot;).</source>
+        <translation>Die Rampe endete, wo der Muskel das Gelenk durch seine feste Bremse zu drücken begann: diese Ladung ist sein Maximum (markiert mit „Bremse“).</translation>
     </message>
 </context>
 </TS>

@@ -227,6 +227,50 @@
         <source>with --patient: the session&apos;s date (default today)</source>
         <translation>con --patient: la data della seduta (predefinita oggi)</translation>
     </message>
+    <message>
+        <source>the virtual patient behind a RehaStim 1 and the exoskeleton board on pseudo-terminals</source>
+        <translation>il paziente virtuale dietro un RehaStim 1 e la scheda dell&apos;esoscheletro su pseudo-terminali</translation>
+    </message>
+    <message>
+        <source>bench check of one channel on a real stimulator (ramp, hold, Stop)</source>
+        <translation>verifica di un canale su uno stimolatore reale (rampa, mantenimento, stop)</translation>
+    </message>
+    <message>
+        <source>folder for the files rehastim1 and exoboard, each holding its device&apos;s path</source>
+        <translation>cartella per i file rehastim1 ed exoboard, ciascuno con il percorso del suo dispositivo</translation>
+    </message>
+    <message>
+        <source>the stimulator: rehastim1:PORT, rehastim2:PORT or rehamove3:PORT</source>
+        <translation>lo stimolatore: rehastim1:PORT, rehastim2:PORT o rehamove3:PORT</translation>
+    </message>
+    <message>
+        <source>1 biceps, 2 anterior deltoid, 3 posterior deltoid, 4 medial deltoid</source>
+        <translation>1 bicipite, 2 deltoide anteriore, 3 deltoide posteriore, 4 deltoide mediale</translation>
+    </message>
+    <message>
+        <source>charge to ramp up to and hold (uC, at most 40)</source>
+        <translation>carica da raggiungere in rampa e mantenere (uC, al massimo 40)</translation>
+    </message>
+    <message>
+        <source>length of the run, ramp included (s)</source>
+        <translation>durata della prova, rampa inclusa (s)</translation>
+    </message>
+    <message>
+        <source>acknowledgement wait per command (default: the device&apos;s)</source>
+        <translation>attesa della conferma per comando (predefinita: quella del dispositivo)</translation>
+    </message>
+    <message>
+        <source>run on this stimulator (rehastim1:PORT, rehastim2:PORT or rehamove3:PORT); needs --exoskeleton and --calibration</source>
+        <translation>eseguire su questo stimolatore (rehastim1:PORT, rehastim2:PORT o rehamove3:PORT); richiede --exoskeleton e --calibration</translation>
+    </message>
+    <message>
+        <source>run on this exoskeleton (exoboard:PORT[@BAUD])</source>
+        <translation>eseguire su questo esoscheletro (exoboard:PORT[@BAUD])</translation>
+    </message>
+    <message>
+        <source>with hardware: where an object of the task stands (global frame, m); repeatable</source>
+        <translation>con hardware: dove si trova un oggetto del compito (sistema globale, m); ripetibile</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -505,8 +549,12 @@
         <translation>Impossibile aprire i dispositivi: %1</translation>
     </message>
     <message>
-        <source>A real stimulator in place of the backend&apos;s own: rehastim1:PORT.</source>
-        <translation>Uno stimolatore reale al posto di quello del backend: rehastim1:PORT.</translation>
+        <source>A real stimulator in place of the backend&apos;s own: rehastim1:PORT, rehastim2:PORT or rehamove3:PORT.</source>
+        <translation>Uno stimolatore reale al posto di quello del backend: rehastim1:PORT, rehastim2:PORT o rehamove3:PORT.</translation>
+    </message>
+    <message>
+        <source>A real exoskeleton in place of the backend&apos;s own: exoboard:PORT[@BAUD].</source>
+        <translation>Un esoscheletro reale al posto di quello del backend: exoboard:PORT[@BAUD].</translation>
     </message>
 </context>
 <context>
@@ -679,6 +727,26 @@ Il terapista riavvia il sistema.</translation>
         <source>Gaze</source>
         <translation>Sguardo</translation>
     </message>
+    <message>
+        <source>LOST</source>
+        <translation>PERSO</translation>
+    </message>
+    <message>
+        <source>no valid encoder angles</source>
+        <translation>nessun angolo valido dagli encoder</translation>
+    </message>
+    <message>
+        <source>not acknowledging</source>
+        <translation>non conferma</translation>
+    </message>
+    <message>
+        <source>hand not seen</source>
+        <translation>mano non vista</translation>
+    </message>
+    <message>
+        <source>%1 lost: %2</source>
+        <translation>%1 perso: %2</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::GazeLink</name>
@@ -826,6 +894,10 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>4  Progress</source>
         <translation>4  Andamento</translation>
+    </message>
+    <message>
+        <source>%1 lost (%2): stimulation off, brakes locked. Reconnect it and restart ReachStim.</source>
+        <translation>%1 perso (%2): stimolazione spenta, freni bloccati. Ricollegarlo e riavviare ReachStim.</translation>
     </message>
 </context>
 <context>
@@ -1626,6 +1698,69 @@ Il terapista riavvia il sistema.</translation>
         <source>dose uC*s</source>
         <translation>dose uC*s</translation>
     </message>
+    <message>
+        <source>Arm: upper arm %1 cm, forearm %2 cm, forearm link rotation %3 deg</source>
+        <translation>Braccio: braccio %1 cm, avambraccio %2 cm, rotazione del segmento dell&apos;avambraccio %3 gradi</translation>
+    </message>
+    <message>
+        <source>Kinematic calibration: RMS %1 cm over the poses</source>
+        <translation>Calibrazione cinematica: RMS %1 cm sulle pose</translation>
+    </message>
+    <message>
+        <source>Shoulder model: dead time %1 samples (%2 ms), fit %3 %</source>
+        <translation>Modello della spalla: tempo morto %1 campioni (%2 ms), adattamento %3 %</translation>
+    </message>
+    <message>
+        <source>%1: threshold %2 uC, maximum %3 uC</source>
+        <translation>%1: soglia %2 uC, massimo %3 uC</translation>
+    </message>
+    <message>
+        <source>Rest pose (deg): %1</source>
+        <translation>Posizione di riposo (gradi): %1</translation>
+    </message>
+    <message>
+        <source>Mouth pose (deg): %1</source>
+        <translation>Posizione alla bocca (gradi): %1</translation>
+    </message>
+    <message>
+        <source>Set-up time: %1 s</source>
+        <translation>Durata della configurazione: %1 s</translation>
+    </message>
+    <message>
+        <source>(its values are in the appendix)</source>
+        <translation>(i suoi valori sono in appendice)</translation>
+    </message>
+    <message>
+        <source>Appendix: calibration values</source>
+        <translation>Appendice: valori di calibrazione</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::wizard::PlacementControl</name>
+    <message>
+        <source>Release brakes for placement</source>
+        <translation>Sbloccare i freni per il posizionamento</translation>
+    </message>
+    <message>
+        <source>Lock brakes (arm placed)</source>
+        <translation>Bloccare i freni (braccio posizionato)</translation>
+    </message>
+    <message>
+        <source>Brakes locked (safety stop).</source>
+        <translation>Freni bloccati (arresto di sicurezza).</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Brakes released:&lt;/b&gt; move the arm by hand. They lock again in %1 s, or press Lock.</source>
+        <translation>&lt;b&gt;Freni sbloccati:&lt;/b&gt; muovere il braccio a mano. Si bloccano di nuovo tra %1 s, oppure premere Blocca.</translation>
+    </message>
+    <message>
+        <source>Brakes locked again after the time-out: release them again to go on.</source>
+        <translation>Freni di nuovo bloccati dopo il tempo limite: sbloccarli di nuovo per continuare.</translation>
+    </message>
+    <message>
+        <source>Brakes locked.</source>
+        <translation>Freni bloccati.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::wizard::PoseCoverageView</name>
@@ -2054,6 +2189,18 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>%1; the muscle visibly contracts.</source>
         <translation>%1; il muscolo si contrae visibilmente.</translation>
+    </message>
+    <message>
+        <source>%1 (brake)</source>
+        <translation>%1 (freno)</translation>
+    </message>
+    <message>
+        <source>The contraction is seen: the brake holds the joint while the ramp goes on to the maximum tolerated charge.</source>
+        <translation>La contrazione è visibile: il freno tiene l&apos;articolazione mentre la rampa prosegue fino alla carica massima tollerata.</translation>
+    </message>
+    <message>
+        <source>The ramp ended where the muscle began to push the joint through its locked brake: that charge is its maximum (marked &quot;brake&quot;).</source>
+        <translation>La rampa si è fermata dove il muscolo ha iniziato a spingere l&apos;articolazione attraverso il freno bloccato: quella carica è il suo massimo (segnato «freno»).</translation>
     </message>
 </context>
 </TS>
