@@ -4,4 +4,7 @@ reachstim_add_test(NAME tst_cli_emulate SOURCES tst_cli_emulate.cpp LIBRARIES re
                    LABELS sim TIMEOUT 300)
 add_dependencies(tst_cli_emulate reachstim-cli)
 reachstim_add_test(NAME tst_cli_emulate_trial SOURCES tst_cli_emulate_trial.cpp LABELS sim TIMEOUT 400)
+# A wall-clock trial through real protocols: its 20 ms acknowledgement budget is a real-time claim, so it
+# runs alone, not beside the other tests (CTest RUN_SERIAL).
+set_tests_properties(tst_cli_emulate_trial PROPERTIES RUN_SERIAL TRUE)
 add_dependencies(tst_cli_emulate_trial reachstim-cli)
