@@ -12,6 +12,9 @@ SupervisedStep::SupervisedStep(Stimulator& stimulator, Exoskeleton& exoskeleton,
       emergencyStop_(emergencyStop),
       supervisor_(std::make_unique<SafetySupervisor>(limits, emergencyStop)) {
   addStopReactions(emergencyStop_, stimulator_, &exoskeleton_);
+  if (const auto acks = stimulator_.acknowledgements()) {
+    nackedSeen_ = acks->nacked;  // refusals before this step (while opening) are the opener's business
+  }
 }
 
 void SupervisedStep::setLimits(const SafetyLimits& limits) {
@@ -31,6 +34,12 @@ SensorFrame SupervisedStep::read(double now_s) noexcept {
   frame.angles_valid = exo.valid;
   frame.brakes_locked = exo.brakes_locked;
   frame.stimulator_ack = lastAck_;
+  frame.stimulator_refused = lastRefused_;
+  // A vanished port is known at once (the backend's I/O thread saw it): the supervisor stops in this
+  // tick instead of waiting for missed acknowledgements or stale angles.
+  frame.device_lost = !stimulator_.connected()    ? "stimulator"
+                      : !exoskeleton_.connected() ? "exoskeleton"
+                                                  : nullptr;
   frame.tracker = tracker_.latest();
   return frame;
 }
@@ -46,6 +55,11 @@ void SupervisedStep::run(const TickContext& context, StepClient& client) noexcep
   out.newly_latched = out.latched && !wasLatched;
 
   lastAck_ = stimulator_.send(out.command.charge_uC);
+  // A negative acknowledgement is the device's own "no" (SCIENCEMODE.md 4.1): the next tick stops.
+  if (const auto acks = stimulator_.acknowledgements()) {
+    lastRefused_ = acks->nacked > nackedSeen_;
+    nackedSeen_ = acks->nacked;
+  }
   if (out.latched) {
     stimulator_.stopAll();  // a stimulator that stopped acknowledging may not have applied the zeros
   }

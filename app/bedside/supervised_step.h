@@ -22,6 +22,7 @@
 #include "engine/runtime/tick_handler.h"
 #include "engine/safety/supervisor.h"
 
+#include <cstdint>
 #include <memory>
 
 namespace reachstim::bedside {
@@ -77,6 +78,8 @@ class SupervisedStep {
   EmergencyStop& emergencyStop_;
   std::unique_ptr<SafetySupervisor> supervisor_;
   bool lastAck_ = true;
+  bool lastRefused_ = false;      // the last send() was answered with a negative acknowledgement
+  std::uint64_t nackedSeen_ = 0;  // the stimulator's negative acknowledgements counted so far
 };
 
 }  // namespace reachstim::bedside

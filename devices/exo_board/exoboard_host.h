@@ -79,7 +79,7 @@ class ExoBoardHost final : public Exoskeleton {
   // and why it is down when it is.
   std::string description() const;
   // Any thread; real-time safe. False once the port vanished (readings stay invalid from then on).
-  bool connected() const { return !disconnected_.load(std::memory_order_acquire); }
+  bool connected() const override { return !disconnected_.load(std::memory_order_acquire); }
   // Any thread; not real-time safe.
   HostCounters counters() const;
 

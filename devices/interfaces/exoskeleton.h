@@ -29,6 +29,9 @@ class Exoskeleton {
   // requesting thread), ahead of the tick's own setBrakes(). A later setBrakes() overrides it.
   // Any thread (concurrently with the tick); real-time safe; never blocks.
   virtual void lockAllBrakes() = 0;
+  // false once the device is gone (its port vanished); a device without a link is always there. Any
+  // thread; real-time safe.
+  virtual bool connected() const { return true; }
 };
 
 }  // namespace reachstim

@@ -20,8 +20,12 @@ struct SensorFrame {
   double time_s = 0.0;  // monotonic time of the read
   JointArray angles{};  // rad, encoder readings
   bool angles_valid = false;
-  BrakeArray brakes_locked{};   // state reported by the exoskeleton
-  bool stimulator_ack = false;  // the last stimulation command was acknowledged
+  BrakeArray brakes_locked{};       // state reported by the exoskeleton
+  bool stimulator_ack = false;      // the last stimulation command was acknowledged
+  bool stimulator_refused = false;  // ... and the device refused it (a negative acknowledgement)
+  // The device whose link is gone (its port vanished), as static text ("stimulator", "exoskeleton");
+  // null while both are there.
+  const char* device_lost = nullptr;
   TrackerSample tracker;
 };
 

@@ -43,6 +43,15 @@ bool SafetySupervisor::findFault(const SensorFrame& frame, const ActuatorCommand
                          name(emergencyStop_.firstSource()));
     return true;
   }
+  if (frame.device_lost != nullptr) {
+    *event = Event::make(t, EventKind::SafetyFault, "%s link lost (its port vanished)", frame.device_lost);
+    return true;
+  }
+  if (frame.stimulator_refused) {
+    *event = Event::make(t, EventKind::SafetyFault,
+                         "stimulator refused the last command (negative acknowledgement)");
+    return true;
+  }
   if (consecutiveOverruns_ > limits_.max_consecutive_overruns) {
     *event = Event::make(t, EventKind::SafetyFault, "%d consecutive loop overruns (limit %d)",
                          consecutiveOverruns_, limits_.max_consecutive_overruns);

@@ -6,7 +6,9 @@
 // resets it explicitly.
 //
 // Checks, in this order (the first that fails names the fault):
-//  1. emergency stop raised by any EStopSource;
+//  1. emergency stop raised by any EStopSource; then a device whose link is gone (frame.device_lost,
+//     its port vanished) and a stimulator that refused the last command (a negative acknowledgement):
+//     both known for certain, so they stop at once (SCIENCEMODE.md 4.1);
 //  2. loop overruns: one overrun is an Overrun event only (the stimulator keeps its last pulse for
 //     one more 40 ms period); more than max_consecutive_overruns in a row is a fault;
 //  3. sensor freshness: the frame's time must advance with valid angles at least every

@@ -1,12 +1,15 @@
-// The emergency stop through the one supervised step: raising it stops the stimulator and locks the
-// brakes from the raising thread at once (the reactions the step registers), the next tick latches as
-// before, and a stop raised while a tick is deciding is repeated after that tick's writes.
+// The stops that do not wait, through the one supervised step: raising the emergency stop stops the
+// stimulator and locks the brakes from the raising thread at once (the reactions the step registers),
+// the next tick latches as before, and a stop raised while a tick is deciding is repeated after that
+// tick's writes. A device whose port vanished stops the very tick that reads it; a negative
+// acknowledgement stops the next tick (the first that knows of it).
 #include "app/bedside/supervised_step.h"
 
 #include <QtTest>
 
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,6 +46,14 @@ class JournalStimulator final : public Stimulator {
   }
   void stopAll() override { journal_.add("stopAll"); }
   std::string description() const override { return "journal"; }
+  std::optional<StimulatorAcks> acknowledgements() const override {
+    return StimulatorAcks{sent, sent - nacked, nacked, 0};
+  }
+  bool connected() const override { return present; }
+
+  bool present = true;
+  std::uint64_t sent = 0;
+  std::uint64_t nacked = 0;
 
  private:
   Journal& journal_;
@@ -62,6 +73,9 @@ class JournalExoskeleton final : public Exoskeleton {
     journal_.add(lock == BrakeArray{true, true, true} ? "setBrakes locked" : "setBrakes");
   }
   void lockAllBrakes() override { journal_.add("lockAllBrakes"); }
+  bool connected() const override { return present; }
+
+  bool present = true;
 
  private:
   Journal& journal_;
@@ -188,6 +202,54 @@ class TstSupervisedStepEstop : public QObject {
                                                      "stopAll", "lockAllBrakes"}));
     step3.run(tickAt(1), plain);
     QVERIFY(plain.last.newly_latched);
+  }
+
+  void aVanishedPortStopsTheTickThatReadsIt() {
+    for (const bool stimulatorGoes : {true, false}) {
+      Journal journal;
+      JournalStimulator stim(journal);
+      JournalExoskeleton exo(journal);
+      NoTracker tracker;
+      EmergencyStop stop;
+      SupervisedStep step(stim, exo, tracker, stop, limits());
+      Client client;
+      for (std::uint64_t k = 0; k < 5; ++k) {
+        step.run(tickAt(k), client);
+        QVERIFY(!client.last.latched);
+      }
+      (stimulatorGoes ? stim.present : exo.present) = false;
+      step.run(tickAt(5), client);
+      QVERIFY(client.last.newly_latched);
+      QCOMPARE(client.last.command.charge_uC, MuscleArray{});
+      QCOMPARE(client.last.command.brakes_lock, (BrakeArray{true, true, true}));
+      QCOMPARE(client.last.event.kind, EventKind::SafetyFault);
+      const std::string detail = client.last.event.detail.data();
+      QVERIFY2(detail == (stimulatorGoes ? "stimulator" : "exoskeleton") +
+                             std::string(" link lost (its port vanished)"),
+               detail.c_str());
+    }
+  }
+
+  void aNegativeAcknowledgementStopsTheNextTick() {
+    Journal journal;
+    JournalStimulator stim(journal);
+    stim.nacked = 3;  // refusals while the device was opened are not this step's
+    JournalExoskeleton exo(journal);
+    NoTracker tracker;
+    EmergencyStop stop;
+    SupervisedStep step(stim, exo, tracker, stop, limits());
+    Client client;
+    step.run(tickAt(0), client);
+    step.run(tickAt(1), client);
+    QVERIFY(!client.last.latched);
+    ++stim.nacked;  // the device says no to what tick 2 sends
+    step.run(tickAt(2), client);
+    QVERIFY(!client.last.latched);  // it cannot know before it sent
+    step.run(tickAt(3), client);
+    QVERIFY(client.last.newly_latched);
+    QCOMPARE(client.last.command.charge_uC, MuscleArray{});
+    QCOMPARE(std::string(client.last.event.detail.data()),
+             std::string("stimulator refused the last command (negative acknowledgement)"));
   }
 };
 
