@@ -25,6 +25,7 @@ target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_li
 # The headless trial on the virtual patient, shared by the trial and study commands (and their tests).
 add_library(reachstim_trial_lib STATIC
   trial_runner.cpp
+  study_runner.cpp
   hardware_trial.cpp
   database_recording.cpp
   database_session.cpp

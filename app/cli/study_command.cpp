@@ -1,11 +1,13 @@
-// reachstim-cli study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR
-// The paper's validation (section 2.6) on the virtual patient: subjects S1-S5, five drinking trials each.
-// Each subject's trial files go into DIR/S1 ... DIR/S5; DIR/tables.md and DIR/tables.csv hold our figures
-// in the layout of Tables 2-4 beside the paper's. Progress on stderr.
+// reachstim-cli study [--cohort random [--count N]] [--no-slip-correction] [--repeat 5] [--seed N] --out DIR
+// The paper's validation (section 2.6) on the virtual patient: subjects S1-S5, or with --cohort random N
+// subjects sampled inside the cohort ranges (docs/VIRTUAL_PATIENT.md section 4) from --seed, five drinking
+// trials each. Each subject's trial files go into DIR/S1 ... DIR/S5 (DIR/R01 ... for a random cohort);
+// DIR/tables.md and DIR/tables.csv hold our figures in the layout of Tables 2-4 beside the paper's.
+// A subject that cannot be set up is reported there and the others go on (study_runner.h); exit code 0
+// when at least one subject ran, 1 when none did. Progress on stderr.
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
-#include "app/cli/trial_runner.h"
-#include "app/reports/study_tables.h"
+#include "app/cli/study_runner.h"
 #include "app/task_files/task_library.h"
 #include "devices/sim/subject.h"
 
@@ -29,20 +31,42 @@ int runStudyCommand(CommandOptions& args) {
                      "Cli", "seed of the virtual patients, a non-negative whole number (default 1)"));
   args.addOption("task", "NAME",
                  QCoreApplication::translate("Cli", "the task (resources/tasks/; default drinking)"));
+  args.addOption("cohort", "random",
+                 QCoreApplication::translate(
+                     "Cli", "instead of S1-S5, subjects sampled inside the cohort ranges from --seed"));
+  args.addOption("count", "N",
+                 QCoreApplication::translate("Cli", "with --cohort: subjects, 1 to 999 (default 20)"));
   args.addOption("out", "DIR",
-                 QCoreApplication::translate("Cli", "folder for S1 ... S5, tables.md and tables.csv"));
+                 QCoreApplication::translate(
+                     "Cli", "folder for S1 ... S5 (R01 ... with --cohort), tables.md and tables.csv"));
   if (auto exit = args.parse()) {
     return *exit;
   }
   auto out = args.required("out");
   auto repeat = args.number("repeat", 5);
   auto seed = args.number("seed", 1);
-  if (!out || !repeat || !seed) {
-    return fail(command, !out ? out.error() : !repeat ? repeat.error() : seed.error());
+  auto count = args.number("count", 20);
+  if (!out || !repeat || !seed || !count) {
+    return fail(command, !out      ? out.error()
+                         : !repeat ? repeat.error()
+                         : !seed   ? seed.error()
+                                   : count.error());
+  }
+  if (args.has("cohort") && args.value("cohort") != "random") {
+    return fail(command, "--cohort must be 'random', not '" + args.value("cohort").toStdString() + "'");
+  }
+  if (args.has("count") && !args.has("cohort")) {
+    return fail(command, "--count needs --cohort random (S1-S5 are five)");
+  }
+  if (*count < 1 || *count > 999 || *count != std::floor(*count)) {
+    return fail(command, "--count must be a whole number from 1 to 999");
   }
   if (*repeat < 1 || *repeat > 100 || *repeat != std::floor(*repeat) || *seed < 0 ||
       *seed != std::floor(*seed)) {
     return fail(command, "--repeat must be 1..100 and --seed a non-negative whole number");
+  }
+  if (*seed > 9007199254740992.0) {  // 2^53: every whole number up to it is exact in the parsed double
+    return fail(command, "--seed must be at most 9007199254740992");
   }
   auto task = task_files::loadTaskResource(args.value("task", "drinking"));
   if (!task) {
@@ -53,29 +77,16 @@ int runStudyCommand(CommandOptions& args) {
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
 
-  std::vector<reports::SubjectStudy> study;
-  QJsonArray subjects;
-  for (const auto& subject : sim::cohortS1toS5()) {
-    auto run = runSubject(subject, *task, options);
-    if (!run) {
-      std::fprintf(stderr, "reachstim-cli study: %s\n", run.error().c_str());
-      return 1;
-    }
-    const QString name = QString::fromStdString(subject.name);
-    auto summary = writeTrialDirectory(QDir(*out).filePath(name), *run);
-    if (!summary) {
-      return fail(command, summary.error());
-    }
-    subjects.append(*summary);
-    study.push_back(reports::SubjectStudy{name, run->setup.kinematics.rms_m, std::move(run->trials)});
+  const auto cohort =
+      args.has("cohort") ? sim::randomCohort(options.seed, static_cast<int>(*count)) : sim::cohortS1toS5();
+  auto study = runStudy(cohort, *task, options, *out);
+  if (!study) {
+    return fail(command, study.error());
   }
-  QString error;
-  if (!reports::writeStudyTables(*out, study, options.slip_correction, &error)) {
-    return fail(command, error.toStdString());
-  }
-  return printJson(QJsonObject{{"subjects", subjects},
-                               {"tables_md", QDir(*out).filePath("tables.md")},
-                               {"tables_csv", QDir(*out).filePath("tables.csv")}});
+  printJson(QJsonObject{{"subjects", study->subjects},
+                        {"tables_md", QDir(*out).filePath("tables.md")},
+                        {"tables_csv", QDir(*out).filePath("tables.csv")}});
+  return study->failed < static_cast<int>(cohort.size()) ? kExitOk : 1;  // 1: nobody could be measured
 }
 
 }  // namespace reachstim::cli

@@ -1,4 +1,4 @@
-// reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
+// reachstim-cli trial --subject S1|random:SEED --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
 // [--realtime]
 //                    [--calibration calibration.json] [--db FILE [--patient CODE [--date YYYY-MM-DD]]]
 //                    --out DIR
@@ -23,7 +23,11 @@ namespace reachstim::cli {
 
 int runTrialCommand(CommandOptions& args) {
   const QString& command = args.command();
-  args.addOption("subject", "S1..S5", QCoreApplication::translate("Cli", "the virtual patient (default S1)"));
+  args.addOption(
+      "subject", "S1..S5|random:SEED",
+      QCoreApplication::translate(
+          "Cli",
+          "the virtual patient (default S1); random:SEED is R01 of study --cohort random --seed SEED"));
   args.addOption(
       "task", "NAME",
       QCoreApplication::translate(
@@ -73,7 +77,7 @@ int runTrialCommand(CommandOptions& args) {
   if (*seed < 0 || *seed != std::floor(*seed)) {
     return fail(command, "--seed must be a non-negative whole number");
   }
-  auto subject = sim::subjectPreset(args.value("subject", "S1").toStdString());
+  auto subject = sim::subjectByName(args.value("subject", "S1").toStdString());
   if (!subject) {
     return fail(command, subject.error());
   }

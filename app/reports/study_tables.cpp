@@ -7,6 +7,7 @@
 #include <QFile>
 #include <QTextStream>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -72,10 +73,17 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
     rows.push_back(table3Row(s.trials));
     durations.push_back(trials::summarizeDurations(s.trials));
   }
-  const double n = std::max<double>(1.0, static_cast<double>(subjects.size()));
+  const auto failed = static_cast<std::size_t>(std::count_if(
+      subjects.begin(), subjects.end(), [](const SubjectStudy& s) { return !s.failure.isEmpty(); }));
+  const double n = std::max<double>(1.0, static_cast<double>(subjects.size() - failed));
   Row3 mean;
   double totalMean = 0.0;
+  std::size_t firstRun = subjects.size();  // the first subject with trials names the movements
   for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (!subjects[k].failure.isEmpty()) {
+      continue;
+    }
+    firstRun = std::min(firstRun, k);
     for (std::size_t i = 0; i < 6; ++i) {
       mean.norm[i] += rows[k].norm[i] / n;
       mean.distance[i] += rows[k].distance[i] / n;
@@ -92,7 +100,12 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
   out << "# ReachStim study on the virtual patient vs. Klauer et al. 2014\n\n"
       << "Slip correction: " << (slipCorrection ? "on" : "off (the paper's controller)") << ". "
       << subjects.size() << " simulated subjects; their rows stand beside the paper's subjects A-E for "
-      << "comparison only (they are not the same people).\n\n";
+      << "comparison only (they are not the same people).";
+  if (failed > 0) {
+    out << " " << failed << " of them could not be run (their rows say why); the means are over the other "
+        << (subjects.size() - failed) << ".";
+  }
+  out << "\n\n";
 
   out << "## Table 3: Euclidean norm of the mean positioning error vector [cm]\n\n"
       << "Per subject: the mean error vector over all trials and positions, then its norm; the last row "
@@ -103,6 +116,10 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
       << "|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     out << "| " << subjects[k].subject;
+    if (!subjects[k].failure.isEmpty()) {
+      out << " | not run: " << QString(subjects[k].failure).replace('|', '/') << " | - | - | - | - | - |\n";
+      continue;
+    }
     for (std::size_t i = 0; i < 6; ++i) {
       out << " | " << cm(rows[k].norm[i]) << " (" << cm(rows[k].distance[i]) << ")";
     }
@@ -132,9 +149,14 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
          "|\n|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < subjects.size(); ++k) {
     const auto e = trials::summarizeErrors(subjects[k].trials, trials::ErrorSource::Exoskeleton);
-    out << "| " << subjects[k].subject << " | " << cm(subjects[k].calibration_rms_m);
-    for (int i = 0; i < 3; ++i) {
-      out << " | " << cm(e.mean[i]) << " (" << cm(e.sd[i]) << ")";
+    out << "| " << subjects[k].subject;
+    if (!subjects[k].failure.isEmpty()) {
+      out << " | not run | - | - | -";
+    } else {
+      out << " | " << cm(subjects[k].calibration_rms_m);
+      for (int i = 0; i < 3; ++i) {
+        out << " | " << cm(e.mean[i]) << " (" << cm(e.sd[i]) << ")";
+      }
     }
     out << " | " << (k < 5 ? kPaperSubjects[k] : "") << " | " << (k < 5 ? s1(kPaperCalibrationRms[k]) : "")
         << " |\n";
@@ -149,9 +171,9 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
     out << "---|";
   }
   out << "---|---|\n";
-  const std::size_t movementCount = durations.empty() ? 0 : durations.front().movements.size();
+  const std::size_t movementCount = firstRun < durations.size() ? durations[firstRun].movements.size() : 0;
   for (std::size_t m = 0; m < movementCount; ++m) {
-    out << "| " << (m + 1) << " " << QString::fromStdString(durations.front().movements[m]);
+    out << "| " << (m + 1) << " " << QString::fromStdString(durations[firstRun].movements[m]);
     for (const auto& d : durations) {
       out << " | " << (m < d.mean_s.size() ? s1(d.mean_s[m]) : QString("-"));
     }
@@ -164,8 +186,8 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
     out << " | " << (m < 8 ? paper.join(" / ") : "-") << " | " << (m < 8 ? s1(paperMean) : "-") << " |\n";
   }
   out << "| **total**";
-  for (const auto& d : durations) {
-    out << " | **" << s1(d.total_mean_s) << "**";
+  for (std::size_t k = 0; k < durations.size(); ++k) {
+    out << " | " << (subjects[k].failure.isEmpty() ? "**" + s1(durations[k].total_mean_s) + "**" : "-");
   }
   QStringList paperTotals;
   for (double v : kPaperTotals) {
@@ -183,6 +205,10 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
                                  "mouth_tracker_cm", "object_exo_cm",  "object_tracker_cm"};
   for (std::size_t k = 0; k <= rows.size(); ++k) {
     const bool isMean = k == rows.size();
+    if (!isMean && !subjects[k].failure.isEmpty()) {
+      csv.writeRow({"failed", subjects[k].subject, subjects[k].failure, "", ""});
+      continue;
+    }
     const Row3& r = isMean ? mean : rows[k];
     const QString who = isMean ? "mean" : subjects[k].subject;
     for (std::size_t i = 0; i < 6; ++i) {
@@ -194,6 +220,9 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
     }
   }
   for (std::size_t k = 0; k < subjects.size(); ++k) {
+    if (!subjects[k].failure.isEmpty()) {
+      continue;  // its one "failed" row above says why
+    }
     csv.writeRow({"2", subjects[k].subject, "calibration_rms_cm",
                   CsvWriter::number(subjects[k].calibration_rms_m * 100, 2),
                   CsvWriter::number(k < 5 ? kPaperCalibrationRms[k] : std::nan(""), 1)});

@@ -15,9 +15,12 @@ struct SubjectStudy {
   QString subject;
   double calibration_rms_m = 0.0;
   std::vector<trials::TrialRecord> trials;
+  QString
+      failure;  // non-empty: why the subject could not be set up or run (no trials; left out of the means)
 };
 
-// Both files into `dir`; false and *error on failure.
+// Both files into `dir`; false and *error on failure. A failed subject keeps its row in every table, saying
+// why; the means are over the others.
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
                       QString* error);
 

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace reachstim::sim {
@@ -193,7 +195,9 @@ std::vector<SubjectParams> randomCohort(std::uint64_t seed, int count) {
   std::vector<SubjectParams> out;
   for (int i = 0; i < count; ++i) {
     CohortRow r = kCohort[0];
-    const std::string name = "R" + std::to_string(i + 1);
+    char label[16];
+    std::snprintf(label, sizeof label, "R%0*d", count > 99 ? 3 : 2, i + 1);
+    const std::string name = label;
     r.name = name.c_str();
     r.sex = uni(0, 1) < 0.5 ? Sex::Male : Sex::Female;
     r.mass_kg = uni(55, 95);
@@ -234,6 +238,27 @@ std::vector<SubjectParams> randomCohort(std::uint64_t seed, int count) {
     out.push_back(s);
   }
   return out;
+}
+
+Result<SubjectParams> subjectByName(std::string_view name) {
+  constexpr std::string_view kRandom = "random:";
+  if (name.substr(0, kRandom.size()) != kRandom) {
+    auto preset = subjectPreset(name);
+    if (!preset) {
+      return Error{"unknown subject '" + std::string(name) + "' (choose S1, S2, S3, S4, S5 or random:SEED)"};
+    }
+    return preset;
+  }
+  const std::string_view digits = name.substr(kRandom.size());
+  std::uint64_t seed = 0;
+  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), seed);
+  if (digits.empty() || error != std::errc() || end != digits.data() + digits.size()) {
+    return Error{"subject '" + std::string(name) +
+                 "': random:SEED needs a non-negative whole number as SEED"};
+  }
+  SubjectParams subject = randomCohort(seed, 1).front();
+  subject.name = std::string(name);
+  return subject;
 }
 
 }  // namespace reachstim::sim

@@ -119,8 +119,13 @@ SubjectParams nominalSubject();
 Result<SubjectParams> subjectPreset(std::string_view name);
 // All five presets in order. Any thread; not real-time safe.
 std::vector<SubjectParams> cohortS1toS5();
-// `count` subjects sampled uniformly inside the cohort ranges, reproducible from `seed`.
-// Any thread; not real-time safe.
+// `count` subjects sampled uniformly inside the cohort ranges, reproducible from `seed`, named R01, R02, ...
+// (three digits when count > 99). Subject i is the same person for every count >= i. Any thread; not
+// real-time safe.
 std::vector<SubjectParams> randomCohort(std::uint64_t seed, int count);
+// subjectPreset(name), or for "random:SEED" (SEED a non-negative whole number) subject 1 of
+// randomCohort(SEED, 1), named "random:SEED": R01 of the cohort drawn with SEED. An error names the valid
+// choices. Any thread; not real-time safe.
+Result<SubjectParams> subjectByName(std::string_view name);
 
 }  // namespace reachstim::sim
