@@ -4,3 +4,10 @@ add_dependencies(tst_cli_trial reachstim-cli)
 # The same files under a German C locale (decimal comma): generates de_DE.UTF-8 as root when missing.
 reachstim_add_test(NAME tst_cli_trial_locale SOURCES tst_cli_trial_locale.cpp LABELS sim TIMEOUT 300)
 add_dependencies(tst_cli_trial_locale reachstim-cli)
+
+# The study's cohort loop in-process: a subject who cannot be set up is reported, not dropped.
+reachstim_add_test(NAME tst_study_runner SOURCES tst_study_runner.cpp LIBRARIES reachstim_trial_lib LABELS sim)
+
+# reachstim-cli study --cohort random and trial --subject random:SEED as other programs use them.
+reachstim_add_test(NAME tst_cli_study SOURCES tst_cli_study.cpp LABELS sim TIMEOUT 300)
+add_dependencies(tst_cli_study reachstim-cli)

@@ -53,6 +53,28 @@ class TstSimSubjects : public QObject {
     QVERIFY(differs);
   }
 
+  void randomSubjectsAreNamedAndFoundByName() {
+    const auto three = randomCohort(9, 3);
+    QCOMPARE(three[0].name, std::string("R01"));
+    QCOMPARE(three[2].name, std::string("R03"));
+    const auto many = randomCohort(9, 100);
+    QCOMPARE(many[0].name, std::string("R001"));
+    QCOMPARE(many[99].name, std::string("R100"));
+    QCOMPARE(many[2].body_mass_kg, three[2].body_mass_kg);  // subject i is the same for every count
+    QCOMPARE(many[2].seed, three[2].seed);
+    auto byName = subjectByName("random:9");
+    QVERIFY(byName);
+    QCOMPARE(byName->name, std::string("random:9"));
+    QCOMPARE(byName->body_mass_kg, three[0].body_mass_kg);
+    QCOMPARE(byName->crosstalk_kx, three[0].crosstalk_kx);
+    QCOMPARE(byName->seed, three[0].seed);
+    QVERIFY(subjectByName("s3") && subjectByName("s3")->name == "S3");
+    for (const char* bad : {"random:", "random:-1", "random:+1", "random:1x", "random: 1", "S9", "random"}) {
+      const auto refused = subjectByName(bad);
+      QVERIFY2(!refused && refused.error().find(bad) != std::string::npos, bad);
+    }
+  }
+
   void everyRandomSubjectIsAWorkingPatient() {
     for (const SubjectParams& s : randomCohort(7, 10)) {
       auto vp = makePatient(s);
