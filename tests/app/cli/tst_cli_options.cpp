@@ -27,7 +27,7 @@ const QList<QPair<QString, QStringList>> kCommandOptions = {
       "--db", "--patient", "--date", "--stimulator", "--exoskeleton", "--object", "--out"}},
     {"emulate", {"--subject", "--seed", "--links"}},
     {"stim", {"--device", "--channel", "--charge", "--seconds", "--ack-timeout-ms"}},
-    {"study", {"--no-slip-correction", "--repeat", "--seed", "--task", "--out"}},
+    {"study", {"--no-slip-correction", "--repeat", "--seed", "--task", "--cohort", "--count", "--out"}},
     {"export", {"--db", "--trial", "--session", "--out"}},
     {"db", {"check", "--db"}},
     {"report", {"--db", "--session", "--out"}},
