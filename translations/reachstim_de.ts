@@ -188,10 +188,6 @@
         <translation>die Aufgabe (resources/tasks/; Standard drinking)</translation>
     </message>
     <message>
-        <source>folder for S1 ... S5, tables.md and tables.csv</source>
-        <translation>Ordner für S1 ... S5, tables.md und tables.csv</translation>
-    </message>
-    <message>
         <source>the virtual patient (default S1)</source>
         <translation>der virtuelle Patient (Standard S1)</translation>
     </message>
@@ -270,6 +266,22 @@
     <message>
         <source>with hardware: where an object of the task stands (global frame, m); repeatable</source>
         <translation>mit Hardware: wo ein Gegenstand der Aufgabe steht (globales System, m); wiederholbar</translation>
+    </message>
+    <message>
+        <source>instead of S1-S5, subjects sampled inside the cohort ranges from --seed</source>
+        <translation>statt S1-S5 Probanden, die aus --seed innerhalb der Kohortenbereiche gezogen werden</translation>
+    </message>
+    <message>
+        <source>with --cohort: subjects, 1 to 999 (default 20)</source>
+        <translation>mit --cohort: Probanden, 1 bis 999 (Vorgabe 20)</translation>
+    </message>
+    <message>
+        <source>folder for S1 ... S5 (R01 ... with --cohort), tables.md and tables.csv</source>
+        <translation>Ordner für S1 ... S5 (R01 ... mit --cohort), tables.md und tables.csv</translation>
+    </message>
+    <message>
+        <source>the virtual patient (default S1); random:SEED is R01 of study --cohort random --seed SEED</source>
+        <translation>der virtuelle Patient (Vorgabe S1); random:SEED ist R01 von study --cohort random --seed SEED</translation>
     </message>
 </context>
 <context>

@@ -188,10 +188,6 @@
         <translation>l&apos;attività (resources/tasks/; predefinita drinking)</translation>
     </message>
     <message>
-        <source>folder for S1 ... S5, tables.md and tables.csv</source>
-        <translation>cartella per S1 ... S5, tables.md e tables.csv</translation>
-    </message>
-    <message>
         <source>the virtual patient (default S1)</source>
         <translation>il paziente virtuale (predefinito S1)</translation>
     </message>
@@ -270,6 +266,22 @@
     <message>
         <source>with hardware: where an object of the task stands (global frame, m); repeatable</source>
         <translation>con hardware: dove si trova un oggetto del compito (sistema globale, m); ripetibile</translation>
+    </message>
+    <message>
+        <source>instead of S1-S5, subjects sampled inside the cohort ranges from --seed</source>
+        <translation>invece di S1-S5, soggetti estratti da --seed entro gli intervalli della coorte</translation>
+    </message>
+    <message>
+        <source>with --cohort: subjects, 1 to 999 (default 20)</source>
+        <translation>con --cohort: soggetti, da 1 a 999 (predefinito 20)</translation>
+    </message>
+    <message>
+        <source>folder for S1 ... S5 (R01 ... with --cohort), tables.md and tables.csv</source>
+        <translation>cartella per S1 ... S5 (R01 ... con --cohort), tables.md e tables.csv</translation>
+    </message>
+    <message>
+        <source>the virtual patient (default S1); random:SEED is R01 of study --cohort random --seed SEED</source>
+        <translation>il paziente virtuale (predefinito S1); random:SEED è R01 di study --cohort random --seed SEED</translation>
     </message>
 </context>
 <context>
