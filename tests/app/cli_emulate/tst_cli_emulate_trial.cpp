@@ -14,9 +14,14 @@ using namespace reachstim::testing;
 
 namespace {
 
-// Every movement of both trials ends within this distance of its target (exoskeleton FK, m): the
-// virtual-patient trial's per-movement distances stay below it (1-4 cm for S1, seed 1).
-constexpr double kTolerance_m = 0.05;
+// Every movement of both trials ends within this distance of its target (exoskeleton FK, m), and the
+// mean over the trial's movements within kMeanTolerance_m. The virtual-patient trial (virtual clock)
+// stays within 1-4 cm per movement (S1, seed 1); the wall-clock run through the protocols repeats it
+// with real timing and jitter, more brake slips and a spread from run to run: measured 0.5-5.4 cm per
+// movement and a mean of 1.9 cm (README). The bounds are of the paper's order (Table 3: 7.6 cm at the
+// object via the exoskeleton, 1.5 cm over all positions).
+constexpr double kTolerance_m = 0.08;
+constexpr double kMeanTolerance_m = 0.03;
 
 struct Movement {
   QString name;
@@ -72,16 +77,24 @@ class TestCliEmulateTrial : public QObject {
     const QList<Movement> simulated = movementsOf(dir.filePath("vp"));
     const QList<Movement> emulated = movementsOf(dir.filePath("hw"));
     QCOMPARE(emulated.size(), simulated.size());
+    double meanSimulated = 0.0;
+    double meanEmulated = 0.0;
     for (qsizetype i = 0; i < emulated.size(); ++i) {
       qInfo("%-13s virtual patient %.2f cm, through the protocols %.2f cm", qPrintable(emulated[i].name),
             simulated[i].error_m * 100, emulated[i].error_m * 100);
       QCOMPARE(emulated[i].name, simulated[i].name);
       QVERIFY(simulated[i].error_m < kTolerance_m);
       QVERIFY2(emulated[i].error_m < kTolerance_m, qPrintable(emulated[i].name));
+      meanSimulated += simulated[i].error_m / static_cast<double>(simulated.size());
+      meanEmulated += emulated[i].error_m / static_cast<double>(emulated.size());
       // No camera on hardware: the tracker cells are empty, not zero; the virtual patient's are filled.
       QVERIFY(emulated[i].trackerEmpty);
       QVERIFY(!simulated[i].trackerEmpty);
     }
+    qInfo("mean          virtual patient %.2f cm, through the protocols %.2f cm", meanSimulated * 100,
+          meanEmulated * 100);
+    QVERIFY(meanSimulated < kMeanTolerance_m);
+    QVERIFY(meanEmulated < kMeanTolerance_m);
   }
 };
 

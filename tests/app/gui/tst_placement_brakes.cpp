@@ -133,7 +133,11 @@ class TstPlacementBrakes : public QObject {
   }
 
   void anEmergencyStopLocksThemAtOnce() {
-    Bench b(fast());
+    // At the bedside's own pace: the press must come while the brakes are still released, and at ten
+    // times real time their 30 s time-out is 3 s of wall time, which a loaded machine can spend waiting.
+    BedsideOptions paced = fast();
+    paced.fast_factor = 1.0;
+    Bench b(paced);
     QVERIFY(QTest::qWaitFor([&] { return b.log().hasStatus; }, 10000));
     b.button()->click();
     QVERIFY(QTest::qWaitFor([&] { return noneLocked(b.status().brakes_reported); }, 10000));
