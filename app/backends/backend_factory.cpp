@@ -17,6 +17,7 @@ bedside::Backends simulatedBackends(sim::VirtualPatient& patient) {
   b.hands = &patient;
   b.cues = &patient;
   b.objects = &patient;
+  b.faults = &patient;
   b.description = patient.description();
   for (auto& reporter : b.reporters) {
     reporter = [description = b.description] {

@@ -6,6 +6,7 @@ add_library(reachstim_bedside STATIC
   activity.cpp
   activity_loop.cpp
   arm_system.cpp
+  fault_schedule.cpp
   headless_bedside.cpp
   placement_brakes.cpp
   setup_activities.cpp

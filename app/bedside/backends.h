@@ -10,6 +10,7 @@
 #include "app/bedside/device_report.h"
 #include "devices/interfaces/arm_guide.h"
 #include "devices/interfaces/exoskeleton.h"
+#include "devices/interfaces/fault_drill.h"
 #include "devices/interfaces/hand_tracker.h"
 #include "devices/interfaces/object_locator.h"
 #include "devices/interfaces/patient_cues.h"
@@ -30,6 +31,7 @@ struct Backends {
   ArmGuide* hands = nullptr;         // the simulated therapist's hands
   PatientCues* cues = nullptr;       // visible contraction, tolerated charge
   ObjectLocator* objects = nullptr;  // where the camera sees the task's objects
+  FaultDrill* faults = nullptr;      // faults on request, for drills (app/bedside/fault_schedule.h)
   std::string description;           // for the therapist ("virtual patient S1 (seed 1)")
   DeviceReporters reporters;         // per device, for the status header (device_report.h)
   std::shared_ptr<void> owner;       // keeps the devices alive; empty when the caller owns them

@@ -19,10 +19,13 @@ namespace {
 
 // Runs the ArmSystem tick and then lets the simulated world catch up by one period (hardware moves by
 // itself: no clock to advance).
+// A drill's faults are injected first, so the tick they are due in already reads the broken devices.
 class Plant final : public TickHandler {
  public:
-  Plant(ArmSystem& system, SimulationClock* clock) : system_(system), clock_(clock) {}
+  Plant(ArmSystem& system, SimulationClock* clock, FaultSchedule& faults)
+      : system_(system), clock_(clock), faults_(faults) {}
   void tick(const TickContext& context) noexcept override {
+    faults_.apply(context.now_s);
     system_.tick(context);
     if (clock_) {
       clock_->advance(kSamplePeriod);
@@ -32,7 +35,17 @@ class Plant final : public TickHandler {
  private:
   ArmSystem& system_;
   SimulationClock* clock_;
+  FaultSchedule& faults_;
 };
+
+// The virtual patient answers within the tick: every read is a new sample, every send is acknowledged at
+// once and a brake told to lock has engaged by the next tick (30 ms). So under its clock a device that
+// stops doing so is a fault at the next tick, where hardware keeps the allowances for its transport.
+void oneTickAllowances(SafetyLimits& limits) {
+  limits.sensor_stale_after_s = 0.5 * kSamplePeriod;
+  limits.max_missed_acks = 0;
+  limits.brake_response_s = kSamplePeriod;
+}
 
 }  // namespace
 
@@ -99,7 +112,16 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
   if (!backends.complete()) {
     return Error{"no stimulator, exoskeleton and tracker to run the trial on"};
   }
+  const bool deviceFaults = std::any_of(options.faults.begin(), options.faults.end(),
+                                        [](const FaultSpec& f) { return f.kind != FaultKind::EStop; });
+  if (deviceFaults && backends.faults == nullptr) {
+    return Error{"faults are drills for the virtual patient"};
+  }
+  if (backends.clock) {
+    oneTickAllowances(systemSetup.safety);
+  }
   EmergencyStop emergencyStop;
+  FaultSchedule faults(options.faults, backends.faults, emergencyStop);
   auto system = std::make_unique<ArmSystem>(*backends.stimulator, *backends.exoskeleton, *backends.tracker,
                                             emergencyStop, systemSetup);
   auto loaded =
@@ -112,7 +134,7 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
   record.subject = options.subject;
   record.trial = options.trial;
   record.task = task.name;
-  Plant plant(*system, backends.clock);
+  Plant plant(*system, backends.clock, faults);
   if (options.observer) {
     if (auto ok = options.observer->started(*system, record); !ok) {
       return Error{ok.error()};
@@ -164,8 +186,16 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
     }
   };
   bool started = false;
-  const auto over = [&] {
+  double stoppedAt = -1.0;  // the tick time of the safe stop, < 0 while none
+  // Ended by itself, or kRecordAfterStop_s after a safe stop (the supervised step keeps the safe state).
+  const auto over = [&](double now_s) {
     started = started || system->taskState() != tasks::TaskState::Standby;
+    if (stoppedAt < 0.0 && system->safetyLatched()) {
+      stoppedAt = now_s;
+    }
+    if (stoppedAt >= 0.0) {
+      return now_s >= stoppedAt + kRecordAfterStop_s - 1e-9;
+    }
     return started && taskEnded(system->taskState());
   };
   // Hardware keeps its own time: without a clock to advance there is only the wall clock.
@@ -180,7 +210,7 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
     }
     const auto t0 = std::chrono::steady_clock::now();
     double now = 0.0;
-    while (!over() && now < options.max_trial_s) {
+    while (!over(now) && now < options.max_trial_s) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       now = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       drain();
@@ -200,10 +230,11 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
                  system->recordTelemetry().sizeApprox() > ArmSystem::kRecordCapacity / 2) {
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
           }
-          return over();
+          return over(context.now_s);
         },
         maxTicks);
   }
+  faults.clear();  // the drill is over; no tick runs now (this thread was the tick thread, or it stopped)
   drain();
   record.outcome =
       taskEnded(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;

@@ -7,6 +7,7 @@
 
 #include "app/bedside/arm_system.h"
 #include "app/bedside/backends.h"
+#include "app/bedside/fault_schedule.h"
 #include "app/bedside/setup_result.h"
 #include "engine/tasks/task_definition.h"
 #include "engine/trials/trial_record.h"
@@ -40,7 +41,14 @@ struct HeadlessTrialOptions {
   // over what the camera sees otherwise.
   std::map<std::string, Eigen::Vector3d> objects;
   TrialObserver* observer = nullptr;  // with an observer the tick also fills the recorder's queues
+  // A drill: each fault injected at the first tick whose task time is >= its time_s, repaired when the
+  // trial ends. Needs backends.faults (the virtual patient) unless every fault is an emergency stop.
+  std::vector<FaultSpec> faults;
 };
+
+// How long a trial that ended in the safe state keeps recording (brakes locked, no charge), so what the
+// arm did after the stop is on record.
+inline constexpr double kRecordAfterStop_s = 2.0;
 
 // The global-frame positions of the task's objects as the calibrated tracker reports them, from where the
 // camera sees them (null `objects`: no object is known); `known` positions are taken as they are and

@@ -1,11 +1,12 @@
 // reachstim-cli trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
-// [--realtime]
+// [--realtime] [--fault KIND@T ...]
 //                    [--calibration calibration.json] [--db FILE [--patient CODE [--date YYYY-MM-DD]]]
 //                    --out DIR
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
 // With --stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z ...] the task runs on
 // those devices instead, on the wall clock (hardware_trial.h).
+#include "app/bedside/fault_schedule.h"
 #include "app/bedside/files/calibration_json.h"
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
@@ -57,6 +58,12 @@ int runTrialCommand(CommandOptions& args) {
       "object", "NAME=X,Y,Z",
       QCoreApplication::translate(
           "Cli", "with hardware: where an object of the task stands (global frame, m); repeatable"));
+  args.addOption("fault", "KIND@T",
+                 QCoreApplication::translate(
+                     "Cli",
+                     "a fault drill on the virtual patient at T s of the task clock; repeatable (KIND: "
+                     "estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, "
+                     "brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)"));
   args.addOption("out", "DIR", QCoreApplication::translate("Cli", "folder for the report files"));
   if (auto exit = args.parse()) {
     return *exit;
@@ -120,7 +127,19 @@ int runTrialCommand(CommandOptions& args) {
     }
     options.objects[given.left(equals).toStdString()] = *position;
   }
+  for (const QString& given : args.values("fault")) {
+    auto fault = bedside::parseFaultSpec(given.toStdString());
+    if (!fault) {
+      return fail(command, "--fault: " + fault.error());
+    }
+    options.faults.push_back(*fault);
+  }
   if (args.has("stimulator") || args.has("exoskeleton")) {
+    if (!options.faults.empty()) {
+      return fail(command,
+                  "--fault: faults are drills for the virtual patient (not with --stimulator or "
+                  "--exoskeleton)");
+    }
     if (!args.has("stimulator") || !args.has("exoskeleton")) {
       return fail(command, "a trial on hardware needs both --stimulator SPEC and --exoskeleton SPEC");
     }

@@ -129,6 +129,7 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
     bedside::HeadlessTrialOptions trialOptions;
     trialOptions.subject = subject;
     trialOptions.objects = options.objects;
+    trialOptions.faults = options.faults;
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
     trialOptions.realtime = options.realtime;
@@ -149,6 +150,18 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
                  .arg(trials::name(trial->outcome))
                  .arg(trial->movements.size())
                  .arg(total, 0, 'f', 1));
+    // Why the safe state was entered, as the therapist would read it on the screen.
+    for (const Event& e : trial->events) {
+      if (e.kind == EventKind::SafetyFault || e.kind == EventKind::EmergencyStop) {
+        progress(QString("%1 trial %2: %3 at %4 s: %5")
+                     .arg(QString::fromStdString(subject))
+                     .arg(t)
+                     .arg(QString::fromUtf8(name(e.kind)))
+                     .arg(e.time_s, 0, 'f', 2)
+                     .arg(QString::fromUtf8(e.detail.data())));
+        break;
+      }
+    }
     run.trials.push_back(std::move(*trial));
   }
   return run;

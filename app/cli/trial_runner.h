@@ -32,6 +32,7 @@ struct TrialRunOptions {
   QDate session_date;  // that session's date (invalid: today)
   // Object positions (global frame, m) given on the command line; a backend without a camera has no other.
   std::map<std::string, Eigen::Vector3d> objects;
+  std::vector<FaultSpec> faults;  // a drill in every trial (--fault KIND@T; the virtual patient only)
 };
 
 struct SubjectRun {

@@ -39,6 +39,13 @@ VirtualPatient::VirtualPatient(const SubjectParams& subject, const VirtualPatien
 }
 
 bool VirtualPatient::send(const MuscleArray& charge_uC) {
+  if (faults_.stimulator_unplugged) {
+    for (Muscle m : kAllMuscles) {
+      output_uC_[index(m)] = 0.0;
+      muscles_[index(m)].command(time(), 0.0);
+    }
+    return false;
+  }
   if (faults_.stimulator_no_ack) {
     return false;
   }
@@ -83,14 +90,47 @@ ExoskeletonReading VirtualPatient::read() {
   ExoskeletonReading r;
   const JointArray q = arm_->angles();
   for (std::size_t j = 0; j < kJointCount; ++j) {
-    r.angles[j] = faults_.nan_angle[j] ? std::numeric_limits<double>::quiet_NaN() : encoder_.read(q[j]);
-    // The board reports the coil state; a brake failing open still reports "locked".
-    r.brakes_locked[j] = coils_[j].fraction() >= 0.5;
+    r.angles[j] = faults_.nan_angle[j] ? std::numeric_limits<double>::quiet_NaN()
+                                       : encoder_.read(q[j]) + faults_.encoder_offset_rad[j];
+    // The board senses the coil: a brake failing open (an open coil) reads unlocked.
+    r.brakes_locked[j] = !faults_.brake_fails_open[j] && coils_[j].fraction() >= 0.5;
   }
   r.valid = !faults_.encoders_invalid;
   r.sample_time_s = time();
   last_reading_ = r;
   return r;
+}
+
+void VirtualPatient::inject(const FaultSpec& spec) {
+  const std::size_t j = index(spec.joint);
+  switch (spec.kind) {
+    case FaultKind::EStop:
+      break;  // the trial's own emergency stop, not a device fault
+    case FaultKind::EncoderFreeze:
+      faults_.freeze_encoders = true;
+      break;
+    case FaultKind::EncoderNan:
+      faults_.nan_angle[j] = true;
+      break;
+    case FaultKind::EncoderJump:
+      faults_.encoder_offset_rad[j] += kEncoderJumpRad;
+      break;
+    case FaultKind::StimNoAck:
+      faults_.stimulator_no_ack = true;
+      break;
+    case FaultKind::StimUnplugged:
+      faults_.stimulator_unplugged = true;
+      break;
+    case FaultKind::BrakeOpen:
+      faults_.brake_fails_open[j] = true;
+      break;
+    case FaultKind::ExtraLoad:
+      faults_.extra_load_Nm[j] += spec.torque_Nm;
+      break;
+    case FaultKind::TrackerLost:
+      faults_.tracker_lost = true;
+      break;
+  }
 }
 
 void VirtualPatient::setBrakes(const BrakeArray& lock) {

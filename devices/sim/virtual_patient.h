@@ -16,6 +16,7 @@
 
 #include "devices/interfaces/arm_guide.h"
 #include "devices/interfaces/exoskeleton.h"
+#include "devices/interfaces/fault_drill.h"
 #include "devices/interfaces/hand_tracker.h"
 #include "devices/interfaces/object_locator.h"
 #include "devices/interfaces/patient_cues.h"
@@ -55,7 +56,8 @@ class VirtualPatient final : public Stimulator,
                              public SimulationClock,
                              public ArmGuide,
                              public PatientCues,
-                             public ObjectLocator {
+                             public ObjectLocator,
+                             public FaultDrill {
  public:
   // Builds the patient. Any thread; not real-time safe.
   static Result<std::unique_ptr<VirtualPatient>> create(const SubjectParams& subject,
@@ -122,6 +124,10 @@ class VirtualPatient final : public Stimulator,
   // --- Fault injection (tick thread; real-time safe) ---
   void setFaults(const FaultInjection& faults) { faults_ = faults; }
   const FaultInjection& faults() const { return faults_; }
+  // FaultDrill: the command line's fault kinds as FaultInjection switches (EStop is not a device fault and
+  // is ignored here).
+  void inject(const FaultSpec& spec) override;
+  void clearFaults() override { faults_ = FaultInjection{}; }
 
  private:
   VirtualPatient(const SubjectParams& subject, const VirtualPatientOptions& options,

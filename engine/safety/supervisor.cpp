@@ -29,6 +29,12 @@ void SafetySupervisor::updateCounters(const SensorFrame& frame, const TickContex
     missedAcks_ = frame.stimulator_ack ? 0 : missedAcks_ + 1;
   }
   if (frame.angles_valid && frame.time_s > lastFrameTime_) {  // false for a NaN time
+    const double dt = frame.time_s - lastFrameTime_;          // +inf for the first frame: speed 0
+    for (Joint j : kAllJoints) {
+      const double a = frame.angles[index(j)];
+      jointSpeed_rad_s_[index(j)] = std::isfinite(dt) ? std::abs(a - lastFreshAngles_[index(j)]) / dt : 0.0;
+      lastFreshAngles_[index(j)] = a;
+    }
     lastFrameTime_ = frame.time_s;
     lastFreshAt_s_ = context.now_s;
   }
@@ -69,6 +75,21 @@ bool SafetySupervisor::findFault(const SensorFrame& frame, const ActuatorCommand
       }
     }
   }
+  for (Joint j : kAllJoints) {
+    const double speed = jointSpeed_rad_s_[index(j)];
+    if (std::isfinite(speed) && !atMost(speed, limits_.max_joint_speed_rad_s)) {  // NaN angles: check 5
+      *event = Event::make(t, EventKind::SafetyFault, "%s encoder jumped (%.1f rad/s, limit %.1f rad/s)",
+                           name(j).data(), speed, limits_.max_joint_speed_rad_s);
+      return true;
+    }
+    const double lockedFor = t - lockedSince_s_[index(j)];
+    if (frame.angles_valid && commandedLock_[index(j)] && !frame.brakes_locked[index(j)] &&
+        lockedFor >= limits_.brake_response_s - 1e-9) {
+      *event = Event::make(t, EventKind::SafetyFault, "%s brake does not hold (told to lock %.3f s ago)",
+                           name(j).data(), lockedFor);
+      return true;
+    }
+  }
   for (Muscle m : kAllMuscles) {
     const double q = proposed.charge_uC[index(m)];
     if (!atMost(0.0, q)) {
@@ -104,6 +125,12 @@ ActuatorCommand SafetySupervisor::supervise(const SensorFrame& frame, const Actu
   } else if (context.overrun) {
     event = Event::make(context.now_s, EventKind::Overrun, "loop overrun (%d in a row, limit %d)",
                         consecutiveOverruns_, limits_.max_consecutive_overruns);
+  }
+  for (Joint j : kAllJoints) {
+    if (out.brakes_lock[index(j)] && !commandedLock_[index(j)]) {
+      lockedSince_s_[index(j)] = context.now_s;
+    }
+    commandedLock_[index(j)] = out.brakes_lock[index(j)];
   }
   if (eventOut != nullptr) {
     *eventOut = event;
@@ -143,6 +170,12 @@ std::vector<std::string> SafetySupervisor::preflight(const SafetyLimits& limits)
   }
   if (!(limits.sensor_stale_after_s > 0.0 && std::isfinite(limits.sensor_stale_after_s))) {
     problems.push_back("sensor staleness limit " + fmt(limits.sensor_stale_after_s) + " s is not positive");
+  }
+  if (!(limits.max_joint_speed_rad_s > 0.0)) {
+    problems.push_back("joint speed limit " + fmt(limits.max_joint_speed_rad_s) + " rad/s is not positive");
+  }
+  if (!(limits.brake_response_s >= 0.0 && std::isfinite(limits.brake_response_s))) {
+    problems.push_back("brake response allowance " + fmt(limits.brake_response_s) + " s is not >= 0");
   }
   if (limits.max_missed_acks < 0) {
     problems.push_back("max missed acks " + std::to_string(limits.max_missed_acks) + " is negative");

@@ -16,7 +16,11 @@
 //     tick is exempt: nothing was sent before it). RehaStim's own E-stop powers the unit off without
 //     telling the PC, so missing acks are how we notice it (SCIENCEMODE.md 3.2 and 4.1);
 //  5. joint angles finite and inside [angle_min, angle_max] (skipped while angles_valid is false);
-//  6. charge per muscle finite, >= 0, <= its calibrated maximum and <= the device limit.
+//  6. no joint reading moving faster than max_joint_speed_rad_s between two fresh frames (an encoder that
+//     jumps: no arm in the exoskeleton moves that fast);
+//  7. every brake this supervisor commanded locked at least brake_response_s ago reads locked (a brake
+//     that failed open; skipped while angles_valid is false);
+//  8. charge per muscle finite, >= 0, <= its calibrated maximum and <= the device limit.
 // Every comparison is written so that NaN, in the data or in the limits, counts as a violation.
 
 #include "engine/common/arm.h"
@@ -41,8 +45,10 @@ struct SafetyLimits {
   JointArray angle_min{};  // rad; defaults (empty ranges) fail preflight and every frame
   JointArray angle_max{};
   double sensor_stale_after_s = 0.2;
-  int max_missed_acks = 2;           // consecutive; one more is a fault
-  int max_consecutive_overruns = 2;  // consecutive; one more is a fault
+  int max_missed_acks = 2;             // consecutive; one more is a fault
+  int max_consecutive_overruns = 2;    // consecutive; one more is a fault
+  double max_joint_speed_rad_s = 6.0;  // ~340 deg/s; a falling forearm stays well below
+  double brake_response_s = 0.2;       // a brake commanded locked reads locked within this time
 };
 
 // Any thread; real-time safe. True when supervise() wrote an event (all its events have a detail).
@@ -97,6 +103,10 @@ class SafetySupervisor {
   double lastFreshAt_s_ = 0.0;  // tick time at which the frame last advanced
   int missedAcks_ = 0;
   int consecutiveOverruns_ = 0;
+  JointArray lastFreshAngles_{};   // of the last fresh valid frame (check 6)
+  JointArray jointSpeed_rad_s_{};  // between the last two fresh valid frames
+  BrakeArray commandedLock_{};     // what the last supervise() returned (check 7)
+  JointArray lockedSince_s_{};     // tick time at which commandedLock_ became true
 };
 
 }  // namespace reachstim

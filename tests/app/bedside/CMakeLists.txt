@@ -12,3 +12,4 @@ reachstim_add_test(NAME tst_setup_faults SOURCES tst_setup_faults.cpp LIBRARIES 
 reachstim_add_test(NAME tst_supervised_step_estop SOURCES tst_supervised_step_estop.cpp LIBRARIES reachstim_bedside LABELS unit)
 reachstim_add_test(NAME tst_arm_never_falls SOURCES tst_arm_never_falls.cpp
                    LIBRARIES reachstim_arm_drop_probe reachstim::tasks_io LABELS sim TIMEOUT 240)
+reachstim_add_test(NAME tst_fault_schedule SOURCES tst_fault_schedule.cpp LIBRARIES reachstim_bedside LABELS unit)

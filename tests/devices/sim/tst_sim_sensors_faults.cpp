@@ -185,7 +185,8 @@ class TstSimSensorsFaults : public QObject {
     f.brake_fails_open[index(Joint::ShoulderElevation)] = true;
     vp->setFaults(f);
     vp->advance(2.0);
-    QVERIFY(vp->read().brakes_locked[index(Joint::ShoulderElevation)]);  // the board still says locked
+    QVERIFY(!vp->read().brakes_locked[index(Joint::ShoulderElevation)]);  // the board senses the open coil
+    QVERIFY(vp->read().brakes_locked[index(Joint::Elbow)]);
     QCOMPARE(vp->brakeHoldingFraction(Joint::ShoulderElevation), 0.0);
     QVERIFY(vp->trueAngles()[0] < 45 * kDeg);
     QVERIFY(std::abs(vp->trueAngles()[2] - 20 * kDeg) < 0.01 * kDeg);  // the elbow brake still holds

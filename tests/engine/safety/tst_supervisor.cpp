@@ -28,6 +28,7 @@ SensorFrame cleanFrame(double t) {
   f.time_s = 100.0 + t;  // its own time base: only its advance matters
   f.angles = {0.3, 0.1, 1.0};
   f.angles_valid = true;
+  f.brakes_locked = {true, true, true};  // reading locked is never a fault (a release takes its time)
   f.stimulator_ack = true;
   return f;
 }
@@ -100,6 +101,44 @@ class TstSupervisor : public QObject {
   }
 
  private slots:
+  void encoderReadingThatJumpsTrips() {
+    SensorFrame f = cleanFrame(at(4).now_s);
+    f.angles[2] += 20.0 * M_PI / 180.0;  // in one 40 ms tick: 8.7 rad/s
+    expectTrip(f, proposed(), EventKind::SafetyFault, "theta_f encoder jumped");
+  }
+  void fastButPossibleMotionPasses() {
+    EmergencyStop estop;
+    SafetySupervisor s(testLimits(), estop);
+    Event e;
+    for (std::uint64_t i = 0; i < 10; ++i) {
+      SensorFrame f = cleanFrame(at(i).now_s);
+      f.angles[2] = 0.2 + 0.2 * double(i);  // 5 rad/s, under the 6 rad/s limit
+      QVERIFY(same(s.supervise(f, proposed(), at(i), &e), proposed()));
+    }
+  }
+  void brakeThatDoesNotLockInTimeTrips() {
+    SafetyLimits limits = testLimits();
+    limits.brake_response_s = 0.08;  // two ticks
+    EmergencyStop estop;
+    SafetySupervisor s(limits, estop);
+    Event e;
+    for (std::uint64_t i = 0; i < 4; ++i) {  // theta_u released (and reading locked: no fault)
+      QVERIFY(same(s.supervise(cleanFrame(at(i).now_s), proposed(), at(i), &e), proposed()));
+    }
+    ActuatorCommand lockAll = proposed();
+    lockAll.brakes_lock = {true, true, true};
+    SensorFrame open = cleanFrame(0);
+    open.brakes_locked = {false, true, true};  // theta_u's brake reads open
+    for (std::uint64_t i = 4; i < 6; ++i) {    // told to lock at tick 4: within its allowance
+      open.time_s = cleanFrame(at(i).now_s).time_s;
+      QVERIFY(same(s.supervise(open, lockAll, at(i), &e), lockAll));
+      QVERIFY(!hasEvent(e));
+    }
+    open.time_s = cleanFrame(at(6).now_s).time_s;
+    QVERIFY(isSafe(s.supervise(open, lockAll, at(6), &e)));
+    QCOMPARE(e.kind, EventKind::SafetyFault);
+    QVERIFY2(QByteArray(e.detail.data()).contains("theta_u brake does not hold"), e.detail.data());
+  }
   void cleanFramesPassTheCommandUnchanged() {
     EmergencyStop estop;
     SafetySupervisor s(testLimits(), estop);

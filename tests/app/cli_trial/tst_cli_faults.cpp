@@ -1,0 +1,285 @@
+// The fault matrix (docs/SAFETY.md "Faults from the command line"): every fault kind of `reachstim-cli
+// trial --fault KIND@T` at three moments of S1's drinking task (early in a movement's activation ramp, in
+// the middle of a movement, while every brake holds between movements), checked from the files written:
+// an endangering fault leaves every charge 0 and every brake locked from the row one tick after it on, a
+// safety_fault or emergency_stop event naming its cause within two ticks, and 2 s more on record; a lost
+// tracker does not stop the task; an extra load is carried, or the trial ends in the safe state with the
+// slips or the refused movement it caused reported.
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "tests/support/cli_process.h"
+
+#include <cmath>
+
+namespace {
+
+using reachstim::testing::CliRun;
+using reachstim::testing::runCli;
+
+constexpr double kTick = 0.04;
+
+// A CSV file as rows of named columns.
+struct Table {
+  QStringList header;
+  std::vector<QStringList> rows;
+  int column(const char* name) const { return static_cast<int>(header.indexOf(name)); }
+  QString at(std::size_t row, const char* name) const { return rows[row][column(name)]; }
+  double number(std::size_t row, const char* name) const { return at(row, name).toDouble(); }
+};
+
+Table readCsv(const QString& path) {
+  Table t;
+  QFile f(path);
+  if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
+    return t;
+  }
+  const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+  for (qsizetype i = 0; i < lines.size(); ++i) {
+    (i == 0 ? t.header : t.rows.emplace_back()) = lines[i].split(',');
+  }
+  return t;
+}
+
+const char* const kCharges[] = {"q_biceps", "q_deltoid_ant", "q_deltoid_med", "q_deltoid_post"};
+const char* const kBrakes[] = {"brake_theta_u", "brake_phi_u", "brake_theta_f"};
+
+bool safeRow(const Table& ts, std::size_t row) {
+  for (const char* q : kCharges) {
+    if (ts.number(row, q) != 0.0) {
+      return false;
+    }
+  }
+  for (const char* b : kBrakes) {
+    if (ts.at(row, b) != "1") {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::size_t firstRowAtOrAfter(const Table& ts, double t) {
+  std::size_t i = 0;
+  while (i < ts.rows.size() && ts.number(i, "time_s") < t - 1e-6) {
+    ++i;
+  }
+  return i;
+}
+
+QString rowText(const Table& ts, std::size_t row) {
+  return row < ts.rows.size() ? ts.rows[row].join(',') : QString("(no row)");
+}
+
+}  // namespace
+
+class TstCliFaults : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  double ramp_s_ = 0, middle_s_ = 0, hold_s_ = 0;  // the three moments, from a trial without faults
+  QString outcome_;                                // that trial's outcome
+
+  CliRun trial(const QStringList& faults, const QString& out) {
+    QStringList args{"trial", "--subject", "S1", "--out", out};
+    for (const QString& f : faults) {
+      args << "--fault" << f;
+    }
+    return runCli(args, 120000);
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    const QString out = dir_.filePath("no fault");
+    const CliRun run = trial({}, out);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QCOMPARE(run.json()["outcomes"].toArray().at(0).toString(), QString("completed"));
+    outcome_ = "completed";
+    const Table ts = readCsv(out + "/timeseries.csv");
+    QVERIFY(!ts.rows.empty());
+    // The movement to the object: its first active row and the middle of its active rows; the hold: the
+    // middle of the first stretch after it outside any movement, every brake locked (the hand closes).
+    std::size_t first = 0, last = 0;
+    for (std::size_t i = 0; i < ts.rows.size(); ++i) {
+      if (ts.at(i, "movement") == "object" && ts.at(i, "phase").startsWith("active")) {
+        first = first == 0 ? i : first;
+        last = i;
+      }
+    }
+    std::size_t holdFrom = last + 1;
+    while (holdFrom < ts.rows.size() && !(ts.at(holdFrom, "movement").isEmpty() && safeRow(ts, holdFrom))) {
+      ++holdFrom;
+    }
+    std::size_t holdTo = holdFrom;
+    while (holdTo < ts.rows.size() && ts.at(holdTo, "movement").isEmpty() && safeRow(ts, holdTo)) {
+      ++holdTo;
+    }
+    QVERIFY2(first > 0 && last > first + 20 && holdTo > holdFrom + 10,
+             qPrintable(QString("movement 'object' active rows %1..%2, hold %3..%4")
+                            .arg(first)
+                            .arg(last)
+                            .arg(holdFrom)
+                            .arg(holdTo)));
+    ramp_s_ = ts.number(first + 3, "time_s");
+    middle_s_ = ts.number((first + last) / 2, "time_s");
+    hold_s_ = ts.number((holdFrom + holdTo) / 2, "time_s");
+  }
+
+  void endangeringFaultsStopSafelyWithinOneTick_data() {
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<QString>("cause");  // what the event's message must say
+    QTest::addColumn<QString>("brake");  // for brake_open: the brake that fails ("" otherwise)
+    const struct {
+      const char* kind;
+      const char* cause;
+      const char* brake;
+    } kinds[] = {
+        {"estop", "emergency stop from button", ""},
+        {"encoder_freeze", "sensor data stale", ""},
+        {"encoder_nan", "theta_u angle nan", ""},
+        {"encoder_jump:theta_f", "theta_f encoder jumped", ""},
+        {"stim_no_ack", "stimulator missed", ""},
+        {"stim_unplugged", "stimulator missed", ""},
+        {"brake_open:theta_u", "theta_u brake does not hold", "brake_theta_u"},
+        {"brake_open:theta_f", "theta_f brake does not hold", "brake_theta_f"},
+    };
+    for (const auto& k : kinds) {
+      for (const char* moment : {"ramp", "middle", "hold"}) {
+        QTest::newRow(qPrintable(QString("%1 %2").arg(k.kind, moment)))
+            << QString(k.kind) << QString(k.cause) << QString(k.brake);
+      }
+    }
+  }
+  void endangeringFaultsStopSafelyWithinOneTick() {
+    QFETCH(QString, kind);
+    QFETCH(QString, cause);
+    QFETCH(QString, brake);
+    const QString tag = QTest::currentDataTag();
+    const double at = tag.endsWith("ramp") ? ramp_s_ : tag.endsWith("middle") ? middle_s_ : hold_s_;
+    const QString out = dir_.filePath(tag);
+    const CliRun run = trial({QString("%1@%2").arg(kind).arg(at, 0, 'f', 3)}, out);
+    QVERIFY2(run.exitCode == 0, run.err.constData());  // the run worked; the outcome says how it ended
+    const Table ts = readCsv(out + "/timeseries.csv");
+    const Table events = readCsv(out + "/events.csv");
+    QVERIFY(!ts.rows.empty() && !events.rows.empty());
+
+    // The tick the fault acts from: its own, or for a failing brake the first tick it is told to hold.
+    std::size_t from = firstRowAtOrAfter(ts, at);
+    if (!brake.isEmpty()) {
+      while (from < ts.rows.size() && ts.at(from, qPrintable(brake)) != "1") {
+        ++from;
+      }
+    }
+    const std::size_t check = from + 1;
+    QVERIFY2(check < ts.rows.size(), qPrintable(QString("the files end before %1 s").arg(at)));
+    for (std::size_t i = check; i < ts.rows.size(); ++i) {
+      QVERIFY2(safeRow(ts, i), qPrintable(QString("fault at %1 s acting from %2 s; not safe: %3")
+                                              .arg(at)
+                                              .arg(ts.number(from, "time_s"))
+                                              .arg(rowText(ts, i))));
+    }
+    // The event that names the cause, within two ticks of the tick the fault acts from.
+    const double from_s = ts.number(from, "time_s");
+    double stop_s = -1;
+    for (std::size_t i = 0; i < events.rows.size() && stop_s < 0; ++i) {
+      const QString k = events.at(i, "kind");
+      if ((k == "safety_fault" || k == "emergency_stop") && events.number(i, "time_s") >= at - 1e-6) {
+        stop_s = events.number(i, "time_s");
+        QVERIFY2(events.at(i, "detail").contains(cause), qPrintable(events.rows[i].join(',')));
+      }
+    }
+    QVERIFY2(stop_s >= from_s - 1e-6 && stop_s <= from_s + 2 * kTick + 1e-6,
+             qPrintable(QString("stop event at %1 s for a fault acting from %2 s").arg(stop_s).arg(from_s)));
+    // What the arm did after the stop is on record: 2 s more.
+    QVERIFY2(ts.number(ts.rows.size() - 1, "time_s") >= stop_s + 2.0 - 1e-6,
+             qPrintable(QString("recorded until %1 s, stop at %2 s")
+                            .arg(ts.number(ts.rows.size() - 1, "time_s"))
+                            .arg(stop_s)));
+    QFile summary(out + "/summary.json");
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    QCOMPARE(QJsonDocument::fromJson(summary.readAll()).object()["outcomes"].toArray().at(0).toString(),
+             QString("emergency_stop"));
+    QVERIFY2(run.err.contains(cause.toUtf8()), run.err.constData());  // the cause on stderr too
+  }
+
+  void trackerLossDoesNotStopTheTask() {
+    const QString out = dir_.filePath("tracker_lost");
+    const CliRun run = trial({QString("tracker_lost@%1").arg(ramp_s_, 0, 'f', 3)}, out);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const Table ts = readCsv(out + "/timeseries.csv");
+    const Table events = readCsv(out + "/events.csv");
+    // The camera really lost the marker: no tracker position 0.2 s after the fault (its latency) on.
+    const std::size_t lost = firstRowAtOrAfter(ts, ramp_s_ + 0.2);
+    QVERIFY(lost + 25 < ts.rows.size());
+    for (std::size_t i = lost; i < ts.rows.size(); ++i) {
+      QVERIFY2(ts.at(i, "tracker_x_k").isEmpty(), qPrintable(rowText(ts, i)));
+    }
+    for (const auto& e : events.rows) {
+      QVERIFY2(e[events.column("kind")] != "safety_fault" && e[events.column("kind")] != "emergency_stop",
+               qPrintable(e.join(',')));
+    }
+    QVERIFY2(run.json()["outcomes"].toArray().at(0).toString() == outcome_, run.out.constData());
+  }
+
+  void extraLoadIsCarriedOrEndsReportedInTheSafeState_data() {
+    QTest::addColumn<QString>("fault");
+    QTest::newRow("a cup on the shoulder") << "extra_load:theta_u:-3";
+    QTest::newRow("the forearm pushed down") << "extra_load:theta_f:-2";
+    QTest::newRow("the forearm pushed up") << "extra_load:theta_f:2";
+    QTest::newRow("a push sideways") << "extra_load:phi_u:3";
+  }
+  void extraLoadIsCarriedOrEndsReportedInTheSafeState() {
+    QFETCH(QString, fault);
+    const QString out = dir_.filePath(QTest::currentDataTag());
+    const CliRun run = trial({QString("%1@%2").arg(fault).arg(middle_s_, 0, 'f', 3)}, out);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const Table ts = readCsv(out + "/timeseries.csv");
+    const Table events = readCsv(out + "/events.csv");
+    QVERIFY(!ts.rows.empty());
+    const QString outcome = run.json()["outcomes"].toArray().at(0).toString();
+    if (outcome == "completed") {
+      return;  // carried
+    }
+    // Not carried: the slips or the refused movement it caused are on record after it.
+    int slips = 0, faults = 0;
+    for (const auto& e : events.rows) {
+      const QString k = e[events.column("kind")];
+      const bool after = e[events.column("time_s")].toDouble() >= middle_s_;
+      slips += after && k == "brake_slip";
+      faults += after && (k == "safety_fault" || k == "emergency_stop");
+    }
+    QVERIFY2(
+        slips + faults > 0,
+        qPrintable(QString("%1 with %2 slips and %3 faults reported").arg(outcome).arg(slips).arg(faults)));
+    QVERIFY2(safeRow(ts, ts.rows.size() - 1), qPrintable(rowText(ts, ts.rows.size() - 1)));
+  }
+
+  void refusesWhatItCannotRead_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("says");
+    QTest::newRow("unknown kind") << QStringList{"--fault", "meteor@3"} << "unknown fault 'meteor'";
+    QTest::newRow("unknown joint") << QStringList{"--fault", "brake_open:knee@3"} << "unknown joint 'knee'";
+    QTest::newRow("bad time") << QStringList{"--fault", "estop@later"} << "'later' is not a finite number";
+    QTest::newRow("on hardware") << QStringList{"--fault",       "estop@3",
+                                                "--stimulator",  "rehastim2:/dev/null",
+                                                "--exoskeleton", "exoboard:/dev/null"}
+                                 << "faults are drills for the virtual patient";
+  }
+  void refusesWhatItCannotRead() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, says);
+    const QString out = dir_.filePath(QString("refused %1").arg(QTest::currentDataTag()));
+    const CliRun run = runCli(QStringList{"trial", "--subject", "S1", "--out", out} + args);
+    QCOMPARE(run.exitCode, 2);
+    QVERIFY2(run.err.startsWith("reachstim-cli trial: ") && run.err.contains(says.toUtf8()),
+             run.err.constData());
+    QVERIFY(!QFileInfo::exists(out));
+  }
+};
+
+QTEST_GUILESS_MAIN(TstCliFaults)
+#include "tst_cli_faults.moc"
