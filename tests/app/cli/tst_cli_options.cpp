@@ -24,7 +24,7 @@ const QList<QPair<QString, QStringList>> kCommandOptions = {
     {"calibrate", {"--poses"}},
     {"trial",
      {"--subject", "--task", "--repeat", "--seed", "--no-slip-correction", "--realtime", "--calibration",
-      "--db", "--patient", "--date", "--stimulator", "--exoskeleton", "--object", "--out"}},
+      "--db", "--patient", "--date", "--stimulator", "--exoskeleton", "--object", "--fault", "--out"}},
     {"emulate", {"--subject", "--seed", "--links"}},
     {"stim", {"--device", "--channel", "--charge", "--seconds", "--ack-timeout-ms"}},
     {"study", {"--no-slip-correction", "--repeat", "--seed", "--task", "--out"}},
