@@ -11,3 +11,7 @@ reachstim_add_test(NAME tst_study_runner SOURCES tst_study_runner.cpp LIBRARIES 
 # reachstim-cli study --cohort random and trial --subject random:SEED as other programs use them.
 reachstim_add_test(NAME tst_cli_study SOURCES tst_cli_study.cpp LABELS sim TIMEOUT 300)
 add_dependencies(tst_cli_study reachstim-cli)
+
+# The fault matrix: every --fault kind at three moments of a trial, checked from the written files.
+reachstim_add_test(NAME tst_cli_faults SOURCES tst_cli_faults.cpp LABELS sim TIMEOUT 300)
+add_dependencies(tst_cli_faults reachstim-cli)
