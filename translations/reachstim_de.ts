@@ -283,6 +283,10 @@
         <source>the virtual patient (default S1); random:SEED is R01 of study --cohort random --seed SEED</source>
         <translation>der virtuelle Patient (Vorgabe S1); random:SEED ist R01 von study --cohort random --seed SEED</translation>
     </message>
+    <message>
+        <source>a fault drill on the virtual patient at T s of the task clock; repeatable (KIND: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</source>
+        <translation>eine Fehlerübung am virtuellen Patienten bei T s der Aufgabenuhr; wiederholbar (ART: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>

@@ -283,6 +283,10 @@
         <source>the virtual patient (default S1); random:SEED is R01 of study --cohort random --seed SEED</source>
         <translation>il paziente virtuale (predefinito S1); random:SEED è R01 di study --cohort random --seed SEED</translation>
     </message>
+    <message>
+        <source>a fault drill on the virtual patient at T s of the task clock; repeatable (KIND: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</source>
+        <translation>un&apos;esercitazione di guasto sul paziente virtuale a T s dell&apos;orologio del compito; ripetibile (TIPO: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
