@@ -238,7 +238,9 @@ bool FrameFinder::finish(std::vector<Frame>& out) {
     return false;
   }
   auto plain = sciencemode::unstuff(content);
-  if (!plain || plain->size() < 2) {
+  // More data than a packet may carry (SCIENCEMODE.md 6.2) is no packet of the device's: the stuffed
+  // size alone lets up to twice as many plain bytes through (found by fuzz/fuzz_sm2_frames).
+  if (!plain || plain->size() < 2 || plain->size() - 2 > kMaxData) {
     ++bad_;
     return false;
   }

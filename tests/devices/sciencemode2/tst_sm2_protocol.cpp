@@ -44,6 +44,24 @@ class TstSm2Protocol : public QObject {
   Q_OBJECT
 
  private slots:
+  void framesWithMoreDataThanAPacketCarriesAreRefused() {
+    // A frame of packet number, command and n zero data bytes, framed by hand (encodeFrame refuses
+    // n > kMaxData): the finder takes what the encoder can write, and nothing longer.
+    const auto framed = [](std::size_t n) {
+      Bytes content{0x01, 0x20};
+      content.resize(2 + n, 0x00);
+      Bytes wire{0xF0, 0x81, static_cast<std::uint8_t>(crc8(content) ^ 0x55), 0x81,
+                 static_cast<std::uint8_t>(content.size() ^ 0x55)};
+      wire.insert(wire.end(), content.begin(), content.end());
+      wire.push_back(0x0F);
+      return wire;
+    };
+    FrameFinder finder;
+    QCOMPARE(findAll(framed(kMaxData), finder).size(), 1u);
+    QCOMPARE(findAll(framed(kMaxData + 1), finder).size(), 0u);
+    QCOMPARE(finder.badFrames(), 1u);
+  }
+
   void crcIsSmbus() {
     const std::string check = "123456789";
     QCOMPARE(int(crc8({reinterpret_cast<const std::uint8_t*>(check.data()), check.size()})), 0xF4);
