@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <pthread.h>
-#include <pty.h>
 #include <sched.h>
 #include <termios.h>
 #include <unistd.h>
@@ -23,25 +22,6 @@ constexpr std::uint64_t kStep_us = 4'000;          // the patient's physics step
 constexpr std::uint64_t kMaxCatchUp_us = 200'000;  // a longer stall is skipped, not replayed
 constexpr int kRealtimePriority = 70;  // below the host's 25 Hz tick (80) when both run on one machine
 constexpr std::uint64_t kSilentLine_us = 1'000'000;  // nobody has read the board's line for this long
-
-Result<int> openTerminal(int& master, int& slave, std::string& path) {
-  termios raw{};
-  cfmakeraw(&raw);
-  char name[256] = {};
-  if (::openpty(&master, &slave, name, &raw, nullptr) != 0) {
-    return Error{std::string("cannot open a pseudo-terminal: ") + std::strerror(errno)};
-  }
-  ::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK);
-  path = name;
-  return master;
-}
-
-void closeTerminal(int& fd) {
-  if (fd >= 0) {
-    ::close(fd);
-    fd = -1;
-  }
-}
 
 // Non-blocking: a line nobody reads loses what does not fit, as a UART would.
 bool writeSome(int fd, std::span<const std::uint8_t> bytes) {
@@ -74,10 +54,12 @@ Result<std::unique_ptr<PatientEmulator>> PatientEmulator::create(const sim::Subj
     return Error{"virtual patient " + subject.name + ": " + patient.error()};
   }
   std::unique_ptr<PatientEmulator> emulator(new PatientEmulator(std::move(patient.value())));
-  for (Terminal* t : {&emulator->stimulator_, &emulator->board_}) {
-    if (auto opened = openTerminal(t->master, t->slave, t->path); !opened) {
+  for (serial::PseudoTerminal* t : {&emulator->stimulator_, &emulator->board_}) {
+    auto opened = serial::PseudoTerminal::open();
+    if (!opened) {
       return Error{opened.error()};
     }
+    *t = std::move(opened.value());
   }
   return emulator;
 }
@@ -86,17 +68,13 @@ PatientEmulator::PatientEmulator(std::unique_ptr<sim::VirtualPatient> patient)
     : patient_(std::move(patient)),
       hardware_(*patient_),
       board_logic_(hardware_, exoboard::BoardOptions{}, [this](std::span<const std::uint8_t> bytes) {
-        if (!writeSome(board_.master, bytes)) {
+        if (!writeSome(board_.master(), bytes)) {
           board_logic_.countTxDrop();
         }
       }) {}
 
 PatientEmulator::~PatientEmulator() {
   stop();
-  for (Terminal* t : {&stimulator_, &board_}) {
-    closeTerminal(t->master);
-    closeTerminal(t->slave);
-  }
 }
 
 Result<bool> PatientEmulator::writeLinks(const std::filesystem::path& dir) const {
@@ -105,10 +83,10 @@ Result<bool> PatientEmulator::writeLinks(const std::filesystem::path& dir) const
   if (error) {
     return Error{"cannot create the links folder '" + dir.string() + "': " + error.message()};
   }
-  if (auto ok = writeLink(dir, kStimulatorLink, stimulator_.path); !ok) {
+  if (auto ok = writeLink(dir, kStimulatorLink, stimulator_.path()); !ok) {
     return ok;
   }
-  return writeLink(dir, kExoBoardLink, board_.path);
+  return writeLink(dir, kExoBoardLink, board_.path());
 }
 
 void PatientEmulator::start() {
@@ -164,7 +142,7 @@ void PatientEmulator::run() {
     std::uint64_t now = now_us();
     const std::uint64_t deadline = std::min(physics_us + kStep_us, board_logic_.nextDeadline_us());
     const std::uint64_t wait_us = deadline > now ? std::min<std::uint64_t>(deadline - now, 10'000) : 0;
-    std::array<pollfd, 2> fds{pollfd{stimulator_.master, POLLIN, 0}, pollfd{board_.master, POLLIN, 0}};
+    std::array<pollfd, 2> fds{pollfd{stimulator_.master(), POLLIN, 0}, pollfd{board_.master(), POLLIN, 0}};
     const timespec timeout{0, static_cast<long>(wait_us * 1000)};
     const int ready = ::ppoll(fds.data(), fds.size(), &timeout, nullptr);
     const std::uint64_t woke = now_us();
@@ -194,7 +172,7 @@ void PatientEmulator::run() {
     board_logic_.poll(now);  // the 100 Hz sample (an encoder read of the patient) and the host watchdog
     // A line nobody reads keeps nothing: a host that opens the board's port later sees fresh samples.
     if (now - lastHostByte_us_ > kSilentLine_us && now - lastFlush_us > kSilentLine_us) {
-      ::tcflush(board_.slave, TCIFLUSH);
+      ::tcflush(board_.slave(), TCIFLUSH);
       lastFlush_us = now;
     }
     local.longest_pass_us =
@@ -211,13 +189,13 @@ void PatientEmulator::run() {
 
 void PatientEmulator::serveStimulator() {
   std::array<std::uint8_t, 256> buffer{};
-  const ssize_t got = ::read(stimulator_.master, buffer.data(), buffer.size());
+  const ssize_t got = ::read(stimulator_.master(), buffer.data(), buffer.size());
   if (got <= 0) {
     return;
   }
   device_.receive({buffer.data(), static_cast<std::size_t>(got)},
                   [this](const sciencemode1::Sm1Device::Received& r) {
-                    writeSome(stimulator_.master, std::span<const std::uint8_t>(&r.ack, 1));
+                    writeSome(stimulator_.master(), std::span<const std::uint8_t>(&r.ack, 1));
                   });
   // What the device delivers now, every period until the next accepted update or Stop.
   MuscleArray charge_uC{};
@@ -232,7 +210,7 @@ void PatientEmulator::serveStimulator() {
 
 void PatientEmulator::serveBoard(std::uint64_t now_us) {
   std::array<std::uint8_t, 256> buffer{};
-  const ssize_t got = ::read(board_.master, buffer.data(), buffer.size());
+  const ssize_t got = ::read(board_.master(), buffer.data(), buffer.size());
   if (got > 0) {
     lastHostByte_us_ = now_us;
     board_logic_.receive({buffer.data(), static_cast<std::size_t>(got)}, now_us);

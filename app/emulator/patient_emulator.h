@@ -17,6 +17,7 @@
 
 #include "devices/exo_board/exoboard_board.h"
 #include "devices/sciencemode1/sm1_device.h"
+#include "devices/serial/pseudo_terminal.h"
 #include "devices/sim/virtual_patient.h"
 #include "engine/common/result.h"
 
@@ -54,8 +55,8 @@ class PatientEmulator {
   PatientEmulator& operator=(const PatientEmulator&) = delete;
 
   // The slave device paths a host opens ("/dev/pts/N").
-  const std::string& stimulatorPath() const { return stimulator_.path; }
-  const std::string& exoBoardPath() const { return board_.path; }
+  const std::string& stimulatorPath() const { return stimulator_.path(); }
+  const std::string& exoBoardPath() const { return board_.path(); }
   // Writes DIR/rehastim1 and DIR/exoboard (one line, the path; each written whole, then renamed into
   // place, so a reader never sees half a path), creating DIR if needed.
   Result<bool> writeLinks(const std::filesystem::path& dir) const;
@@ -71,12 +72,6 @@ class PatientEmulator {
   }
 
  private:
-  struct Terminal {
-    int master = -1;
-    int slave = -1;  // kept open so the line exists while no host has it open
-    std::string path;
-  };
-
   explicit PatientEmulator(std::unique_ptr<sim::VirtualPatient> patient);
   void run();
   void serveStimulator();
@@ -84,8 +79,8 @@ class PatientEmulator {
   std::uint64_t now_us() const;
 
   std::unique_ptr<sim::VirtualPatient> patient_;  // world thread only while it runs
-  Terminal stimulator_;
-  Terminal board_;
+  serial::PseudoTerminal stimulator_;  // the slave stays open so the line exists while no host has it
+  serial::PseudoTerminal board_;
   sciencemode1::Sm1Device device_;  // world thread
   exoboard::ExoskeletonBoardHardware hardware_;
   exoboard::BoardLogic board_logic_;   // world thread

@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pty.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -10,31 +9,18 @@ namespace reachstim::sciencemode1::testing {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using serial::writeAll;
 
-void writeAll(int fd, const std::vector<std::uint8_t>& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n <= 0) {
-      return;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-}
+using Clock = std::chrono::steady_clock;
 
 }  // namespace
 
 FakeRehastim1::FakeRehastim1() {
-  termios raw{};
-  cfmakeraw(&raw);
-  char name[128] = {};
-  if (::openpty(&master_, &slave_, name, &raw, nullptr) != 0) {
-    master_ = slave_ = -1;
-    return;
+  auto pty = serial::PseudoTerminal::open();
+  if (!pty) {
+    return;  // ok() says so
   }
-  path_ = name;
-  ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
+  pty_ = std::move(pty.value());
   thread_ = std::thread([this] { serve(); });
 }
 
@@ -42,12 +28,6 @@ FakeRehastim1::~FakeRehastim1() {
   quit_ = true;
   if (thread_.joinable()) {
     thread_.join();
-  }
-  if (master_ >= 0) {
-    ::close(master_);
-  }
-  if (slave_ >= 0) {
-    ::close(slave_);
   }
 }
 
@@ -95,33 +75,32 @@ void FakeRehastim1::serve() {
       return;
     }
     if (vanish_) {
-      ::close(master_);
-      master_ = -1;
+      pty_.closeMaster();
       vanished_ = true;
       return;
     }
     {
       std::lock_guard lock(mutex_);
       if (!toInject_.empty()) {
-        writeAll(master_, toInject_);
+        writeAll(pty_.master(), toInject_);
         toInject_.clear();
       }
     }
     for (auto it = late.begin(); it != late.end();) {
       if (Clock::now() >= it->first) {
-        writeAll(master_, {it->second});
+        writeAll(pty_.master(), {it->second});
         ++lateWritten_;
         it = late.erase(it);
       } else {
         ++it;
       }
     }
-    pollfd p{master_, POLLIN, 0};
+    pollfd p{pty_.master(), POLLIN, 0};
     if (::poll(&p, 1, 1) <= 0 || !(p.revents & POLLIN)) {
       continue;
     }
     std::uint8_t buf[256];
-    const ssize_t n = ::read(master_, buf, sizeof buf);
+    const ssize_t n = ::read(pty_.master(), buf, sizeof buf);
     if (n > 0) {
       const long long strayBefore = device_.counters().stray_bytes;
       device_.receive({buf, static_cast<std::size_t>(n)},
@@ -143,7 +122,7 @@ void FakeRehastim1::handle(const Sm1Device::Received& received) {
     ++malformed_;
   }
   if (received.truncated) {
-    writeAll(master_, {received.ack});  // the device refuses what was cut short (SCIENCEMODE.md 5.8)
+    writeAll(pty_.master(), {received.ack});  // the device refuses what was cut short (SCIENCEMODE.md 5.8)
     return;
   }
   Frame frame;
@@ -167,10 +146,10 @@ void FakeRehastim1::handle(const Sm1Device::Received& received) {
   const std::vector<std::uint8_t> garbage{0x55, 0x43, 0x7F};  // none is an acknowledgement of anything sent
   switch (reply) {
     case Reply::Ack:
-      writeAll(master_, {ack});
+      writeAll(pty_.master(), {ack});
       break;
     case Reply::Nack:
-      writeAll(master_, {ident});
+      writeAll(pty_.master(), {ident});
       break;
     case Reply::Silent:
       break;
@@ -180,11 +159,11 @@ void FakeRehastim1::handle(const Sm1Device::Received& received) {
     case Reply::GarbageThenAck: {
       std::vector<std::uint8_t> out = garbage;
       out.push_back(ack);
-      writeAll(master_, out);
+      writeAll(pty_.master(), out);
       break;
     }
     case Reply::GarbageOnly:
-      writeAll(master_, garbage);
+      writeAll(pty_.master(), garbage);
       break;
   }
 }

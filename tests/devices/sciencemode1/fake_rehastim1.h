@@ -11,6 +11,8 @@
 
 #include "devices/sciencemode1/sm1_device.h"
 
+#include "devices/serial/pseudo_terminal.h"
+
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -50,8 +52,8 @@ class FakeRehastim1 {
   FakeRehastim1(const FakeRehastim1&) = delete;
   FakeRehastim1& operator=(const FakeRehastim1&) = delete;
 
-  bool ok() const { return master_ >= 0; }
-  const std::string& path() const { return path_; }  // the slave device, for QSerialPort
+  bool ok() const { return pty_.isOpen(); }
+  const std::string& path() const { return pty_.path(); }  // the slave device, for QSerialPort
 
   void setScript(Script script);
   void setLateDelay(std::chrono::milliseconds delay) { lateDelay_us_ = delay.count() * 1000; }
@@ -72,9 +74,7 @@ class FakeRehastim1 {
   void serve();
   void handle(const Sm1Device::Received& received);  // serve()'s thread
 
-  int master_ = -1;
-  int slave_ = -1;
-  std::string path_;
+  serial::PseudoTerminal pty_;
   std::thread thread_;
   Sm1Device device_;  // serve()'s thread only
   std::atomic<bool> quit_{false};

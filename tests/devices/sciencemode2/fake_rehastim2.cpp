@@ -2,7 +2,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pty.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -65,15 +64,11 @@ std::vector<std::uint8_t> frame(std::uint8_t number, std::uint8_t command,
 
 FakeRehastim2::FakeRehastim2(std::chrono::milliseconds init_interval, std::chrono::milliseconds watchdog)
     : initInterval_(init_interval), watchdog_(watchdog) {
-  termios raw{};
-  cfmakeraw(&raw);
-  char name[128] = {};
-  if (::openpty(&master_, &slave_, name, &raw, nullptr) != 0) {
-    master_ = slave_ = -1;
-    return;
+  auto pty = serial::PseudoTerminal::open();
+  if (!pty) {
+    return;  // ok() says so
   }
-  path_ = name;
-  ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
+  pty_ = std::move(pty.value());
   thread_ = std::thread([this] { serve(); });
 }
 
@@ -81,12 +76,6 @@ FakeRehastim2::~FakeRehastim2() {
   quit_ = true;
   if (thread_.joinable()) {
     thread_.join();
-  }
-  if (master_ >= 0) {
-    ::close(master_);
-  }
-  if (slave_ >= 0) {
-    ::close(slave_);
   }
 }
 
@@ -134,14 +123,7 @@ std::vector<std::array<int, 3>> FakeRehastim2::lastPulses() const {
 }
 
 void FakeRehastim2::writeAll(const std::vector<std::uint8_t>& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(master_, bytes.data() + done, bytes.size() - done);
-    if (n <= 0) {
-      return;
-    }
-    done += static_cast<std::size_t>(n);
-  }
+  serial::writeAll(pty_.master(), bytes);
 }
 
 void FakeRehastim2::serve() {
@@ -154,8 +136,7 @@ void FakeRehastim2::serve() {
   }
   while (!quit_) {
     if (vanish_) {
-      ::close(master_);
-      master_ = -1;
+      pty_.closeMaster();
       vanished_ = true;
       return;
     }
@@ -189,12 +170,12 @@ void FakeRehastim2::serve() {
         toSend_.clear();
       }
     }
-    pollfd p{master_, POLLIN, 0};
+    pollfd p{pty_.master(), POLLIN, 0};
     if (::poll(&p, 1, 1) <= 0 || !(p.revents & POLLIN)) {
       continue;
     }
     std::uint8_t buf[512];
-    const ssize_t n = ::read(master_, buf, sizeof buf);
+    const ssize_t n = ::read(pty_.master(), buf, sizeof buf);
     for (ssize_t i = 0; i < n; ++i) {
       const std::uint8_t b = buf[i];
       if (inFrame && (body.size() == 1 || body.size() == 3)) {

@@ -10,6 +10,8 @@
 //
 // Threads: its own thread serves the pty; the accessors are for any thread.
 
+#include "devices/serial/pseudo_terminal.h"
+
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -50,8 +52,8 @@ class FakeRehastim2 {
   FakeRehastim2(const FakeRehastim2&) = delete;
   FakeRehastim2& operator=(const FakeRehastim2&) = delete;
 
-  bool ok() const { return master_ >= 0; }
-  const std::string& path() const { return path_; }
+  bool ok() const { return pty_.isOpen(); }
+  const std::string& path() const { return pty_.path(); }
 
   void setScript(Script script);
   void setLateDelay(std::chrono::milliseconds delay) { lateDelay_us_ = delay.count() * 1000; }
@@ -82,9 +84,7 @@ class FakeRehastim2 {
   void reply(std::uint8_t number, std::uint8_t command, std::vector<std::uint8_t> data, Reply how);
   void writeAll(const std::vector<std::uint8_t>& bytes);
 
-  int master_ = -1;
-  int slave_ = -1;
-  std::string path_;
+  serial::PseudoTerminal pty_;
   const std::chrono::milliseconds initInterval_;
   const std::chrono::milliseconds watchdog_;
   std::thread thread_;

@@ -4,7 +4,6 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pty.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -12,19 +11,10 @@ namespace reachstim::sciencemode4::testing {
 
 namespace {
 
+using serial::writeAll;
+
 using Clock = std::chrono::steady_clock;
 constexpr auto kWatchdog = std::chrono::milliseconds(2000);
-
-void writeAll(int fd, const Bytes& bytes) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n <= 0) {
-      return;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-}
 
 // Ml_update's data read field by field (SCIENCEMODE.md 7.4), independent of the encoder.
 bool parseUpdate(const Bytes& d, Received& r) {
@@ -61,15 +51,11 @@ bool parseUpdate(const Bytes& d, Received& r) {
 }  // namespace
 
 FakeRehamove3::FakeRehamove3() {
-  termios raw{};
-  cfmakeraw(&raw);
-  char name[128] = {};
-  if (::openpty(&master_, &slave_, name, &raw, nullptr) != 0) {
-    master_ = slave_ = -1;
-    return;
+  auto pty = serial::PseudoTerminal::open();
+  if (!pty) {
+    return;  // ok() says so
   }
-  path_ = name;
-  ::fcntl(master_, F_SETFL, ::fcntl(master_, F_GETFL) | O_NONBLOCK);
+  pty_ = std::move(pty.value());
   thread_ = std::thread([this] { serve(); });
 }
 
@@ -77,12 +63,6 @@ FakeRehamove3::~FakeRehamove3() {
   quit_ = true;
   if (thread_.joinable()) {
     thread_.join();
-  }
-  if (master_ >= 0) {
-    ::close(master_);
-  }
-  if (slave_ >= 0) {
-    ::close(slave_);
   }
 }
 
@@ -130,15 +110,14 @@ void FakeRehamove3::serve() {
       return;
     }
     if (vanish_) {
-      ::close(master_);
-      master_ = -1;
+      pty_.closeMaster();
       vanished_ = true;
       return;
     }
     {
       std::lock_guard lock(mutex_);
       if (!toInject_.empty()) {
-        writeAll(master_, toInject_);
+        writeAll(pty_.master(), toInject_);
         toInject_.clear();
       }
       if (stimulating_ && Clock::now() - lastAlive_ > kWatchdog) {
@@ -148,19 +127,19 @@ void FakeRehamove3::serve() {
     }
     for (auto it = late.begin(); it != late.end();) {
       if (Clock::now() >= it->first) {
-        writeAll(master_, it->second);
+        writeAll(pty_.master(), it->second);
         ++lateWritten_;
         it = late.erase(it);
       } else {
         ++it;
       }
     }
-    pollfd p{master_, POLLIN, 0};
+    pollfd p{pty_.master(), POLLIN, 0};
     if (::poll(&p, 1, 1) <= 0 || !(p.revents & POLLIN)) {
       continue;
     }
     std::uint8_t buf[512];
-    const ssize_t n = ::read(master_, buf, sizeof buf);
+    const ssize_t n = ::read(pty_.master(), buf, sizeof buf);
     if (n > 0) {
       finder.feed({buf, static_cast<std::size_t>(n)});
     }
@@ -227,7 +206,7 @@ void FakeRehamove3::handle(const Frame& frame, std::vector<std::pair<Clock::time
   switch (answer.reply) {
     case Reply::Ack:
     case Reply::Refuse:
-      writeAll(master_, ack);
+      writeAll(pty_.master(), ack);
       break;
     case Reply::Silent:
       break;
@@ -237,19 +216,19 @@ void FakeRehamove3::handle(const Frame& frame, std::vector<std::pair<Clock::time
     case Reply::GarbageThenAck: {
       Bytes out{0x00, 0x0F, 0x55, 0x81, 0x42};
       out.insert(out.end(), ack.begin(), ack.end());
-      writeAll(master_, out);
+      writeAll(pty_.master(), out);
       break;
     }
     case Reply::Truncated: {
       Bytes out(ack.begin(), ack.begin() + static_cast<std::ptrdiff_t>(ack.size() / 2));
       out.insert(out.end(), ack.begin(), ack.end());
-      writeAll(master_, out);
+      writeAll(pty_.master(), out);
       break;
     }
     case Reply::BitFlipped: {
       Bytes out = ack;
       out[10] ^= 0x08;  // the command byte: the CRC no longer matches
-      writeAll(master_, out);
+      writeAll(pty_.master(), out);
       break;
     }
   }

@@ -10,6 +10,8 @@
 
 #include "devices/sciencemode4/sm4_protocol.h"
 
+#include "devices/serial/pseudo_terminal.h"
+
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -53,8 +55,8 @@ class FakeRehamove3 {
   FakeRehamove3(const FakeRehamove3&) = delete;
   FakeRehamove3& operator=(const FakeRehamove3&) = delete;
 
-  bool ok() const { return master_ >= 0; }
-  const std::string& path() const { return path_; }
+  bool ok() const { return pty_.isOpen(); }
+  const std::string& path() const { return pty_.path(); }
 
   void setScript(Script script);
   void setLateDelay(std::chrono::milliseconds delay) { lateDelay_us_ = delay.count() * 1000; }
@@ -74,9 +76,7 @@ class FakeRehamove3 {
   void serve();
   void handle(const Frame& frame, std::vector<std::pair<std::chrono::steady_clock::time_point, Bytes>>& late);
 
-  int master_ = -1;
-  int slave_ = -1;
-  std::string path_;
+  serial::PseudoTerminal pty_;
   std::thread thread_;
   std::atomic<bool> quit_{false}, vanish_{false}, vanished_{false}, stimulating_{false};
   std::atomic<long long> lateDelay_us_{50000};
