@@ -1,10 +1,35 @@
 #include "app/cli/database_session.h"
 
+#include <algorithm>
+
 #include "app/bedside/files/calibration_json.h"
 #include "app/storage/sql_trial_store.h"
 #include "app/storage/store_location.h"
 
 namespace reachstim::cli {
+
+Result<int> earlierSessionCount(const QString& databasePath, const QString& code, const QDate& date) {
+  const auto fail = [&](const std::string& what) {
+    return Error{"database '" + storage::displayLocation(databasePath).toStdString() + "': " + what};
+  };
+  auto store = storage::SqlTrialStore::open(databasePath);
+  if (!store) {
+    return fail(store.error());
+  }
+  auto found = (*store)->patientByCode(code);
+  if (!found) {
+    return fail(found.error());
+  }
+  if (!found->has_value()) {
+    return 0;
+  }
+  auto sessions = (*store)->sessionsOf((*found)->id);
+  if (!sessions) {
+    return fail(sessions.error());
+  }
+  return static_cast<int>(std::count_if(sessions->begin(), sessions->end(),
+                                        [&](const storage::SessionInfo& s) { return s.date < date; }));
+}
 
 Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,
                                      const bedside::SetupResult& setup) {

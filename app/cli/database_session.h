@@ -20,6 +20,10 @@ struct CliSession {
   QString subject;  // the virtual patient, noted in the session's exoskeleton notes
 };
 
+// Main thread; file I/O. How many sessions of the patient `code` the database holds before `date` (0 for
+// a patient it does not know yet): the training the virtual patient has had (sim::sessionSubject).
+Result<int> earlierSessionCount(const QString& databasePath, const QString& code, const QDate& date);
+
 // Main thread; file I/O. Returns the new session's id; an error names the file and what failed.
 Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,
                                      const bedside::SetupResult& setup);

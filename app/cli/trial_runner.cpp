@@ -10,6 +10,7 @@
 #include "app/reports/csv_writer.h"
 #include "app/reports/trial_files.h"
 #include "app/reports/trial_summary.h"
+#include "devices/sim/session_variation.h"
 
 #include <QDir>
 #include <QFile>
@@ -73,6 +74,20 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
                               const TrialRunOptions& options) {
   sim::SubjectParams s = subject;
   s.seed = options.seed;
+  if (!options.patient.isEmpty()) {
+    // A stored session of a patient: the virtual patient as it is on that date, after the sessions
+    // the database already holds (electrodes placed again, the day's fatigue, training).
+    const QDate date = options.session_date.isValid() ? options.session_date : QDate::currentDate();
+    auto earlier = earlierSessionCount(options.database, options.patient, date);
+    if (!earlier) {
+      return Error{earlier.error()};
+    }
+    s = sim::sessionSubject(s, date.toJulianDay(), *earlier);
+    progress(QString("%1: session of %2, after %3 earlier sessions of %4")
+                 .arg(QString::fromStdString(s.name), date.toString(Qt::ISODate))
+                 .arg(*earlier)
+                 .arg(options.patient));
+  }
   auto created = sim::VirtualPatient::create(s);
   if (!created) {
     return Error{"virtual patient " + s.name + ": " + created.error()};

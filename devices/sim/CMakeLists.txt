@@ -15,6 +15,7 @@ add_library(reachstim_sim STATIC
   encoder_model.cpp
   hand_kinematics.cpp
   muscle_channel.cpp
+  session_variation.cpp
   subject.cpp
   table_objects.cpp
   therapist_guide.cpp

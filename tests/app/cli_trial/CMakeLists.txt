@@ -15,3 +15,7 @@ add_dependencies(tst_cli_study reachstim-cli)
 # The fault matrix: every --fault kind at three moments of a trial, checked from the written files.
 reachstim_add_test(NAME tst_cli_faults SOURCES tst_cli_faults.cpp LABELS sim TIMEOUT 300)
 add_dependencies(tst_cli_faults reachstim-cli)
+
+# Sessions of one patient vary as a person does (electrodes, the day's fatigue, training).
+reachstim_add_test(NAME tst_cli_sessions SOURCES tst_cli_sessions.cpp LABELS sim TIMEOUT 300)
+add_dependencies(tst_cli_sessions reachstim-cli)

@@ -11,3 +11,4 @@ reachstim_add_test(NAME tst_sim_kinematic_calibration SOURCES tst_sim_kinematic_
 reachstim_add_test(NAME tst_sim_sensors_faults SOURCES tst_sim_sensors_faults.cpp LIBRARIES reachstim::sim
                    LABELS sim)
 reachstim_add_test(NAME tst_sim_subjects SOURCES tst_sim_subjects.cpp LIBRARIES reachstim::sim LABELS sim)
+reachstim_add_test(NAME tst_sim_session_variation SOURCES tst_sim_session_variation.cpp LIBRARIES reachstim::sim LABELS sim)
