@@ -91,7 +91,8 @@ bool SafetySupervisor::findFault(const SensorFrame& frame, const ActuatorCommand
                            name(j).data(), speed, limits_.max_joint_speed_rad_s);
       return true;
     }
-    const double lockedFor = t - lockedSince_s_[index(j)];
+    // On the device's own clock: a tick that ran late (the runner stalled) gives the brake no time.
+    const double lockedFor = frame.time_s - lockedSince_s_[index(j)];
     if (frame.angles_valid && commandedLock_[index(j)] && !frame.brakes_locked[index(j)] &&
         lockedFor >= limits_.brake_response_s - 1e-9) {
       *event = Event::make(t, EventKind::SafetyFault, "%s brake does not hold (told to lock %.3f s ago)",
@@ -137,7 +138,7 @@ ActuatorCommand SafetySupervisor::supervise(const SensorFrame& frame, const Actu
   }
   for (Joint j : kAllJoints) {
     if (out.brakes_lock[index(j)] && !commandedLock_[index(j)]) {
-      lockedSince_s_[index(j)] = context.now_s;
+      lockedSince_s_[index(j)] = frame.time_s;
     }
     commandedLock_[index(j)] = out.brakes_lock[index(j)];
   }
