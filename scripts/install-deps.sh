@@ -8,6 +8,7 @@ packages=(
   qt6-base-dev qt6-serialport-dev qt6-tools-dev qt6-l10n-tools qt6-translations-l10n libqt6sql6-sqlite libqt6sql6-psql
   libqcustomplot-dev libeigen3-dev libopencv-dev
   libmujoco-dev libqhull-dev libgl-dev
+  libzmq3-dev cppzmq-dev libmsgpack-cxx-dev libfreenect-dev
   xvfb xauth python3-pandas poppler-utils locales dpkg-dev postgresql
 )
 
