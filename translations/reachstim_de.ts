@@ -848,6 +848,17 @@ Der Therapeut startet das System neu.</translation>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Kein Patient gewählt: Durchgänge werden ohne Sitzung aufgezeichnet.</translation>
     </message>
+    <message numerus="yes">
+        <source>The virtual patient is as on %1 after %n earlier session(s): electrodes placed again, the day&apos;s fatigue, the training so far.</source>
+        <translation>
+            <numerusform>Der virtuelle Patient ist wie am %1 nach %n früheren Sitzung: Elektroden neu angelegt, die Ermüdung des Tages, das bisherige Training.</numerusform>
+            <numerusform>Der virtuelle Patient ist wie am %1 nach %n früheren Sitzungen: Elektroden neu angelegt, die Ermüdung des Tages, das bisherige Training.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The database server is unreachable: the samples wait in memory and are written when it is back.</source>
+        <translation>Der Datenbankserver ist nicht erreichbar: Die Messwerte warten im Speicher und werden geschrieben, sobald er wieder da ist.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::MainWindow</name>
@@ -1405,8 +1416,10 @@ Der Therapeut startet das System neu.</translation>
         <translation>Ladung (norm.)</translation>
     </message>
     <message>
-        <source>brakes (up = locked)</source>
-        <translation>Bremsen (oben = fest)</translation>
+        <source>brakes
+up = locked</source>
+        <translation>Bremsen
+oben = fest</translation>
     </message>
 </context>
 <context>

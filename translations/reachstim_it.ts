@@ -848,6 +848,17 @@ Il terapista riavvia il sistema.</translation>
         <source>No patient chosen: trials are recorded without a session.</source>
         <translation>Nessun paziente scelto: le prove vengono registrate senza sessione.</translation>
     </message>
+    <message numerus="yes">
+        <source>The virtual patient is as on %1 after %n earlier session(s): electrodes placed again, the day&apos;s fatigue, the training so far.</source>
+        <translation>
+            <numerusform>Il paziente virtuale è come il %1 dopo %n sessione precedente: elettrodi riposizionati, la fatica del giorno, l&apos;allenamento finora.</numerusform>
+            <numerusform>Il paziente virtuale è come il %1 dopo %n sessioni precedenti: elettrodi riposizionati, la fatica del giorno, l&apos;allenamento finora.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The database server is unreachable: the samples wait in memory and are written when it is back.</source>
+        <translation>Il server del database non è raggiungibile: i campioni attendono in memoria e vengono scritti quando torna disponibile.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::MainWindow</name>
@@ -1405,8 +1416,10 @@ Il terapista riavvia il sistema.</translation>
         <translation>carica (norm.)</translation>
     </message>
     <message>
-        <source>brakes (up = locked)</source>
-        <translation>freni (su = bloccati)</translation>
+        <source>brakes
+up = locked</source>
+        <translation>freni
+su = attivi</translation>
     </message>
 </context>
 <context>

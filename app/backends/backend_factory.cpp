@@ -18,6 +18,7 @@ bedside::Backends simulatedBackends(sim::VirtualPatient& patient) {
   b.cues = &patient;
   b.objects = &patient;
   b.faults = &patient;
+  b.session_day = &patient;
   b.description = patient.description();
   for (auto& reporter : b.reporters) {
     reporter = [description = b.description] {

@@ -14,6 +14,7 @@
 #include "devices/interfaces/hand_tracker.h"
 #include "devices/interfaces/object_locator.h"
 #include "devices/interfaces/patient_cues.h"
+#include "devices/interfaces/session_day.h"
 #include "devices/interfaces/simulation_clock.h"
 #include "devices/interfaces/stimulator.h"
 
@@ -27,14 +28,15 @@ struct Backends {
   Exoskeleton* exoskeleton = nullptr;
   HandTracker* tracker = nullptr;
   // Optional capabilities; null when the backend has none.
-  SimulationClock* clock = nullptr;  // the loop advances it after every tick
-  ArmGuide* hands = nullptr;         // the simulated therapist's hands
-  PatientCues* cues = nullptr;       // visible contraction, tolerated charge
-  ObjectLocator* objects = nullptr;  // where the camera sees the task's objects
-  FaultDrill* faults = nullptr;      // faults on request, for drills (app/bedside/fault_schedule.h)
-  std::string description;           // for the therapist ("virtual patient S1 (seed 1)")
-  DeviceReporters reporters;         // per device, for the status header (device_report.h)
-  std::shared_ptr<void> owner;       // keeps the devices alive; empty when the caller owns them
+  SimulationClock* clock = nullptr;   // the loop advances it after every tick
+  ArmGuide* hands = nullptr;          // the simulated therapist's hands
+  PatientCues* cues = nullptr;        // visible contraction, tolerated charge
+  ObjectLocator* objects = nullptr;   // where the camera sees the task's objects
+  FaultDrill* faults = nullptr;       // faults on request, for drills (app/bedside/fault_schedule.h)
+  SessionDay* session_day = nullptr;  // the patient of a session's date (the virtual patient's)
+  std::string description;            // for the therapist ("virtual patient S1 (seed 1)")
+  DeviceReporters reporters;          // per device, for the status header (device_report.h)
+  std::shared_ptr<void> owner;        // keeps the devices alive; empty when the caller owns them
 
   bool complete() const { return stimulator && exoskeleton && tracker; }
 };

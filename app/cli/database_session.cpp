@@ -1,8 +1,7 @@
 #include "app/cli/database_session.h"
 
-#include <algorithm>
-
 #include "app/bedside/files/calibration_json.h"
+#include "app/storage/session_history.h"
 #include "app/storage/sql_trial_store.h"
 #include "app/storage/store_location.h"
 
@@ -16,19 +15,11 @@ Result<int> earlierSessionCount(const QString& databasePath, const QString& code
   if (!store) {
     return fail(store.error());
   }
-  auto found = (*store)->patientByCode(code);
-  if (!found) {
-    return fail(found.error());
+  auto earlier = storage::sessionsBefore(**store, code, date);
+  if (!earlier) {
+    return fail(earlier.error());
   }
-  if (!found->has_value()) {
-    return 0;
-  }
-  auto sessions = (*store)->sessionsOf((*found)->id);
-  if (!sessions) {
-    return fail(sessions.error());
-  }
-  return static_cast<int>(std::count_if(sessions->begin(), sessions->end(),
-                                        [&](const storage::SessionInfo& s) { return s.date < date; }));
+  return *earlier;
 }
 
 Result<std::int64_t> storeCliSession(const QString& databasePath, const CliSession& session,

@@ -127,6 +127,14 @@ void BedsideController::drainInto(bedside::Activity& activity, bool emitSignals)
   }
 }
 
+bool BedsideController::beginSessionDay(const QDate& date, int earlierSessions) {
+  if (!backends_.session_day) {
+    return false;
+  }
+  backends_.session_day->beginSessionDay(date.toJulianDay(), earlierSessions);
+  return true;
+}
+
 void BedsideController::drain() {
   if (!loop_) {
     return;

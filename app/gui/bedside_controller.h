@@ -25,6 +25,7 @@
 #include "engine/runtime/realtime_runner.h"
 #include "engine/safety/emergency_stop.h"
 
+#include <QDate>
 #include <QObject>
 #include <QString>
 
@@ -82,6 +83,11 @@ class BedsideController : public QObject {
   bool emergencyStopRaised() const { return emergencyStop_.raised(); }
   // GUI thread. The therapist's explicit reset of the safe state, carried out by the next tick.
   void therapistReset();
+
+  // GUI thread. A session of `date` started, after `earlierSessions` of the same patient: a virtual
+  // patient becomes that day's (electrodes placed again, the day's fatigue, training); false when the
+  // backend has no such day (hardware: the person is simply there).
+  bool beginSessionDay(const QDate& date, int earlierSessions);
 
   // GUI thread. One drain pass now (the timer runs one every kDrainIntervalMs).
   void drain();

@@ -37,9 +37,19 @@ Result<bool> GuiRecording::startSession(const SessionForm& form) {
     return Error{"a trial is running: a new session starts after it"};
   }
   auto started = records_.startSession(form);
-  if (started) {
-    emit message(
-        tr("Session %1 of patient %2 started.").arg(records_.sessionId()).arg(records_.patient()->code));
+  if (!started) {
+    return started;
+  }
+  const QString session =
+      tr("Session %1 of patient %2 started.").arg(records_.sessionId()).arg(records_.patient()->code);
+  if (controller_.beginSessionDay(records_.session()->date, records_.earlierSessions())) {
+    emit message(session + " " +
+                 tr("The virtual patient is as on %1 after %n earlier session(s): electrodes placed "
+                    "again, the day's fatigue, the training so far.",
+                    "", records_.earlierSessions())
+                     .arg(records_.session()->date.toString(Qt::ISODate)));
+  } else {
+    emit message(session);
   }
   return started;
 }
@@ -135,6 +145,10 @@ QString GuiRecording::liveTrialText() const {
                      .arg(recording_->samplesDropped() + recording_->eventsDropped());
   if (recording_->failed()) {
     text += " " + tr("Writes are failing and are retried.");
+  } else if (recording_->waitingForServer()) {
+    // Not a failure: the trial goes on safely and nothing is lost unless the memory backlog fills.
+    text += " " + tr("The database server is unreachable: the samples wait in memory and are written when "
+                     "it is back.");
   }
   return text;
 }

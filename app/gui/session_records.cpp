@@ -1,6 +1,7 @@
 #include "app/gui/session_records.h"
 
 #include "app/bedside/files/calibration_json.h"
+#include "app/storage/session_history.h"
 
 namespace reachstim::gui {
 
@@ -32,6 +33,11 @@ Result<bool> SessionRecords::startSession(const SessionForm& form) {
   if (!found) {
     return Error{found.error()};
   }
+  const QDate today = QDate::currentDate();
+  auto earlier = storage::sessionsBefore(*store_, code, today);
+  if (!earlier) {
+    return Error{earlier.error()};
+  }
   storage::Patient patient;
   if (found->has_value()) {
     patient = **found;
@@ -50,7 +56,7 @@ Result<bool> SessionRecords::startSession(const SessionForm& form) {
   }
   storage::SessionInfo session;
   session.patient_id = patient.id;
-  session.date = QDate::currentDate();
+  session.date = today;
   session.therapist = form.therapist.trimmed();
   session.exoskeleton_notes = form.exoskeletonNotes.trimmed();
   session.electrode_notes = form.electrodeNotes.trimmed();
@@ -61,6 +67,7 @@ Result<bool> SessionRecords::startSession(const SessionForm& form) {
   session.id = *sessionId;
   patient_ = patient;
   session_ = session;
+  earlierSessions_ = *earlier;
   emit changed();
   return true;
 }

@@ -57,6 +57,8 @@ class SessionRecords : public QObject {
   Result<bool> startSession(const SessionForm& form);
   const std::optional<storage::Patient>& patient() const { return patient_; }
   const std::optional<storage::SessionInfo>& session() const { return session_; }
+  // GUI thread. How many sessions of the current patient came before the current one's date.
+  int earlierSessions() const { return earlierSessions_; }
   std::int64_t sessionId() const { return session_ ? session_->id : 0; }
 
   // GUI thread; not RT-safe. Stores the set-up as a good calibration of the current session; returns its
@@ -85,6 +87,7 @@ class SessionRecords : public QObject {
   std::unique_ptr<storage::SqlTrialStore> store_;
   std::optional<storage::Patient> patient_;
   std::optional<storage::SessionInfo> session_;
+  int earlierSessions_ = 0;
   storage::StoreFactory recorderStore_;
 };
 

@@ -42,6 +42,8 @@ class TrialRecording : public QObject {
   bool recording() const { return recorder_->recording(); }
   std::int64_t trialId() const { return recorder_->trialId(); }
   bool failed() const { return recorder_->writeFailed(); }
+  // Any thread. The database server is unreachable; the records wait in the recorder's memory meanwhile.
+  bool waitingForServer() const { return recorder_->waitingForServer(); }
   std::uint64_t samplesWritten() const { return recorder_->samplesWritten(); }
   // Any thread. Records lost to a full recorder ring during this trial (shown, never silent).
   std::uint64_t samplesDropped() const { return recorder_->samplesDropped(); }

@@ -8,6 +8,7 @@ add_library(reachstim_storage STATIC
   recording_lock.cpp
   schema.cpp
   server_store.cpp
+  session_history.cpp
   store_location.cpp
   sql_helpers.cpp
   sql_patient_rows.cpp

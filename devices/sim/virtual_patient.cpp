@@ -1,6 +1,7 @@
 #include "devices/sim/virtual_patient.h"
 
 #include "devices/sim/hand_kinematics.h"
+#include "devices/sim/session_variation.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,8 @@ VirtualPatient::VirtualPatient(const SubjectParams& subject, const VirtualPatien
       options_(options),
       arm_(std::move(arm)),
       encoder_(subject.sensors, subject.seed * 2 + 1),
-      tracker_(subject, subject.seed * 2 + 2) {
+      tracker_(subject, subject.seed * 2 + 2),
+      created_(subject) {
   const double delay = subject.stimulator_latency_s + subject.pure_delay_s;
   for (Muscle m : kAllMuscles) {
     muscles_[index(m)].configure(subject.muscles[index(m)], delay, subject.activation_tau1_s,
@@ -197,8 +199,42 @@ JointArray VirtualPatient::supportTorque(const JointArray& q, const JointArray& 
   return tau;
 }
 
+void VirtualPatient::beginSessionDay(std::int64_t day, int earlierSessions) {
+  const SubjectParams varied = sessionSubject(created_, day, earlierSessions);
+  const std::lock_guard<std::mutex> hold(dayMutex_);
+  pendingDay_.muscles = varied.muscles;
+  pendingDay_.motion_threshold_uC = varied.motion_threshold_uC;
+  pendingDay_.max_tolerated_uC = varied.max_tolerated_uC;
+  dayPending_.store(true, std::memory_order_release);
+}
+
+void VirtualPatient::takeOverSessionDay() {
+  if (!dayPending_.load(std::memory_order_acquire)) {
+    return;
+  }
+  for (Muscle m : kAllMuscles) {
+    if (output_uC_[index(m)] > 0.0 || muscles_[index(m)].activation() > 1e-3) {
+      return;  // still stimulated, or its last contraction not yet decayed: the electrodes stay
+    }
+  }
+  std::unique_lock<std::mutex> hold(dayMutex_, std::try_to_lock);
+  if (!hold.owns_lock()) {
+    return;  // being written just now: the next step takes it
+  }
+  subject_.muscles = pendingDay_.muscles;
+  subject_.motion_threshold_uC = pendingDay_.motion_threshold_uC;
+  subject_.max_tolerated_uC = pendingDay_.max_tolerated_uC;
+  const double delay = subject_.stimulator_latency_s + subject_.pure_delay_s;
+  for (Muscle m : kAllMuscles) {
+    muscles_[index(m)].configure(subject_.muscles[index(m)], delay, subject_.activation_tau1_s,
+                                 subject_.activation_tau2_s, options_.step_s);
+  }
+  dayPending_.store(false, std::memory_order_release);
+}
+
 void VirtualPatient::physicsStep() {
   applyEmergencyRequests();
+  takeOverSessionDay();
   const double h = options_.step_s;
   const double t_end = static_cast<double>(steps_ + 1) * h;
   arm_->setExtraDamping(guide_.damping());

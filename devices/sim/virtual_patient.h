@@ -9,7 +9,8 @@
 // including the device interfaces and the truth accessors, must be called from that thread, except the
 // two emergency paths stopAll() and lockAllBrakes(), which any thread may call: they set an atomic
 // request that the model applies before its next physics step (so a send() or setBrakes() of a tick
-// that was already under way cannot undo them). Nothing allocates after create(): advance() and all
+// that was already under way cannot undo them), and beginSessionDay(), which hands the day's muscles
+// over the same way. Nothing allocates after create(): advance() and all
 // interface methods are real-time safe.
 //
 // Typical tick: read() / latest() -> controller -> send() / setBrakes() -> advance(kSamplePeriod).
@@ -20,6 +21,7 @@
 #include "devices/interfaces/hand_tracker.h"
 #include "devices/interfaces/object_locator.h"
 #include "devices/interfaces/patient_cues.h"
+#include "devices/interfaces/session_day.h"
 #include "devices/interfaces/simulation_clock.h"
 #include "devices/interfaces/stimulator.h"
 #include "devices/sim/arm_dynamics.h"
@@ -35,6 +37,7 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 
 namespace reachstim::sim {
@@ -57,7 +60,8 @@ class VirtualPatient final : public Stimulator,
                              public ArmGuide,
                              public PatientCues,
                              public ObjectLocator,
-                             public FaultDrill {
+                             public FaultDrill,
+                             public SessionDay {
  public:
   // Builds the patient. Any thread; not real-time safe.
   static Result<std::unique_ptr<VirtualPatient>> create(const SubjectParams& subject,
@@ -129,11 +133,18 @@ class VirtualPatient final : public Stimulator,
   void inject(const FaultSpec& spec) override;
   void clearFaults() override { faults_ = FaultInjection{}; }
 
+  // --- The session's date (SessionDay; any thread but the tick's) ---
+  // The subject this patient was created as, on that day (sim::sessionSubject): the muscles are replaced
+  // at the first physics step with no charge on any channel, rested (a new day). Always varied from the
+  // created subject, never from the previous day.
+  void beginSessionDay(std::int64_t day, int earlierSessions) override;
+
  private:
   VirtualPatient(const SubjectParams& subject, const VirtualPatientOptions& options,
                  std::unique_ptr<ArmDynamics> arm);
   void physicsStep();
   void applyEmergencyRequests();  // the requests of stopAll() and lockAllBrakes(), on the model's thread
+  void takeOverSessionDay();      // a pending beginSessionDay(), once nothing is stimulated
   JointArray supportTorque(const JointArray& q, const JointArray& gravity) const;
 
   SubjectParams subject_;
@@ -153,6 +164,17 @@ class VirtualPatient final : public Stimulator,
   ExoskeletonReading last_reading_{};
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> lockRequested_{false};
+
+  // The day's muscles, plain values so the tick copies them without allocating.
+  struct DayMuscles {
+    std::array<MuscleParams, kMuscleCount> muscles{};
+    MuscleArray motion_threshold_uC{};
+    MuscleArray max_tolerated_uC{};
+  };
+  const SubjectParams created_;  // beginSessionDay() varies this one
+  std::mutex dayMutex_;          // the tick only try_locks it
+  DayMuscles pendingDay_{};
+  std::atomic<bool> dayPending_{false};
 };
 
 }  // namespace reachstim::sim

@@ -125,7 +125,8 @@ MonitorView::MonitorView(QWidget* parent) : QWidget(parent) {
   }
   brake_rect_->axis(QCPAxis::atBottom)->setLabel(tr("time (min:s)"));
   plot_->plotLayout()->setRowStretchFactor(1, 1.4);
-  plot_->plotLayout()->setRowStretchFactor(4, 0.6);
+  // The brake row needs the height of its two-line axis label in every language (tst_main_window).
+  plot_->plotLayout()->setRowStretchFactor(4, 0.9);
 
   buildAnglePlot(angle_rect_);
   buildChargePlot(charge_rect_);
@@ -164,7 +165,7 @@ void MonitorView::buildChargePlot(QCPAxisRect* rect) {
 
 void MonitorView::buildBrakePlot(QCPAxisRect* rect) {
   QCPAxis* y = rect->axis(QCPAxis::atLeft);
-  y->setLabel(tr("brakes (up = locked)"));
+  y->setLabel(tr("brakes\nup = locked"));  // two lines: one is longer than the row is high
   y->setRange(-0.3, brakeRowBase(Joint::ShoulderElevation) + 1.3);
   QSharedPointer<QCPAxisTickerText> ticker(new QCPAxisTickerText);
   for (Joint j : kAllJoints) {

@@ -7,6 +7,8 @@
 //   - a corrupt or read-only file is left byte-identical and the GUI runs, saying it does not record; a
 //     trial an earlier run left open is reported once, and so is a GUI process killed (SIGKILL) mid-trial,
 //     with every committed sample kept;
+//   - a session started in the dialog makes the virtual patient that day's, after the patient's earlier
+//     sessions (electrodes placed again, fatigue, training), as `trial --patient --date` does;
 //   - a failed write mid-trial shows the therapist's choice (non-modal): "Stop now" ends the trial at once
 //     with nothing stimulated, "Stop at the end of this movement" holds the arm at the next question.
 #include "app/backends/simulated_backends.h"
@@ -23,6 +25,8 @@
 #include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
 #include "app/reports/trial_export.h"
+#include "app/storage/sql_trial_store.h"
+#include "devices/sim/session_variation.h"
 #include "tests/support/simulated_bedside.h"
 #include "tools/scripted_therapist/scripted_therapist.h"
 
@@ -53,11 +57,14 @@ QByteArray contents(const QString& path) {
   return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-// The recorder's store with a switch that makes every later batch fail as a full disk does.
+// The recorder's store with a switch that makes every later batch fail as a full disk does, or, with
+// `unreachable`, as a database server that went away does (connectionLost()).
 class FailingStore final : public storage::TrialStore {
  public:
-  FailingStore(std::unique_ptr<storage::TrialStore> inner, std::shared_ptr<std::atomic<bool>> fail)
-      : inner_(std::move(inner)), fail_(std::move(fail)) {}
+  FailingStore(std::unique_ptr<storage::TrialStore> inner, std::shared_ptr<std::atomic<bool>> fail,
+               bool unreachable = false)
+      : inner_(std::move(inner)), fail_(std::move(fail)), unreachable_(unreachable) {}
+  bool connectionLost() const override { return unreachable_ && fail_->load(); }
   Result<std::int64_t> addPatient(const storage::Patient& p) override { return inner_->addPatient(p); }
   Result<std::optional<storage::Patient>> patientByCode(const QString& c) override {
     return inner_->patientByCode(c);
@@ -81,7 +88,7 @@ class FailingStore final : public storage::TrialStore {
   storage::Status appendTelemetry(std::int64_t id, std::span<const TelemetryRecord> samples,
                                   std::span<const Event> events) override {
     if (fail_->load()) {
-      return Error{"database or disk is full (test)"};
+      return Error{unreachable_ ? "could not connect to server (test)" : "database or disk is full (test)"};
     }
     return inner_->appendTelemetry(id, samples, events);
   }
@@ -96,6 +103,7 @@ class FailingStore final : public storage::TrialStore {
  private:
   std::unique_ptr<storage::TrialStore> inner_;
   std::shared_ptr<std::atomic<bool>> fail_;
+  bool unreachable_ = false;
 };
 
 }  // namespace
@@ -139,15 +147,17 @@ class TstGuiRecording : public QObject {
 
   // The trial recorder's store becomes `db` behind a FailingStore: its writes fail once the returned flag
   // is set (the disk "fills up" mid-trial).
-  static std::shared_ptr<std::atomic<bool>> failWritesWhenAsked(MainWindow& window, const QString& db) {
+  static std::shared_ptr<std::atomic<bool>> failWritesWhenAsked(MainWindow& window, const QString& db,
+                                                                bool unreachable = false) {
     auto fail = std::make_shared<std::atomic<bool>>(false);
     window.recording().records().setRecorderStore(
-        [db, fail]() -> Result<std::unique_ptr<storage::TrialStore>> {
+        [db, fail, unreachable]() -> Result<std::unique_ptr<storage::TrialStore>> {
           auto inner = storage::storeAt(db)();
           if (!inner) {
             return Error{inner.error()};
           }
-          return std::unique_ptr<storage::TrialStore>(new FailingStore(std::move(inner.value()), fail));
+          return std::unique_ptr<storage::TrialStore>(
+              new FailingStore(std::move(inner.value()), fail, unreachable));
         });
     return fail;
   }
@@ -220,6 +230,52 @@ class TstGuiRecording : public QObject {
     qInfo("database after one GUI drinking trial: %lld bytes (file + WAL), %lld samples, %lld events",
           static_cast<long long>(size), static_cast<long long>(info.samples),
           static_cast<long long>(info.events));
+  }
+
+  // Three sessions of P-0300 on earlier dates and one on a later date are in the file: the dialog's session
+  // of today is the patient's fourth, and the virtual patient the GUI drives becomes that day's.
+  void aSessionMakesTheVirtualPatientThatDays() {
+    const QString db = dir_.filePath("session-day.sqlite");
+    const QDate today = QDate::currentDate();
+    {
+      auto store = storage::SqlTrialStore::open(db);
+      QVERIFY2(store.ok(), store.ok() ? "" : store.error().c_str());
+      storage::Patient p;
+      p.code = "P-0300";
+      auto id = (*store)->addPatient(p);
+      QVERIFY(id.ok());
+      for (int daysAgo : {30, 20, 10, -5}) {
+        storage::SessionInfo session;
+        session.patient_id = *id;
+        session.date = today.addDays(-daysAgo);
+        QVERIFY((*store)->addSession(session).ok());
+      }
+    }
+    sim::SubjectParams base = *sim::subjectPreset("S1");
+    base.seed = kSeed;
+    auto patient = sim::VirtualPatient::create(base);
+    QVERIFY(patient.ok());
+    {
+      auto s = settings();
+      MainWindow window(*s, options(db, 0.0), backends::simulatedBackends(**patient));
+      window.show();
+      QVERIFY(QTest::qWaitForWindowExposed(&window));
+      QSignalSpy messages(&window.recording(), &gui::GuiRecording::message);
+      QVERIFY(startSession(window, "P-0300"));
+      QCOMPARE(window.recording().records().earlierSessions(), 3);
+      QVERIFY(!messages.isEmpty());
+      const QString said = messages.last().front().toString();
+      QVERIFY2(said.contains("after 3 earlier session") && said.contains(today.toString(Qt::ISODate)),
+               qPrintable(said));
+      window.setupSession().hold();  // the tick runs: nothing stimulated, so the day is taken over
+      QTRY_VERIFY_WITH_TIMEOUT(window.controller().running(), 5000);
+      QTest::qWait(300);
+    }  // the runner is joined: the patient is this thread's again
+    const sim::SubjectParams day = sim::sessionSubject(base, today.toJulianDay(), 3);
+    for (Muscle m : kAllMuscles) {
+      QCOMPARE((*patient)->toleratedCharge_uC(m), day.max_tolerated_uC[index(m)]);
+    }
+    QVERIFY((*patient)->toleratedCharge_uC(Muscle::Biceps) != base.max_tolerated_uC[index(Muscle::Biceps)]);
   }
 
   // The progress tab follows the header's patient: one point per recorded session (two sessions of one
@@ -464,6 +520,39 @@ class TstGuiRecording : public QObject {
     QVERIFY(!info->running);
     QVERIFY(committedBefore > 0 && info->samples > committedBefore);
     qInfo("killed after %lld samples were committed; all kept", static_cast<long long>(info->samples));
+  }
+
+  // A database server that goes away mid-trial is no write failure: the trial goes on, the header says the
+  // samples wait in memory, and once the server is back every sample is written and the trial stored.
+  void anUnreachableServerIsShownAndTheTrialGoesOn() {
+    const QString db = dir_.filePath("server-away.sqlite");
+    auto s = settings();
+    MainWindow window(*s, options(db, 10.0), support::simulatedFor(options(db, 10.0)));
+    const auto away = failWritesWhenAsked(window, db, true);
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    QSignalSpy finished(&window.trialSession(), &gui::TrialController::trialFinished);
+    QVERIFY(runDrinking(window));
+    QVERIFY(QTest::qWaitFor([&] { return window.recording().current()->samplesWritten() > 0; }, 20000));
+    away->store(true);
+    gui::RecordingPanel* panel = window.recordingPanel();
+    QVERIFY2(
+        QTest::qWaitFor([&] { return panel->trialLabel()->text().contains("server is unreachable"); }, 5000),
+        qPrintable(panel->trialLabel()->text()));
+    QVERIFY(!panel->failureBox()->isVisible());
+    QVERIFY(window.trialSession().running());
+    QTest::qWait(500);
+    away->store(false);
+    QVERIFY(QTest::qWaitFor([&] { return !panel->trialLabel()->text().contains("unreachable"); }, 5000));
+    QVERIFY(finished.wait(60000));
+    const trials::TrialRecord& record = window.trialSession().trials().front();
+    QCOMPARE(int(record.outcome), int(trials::TrialOutcome::Completed));
+    auto trials = window.recording().records().store()->trials();
+    QVERIFY(trials.ok() && trials->size() == 1);
+    auto info = window.recording().records().store()->trialInfo(trials->front().id);
+    QVERIFY(info.ok());
+    QCOMPARE(info->samples, std::int64_t(record.samples.size()));  // nothing lost while it was away
   }
 
   void writeFailureStopNowEndsTheTrialAtOnce() {

@@ -2,18 +2,22 @@
 // within one tick -- every telemetry record from the tick after the press on has zero charge and all brakes
 // locked -- while a muscle is being stimulated, also with the focus on a wizard button. Geometry is restored
 // from the settings. Long header texts (a database path, the safe-state message) are elided and never
-// widen the window.
+// widen the window. The live plots' axis labels fit beside their plots in every language.
 #include "app/gui/bedside_controller.h"
 #include "app/gui/main_window.h"
 #include "app/gui/recording_panel.h"
 #include "app/gui/setup_controller.h"
 #include "app/gui/setup_tab.h"
 #include "app/gui/setup_wizard.h"
+#include "app/i18n/language.h"
 #include "tests/support/simulated_bedside.h"
 #include "widgets/gaze/gaze_screen.h"
 #include "widgets/indicators/elided_label.h"
 #include "widgets/indicators/emergency_stop_button.h"
+#include "widgets/plots/monitor_view.h"
 #include "widgets/wizard/threshold_page.h"
+
+#include <qcustomplot.h>
 
 #include <QDir>
 #include <QPushButton>
@@ -89,6 +93,49 @@ class TstMainWindow : public QObject {
   }
 
  private slots:
+  // A rotated axis label longer than its plot's height is cut at the top (German "Bremsen (oben = fest)"
+  // was): each label's text must fit in its axis rect at the window's default size.
+  void plotAxisLabelsFitInEveryLanguage_data() {
+    QTest::addColumn<QString>("language");
+    for (const char* language : {"en", "de", "it"}) {
+      QTest::newRow(language) << QString(language);
+    }
+  }
+  void plotAxisLabelsFitInEveryLanguage() {
+    QFETCH(QString, language);
+    i18n::Translators translators;
+    QVERIFY(translators.install(language));
+    auto s = settings("labels-" + language + ".ini");
+    MainWindow window(*s, options(settings::RunMode::Fast),
+                      support::simulatedFor(options(settings::RunMode::Fast)));
+    window.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&window));
+    QCustomPlot* plot = window.monitor()->plot();
+    for (QWidget* w = plot; w && w != &window; w = w->parentWidget()) {
+      if (auto* tabs =
+              qobject_cast<QTabWidget*>(w->parentWidget() ? w->parentWidget()->parentWidget() : nullptr)) {
+        tabs->setCurrentWidget(w);  // the tab that holds the live plots
+      }
+    }
+    QTRY_VERIFY(plot->isVisible());
+    plot->replot();
+    int checked = 0;
+    for (QCPAxisRect* rect : plot->axisRects()) {
+      const QCPAxis* axis = rect->axis(QCPAxis::atLeft);
+      if (axis->label().isEmpty()) {
+        continue;
+      }
+      const QRect text = QFontMetrics(axis->labelFont()).boundingRect(QRect(), 0, axis->label());
+      QVERIFY2(text.width() <= rect->height(),
+               qPrintable(QString("'%1' is %2 px long beside a plot %3 px high")
+                              .arg(axis->label())
+                              .arg(text.width())
+                              .arg(rect->height())));
+      ++checked;
+    }
+    QCOMPARE(checked, 3);  // angles, charges, brakes
+  }
+
   void opensWithEmergencyStopAndRestoresGeometry() {
     auto s = settings("geometry.ini");
     {

@@ -2,6 +2,7 @@
 // moves each muscle's recruitment curve (electrodes placed again) within the documented bound and
 // changes how soon the muscles tire; earlier sessions make the muscles stronger, up to the plateau.
 #include "devices/sim/session_variation.h"
+#include "devices/sim/virtual_patient.h"
 
 #include <QtTest>
 
@@ -57,6 +58,42 @@ class TstSimSessionVariation : public QObject {
     QVERIFY(torque(v.training_sessions_max) > torque(5));
     QCOMPARE(torque(v.training_sessions_max + 10), torque(v.training_sessions_max));
     QVERIFY(std::abs(torque(0) - base.muscles[index(Muscle::DeltoidMedial)].max_torque_Nm) < 1e-12);
+  }
+
+  // The GUI's session dialog hands the day to a running patient (SessionDay): the muscles become that
+  // day's, varied from the created subject (not from the previous day), and never while a channel is
+  // stimulated or its contraction still decays.
+  void aRunningPatientTakesTheDayOverOnlyWithNothingStimulated() {
+    const SubjectParams base = s3();
+    auto created = VirtualPatient::create(base);
+    QVERIFY(created.ok());
+    VirtualPatient& patient = **created;
+    const SubjectParams day = sessionSubject(base, 2461000, 6);
+    const std::size_t biceps = index(Muscle::Biceps);
+    QVERIFY(std::abs(day.max_tolerated_uC[biceps] - base.max_tolerated_uC[biceps]) > 1e-6);
+
+    MuscleArray charge{};
+    charge[biceps] = base.max_tolerated_uC[biceps];
+    QVERIFY(patient.send(charge));
+    patient.advance(0.5);
+    patient.beginSessionDay(2461000, 6);
+    patient.advance(0.5);
+    QCOMPARE(patient.toleratedCharge_uC(Muscle::Biceps), base.max_tolerated_uC[biceps]);  // stimulated
+
+    QVERIFY(patient.send(MuscleArray{}));
+    patient.advance(0.05);  // the zero is on, the contraction still decays
+    QCOMPARE(patient.toleratedCharge_uC(Muscle::Biceps), base.max_tolerated_uC[biceps]);
+    patient.advance(2.0);
+    QCOMPARE(patient.toleratedCharge_uC(Muscle::Biceps), day.max_tolerated_uC[biceps]);
+    QCOMPARE(patient.subject().muscles[biceps].recruitment_threshold_uC,
+             day.muscles[biceps].recruitment_threshold_uC);
+    QCOMPARE(patient.fitness(Muscle::Biceps), 1.0);  // a new day: rested
+
+    // Another day is varied from the created subject again, not from the day before.
+    patient.beginSessionDay(2461001, 7);
+    patient.advance(0.1);
+    QCOMPARE(patient.toleratedCharge_uC(Muscle::Biceps),
+             sessionSubject(base, 2461001, 7).max_tolerated_uC[biceps]);
   }
 };
 
