@@ -2,6 +2,8 @@
 
 #include <qcustomplot.h>
 
+#include <algorithm>
+
 namespace reachstim::plots {
 
 namespace {
@@ -72,14 +74,40 @@ void EventMarkers::add(const Event& event) {
     text->position->setAxisRect(top);
     text->position->setTypeX(QCPItemPosition::ptPlotCoords);
     text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    text->position->setCoords(event.time_s, 0.0);
     text->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
     text->setText(label(event.kind));
     text->setColor(colour(event.kind));
     text->setPadding(QMargins(2, 1, 2, 1));
+    marker.row = labelRow(event.time_s);
+    marker.label_end_s = event.time_s + labelSeconds(top, *text);
+    const QFontMetrics metrics(text->font());
+    const double rowRatio = top->height() > 0 ? (metrics.height() + 2.0) / top->height() : 0.0;
+    text->position->setCoords(event.time_s, marker.row * rowRatio);
     marker.items.push_back(text);
   }
   markers_.push_back(std::move(marker));
+}
+
+double EventMarkers::labelSeconds(const QCPAxisRect* rect, const QCPItemText& text) {
+  const QCPRange range = rect->axis(QCPAxis::atBottom)->range();
+  if (rect->width() <= 0) {
+    return 0.0;  // not laid out yet: nothing to stagger against
+  }
+  const int px = QFontMetrics(text.font()).horizontalAdvance(text.text()) + 4;  // the padding
+  return px * range.size() / rect->width();
+}
+
+int EventMarkers::labelRow(double time_s) const {
+  // Events a moment apart (a phase change, then a slip) would print their labels over each other: each
+  // label takes the first row, from the top, that no label still running at its time holds.
+  for (int row = 0; row < kLabelRows; ++row) {
+    const bool taken = std::any_of(markers_.begin(), markers_.end(),
+                                   [&](const Marker& m) { return m.row == row && m.label_end_s > time_s; });
+    if (!taken) {
+      return row;
+    }
+  }
+  return kLabelRows - 1;  // a burst: the last row overlaps rather than covering the plot
 }
 
 void EventMarkers::removeFront() {

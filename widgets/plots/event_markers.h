@@ -14,6 +14,7 @@
 class QCustomPlot;
 class QCPAxisRect;
 class QCPAbstractItem;
+class QCPItemText;
 
 namespace reachstim::plots {
 
@@ -22,6 +23,7 @@ class EventMarkers {
 
  public:
   static constexpr int kMaxMarkers = 200;  // bounds the items a replot draws
+  static constexpr int kLabelRows = 3;     // labels of close events stagger down this many rows
 
   // GUI thread. `rects` top to bottom; the label goes into the first.
   EventMarkers(QCustomPlot* plot, QList<QCPAxisRect*> rects);
@@ -42,8 +44,12 @@ class EventMarkers {
   struct Marker {
     double time_s = 0.0;
     QVector<QCPAbstractItem*> items;
+    int row = 0;               // the label's row from the top
+    double label_end_s = 0.0;  // where its label ends on the time axis when it was placed
   };
   void removeFront();
+  static double labelSeconds(const QCPAxisRect* rect, const QCPItemText& text);
+  int labelRow(double time_s) const;
 
   QCustomPlot* plot_;
   QList<QCPAxisRect*> rects_;

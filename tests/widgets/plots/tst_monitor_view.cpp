@@ -128,6 +128,39 @@ class TstMonitorView : public QObject {
     QCOMPARE(plots::chargeFraction(calibration(), Muscle::Biceps, 30.0), 1.5);
   }
 
+  // A phase change and a slip a moment apart printed "phphase" / "slipslip": a label that would run into
+  // one still showing takes the next row down; one further on goes back to the top row.
+  void labelsOfCloseEventsDoNotOverlap() {
+    MonitorView view;
+    view.resize(1000, 700);
+    view.setWindowSeconds(30.0);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    view.plot()->replot();  // laid out: the labels' widths in seconds are known
+    const Event events[] = {Event::make(1.0, EventKind::PhaseChange, "movement 0 started"),
+                            Event::make(1.1, EventKind::BrakeSlip, "brake slip on phi_u"),
+                            Event::make(1.2, EventKind::PhaseChange, "movement 1 started"),
+                            Event::make(12.0, EventKind::BrakeSlip, "brake slip on theta_f")};
+    view.appendEvents(events, 4);
+    view.plot()->replot();
+    QVector<QRectF> labels;
+    for (int i = 0; i < view.plot()->itemCount(); ++i) {
+      if (auto* text = qobject_cast<QCPItemText*>(view.plot()->item(i))) {
+        labels.push_back(QRectF(text->topLeft->pixelPosition(), text->bottomRight->pixelPosition()));
+      }
+    }
+    QCOMPARE(labels.size(), 4);
+    for (int a = 0; a < 3; ++a) {
+      QVERIFY(labels[a].width() > 10.0);
+      for (int b = a + 1; b < 3; ++b) {
+        QVERIFY2(!labels[a].intersects(labels[b]),
+                 qPrintable(QString("labels %1 and %2 overlap").arg(a).arg(b)));
+      }
+    }
+    QCOMPARE(labels[3].top(), labels[0].top());  // far from the others: the top row again
+    QVERIFY(labels[1].top() > labels[0].top());
+  }
+
   void eventMarkersScrollOutWithTheWindow() {
     MonitorView view;
     view.setWindowSeconds(10.0);
