@@ -19,6 +19,7 @@ add_executable(reachstim-cli
   calibrate_command.cpp
   trial_command.cpp
   study_command.cpp
+  soak_command.cpp
 )
 target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_lib reachstim_i18n)
 
@@ -26,6 +27,8 @@ target_link_libraries(reachstim-cli PRIVATE reachstim_cli_lib reachstim_trial_li
 add_library(reachstim_trial_lib STATIC
   trial_runner.cpp
   study_runner.cpp
+  soak_check.cpp
+  soak_runner.cpp
   hardware_trial.cpp
   database_recording.cpp
   database_session.cpp

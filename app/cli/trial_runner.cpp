@@ -27,15 +27,6 @@ void progress(const QString& text) {
   std::fflush(stderr);
 }
 
-Result<bool> writeJson(const QString& path, const QJsonObject& object) {
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
-      file.write(QJsonDocument(object).toJson(QJsonDocument::Indented)) < 0 || !file.flush()) {
-    return Error{"cannot write '" + path.toStdString() + "': " + file.errorString().toStdString()};
-  }
-  return true;
-}
-
 Result<bool> writePoses(const QString& path, const bedside::SetupResult& setup) {
   reports::CsvWriter csv(path);
   csv.writeRow({"theta_u", "phi_u", "theta_f", "x_k", "y_k", "z_k"});
@@ -69,6 +60,15 @@ Result<bool> writeStepResponse(const QString& path, const bedside::SetupResult& 
 }
 
 }  // namespace
+
+Result<bool> writeJson(const QString& path, const QJsonObject& object) {
+  QFile file(path);
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
+      file.write(QJsonDocument(object).toJson(QJsonDocument::Indented)) < 0 || !file.flush()) {
+    return Error{"cannot write '" + path.toStdString() + "': " + file.errorString().toStdString()};
+  }
+  return true;
+}
 
 Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
                               const TrialRunOptions& options) {

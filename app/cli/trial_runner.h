@@ -50,6 +50,9 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
                              const bedside::SetupResult& setup, const tasks::TaskDefinition& task,
                              const TrialRunOptions& options);
 
+// Writes `object` as indented JSON into the file at `path` (replaced).
+Result<bool> writeJson(const QString& path, const QJsonObject& object);
+
 // Writes movements.csv, timeseries.csv, events.csv, calibration.json, poses.csv, step_response.csv and
 // summary.json into `dir` (created if needed); the summary object is also returned for stdout.
 Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& run);
