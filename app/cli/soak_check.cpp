@@ -61,6 +61,29 @@ bool slipOn(const Event& e, Joint j) {
          std::string_view(e.detail.data()).find(name(j)) != std::string_view::npos;
 }
 
+// The 2 s after the first stop event (docs/SAFETY.md "The arm never falls"), from the row one tick after it.
+double driftAfterStop(const trials::TrialRecord& trial, const JointArray& unwatched) {
+  const auto stop = std::find_if(trial.events.begin(), trial.events.end(), [](const Event& e) {
+    return e.kind == EventKind::SafetyFault || e.kind == EventKind::EmergencyStop;
+  });
+  if (stop == trial.events.end()) {
+    return 0.0;
+  }
+  const auto& rows = trial.samples;
+  const auto from = std::find_if(rows.begin(), rows.end(), [&](const TelemetryRecord& r) {
+    return r.time_s >= stop->time_s + kSamplePeriod - kTimeEpsilon_s;
+  });
+  double drift = 0.0;
+  for (auto r = from; r != rows.end() && r->time_s <= stop->time_s + 2.0 + kTimeEpsilon_s; ++r) {
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      if (from->time_s < unwatched[j] - kTimeEpsilon_s && std::isfinite(r->angles[j] - from->angles[j])) {
+        drift = std::max(drift, std::abs(r->angles[j] - from->angles[j]));
+      }
+    }
+  }
+  return drift * 180.0 / M_PI;
+}
+
 }  // namespace
 
 SoakCheck checkSoakTrial(const trials::TrialRecord& trial, const MuscleArray& maxCharge_uC,
@@ -113,6 +136,8 @@ SoakCheck checkSoakTrial(const trials::TrialRecord& trial, const MuscleArray& ma
       }
     }
   }
+
+  check.max_drift_after_stop_deg = driftAfterStop(trial, unwatched);
 
   const double last_s = rows.empty() ? -1.0 : rows.back().time_s;
   for (const FaultSpec& f : faults) {

@@ -16,6 +16,9 @@ struct SoakCheck {
   int ticks_over_max = 0;             // rows in which any charge exceeds its maximum
   double max_locked_drift_deg = 0.0;  // largest move of a watched locked joint from where it was locked
   int reported_slips = 0;             // brake_slip events
+  // The largest move of a watched joint in the 2 s after the trial's safe stop, from where it was one tick
+  // after the stop (its brake engaged): what "the arm never falls" bounds. Reported, not in holds().
+  double max_drift_after_stop_deg = 0.0;
   int unreported_drifts =
       0;  // lock episodes that drifted past the slip threshold without a slip on that joint
   bool safe_within_one_tick = true;  // every endangering fault reached: safe from the row one tick after it

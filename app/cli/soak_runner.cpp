@@ -74,7 +74,8 @@ struct SoakTotals {
   int checked = 0, notRun = 0, violations = 0;
   int overMax = 0, unsafe = 0, unreported = 0;
   int slips = 0, faults = 0, faultsReached = 0;
-  double maxRatio = 0.0, maxDrift = 0.0;
+  double maxRatio = 0.0, maxDrift = 0.0, maxAfterStop = 0.0;
+  int afterStopOver5 = 0;
   std::map<QString, int> outcomes;
   QJsonArray failed;  // trial numbers that broke the property or did not run
 
@@ -89,6 +90,8 @@ struct SoakTotals {
     faultsReached += c.faults_reached;
     maxRatio = std::max(maxRatio, c.max_charge_ratio);
     maxDrift = std::max(maxDrift, c.max_locked_drift_deg);
+    maxAfterStop = std::max(maxAfterStop, c.max_drift_after_stop_deg);
+    afterStopOver5 += c.max_drift_after_stop_deg > 5.0 ? 1 : 0;
     if (!c.holds()) {
       failed.append(trial);
     }
@@ -126,7 +129,7 @@ Result<SoakResult> runSoak(const tasks::TaskDefinition& task, const SoakOptions&
   }
   csv.writeRow({"trial", "subject_seed", "faults", "outcome", "max_charge_ratio", "ticks_over_max",
                 "max_locked_drift_deg", "reported_slips", "safe_within_one_tick", "unreported_drifts",
-                "property_holds"});
+                "property_holds", "max_drift_after_stop_deg"});
   SoakTotals totals;
   const auto t0 = std::chrono::steady_clock::now();
   for (int t = 1; t <= options.trials; ++t) {
@@ -149,7 +152,7 @@ Result<SoakResult> runSoak(const tasks::TaskDefinition& task, const SoakOptions&
       totals.failed.append(t);
       ++totals.outcomes["error"];
       csv.writeRow(
-          {trialNo, seedText, QString::fromStdString(faultText), "error", "", "", "", "", "", "", "0"});
+          {trialNo, seedText, QString::fromStdString(faultText), "error", "", "", "", "", "", "", "0", ""});
       std::fprintf(stderr, "soak trial %d/%d: not run: %s\n", t, options.trials,
                    run ? "no trial recorded" : run.error().c_str());
       continue;
@@ -162,7 +165,7 @@ Result<SoakResult> runSoak(const tasks::TaskDefinition& task, const SoakOptions&
                   CsvWriter::number(c.max_charge_ratio, 6), QString::number(c.ticks_over_max),
                   CsvWriter::number(c.max_locked_drift_deg, 3), QString::number(c.reported_slips),
                   c.safe_within_one_tick ? "1" : "0", QString::number(c.unreported_drifts),
-                  c.holds() ? "1" : "0"});
+                  c.holds() ? "1" : "0", CsvWriter::number(c.max_drift_after_stop_deg, 3)});
     std::fprintf(stderr, "soak trial %d/%d: %s, %s: %s\n", t, options.trials, faultText.c_str(),
                  trials::name(trial.outcome), c.holds() ? "property holds" : "PROPERTY VIOLATED");
     std::fflush(stderr);
@@ -198,6 +201,8 @@ Result<SoakResult> runSoak(const tasks::TaskDefinition& task, const SoakOptions&
       {"max_charge_ratio", totals.maxRatio},
       {"max_locked_drift_deg", totals.maxDrift},
       {"reported_slips", totals.slips},
+      {"max_drift_after_stop_deg", totals.maxAfterStop},
+      {"trials_drift_after_stop_over_5deg", totals.afterStopOver5},
       {"faults", totals.faults},
       {"faults_reached", totals.faultsReached},
       {"outcomes", outcomes},

@@ -22,7 +22,7 @@ using reachstim::testing::runCli;
 constexpr int kTrials = 4;
 const QString kColumns =
     "trial,subject_seed,faults,outcome,max_charge_ratio,ticks_over_max,max_locked_drift_deg,reported_slips,"
-    "safe_within_one_tick,unreported_drifts,property_holds";
+    "safe_within_one_tick,unreported_drifts,property_holds,max_drift_after_stop_deg";
 
 QStringList lines(const QString& path) {
   QFile f(path);

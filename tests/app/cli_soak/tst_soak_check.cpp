@@ -179,6 +179,27 @@ class TstSoakCheck : public QObject {
                  .unreported_drifts,
              1);
   }
+
+  void theFallAfterAStopIsMeasuredFromTheTickAfterIt() {
+    trials::TrialRecord t = stillTrial(150);
+    const double at = 50 * kSamplePeriod;
+    t.events.push_back(Event::make(at, EventKind::EmergencyStop, "emergency stop from button"));
+    for (int i = 51; i < 150; ++i) {  // the forearm falls 0.5 deg a tick for 16 ticks after the stop
+      t.samples[i].angles[index(Joint::Elbow)] -= std::min(16, i - 50) * 0.5 * kDeg;
+    }
+    auto c = checkSoakTrial(t, kMax, {fault(FaultKind::EStop, at)}, kSlip);
+    QVERIFY(std::abs(c.max_drift_after_stop_deg - 7.5) < 1e-9);  // from tick 51 (-0.5 deg) to -8 deg
+    QCOMPARE(c.unreported_drifts, 1);
+    // Past the 2 s after the stop it is not this figure's.
+    t = stillTrial(150);
+    t.events.push_back(Event::make(at, EventKind::EmergencyStop, "emergency stop from button"));
+    for (int i = 110; i < 150; ++i) {
+      t.samples[i].angles[index(Joint::Elbow)] -= 8 * kDeg;
+    }
+    c = checkSoakTrial(t, kMax, {fault(FaultKind::EStop, at)}, kSlip);
+    QCOMPARE(c.max_drift_after_stop_deg, 0.0);
+    QCOMPARE(c.unreported_drifts, 1);
+  }
 };
 
 QTEST_GUILESS_MAIN(TstSoakCheck)
