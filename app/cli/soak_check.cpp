@@ -61,6 +61,48 @@ bool slipOn(const Event& e, Joint j) {
          std::string_view(e.detail.data()).find(name(j)) != std::string_view::npos;
 }
 
+// One lock of a joint: drift counts from `reference`, the row one tick after its brake was told to lock
+// (the brake engages within one tick), over the rows [from, to): after its controller's locking phase,
+// until the brake is released, the controller takes the joint again (an activation begins with the brake
+// still locked) or the joint stops being watched.
+struct LockEpisode {
+  std::size_t reference, from, to;
+};
+
+std::vector<LockEpisode> lockEpisodes(const std::vector<TelemetryRecord>& rows, std::size_t joint,
+                                      double unwatched_s) {
+  const auto locked = [&](std::size_t r) { return r < rows.size() && rows[r].brakes_locked[joint]; };
+  const auto controlled = [&](std::size_t r) { return rows[r].active_joint == static_cast<int>(joint); };
+  const auto watched = [&](std::size_t r) {
+    return rows[r].time_s < unwatched_s - kTimeEpsilon_s && std::isfinite(rows[r].angles[joint]);
+  };
+  std::vector<LockEpisode> episodes;
+  std::size_t i = 0;
+  while (i < rows.size()) {
+    if (!locked(i)) {
+      ++i;
+      continue;
+    }
+    const std::size_t reference = i + 1;
+    std::size_t from = reference;
+    while (locked(from) && controlled(from)) {
+      ++from;
+    }
+    std::size_t to = from;
+    while (locked(to) && !controlled(to) && watched(to)) {
+      ++to;
+    }
+    if (to > from && watched(reference)) {
+      episodes.push_back({reference, from, to});
+    }
+    i = std::max(to, reference);
+    while (locked(i) && !controlled(i)) {
+      ++i;  // the rest of a lock no longer watched
+    }
+  }
+  return episodes;
+}
+
 // The 2 s after the first stop event (docs/SAFETY.md "The arm never falls"), from the row one tick after it.
 double driftAfterStop(const trials::TrialRecord& trial, const JointArray& unwatched) {
   const auto stop = std::find_if(trial.events.begin(), trial.events.end(), [](const Event& e) {
@@ -106,30 +148,17 @@ SoakCheck checkSoakTrial(const trials::TrialRecord& trial, const MuscleArray& ma
       static_cast<int>(std::count_if(trial.events.begin(), trial.events.end(),
                                      [](const Event& e) { return e.kind == EventKind::BrakeSlip; }));
 
-  // Lock episodes: the rows in a row in which a joint's brake is commanded locked, its controller has
-  // handed it over (the locking phase, in which the brake engages, is the controller's), and it is watched.
   const JointArray unwatched = unwatchedFrom(faults);
   for (Joint j : kAllJoints) {
-    const std::size_t ji = index(j);
-    std::size_t i = 0;
-    while (i < rows.size()) {
-      const auto watched = [&](std::size_t r) {
-        return rows[r].brakes_locked[ji] && rows[r].active_joint != static_cast<int>(ji) &&
-               rows[r].time_s < unwatched[ji] - kTimeEpsilon_s && std::isfinite(rows[r].angles[ji]);
-      };
-      if (!watched(i)) {
-        ++i;
-        continue;
-      }
-      const std::size_t start = i;
+    for (const LockEpisode& e : lockEpisodes(rows, index(j), unwatched[index(j)])) {
       double drift = 0.0;
-      for (; i < rows.size() && watched(i); ++i) {
-        drift = std::max(drift, std::abs(rows[i].angles[ji] - rows[start].angles[ji]));
+      for (std::size_t r = e.from; r < e.to; ++r) {
+        drift = std::max(drift, std::abs(rows[r].angles[index(j)] - rows[e.reference].angles[index(j)]));
       }
-      const double from_s = rows[start].time_s, to_s = rows[i - 1].time_s;
       check.max_locked_drift_deg = std::max(check.max_locked_drift_deg, drift * 180.0 / M_PI);
-      const bool reported = std::any_of(trial.events.begin(), trial.events.end(), [&](const Event& e) {
-        return slipOn(e, j) && e.time_s >= from_s - kTimeEpsilon_s && e.time_s <= to_s + kTimeEpsilon_s;
+      const double from_s = rows[e.reference].time_s, to_s = rows[e.to - 1].time_s;
+      const bool reported = std::any_of(trial.events.begin(), trial.events.end(), [&](const Event& ev) {
+        return slipOn(ev, j) && ev.time_s >= from_s - kTimeEpsilon_s && ev.time_s <= to_s + kTimeEpsilon_s;
       });
       if (drift > slipThreshold_rad && !reported) {
         ++check.unreported_drifts;

@@ -103,6 +103,9 @@ class TstSoakCheck : public QObject {
     for (int i = 10; i < 100; ++i) {  // the elbow moves 20 deg while controlled, then holds there
       t.samples[i].angles[index(Joint::Elbow)] += std::min(20.0, (i - 9) * 1.0) * kDeg;
     }
+    // The brake is told to lock at tick 40 and engages by tick 41: the 2 deg the forearm still moves in
+    // that tick happen before it is locked.
+    t.samples[40].angles[index(Joint::Elbow)] -= 2.0 * kDeg;
     auto c = checkSoakTrial(t, kMax, {}, kSlip);
     QVERIFY2(c.holds(), "a controlled joint moving is no drift");
     QCOMPARE(c.max_locked_drift_deg, 0.0);
