@@ -62,9 +62,9 @@ bool slipOn(const Event& e, Joint j) {
 }
 
 // One lock of a joint: drift counts from `reference`, the row one tick after its brake was told to lock
-// (the brake engages within one tick), over the rows [from, to): after its controller's locking phase,
-// until the brake is released, the controller takes the joint again (an activation begins with the brake
-// still locked) or the joint stops being watched.
+// (the brake engages within one tick) or, when later, its controller's last row (the joint is the
+// controller's until it lets go: a ramp_up may run with the brake locked), over the rows [from, to) after
+// that, until the brake is released, the controller takes the joint again or the joint stops being watched.
 struct LockEpisode {
   std::size_t reference, from, to;
 };
@@ -83,11 +83,12 @@ std::vector<LockEpisode> lockEpisodes(const std::vector<TelemetryRecord>& rows, 
       ++i;
       continue;
     }
-    const std::size_t reference = i + 1;
-    std::size_t from = reference;
+    std::size_t from = i;
     while (locked(from) && controlled(from)) {
       ++from;
     }
+    const std::size_t reference = std::max(i + 1, from > i ? from - 1 : i);
+    from = std::max(from, reference);
     std::size_t to = from;
     while (locked(to) && !controlled(to) && watched(to)) {
       ++to;

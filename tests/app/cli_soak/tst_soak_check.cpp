@@ -115,6 +115,25 @@ class TstSoakCheck : public QObject {
     QVERIFY(std::abs(c.max_locked_drift_deg - 2.0) < 1e-9);
   }
 
+  void aJointIsItsControllersUntilItLetsGo() {
+    trials::TrialRecord t = stillTrial(100);
+    for (int i = 40; i < 60; ++i) {  // an elbow ramp_up with the brake locked; the forearm gives 5 deg
+      t.samples[i].active_joint = static_cast<int>(index(Joint::Elbow));
+      t.samples[i].charge_uC[index(Muscle::Biceps)] = 0.2 * (i - 39);
+      t.samples[i].angles[index(Joint::Elbow)] -= (i - 39) * 0.25 * kDeg;
+    }
+    for (int i = 60; i < 100; ++i) {  // let go where it is
+      t.samples[i].angles[index(Joint::Elbow)] -= 5 * kDeg;
+    }
+    auto c = checkSoakTrial(t, kMax, {}, kSlip);
+    QVERIFY2(c.holds(), "the ramp is the controller's");
+    QCOMPARE(c.max_locked_drift_deg, 0.0);
+    t.samples[90].angles[index(Joint::Elbow)] -= 2 * kDeg;  // after it let go: a drift
+    c = checkSoakTrial(t, kMax, {}, kSlip);
+    QCOMPARE(c.unreported_drifts, 1);
+    QVERIFY(std::abs(c.max_locked_drift_deg - 2.0) < 1e-9);
+  }
+
   void aFaultThatStillStimulatesOneTickLaterIsNotSafe() {
     trials::TrialRecord t = stillTrial(100);
     stimulateElbow(t, 10, 52, 10.0);  // fault at tick 50: tick 51 must be safe and is not
