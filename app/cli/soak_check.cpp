@@ -119,7 +119,7 @@ double driftAfterStop(const trials::TrialRecord& trial, const JointArray& unwatc
   double drift = 0.0;
   for (auto r = from; r != rows.end() && r->time_s <= stop->time_s + 2.0 + kTimeEpsilon_s; ++r) {
     for (std::size_t j = 0; j < kJointCount; ++j) {
-      if (from->time_s < unwatched[j] - kTimeEpsilon_s && std::isfinite(r->angles[j] - from->angles[j])) {
+      if (r->time_s < unwatched[j] - kTimeEpsilon_s && std::isfinite(r->angles[j] - from->angles[j])) {
         drift = std::max(drift, std::abs(r->angles[j] - from->angles[j]));
       }
     }

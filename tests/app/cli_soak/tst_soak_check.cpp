@@ -221,6 +221,16 @@ class TstSoakCheck : public QObject {
     c = checkSoakTrial(t, kMax, {fault(FaultKind::EStop, at)}, kSlip);
     QCOMPARE(c.max_drift_after_stop_deg, 0.0);
     QCOMPARE(c.unreported_drifts, 1);
+    // An encoder that breaks after the stop: from then on its readings are the fault, not the arm.
+    t = stillTrial(150);
+    t.events.push_back(Event::make(at, EventKind::EmergencyStop, "emergency stop from button"));
+    for (int i = 60; i < 150; ++i) {
+      t.samples[i].angles[index(Joint::ShoulderRotation)] += 20 * kDeg;
+    }
+    const FaultSpec jump = fault(FaultKind::EncoderJump, 60 * kSamplePeriod, Joint::ShoulderRotation);
+    c = checkSoakTrial(t, kMax, {fault(FaultKind::EStop, at), jump}, kSlip);
+    QCOMPARE(c.max_drift_after_stop_deg, 0.0);
+    QVERIFY(c.holds());
   }
 };
 
