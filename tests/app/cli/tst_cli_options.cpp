@@ -32,6 +32,7 @@ const QList<QPair<QString, QStringList>> kCommandOptions = {
     {"db", {"check", "--db"}},
     {"report", {"--db", "--session", "--out"}},
     {"progress", {"--db", "--patient", "--out"}},
+    {"soak", {"--trials", "--seed", "--keep-timeseries", "--out"}},
 };
 
 void expectBadInput(const CliRun& run, const char* mentions) {
