@@ -287,6 +287,26 @@
         <source>a fault drill on the virtual patient at T s of the task clock; repeatable (KIND: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</source>
         <translation>eine Fehlerübung am virtuellen Patienten bei T s der Aufgabenuhr; wiederholbar (ART: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</translation>
     </message>
+    <message>
+        <source>randomised trials with faults, each checked for the safety property</source>
+        <translation>randomisierte Durchgänge mit Fehlern, jeder auf die Sicherheitseigenschaft geprüft</translation>
+    </message>
+    <message>
+        <source>trials, 1 to 100000</source>
+        <translation>Durchgänge, 1 bis 100000</translation>
+    </message>
+    <message>
+        <source>seed of the subjects and faults, a non-negative whole number</source>
+        <translation>Startwert der Probanden und Fehler, eine nichtnegative ganze Zahl</translation>
+    </message>
+    <message>
+        <source>also write each trial&apos;s files into DIR/T0001 ...</source>
+        <translation>auch die Dateien jedes Durchgangs in DIR/T0001 ... schreiben</translation>
+    </message>
+    <message>
+        <source>folder for soak.csv and summary.json</source>
+        <translation>Ordner für soak.csv und summary.json</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>

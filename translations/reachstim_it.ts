@@ -287,6 +287,26 @@
         <source>a fault drill on the virtual patient at T s of the task clock; repeatable (KIND: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</source>
         <translation>un&apos;esercitazione di guasto sul paziente virtuale a T s dell&apos;orologio del compito; ripetibile (TIPO: estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)</translation>
     </message>
+    <message>
+        <source>randomised trials with faults, each checked for the safety property</source>
+        <translation>prove randomizzate con guasti, ciascuna verificata per la proprietà di sicurezza</translation>
+    </message>
+    <message>
+        <source>trials, 1 to 100000</source>
+        <translation>prove, da 1 a 100000</translation>
+    </message>
+    <message>
+        <source>seed of the subjects and faults, a non-negative whole number</source>
+        <translation>seme dei soggetti e dei guasti, un numero intero non negativo</translation>
+    </message>
+    <message>
+        <source>also write each trial&apos;s files into DIR/T0001 ...</source>
+        <translation>scrivi anche i file di ogni prova in DIR/T0001 ...</translation>
+    </message>
+    <message>
+        <source>folder for soak.csv and summary.json</source>
+        <translation>cartella per soak.csv e summary.json</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
