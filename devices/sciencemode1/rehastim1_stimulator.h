@@ -18,20 +18,18 @@
 
 #include "devices/interfaces/stimulator.h"
 #include "devices/sciencemode1/sm1_protocol.h"
+#include "devices/serial/io_thread.h"
+#include "devices/serial/reply_mailbox.h"
 #include "engine/common/result.h"
 
 #include <array>
 #include <atomic>
-#include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <future>
 #include <memory>
-#include <mutex>
 #include <string>
 
 class QSerialPort;
-class QThread;
 
 namespace reachstim::sciencemode1 {
 
@@ -84,40 +82,30 @@ class Rehastim1Stimulator final : public Stimulator {
     const AckCounts c = counts();
     return StimulatorAcks{c.sent, c.acked, c.nacked, c.missing};
   }
-  bool connected() const override { return connected_.load(std::memory_order_acquire); }
+  bool connected() const override { return io_.connected(); }
   // Tick thread only. The pulses of the last update, per Muscle (what was sent, after rounding).
   const std::array<ChannelPulse, kMuscleCount>& lastSent() const { return lastSent_; }
 
  private:
+  // What came back for one update: the acknowledgement, and whether the update went out at all (not
+  // when the initialisation before it failed).
+  struct Outcome {
+    Ack ack = Ack::Unknown;
+    bool update_sent = false;
+  };
+
   explicit Rehastim1Stimulator(const Rehastim1Options& options);
-  struct Io;  // the I/O thread's side (the port), in the .cpp
-  // The I/O thread: sends the first initialisation, answers `opened`, then serves the handoff.
-  void ioLoop(Io& io, std::promise<std::string>& opened);
+  // The I/O thread: sends the first initialisation, answers `opened`, then serves the mailbox.
+  void session(QSerialPort& port, std::promise<std::string>& opened);
   void refuse(const std::string& why);
 
   const Rehastim1Options options_;
-  std::atomic<bool> connected_{false};
   std::array<ChannelPulse, kMuscleCount> lastSent_{};
-
-  // Handoff, guarded by mutex_.
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;  // the I/O thread waits here
-  std::condition_variable done_;  // send() waits here
-  Packet job_;
-  std::chrono::steady_clock::time_point jobDeadline_;  // its acknowledgement is due by then
-  std::uint64_t posted_ = 0;                           // sequence number of the last update posted
-  std::uint64_t taken_ = 0;                            // ... taken by the I/O thread
-  std::uint64_t answered_ = 0;
-  std::uint64_t abandoned_ = 0;  // the last update send() stopped waiting for
-  Ack answer_ = Ack::Unknown;
-  bool stopRequested_ = false;
-  bool quit_ = false;
-  std::string problem_;  // disconnect reason or last refusal, for description()
-
   struct Counters {
     std::atomic<std::uint64_t> sent{0}, acked{0}, nacked{0}, missing{0}, stray{0}, stops{0}, refused{0};
   } counters_;
-  std::unique_ptr<QThread> thread_;
+  serial::ReplyMailbox<Packet, Outcome> mailbox_;  // under io_.mutex()
+  serial::IoThread io_;                            // last: its thread ends before the rest goes
 };
 
 }  // namespace reachstim::sciencemode1

@@ -1,17 +1,11 @@
 #include "devices/sciencemode2/rehastim2_stimulator.h"
 
-#include "devices/serial/port_health.h"
-#include "devices/serial/serial_latency.h"
-#include "devices/serial/serial_settings.h"
-
 #include <QLoggingCategory>
 #include <QSerialPort>
-#include <QThread>
 
 #include <algorithm>
 #include <bitset>
 #include <chrono>
-#include <future>
 #include <optional>
 #include <vector>
 
@@ -21,7 +15,7 @@ namespace {
 
 Q_LOGGING_CATEGORY(lcSm2, "reachstim.sciencemode2")
 
-using Clock = std::chrono::steady_clock;
+using Clock = serial::IoClock;
 using std::chrono::milliseconds;
 // The longest an idle I/O thread sleeps before it looks at its clocks again.
 constexpr milliseconds kIdleWait{50};
@@ -41,7 +35,7 @@ milliseconds until(Clock::time_point t) {
 // Everything only the I/O thread touches.
 class Rehastim2Stimulator::Io {
  public:
-  Io(Rehastim2Stimulator& owner, QSerialPort& port) : s_(owner), port_(port) {
+  Io(Rehastim2Stimulator& owner, QSerialPort& port) : s_(owner), io_(owner.io_), port_(port) {
     outstanding_.reserve(64);
     frames_.reserve(16);
   }
@@ -72,7 +66,6 @@ class Rehastim2Stimulator::Io {
   void answered(const DevicePacket& packet);
   void failed(Command command);
   void fault(const std::string& what);
-  bool portOk();
   void giveUp();
   bool waitingFor(Command command) const {
     return std::any_of(outstanding_.begin(), outstanding_.end(),
@@ -80,6 +73,7 @@ class Rehastim2Stimulator::Io {
   }
 
   Rehastim2Stimulator& s_;
+  serial::IoThread& io_;
   QSerialPort& port_;
   FrameFinder finder_;
   std::vector<Frame> frames_;
@@ -95,25 +89,18 @@ class Rehastim2Stimulator::Io {
   Clock::time_point lastWrite_ = Clock::now();
   bool awaiting_ = false;  // a command went out since the device's last valid packet
   Clock::time_point awaitingSince_;
-  std::string vanished_;
 };
 
 bool Rehastim2Stimulator::Io::write(const Bytes& frame) {
-  if (!vanished_.empty()) {
+  if (!io_.vanished().empty() ||
+      !io_.writeBefore(port_, frame.data(), frame.size(), Clock::now() + kWriteTimeout)) {
     return false;
   }
-  port_.write(reinterpret_cast<const char*>(frame.data()), static_cast<qint64>(frame.size()));
-  const auto deadline = Clock::now() + kWriteTimeout;
-  while (port_.bytesToWrite() > 0 && Clock::now() < deadline) {
-    if (!port_.waitForBytesWritten(static_cast<int>(until(deadline).count())) && !portOk()) {
-      return false;
-    }
-  }
-  if (port_.bytesToWrite() > 0 && vanished_.empty()) {
-    vanished_ = "the port vanished: writing stalled";
+  if (port_.bytesToWrite() > 0) {
+    io_.setVanished("the port vanished: writing stalled");
   }
   lastWrite_ = Clock::now();
-  return vanished_.empty();
+  return io_.vanished().empty();
 }
 
 bool Rehastim2Stimulator::Io::sendTracked(Command command, const Bytes& frame, std::uint8_t number) {
@@ -162,16 +149,6 @@ void Rehastim2Stimulator::Io::sendWatchdog() {
   }
 }
 
-bool Rehastim2Stimulator::Io::portOk() {
-  if (std::string failure = serial::portVanished(port_); !failure.empty()) {
-    if (vanished_.empty()) {
-      vanished_ = failure;
-    }
-    return false;
-  }
-  return true;
-}
-
 void Rehastim2Stimulator::Io::pump(milliseconds longest) {
   auto next = Clock::now() + longest;
   for (const Outstanding& o : outstanding_) {
@@ -181,10 +158,10 @@ void Rehastim2Stimulator::Io::pump(milliseconds longest) {
     next = std::min(next, awaitingSince_ + milliseconds(s_.options_.device_silence_ms));
   }
   const int fd = port_.isOpen() ? static_cast<int>(port_.handle()) : -1;
-  if (s_.waiter_.wait(fd, until(next)) && fd >= 0) {
+  if (io_.waiter().wait(fd, until(next)) && fd >= 0) {
     port_.waitForReadyRead(0);
   }
-  if (port_.isOpen() && portOk()) {
+  if (port_.isOpen() && io_.portOk(port_)) {
     const QByteArray bytes = port_.readAll();
     frames_.clear();
     finder_.feed(
@@ -208,9 +185,10 @@ void Rehastim2Stimulator::Io::pump(milliseconds longest) {
       ++i;
     }
   }
-  if (awaiting_ && vanished_.empty() && now - awaitingSince_ >= milliseconds(s_.options_.device_silence_ms)) {
-    vanished_ = "the device stopped answering (no valid packet for " +
-                std::to_string(s_.options_.device_silence_ms) + " ms)";
+  if (awaiting_ && io_.vanished().empty() &&
+      now - awaitingSince_ >= milliseconds(s_.options_.device_silence_ms)) {
+    io_.setVanished("the device stopped answering (no valid packet for " +
+                    std::to_string(s_.options_.device_silence_ms) + " ms)");
   }
 }
 
@@ -297,28 +275,26 @@ void Rehastim2Stimulator::Io::fault(const std::string& what) {
     return;
   }
   qCWarning(lcSm2) << s_.options_.port.c_str() << ":" << what.c_str();
-  std::lock_guard lock(s_.mutex_);
+  std::lock_guard lock(io_.mutex());
   s_.fault_ = what;
 }
 
 void Rehastim2Stimulator::Io::giveUp() {
-  qCWarning(lcSm2) << s_.options_.port.c_str() << ":" << vanished_.c_str();
-  port_.close();
+  io_.giveUp(port_);
   outstanding_.clear();
   awaiting_ = false;
   s_.healthy_.store(false, std::memory_order_release);
-  std::lock_guard lock(s_.mutex_);
-  s_.connected_.store(false, std::memory_order_release);
-  s_.problem_ = vanished_;
+  std::lock_guard lock(io_.mutex());
+  io_.setProblem(io_.vanished());
 }
 
 std::string Rehastim2Stimulator::Io::handshake() {
   const auto initDeadline = Clock::now() + milliseconds(s_.options_.init_timeout_ms);
-  while (!deviceInit_ && vanished_.empty() && Clock::now() < initDeadline) {
+  while (!deviceInit_ && io_.vanished().empty() && Clock::now() < initDeadline) {
     pump(until(initDeadline));
   }
-  if (!vanished_.empty()) {
-    return vanished_;
+  if (!io_.vanished().empty()) {
+    return io_.vanished();
   }
   if (!deviceInit_) {
     return "no Init from the RehaStim 2 within " + std::to_string(s_.options_.init_timeout_ms) +
@@ -328,13 +304,13 @@ std::string Rehastim2Stimulator::Io::handshake() {
     return "the RehaStim 2 speaks protocol version " + std::to_string(deviceVersion_) + ", not 1";
   }
   sendInit();
-  while (waitingFor(Command::InitChannelListMode) && vanished_.empty()) {
+  while (waitingFor(Command::InitChannelListMode) && io_.vanished().empty()) {
     pump(kIdleWait);
   }
   if (!listInitialised_) {
     return std::string("the RehaStim 2 ") +
            (s_.counters_.nacked.load() > 0 ? "refused" : "did not acknowledge") +
-           " the channel list initialisation" + (vanished_.empty() ? "" : "; " + vanished_);
+           " the channel list initialisation" + (io_.vanished().empty() ? "" : "; " + io_.vanished());
   }
   sessionOpen_ = true;
   return "";
@@ -347,16 +323,15 @@ void Rehastim2Stimulator::Io::serve() {
     bool quit = false;
     std::optional<std::array<ChannelPulse, kMuscleCount>> job;
     {
-      std::lock_guard lock(s_.mutex_);
-      quit = s_.quit_;
-      stop = s_.stopRequested_ || quit;
-      s_.stopRequested_ = false;
+      std::lock_guard lock(io_.mutex());
+      quit = io_.quitting();
+      stop = io_.takeStop() || quit;
       if (s_.hasJob_) {
         job = s_.job_;  // posted after the last stop request (which drops any older job)
         s_.hasJob_ = false;
       }
     }
-    if (vanished_.empty()) {
+    if (io_.vanished().empty()) {
       if (stop) {
         sendStop();
       }
@@ -365,10 +340,10 @@ void Rehastim2Stimulator::Io::serve() {
       }
       if (quit) {
         const auto deadline = Clock::now() + milliseconds(s_.options_.ack_timeout_ms);
-        while (waitingFor(Command::StopChannelListMode) && vanished_.empty() && Clock::now() < deadline) {
+        while (waitingFor(Command::StopChannelListMode) && io_.vanished().empty() &&
+               Clock::now() < deadline) {
           pump(until(deadline));
         }
-        port_.close();
         return;
       }
       if (pending_ && s_.faulted()) {
@@ -386,14 +361,15 @@ void Rehastim2Stimulator::Io::serve() {
     } else if (quit) {
       return;
     }
-    pump(vanished_.empty() ? std::min(kIdleWait, until(lastWrite_ + keepalive)) : kIdleWait);
-    if (!vanished_.empty() && port_.isOpen()) {
+    pump(io_.vanished().empty() ? std::min(kIdleWait, until(lastWrite_ + keepalive)) : kIdleWait);
+    if (!io_.vanished().empty() && port_.isOpen()) {
       giveUp();
     }
   }
 }
 
-Rehastim2Stimulator::Rehastim2Stimulator(const Rehastim2Options& options) : options_(options) {}
+Rehastim2Stimulator::Rehastim2Stimulator(const Rehastim2Options& options)
+    : options_(options), io_("RehaStim 2", options.port, lcSm2(), serial::IoThread::Sleeps::OnPort) {}
 
 Result<std::unique_ptr<Rehastim2Stimulator>> Rehastim2Stimulator::open(const Rehastim2Options& options) {
   if (options.port.empty()) {
@@ -404,49 +380,31 @@ Result<std::unique_ptr<Rehastim2Stimulator>> Rehastim2Stimulator::open(const Reh
     return Error{"RehaStim 2: the timeouts must be positive"};
   }
   std::unique_ptr<Rehastim2Stimulator> self(new Rehastim2Stimulator(options));
-  if (!self->waiter_.ok()) {
-    return Error{"RehaStim 2: cannot create the I/O thread's wake-up descriptor"};
-  }
-  std::promise<std::string> opened;
-  std::future<std::string> result = opened.get_future();
   Rehastim2Stimulator* raw = self.get();
-  self->thread_.reset(QThread::create([raw, &opened] {
-    QSerialPort port;
-    if (std::string bad = serial::openConfigured(port, raw->options_.port, kSm2Line, lcSm2()); !bad.empty()) {
-      opened.set_value(bad);
-      return;
-    }
-    qCInfo(lcSm2) << raw->options_.port.c_str() << ":"
-                  << serial::requestLowLatency(raw->options_.port, static_cast<int>(port.handle())).c_str();
-    port.clear();
-    Io io(*raw, port);
-    raw->connected_.store(true, std::memory_order_release);
-    if (std::string bad = io.handshake(); !bad.empty()) {
-      raw->connected_.store(false, std::memory_order_release);
-      opened.set_value(raw->options_.port + ": " + bad);
-      return;
-    }
-    opened.set_value("");
-    io.serve();
-  }));
-  self->thread_->start();
-  const std::string error = result.get();
-  if (!error.empty()) {
-    self->thread_->wait();
-    return Error{"RehaStim 2: " + error};
+  if (std::string error = self->io_.start(
+          kSm2Line,
+          [raw](QSerialPort& port, std::promise<std::string>& opened) { raw->session(port, opened); });
+      !error.empty()) {
+    return Error{error};
   }
   return self;
 }
 
-Rehastim2Stimulator::~Rehastim2Stimulator() {
-  if (thread_) {
-    {
-      std::lock_guard lock(mutex_);
-      quit_ = true;
-    }
-    waiter_.wake();
-    thread_->wait();
+void Rehastim2Stimulator::session(QSerialPort& port, std::promise<std::string>& opened) {
+  port.clear();
+  Io io(*this, port);
+  io_.setConnected(true);
+  if (std::string bad = io.handshake(); !bad.empty()) {
+    io_.setConnected(false);
+    opened.set_value(options_.port + ": " + bad);
+    return;
   }
+  opened.set_value("");
+  io.serve();
+}
+
+Rehastim2Stimulator::~Rehastim2Stimulator() {
+  io_.stop();
 }
 
 bool Rehastim2Stimulator::send(const MuscleArray& charge_uC) {
@@ -463,11 +421,11 @@ bool Rehastim2Stimulator::send(const MuscleArray& charge_uC) {
     pulses[static_cast<std::size_t>(channelOf(m) - 1)] = *pulse;
   }
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(io_.mutex());
     job_ = pulses;
     hasJob_ = true;
   }
-  waiter_.wake();
+  io_.wake();
   for (Muscle m : kAllMuscles) {
     lastSent_[index(m)] = pulses[static_cast<std::size_t>(channelOf(m) - 1)];
   }
@@ -477,36 +435,31 @@ bool Rehastim2Stimulator::send(const MuscleArray& charge_uC) {
 void Rehastim2Stimulator::refuse(const std::string& why) {
   counters_.refused.fetch_add(1);
   {
-    std::lock_guard lock(mutex_);
-    problem_ = why;
-    stopRequested_ = true;
+    std::lock_guard lock(io_.mutex());
+    io_.setProblem(why);
+    io_.markStop();
     hasJob_ = false;
   }
-  waiter_.wake();
+  io_.wake();
 }
 
 void Rehastim2Stimulator::stopAll() {
   {
-    std::lock_guard lock(mutex_);
-    stopRequested_ = true;
+    std::lock_guard lock(io_.mutex());
+    io_.markStop();
     hasJob_ = false;  // an update not yet on the wire must not follow the Stop
   }
-  waiter_.wake();
+  io_.wake();
 }
 
 std::string Rehastim2Stimulator::description() const {
-  std::lock_guard lock(mutex_);
-  if (!fault_.empty()) {
-    return "RehaStim 2: " + fault_ + " (" + options_.port + (connected() ? "" : ", disconnected") + ")";
+  {
+    std::lock_guard lock(io_.mutex());
+    if (!fault_.empty()) {
+      return "RehaStim 2: " + fault_ + " (" + options_.port + (connected() ? "" : ", disconnected") + ")";
+    }
   }
-  std::string text = "RehaStim 2 on " + options_.port;
-  if (!connected()) {
-    text += ": disconnected";
-  }
-  if (!problem_.empty()) {
-    text += " (" + problem_ + ")";
-  }
-  return text;
+  return io_.describe();
 }
 
 Sm2Counts Rehastim2Stimulator::counts() const {

@@ -25,18 +25,17 @@
 
 #include "devices/interfaces/stimulator.h"
 #include "devices/sciencemode2/sm2_protocol.h"
-#include "devices/serial/port_waiter.h"
+#include "devices/serial/io_thread.h"
 #include "engine/common/result.h"
 
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <future>
 #include <memory>
-#include <mutex>
 #include <string>
 
 class QSerialPort;
-class QThread;
 
 namespace reachstim::sciencemode2 {
 
@@ -88,7 +87,7 @@ class Rehastim2Stimulator final : public Stimulator {
 
   // Any thread; real-time safe.
   Sm2Counts counts() const;
-  bool connected() const override { return connected_.load(std::memory_order_acquire); }
+  bool connected() const override { return io_.connected(); }
   // True after a StimulationError or a device restart: send() stays false until the backend is reopened.
   bool faulted() const { return faulted_.load(std::memory_order_acquire); }
   // Tick thread only. The pulses of the last update, per Muscle (what was sent, after rounding).
@@ -97,29 +96,25 @@ class Rehastim2Stimulator final : public Stimulator {
  private:
   explicit Rehastim2Stimulator(const Rehastim2Options& options);
   class Io;  // the I/O thread's side (the port, the outstanding commands), in the .cpp
+  // The I/O thread: the handshake, answers `opened`, then serves the mailbox.
+  void session(QSerialPort& port, std::promise<std::string>& opened);
   void refuse(const std::string& why);
 
   const Rehastim2Options options_;
-  std::atomic<bool> connected_{false};
   std::atomic<bool> faulted_{false};
   std::atomic<bool> healthy_{true};  // no negative or missing acknowledgement since the last positive one
   std::array<ChannelPulse, kMuscleCount> lastSent_{};
-  serial::PortWaiter waiter_;
 
-  // Handoff, guarded by mutex_.
-  mutable std::mutex mutex_;
+  // The mailbox, under io_.mutex().
   std::array<ChannelPulse, kMuscleCount> job_{};  // in channel order
   bool hasJob_ = false;
-  bool stopRequested_ = false;
-  bool quit_ = false;
-  std::string fault_;    // the device's own report, in the therapist's words
-  std::string problem_;  // the disconnect reason or the last refusal
+  std::string fault_;  // the device's own report, in the therapist's words
 
   struct Counters {
     std::atomic<std::uint64_t> sent{0}, acked{0}, nacked{0}, missing{0}, late{0}, stray{0}, bad_frames{0},
         garbage{0}, watchdogs{0}, device_inits{0}, stops{0}, refused{0};
   } counters_;
-  std::unique_ptr<QThread> thread_;
+  serial::IoThread io_;  // last: its thread ends before the rest goes
 };
 
 }  // namespace reachstim::sciencemode2

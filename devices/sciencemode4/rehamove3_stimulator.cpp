@@ -1,13 +1,9 @@
 #include "devices/sciencemode4/rehamove3_stimulator.h"
 
 #include "devices/sciencemode4/sm4_frame_finder.h"
-#include "devices/serial/port_health.h"
-#include "devices/serial/serial_latency.h"
-#include "devices/serial/serial_settings.h"
 
 #include <QLoggingCategory>
 #include <QSerialPort>
-#include <QThread>
 
 #include <algorithm>
 
@@ -17,21 +13,14 @@ namespace {
 
 Q_LOGGING_CATEGORY(lcSm4, "reachstim.sciencemode4")
 
-using Clock = std::chrono::steady_clock;
-constexpr auto kHandbackMargin = std::chrono::milliseconds(2);
+using Clock = serial::IoClock;
+using serial::msUntil;
 constexpr auto kIdlePoll = std::chrono::milliseconds(50);
 constexpr int kStopPoll_ms = 1;  // how often an acknowledgement wait looks for a stop request
 
 // ScienceMode 4's line (docs/SCIENCEMODE.md 7.1).
 const serial::SerialSettings kSm4Line{3000000, QSerialPort::Data8, QSerialPort::NoParity,
                                       QSerialPort::TwoStop, QSerialPort::HardwareControl};
-
-int remaining_ms(Clock::time_point deadline) {
-  const auto left = std::chrono::duration_cast<std::chrono::microseconds>(deadline - Clock::now()).count();
-  return left <= 0 ? 0 : static_cast<int>((left + 999) / 1000);
-}
-
-enum class Reply { Positive, Negative, Missing };
 
 constexpr const char* kMuscleWords[kMuscleCount] = {"biceps", "anterior deltoid", "posterior deltoid",
                                                     "medial deltoid"};
@@ -71,17 +60,16 @@ bool allZero(const std::array<Pulse, kReachstimChannels>& pulses) {
 
 // Everything only the I/O thread touches.
 struct Rehamove3Stimulator::Io {
-  QSerialPort* port = nullptr;
   FrameFinder finder;
   int nextPacket = 0;
   bool initialised = false;  // Ml_init acknowledged and no Ml_stop since
   bool lastStopOk = true;    // the last Ml_stop was acknowledged (the device is known to be off)
   Clock::time_point keepaliveDue;
   std::uint64_t finderLosses = 0;  // skipped + rejected already counted
-  std::string vanished;
 };
 
-Rehamove3Stimulator::Rehamove3Stimulator(const Rehamove3Options& options) : options_(options) {}
+Rehamove3Stimulator::Rehamove3Stimulator(const Rehamove3Options& options)
+    : options_(options), io_("RehaMove 3", options.port, lcSm4(), serial::IoThread::Sleeps::OnCondition) {}
 
 Result<std::unique_ptr<Rehamove3Stimulator>> Rehamove3Stimulator::open(const Rehamove3Options& options) {
   if (options.port.empty()) {
@@ -95,41 +83,20 @@ Result<std::unique_ptr<Rehamove3Stimulator>> Rehamove3Stimulator::open(const Reh
               options.port.c_str(), options.keepalive_ms);
   }
   std::unique_ptr<Rehamove3Stimulator> self(new Rehamove3Stimulator(options));
-  std::promise<std::string> opened;
-  std::future<std::string> result = opened.get_future();
   Rehamove3Stimulator* raw = self.get();
-  self->thread_.reset(QThread::create([raw, &opened] {
-    QSerialPort port;
-    Io io;
-    io.port = &port;
-    if (std::string bad = serial::openConfigured(port, raw->options_.port, kSm4Line, lcSm4()); !bad.empty()) {
-      opened.set_value(bad);
-      return;
-    }
-    // The RehaMove 3 is an FTDI adapter; the P24 a ttyACM device, which has no latency timer (the line
-    // says which was found).
-    qCInfo(lcSm4) << raw->options_.port.c_str() << ":"
-                  << serial::requestLowLatency(raw->options_.port, static_cast<int>(port.handle())).c_str();
-    raw->ioLoop(io, opened);
-  }));
-  self->thread_->start();
-  const std::string error = result.get();
-  if (!error.empty()) {
-    self->thread_->wait();
-    return Error{"RehaMove 3: " + error};
+  // The RehaMove 3 is an FTDI adapter; the P24 a ttyACM device, which has no latency timer (the log line
+  // says which was found).
+  if (std::string error = self->io_.start(
+          kSm4Line,
+          [raw](QSerialPort& port, std::promise<std::string>& opened) { raw->session(port, opened); });
+      !error.empty()) {
+    return Error{error};
   }
   return self;
 }
 
 Rehamove3Stimulator::~Rehamove3Stimulator() {
-  if (thread_) {
-    {
-      std::lock_guard lock(mutex_);
-      quit_ = true;
-    }
-    wake_.notify_all();
-    thread_->wait();
-  }
+  io_.stop();
 }
 
 void Rehamove3Stimulator::raiseFault(const std::string& message) {
@@ -137,20 +104,14 @@ void Rehamove3Stimulator::raiseFault(const std::string& message) {
     return;  // the first report names the cause
   }
   qCWarning(lcSm4) << options_.port.c_str() << ":" << message.c_str();
-  std::lock_guard lock(mutex_);
-  problem_ = message;
+  std::lock_guard lock(io_.mutex());
+  io_.setProblem(message);
   running_ = false;
-  stopRequested_ = true;
+  io_.markStop();
 }
 
-void Rehamove3Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
-  QSerialPort& port = *io.port;
-  const auto portOk = [&]() {
-    if (io.vanished.empty()) {
-      io.vanished = serial::portVanished(port);
-    }
-    return io.vanished.empty();
-  };
+void Rehamove3Stimulator::session(QSerialPort& port, std::promise<std::string>& opened) {
+  Io io;
   const auto countLosses = [&]() {
     const std::uint64_t losses = io.finder.skipped() + io.finder.rejected();
     counters_.rejected.fetch_add(losses - io.finderLosses);
@@ -202,7 +163,7 @@ void Rehamove3Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
   const auto drain = [&]() {
     port.waitForReadyRead(0);
     readFrames(0, Command::GeneralError, nullptr);
-    return portOk();
+    return io_.portOk(port);
   };
   // One command and its acknowledgement before `deadline`. A stop request abandons the wait, unless this
   // is the stop.
@@ -213,11 +174,8 @@ void Rehamove3Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
     const int packet = io.nextPacket;
     io.nextPacket = (packet + 1) % kPacketNumberModulo;
     const Bytes bytes = build(packet);
-    port.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
-    while (port.bytesToWrite() > 0 && remaining_ms(deadline) > 0) {
-      if (!port.waitForBytesWritten(remaining_ms(deadline)) && !portOk()) {
-        return Reply::Missing;
-      }
+    if (!io_.writeBefore(port, bytes.data(), bytes.size(), deadline)) {
+      return Reply::Missing;
     }
     counters_.sent.fetch_add(1);
     if (command == Command::MlStop) {
@@ -233,11 +191,11 @@ void Rehamove3Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
       if (reply != Reply::Missing) {
         break;
       }
-      const int left = remaining_ms(deadline);
-      if (left <= 0 || (command != Command::MlStop && stopRequested_.load())) {
+      const int left = msUntil(deadline);
+      if (left <= 0 || (command != Command::MlStop && io_.stopRequested())) {
         break;
       }
-      if (!port.waitForReadyRead(std::min(left, kStopPoll_ms)) && !portOk()) {
+      if (!port.waitForReadyRead(std::min(left, kStopPoll_ms)) && !io_.portOk(port)) {
         break;
       }
     }
@@ -255,119 +213,95 @@ void Rehamove3Stimulator::ioLoop(Io& io, std::promise<std::string>& opened) {
     io.keepaliveDue = Clock::now() + std::chrono::milliseconds(options_.keepalive_ms);
     return r;
   };
-  const auto stop = [&]() {
-    if (io.vanished.empty()) {
+
+  io_.setConnected(true);
+  port.clear();
+  const Reply first = init(Clock::now() + std::chrono::milliseconds(options_.init_timeout_ms));
+  if (first != Reply::Positive) {
+    io_.setConnected(false);
+    opened.set_value(options_.port + ": the RehaMove " +
+                     (first == Reply::Negative ? "refused" : "did not acknowledge") +
+                     " the mid level initialisation (is it switched on and in ScienceMode?)" +
+                     (io_.vanished().empty() ? "" : "; " + io_.vanished()));
+    return;
+  }
+  opened.set_value("");
+
+  decltype(mailbox_)::Steps steps;
+  steps.idle_wait = [&] {
+    const auto untilKeepalive =
+        std::chrono::duration_cast<std::chrono::milliseconds>(io.keepaliveDue - Clock::now());
+    return io.initialised ? std::clamp(untilKeepalive, std::chrono::milliseconds(0), kIdlePoll) : kIdlePoll;
+  };
+  steps.stop = [&] {
+    if (io_.vanished().empty()) {
       io.lastStopOk = exchange(
                           Command::MlStop, [](int pn) { return encodeMlStop(pn); }, Clock::now() + timeout) ==
                       Reply::Positive;
     }
     io.initialised = false;
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(io_.mutex());
     running_ = false;
   };
-  const auto giveUp = [&]() {
-    qCWarning(lcSm4) << options_.port.c_str() << ":" << io.vanished.c_str();
-    port.close();
-    std::lock_guard lock(mutex_);
-    connected_.store(false, std::memory_order_release);
-    if (!fault_.load()) {
-      problem_ = io.vanished;
+  steps.exchange = [&](const Pulses& pulses, Clock::time_point deadline) {
+    if (!io_.vanished().empty() || fault_.load()) {
+      return Reply::Missing;
     }
-    running_ = false;
-    answered_ = posted_;
-    answerOk_ = false;
-    done_.notify_all();
+    if (!io.initialised && allZero(pulses)) {
+      return io.lastStopOk ? Reply::Positive : Reply::Missing;  // off already: nothing to send
+    }
+    const Reply reply = io.initialised ? Reply::Positive : init(deadline);
+    if (reply != Reply::Positive) {
+      return reply;
+    }
+    // send() checked every pulse (pulseForCharge keeps to pulseProblem's ranges).
+    return exchange(
+        Command::MlUpdate, [&](int pn) { return encodeReachstimUpdate(pn, pulses).value(); }, deadline);
   };
-
-  connected_.store(true, std::memory_order_release);
-  port.clear();
-  const Reply first = init(Clock::now() + std::chrono::milliseconds(options_.init_timeout_ms));
-  if (first != Reply::Positive) {
-    connected_.store(false, std::memory_order_release);
-    opened.set_value(options_.port + ": the RehaMove " +
-                     (first == Reply::Negative ? "refused" : "did not acknowledge") +
-                     " the mid level initialisation (is it switched on and in ScienceMode?)" +
-                     (io.vanished.empty() ? "" : "; " + io.vanished));
-    return;
-  }
-  opened.set_value("");
-
-  std::unique_lock lock(mutex_);
-  for (;;) {
-    const auto untilKeepalive =
-        std::chrono::duration_cast<std::chrono::milliseconds>(io.keepaliveDue - Clock::now());
-    const auto wait =
-        io.initialised ? std::clamp(untilKeepalive, std::chrono::milliseconds(0), kIdlePoll) : kIdlePoll;
-    wake_.wait_for(lock, wait, [&] { return quit_ || stopRequested_.load() || posted_ > taken_; });
-    if (quit_ || stopRequested_.load()) {
-      stopRequested_ = false;
-      const bool last = quit_;
-      lock.unlock();
-      stop();
-      if (last) {
-        port.close();
-        return;
-      }
-    } else if (posted_ > taken_) {
-      const std::uint64_t seq = posted_;
-      const auto pulses = job_;
-      const Clock::time_point deadline = jobDeadline_;
-      taken_ = seq;
-      lock.unlock();
-      Reply reply = Reply::Missing;
-      if (io.vanished.empty() && !fault_.load()) {
-        if (!io.initialised && allZero(pulses)) {
-          reply = io.lastStopOk ? Reply::Positive : Reply::Missing;  // off already: nothing to send
-        } else {
-          reply = io.initialised ? Reply::Positive : init(deadline);
-          if (reply == Reply::Positive) {
-            // send() checked every pulse (pulseForCharge keeps to pulseProblem's ranges).
-            reply = exchange(
-                Command::MlUpdate, [&](int pn) { return encodeReachstimUpdate(pn, pulses).value(); },
-                deadline);
-          }
-        }
-      }
-      {
-        std::lock_guard answer(mutex_);
-        const bool ok = reply == Reply::Positive && abandoned_ < seq && !fault_.load();
-        answered_ = seq;
-        answerOk_ = ok;
-        running_ = ok;
-        runningPulses_ = pulses;
-        if (!ok && !fault_.load() && io.vanished.empty()) {
-          stopRequested_ = true;  // the device may still run the old pulses
-        }
-      }
-      done_.notify_all();
-    } else {
-      lock.unlock();
-      if (io.vanished.empty() && drain() && io.initialised && !fault_.load() &&
-          Clock::now() >= io.keepaliveDue) {
-        const Reply r = exchange(
-            Command::MlGetCurrentData,
-            [](int pn) { return encodeMlGetCurrentData(pn, DataSelection::ChannelStates); },
-            Clock::now() + timeout);
-        io.keepaliveDue = Clock::now() + std::chrono::milliseconds(options_.keepalive_ms);
-        if (r != Reply::Positive && !fault_.load()) {
-          std::lock_guard failed(mutex_);
-          running_ = false;
-          stopRequested_ = true;
-        }
+  steps.answered = [&](const Pulses& pulses, Reply& reply, bool abandoned) {
+    const bool ok = reply == Reply::Positive && !abandoned && !fault_.load();
+    running_ = ok;
+    runningPulses_ = pulses;
+    if (!ok && !fault_.load() && io_.vanished().empty()) {
+      io_.markStop();  // the device may still run the old pulses
+    }
+    return ok;
+  };
+  steps.idle = [&] {
+    if (io_.vanished().empty() && drain() && io.initialised && !fault_.load() &&
+        Clock::now() >= io.keepaliveDue) {
+      const Reply r = exchange(
+          Command::MlGetCurrentData,
+          [](int pn) { return encodeMlGetCurrentData(pn, DataSelection::ChannelStates); },
+          Clock::now() + timeout);
+      io.keepaliveDue = Clock::now() + std::chrono::milliseconds(options_.keepalive_ms);
+      if (r != Reply::Positive && !fault_.load()) {
+        std::lock_guard failed(io_.mutex());
+        running_ = false;
+        io_.markStop();
       }
     }
-    if (!io.vanished.empty() && port.isOpen()) {
-      giveUp();
+  };
+  steps.give_up = [&] {
+    io_.giveUp(port);
+    {
+      std::lock_guard lock(io_.mutex());
+      if (!fault_.load()) {
+        io_.setProblem(io_.vanished());
+      }
+      running_ = false;
+      mailbox_.failAll();
     }
-    lock.lock();
-  }
+    mailbox_.notify();
+  };
+  mailbox_.serve(io_, port, steps);
 }
 
 bool Rehamove3Stimulator::send(const MuscleArray& charge_uC) {
   if (!connected() || deviceFault()) {
     return false;
   }
-  std::array<Pulse, kReachstimChannels> pulses{};
+  Pulses pulses{};
   for (Muscle m : kAllMuscles) {
     auto pulse = pulseForCharge(charge_uC[index(m)], options_.max_charge_uC[index(m)]);
     if (!pulse) {
@@ -378,53 +312,32 @@ bool Rehamove3Stimulator::send(const MuscleArray& charge_uC) {
     lastSent_[index(m)] = *pulse;
   }
   const auto deadline = Clock::now() + std::chrono::milliseconds(options_.ack_timeout_ms);
-  std::unique_lock lock(mutex_);
+  std::unique_lock lock(io_.mutex());
   if (running_ && runningPulses_ == pulses) {
     return true;  // nothing changed; the keep-alive keeps it running
   }
-  const std::uint64_t seq = ++posted_;
-  job_ = pulses;
-  jobDeadline_ = deadline;
-  wake_.notify_one();
-  const bool answered =
-      done_.wait_until(lock, deadline + kHandbackMargin, [&] { return answered_ >= seq || !connected(); });
-  if (!answered) {
-    abandoned_ = seq;
-  }
-  return answered && answered_ == seq && answerOk_;
+  return mailbox_.postAndWait(io_, lock, pulses, deadline);
 }
 
 void Rehamove3Stimulator::refuse(const std::string& why) {
   counters_.refused.fetch_add(1);
   {
-    std::lock_guard lock(mutex_);
+    std::lock_guard lock(io_.mutex());
     if (!fault_.load()) {
-      problem_ = why;
+      io_.setProblem(why);
     }
     running_ = false;
-    stopRequested_ = true;
+    io_.markStop();
   }
-  wake_.notify_one();
+  io_.wake();
 }
 
 void Rehamove3Stimulator::stopAll() {
-  {
-    std::lock_guard lock(mutex_);
-    stopRequested_ = true;
-  }
-  wake_.notify_one();
+  io_.requestStop();
 }
 
 std::string Rehamove3Stimulator::description() const {
-  std::lock_guard lock(mutex_);
-  std::string text = "RehaMove 3 on " + options_.port;
-  if (!connected()) {
-    text += ": disconnected";
-  }
-  if (!problem_.empty()) {
-    text += " (" + problem_ + ")";
-  }
-  return text;
+  return io_.describe();
 }
 
 AckCounts Rehamove3Stimulator::counts() const {

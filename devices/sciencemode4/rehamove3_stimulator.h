@@ -17,19 +17,18 @@
 
 #include "devices/interfaces/stimulator.h"
 #include "devices/sciencemode4/sm4_protocol.h"
+#include "devices/serial/io_thread.h"
+#include "devices/serial/reply_mailbox.h"
 #include "engine/common/result.h"
 
 #include <array>
 #include <atomic>
-#include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <future>
 #include <memory>
-#include <mutex>
 #include <string>
 
-class QThread;
+class QSerialPort;
 
 namespace reachstim::sciencemode4 {
 
@@ -83,43 +82,37 @@ class Rehamove3Stimulator final : public Stimulator {
 
   // Any thread; real-time safe.
   AckCounts counts() const;
-  bool connected() const override { return connected_.load(std::memory_order_acquire); }
+  bool connected() const override { return io_.connected(); }
   // Whether the device reported an electrode error, a pulse timeout or a low current (a safety stop).
   bool deviceFault() const { return fault_.load(std::memory_order_acquire); }
   // Tick thread only. The pulse per Muscle of the last send().
   const std::array<Pulse, kMuscleCount>& lastSent() const { return lastSent_; }
 
  private:
+  enum class Reply { Positive, Negative, Missing };
+  using Pulses = std::array<Pulse, kReachstimChannels>;
+
   explicit Rehamove3Stimulator(const Rehamove3Options& options);
   struct Io;  // the I/O thread's side, in the .cpp
-  void ioLoop(Io& io, std::promise<std::string>& opened);
+  // The I/O thread: Ml_init, answers `opened`, then serves the mailbox and the keep-alive.
+  void session(QSerialPort& port, std::promise<std::string>& opened);
   void refuse(const std::string& why);
   void raiseFault(const std::string& message);
 
   const Rehamove3Options options_;
-  std::atomic<bool> connected_{false};
   std::atomic<bool> fault_{false};
-  std::atomic<bool> stopRequested_{false};  // set under mutex_, read by the I/O thread's waits
   std::array<Pulse, kMuscleCount> lastSent_{};
 
-  // Handoff, guarded by mutex_.
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;  // the I/O thread waits here
-  std::condition_variable done_;  // send() waits here
-  std::array<Pulse, kReachstimChannels> job_{};
-  std::chrono::steady_clock::time_point jobDeadline_;
-  std::uint64_t posted_ = 0, taken_ = 0, answered_ = 0, abandoned_ = 0;
-  bool answerOk_ = false;
-  bool running_ = false;  // the device acknowledged `running_` pulses and nothing failed since
-  std::array<Pulse, kReachstimChannels> runningPulses_{};
-  bool quit_ = false;
-  std::string problem_;  // disconnect, safety stop or last refusal, for description()
+  // Under io_.mutex().
+  bool running_ = false;  // the device acknowledged `runningPulses_` and nothing failed since
+  Pulses runningPulses_{};
 
   struct Counters {
     std::atomic<std::uint64_t> sent{0}, acked{0}, nacked{0}, missing{0}, stray{0}, rejected{0}, updates{0},
         keepalives{0}, stops{0}, refused{0};
   } counters_;
-  std::unique_ptr<QThread> thread_;
+  serial::ReplyMailbox<Pulses, Reply> mailbox_;  // under io_.mutex()
+  serial::IoThread io_;                          // last: its thread ends before the rest goes
 };
 
 }  // namespace reachstim::sciencemode4

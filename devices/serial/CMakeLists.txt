@@ -1,6 +1,8 @@
 # What every serial-line device backend shares: opening the port with checked settings, and the FTDI
-# latency timer (docs/SCIENCEMODE.md 5.1, 5.6), telling a vanished port, and a wakeable wait on a port (6.5).
-add_library(reachstim_serial STATIC serial_settings.cpp serial_latency.cpp port_health.cpp port_waiter.cpp)
+# latency timer (docs/SCIENCEMODE.md 5.1, 5.6), telling a vanished port, a wakeable wait on a port (6.5), and
+# the I/O thread with its hand-off (io_thread, reply_mailbox.h).
+add_library(reachstim_serial STATIC serial_settings.cpp serial_latency.cpp port_health.cpp port_waiter.cpp
+            io_thread.cpp)
 add_library(reachstim::serial ALIAS reachstim_serial)
 target_include_directories(reachstim_serial PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_serial PUBLIC Qt6::Core Qt6::SerialPort)
