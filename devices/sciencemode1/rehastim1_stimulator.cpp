@@ -4,6 +4,7 @@
 #include <QSerialPort>
 
 #include <chrono>
+#include <functional>
 
 namespace reachstim::sciencemode1 {
 
@@ -33,10 +34,8 @@ Result<std::unique_ptr<Rehastim1Stimulator>> Rehastim1Stimulator::open(const Reh
     return Error{"RehaStim 1: the acknowledgement timeouts must be positive"};
   }
   std::unique_ptr<Rehastim1Stimulator> self(new Rehastim1Stimulator(options));
-  Rehastim1Stimulator* raw = self.get();
-  if (std::string error = self->io_.start(
-          kSm1Line,
-          [raw](QSerialPort& port, std::promise<std::string>& opened) { raw->session(port, opened); });
+  if (std::string error =
+          self->io_.start(kSm1Line, std::bind_front(&Rehastim1Stimulator::session, self.get()));
       !error.empty()) {
     return Error{error};
   }

@@ -8,7 +8,8 @@
 // acknowledgement timeout, for its answer; stopAll() (any thread) sets a flag and wakes the I/O thread.
 // The handoff is a mutex held only to copy a packet or a flag, never during I/O. The I/O thread takes a
 // pending stop before a pending update, so a Stop is never queued behind more than the update already on
-// the wire (at most one timeout, 20 ms).
+// the wire (at most one timeout, 20 ms). The thread and the hand-off are serial::IoThread and
+// serial::ReplyMailbox, shared with the RehaMove 3; this class adds the protocol.
 //
 // Safety: the device keeps repeating the last parameters every period until told otherwise, so every
 // error (a negative or missing acknowledgement, a refused charge, a port error) is followed by a Stop;

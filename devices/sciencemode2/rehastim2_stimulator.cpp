@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <bitset>
 #include <chrono>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -380,10 +381,8 @@ Result<std::unique_ptr<Rehastim2Stimulator>> Rehastim2Stimulator::open(const Reh
     return Error{"RehaStim 2: the timeouts must be positive"};
   }
   std::unique_ptr<Rehastim2Stimulator> self(new Rehastim2Stimulator(options));
-  Rehastim2Stimulator* raw = self.get();
-  if (std::string error = self->io_.start(
-          kSm2Line,
-          [raw](QSerialPort& port, std::promise<std::string>& opened) { raw->session(port, opened); });
+  if (std::string error =
+          self->io_.start(kSm2Line, std::bind_front(&Rehastim2Stimulator::session, self.get()));
       !error.empty()) {
     return Error{error};
   }

@@ -9,6 +9,7 @@
 // StimulationError). send() (tick thread) puts the update into a one-slot mailbox, wakes the I/O thread
 // and returns without waiting; stopAll() (any thread) sets a flag and wakes it. The mailbox's mutex is
 // held only to copy pulses and flags, never during I/O; a Stop goes out at once, whatever is outstanding.
+// The thread, the flags and the disconnect are serial::IoThread's; this class adds the protocol.
 //
 // Acknowledgements: the device answers within 100 ms (on average under 20 ms), longer than a tick can
 // wait, so send() reports what is known when it is called: false after a negative or missing

@@ -6,6 +6,7 @@
 #include <QSerialPort>
 
 #include <algorithm>
+#include <functional>
 
 namespace reachstim::sciencemode4 {
 
@@ -83,12 +84,10 @@ Result<std::unique_ptr<Rehamove3Stimulator>> Rehamove3Stimulator::open(const Reh
               options.port.c_str(), options.keepalive_ms);
   }
   std::unique_ptr<Rehamove3Stimulator> self(new Rehamove3Stimulator(options));
-  Rehamove3Stimulator* raw = self.get();
   // The RehaMove 3 is an FTDI adapter; the P24 a ttyACM device, which has no latency timer (the log line
   // says which was found).
-  if (std::string error = self->io_.start(
-          kSm4Line,
-          [raw](QSerialPort& port, std::promise<std::string>& opened) { raw->session(port, opened); });
+  if (std::string error =
+          self->io_.start(kSm4Line, std::bind_front(&Rehamove3Stimulator::session, self.get()));
       !error.empty()) {
     return Error{error};
   }

@@ -6,7 +6,8 @@
 // Threads: as the RehaStim 1 backend (SCIENCEMODE.md 5.6): one I/O thread owns the QSerialPort and does
 // every read and write; send() (tick thread) posts its pulses into a one-slot mailbox and waits at most the
 // acknowledgement timeout; stopAll() (any thread) sets a flag and wakes the I/O thread, which abandons the
-// acknowledgement it is waiting for (polled every millisecond) and sends Ml_stop at once.
+// acknowledgement it is waiting for (polled every millisecond) and sends Ml_stop at once. The thread and
+// the hand-off are serial::IoThread and serial::ReplyMailbox; this class adds the protocol and keep-alive.
 //
 // Safety: every command has an acknowledgement timeout; answers are matched by packet number (mod 64)
 // and command. Anything but a positive acknowledgement is followed by Ml_stop, and the next send()
