@@ -20,12 +20,10 @@
 #include "devices/sciencemode1/rehastim1_stimulator.h"
 #include "engine/runtime/realtime_runner.h"
 #include "tests/devices/sciencemode1/fake_rehastim1.h"
+#include "tests/support/board_on_pty.h"
 
 #include <QCoreApplication>
 
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -170,17 +168,12 @@ int main(int argc, char** argv) {
   }
 
   sciencemode1::testing::FakeRehastim1 peer;
-  termios raw{};
-  cfmakeraw(&raw);
-  int boardMaster = -1, boardSlave = -1;
-  char boardPath[128] = {};
-  if (!peer.ok() || ::openpty(&boardMaster, &boardSlave, boardPath, &raw, nullptr) != 0) {
+  BenchHardware hardware;
+  support::BoardOnPty board(hardware);
+  if (!peer.ok() || !board.ok()) {
     std::fprintf(stderr, "no pseudo-terminal\n");
     return 1;
   }
-  BenchHardware hardware;
-  exoboard::BoardFdRunner board(boardMaster, hardware);
-  board.start();
 
   sciencemode1::Rehastim1Options stimOptions;
   stimOptions.port = peer.path();
@@ -190,7 +183,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   exoboard::HostOptions hostOptions;
-  hostOptions.port = boardPath;
+  hostOptions.port = board.path();
   auto exo = exoboard::ExoBoardHost::open(hostOptions);
   if (!exo) {
     std::fprintf(stderr, "%s\n", exo.error().c_str());
@@ -265,8 +258,5 @@ int main(int argc, char** argv) {
       static_cast<unsigned long long>(c.nacked), static_cast<unsigned long long>(c.missing));
   exo.value().reset();  // the board host locks the brakes, the stimulator sends Stop
   stim.value().reset();
-  board.stop();
-  ::close(boardMaster);
-  ::close(boardSlave);
   return 0;
 }

@@ -1,4 +1,5 @@
 # Tests mirror the source tree: tests/engine/<concern>, tests/devices/<backend>, tests/app/<part>.
+add_subdirectory(support)
 foreach(area engine devices widgets app)
   file(GLOB parts LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/${area}
        ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*)

@@ -4,4 +4,4 @@ reachstim_add_test(NAME tst_stimulator_spec SOURCES tst_stimulator_spec.cpp
                              reachstim_fake_rehamove3 LABELS sim)
 # The backends factory's device specs (the virtual patient with the exoskeleton board on a pty).
 reachstim_add_test(NAME tst_exoskeleton_spec SOURCES tst_exoskeleton_spec.cpp
-                   LIBRARIES reachstim_backends reachstim::exoboard util LABELS sim)
+                   LIBRARIES reachstim_backends reachstim::exoboard reachstim_board_on_pty LABELS sim)

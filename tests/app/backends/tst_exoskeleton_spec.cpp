@@ -3,12 +3,9 @@
 
 #include "app/backends/backend_factory.h"
 #include "devices/exo_board/exoboard_board.h"
+#include "tests/support/board_on_pty.h"
 
 #include <QtTest>
-
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
 
 using namespace reachstim;
 
@@ -62,20 +59,14 @@ class TestExoskeletonSpec : public QObject {
   }
 
   void exoboardReplacesTheExoskeleton() {
-    termios raw{};
-    cfmakeraw(&raw);
-    int master = -1;
-    int slave = -1;
-    char name[128] = {};
-    if (::openpty(&master, &slave, name, &raw, nullptr) != 0) {
+    StillArm arm;
+    support::BoardOnPty board(arm);
+    if (!board.ok()) {
       QFAIL("no pseudo-terminal available (openpty failed): these tests are the proof of the backend");
     }
-    StillArm arm;
-    exoboard::BoardFdRunner board(master, arm);
-    board.start();
     {
       backends::BackendOptions options;
-      options.exoskeleton = std::string("exoboard:") + name + "@460800";
+      options.exoskeleton = "exoboard:" + board.path() + "@460800";
       auto made = backends::makeBackends(options);
       QVERIFY2(made, made ? "" : made.error().c_str());
       QVERIFY(made->complete());
@@ -91,13 +82,10 @@ class TestExoskeletonSpec : public QObject {
       QVERIFY(reporter);
       const bedside::DeviceReport report = reporter();
       QCOMPARE(report.name, std::string("exoskeleton board"));
-      QCOMPARE(report.port, std::string(name));
+      QCOMPARE(report.port, board.path());
       QVERIFY(report.connected);
       QVERIFY2(mentions(report.detail, "exoskeleton board on /dev/"), report.detail.c_str());
     }
-    board.stop();
-    ::close(master);
-    ::close(slave);
   }
 };
 

@@ -12,6 +12,6 @@ reachstim_add_test(NAME tst_placement_brakes SOURCES tst_placement_brakes.cpp LI
 # The GUI on the RehaStim 1 and exoskeleton board backends over pseudo-terminals: ports shown, a pulled
 # device shown lost in the safe state; a device that cannot be opened ends `reachstim` with the reason.
 reachstim_add_test(NAME tst_device_lost SOURCES tst_device_lost.cpp
-                   LIBRARIES reachstim_gui_lib reachstim_backends reachstim_fake_rehastim1 reachstim::exoboard util
+                   LIBRARIES reachstim_gui_lib reachstim_backends reachstim_fake_rehastim1 reachstim::exoboard reachstim_board_on_pty
                    LABELS gui)
 add_dependencies(tst_device_lost reachstim)

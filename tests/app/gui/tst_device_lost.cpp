@@ -11,15 +11,12 @@
 #include "app/gui/setup_controller.h"
 #include "devices/exo_board/exoboard_board.h"
 #include "tests/devices/sciencemode1/fake_rehastim1.h"
+#include "tests/support/board_on_pty.h"
 #include "tests/support/cli_process.h"
 
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
-
-#include <pty.h>
-#include <termios.h>
-#include <unistd.h>
 
 using namespace reachstim;
 using reachstim::gui::DeviceHealth;
@@ -33,41 +30,6 @@ class StillArm : public exoboard::BoardHardware {
   void driveBrakes(const BrakeArray&) override {}
 };
 
-// The board on the master side of a pty; the host opens the slave's path.
-struct Board {
-  int master = -1;
-  int slave = -1;
-  std::string path;
-  StillArm arm;
-  std::unique_ptr<exoboard::BoardFdRunner> runner;
-
-  Board() {
-    termios raw{};
-    cfmakeraw(&raw);
-    char name[128] = {};
-    if (::openpty(&master, &slave, name, &raw, nullptr) == 0) {
-      path = name;
-      runner = std::make_unique<exoboard::BoardFdRunner>(master, arm);
-      runner->start();
-    }
-  }
-  void pull() {
-    runner->stop();
-    ::close(master);
-    master = -1;
-  }
-  ~Board() {
-    if (runner) {
-      runner->stop();
-    }
-    for (int fd : {master, slave}) {
-      if (fd >= 0) {
-        ::close(fd);
-      }
-    }
-  }
-};
-
 }  // namespace
 
 class TstDeviceLost : public QObject {
@@ -76,7 +38,8 @@ class TstDeviceLost : public QObject {
 
   struct Bedside {
     sciencemode1::testing::FakeRehastim1 stimulator;
-    Board board;
+    StillArm arm;
+    support::BoardOnPty board{arm};
     std::unique_ptr<settings::AppSettings> settings;
     std::unique_ptr<gui::MainWindow> window;
   };
@@ -84,11 +47,11 @@ class TstDeviceLost : public QObject {
   // Both devices up, the window holding the arm at 25 Hz, the header showing both connected.
   void open(Bedside& b, const QString& name) {
     QVERIFY2(
-        b.stimulator.ok() && !b.board.path.empty(),
+        b.stimulator.ok() && b.board.ok(),
         "no pseudo-terminal available (openpty failed): these tests are the proof of the GUI on devices");
     backends::BackendOptions devices;
     devices.stimulator = "rehastim1:" + b.stimulator.path();
-    devices.exoskeleton = "exoboard:" + b.board.path;
+    devices.exoskeleton = "exoboard:" + b.board.path();
     auto made = backends::makeBackends(devices);
     QVERIFY2(made, made ? "" : made.error().c_str());
     b.settings = std::make_unique<settings::AppSettings>(
@@ -106,7 +69,7 @@ class TstDeviceLost : public QObject {
     QCOMPARE(health().source[DeviceHealth::Stimulator],
              QString("RehaStim 1 (%1)").arg(QString::fromStdString(b.stimulator.path())));
     QCOMPARE(health().source[DeviceHealth::Exoskeleton],
-             QString("exoskeleton board (%1)").arg(QString::fromStdString(b.board.path)));
+             QString("exoskeleton board (%1)").arg(QString::fromStdString(b.board.path())));
     QVERIFY(!health().latched);
   }
 

@@ -10,14 +10,13 @@
 
 #include "devices/exo_board/exoboard_board.h"
 #include "devices/exo_board/exoboard_host.h"
+#include "devices/serial/pseudo_terminal.h"
 #include "engine/safety/supervisor.h"
 
 #include <QtTest>
 
 #include <fcntl.h>
 #include <poll.h>
-#include <pty.h>
-#include <termios.h>
 #include <unistd.h>
 #include <algorithm>
 #include <chrono>
@@ -36,33 +35,6 @@ constexpr int kMarginMs = 150;  // scheduling slack on a loaded 2-core machine, 
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
-
-struct Pty {
-  int master = -1;
-  int slave = -1;  // kept open so the master never sees a hang-up while the host reopens the slave
-  QString path;
-
-  Pty() {
-    termios raw{};
-    cfmakeraw(&raw);  // no echo: otherwise the slave would echo the board's frames back to it
-    char name[128] = {};
-    if (::openpty(&master, &slave, name, &raw, nullptr) == 0) {
-      path = QString::fromLocal8Bit(name);
-    }
-  }
-  ~Pty() {
-    closeMaster();
-    if (slave >= 0) {
-      ::close(slave);
-    }
-  }
-  void closeMaster() {
-    if (master >= 0) {
-      ::close(master);
-      master = -1;
-    }
-  }
-};
 
 // The encoders and brake drivers behind the board, set and watched by the test thread.
 class FakeHardware : public BoardHardware {
@@ -99,9 +71,9 @@ class FakeHardware : public BoardHardware {
 
 constexpr BrakeArray kAllLocked{true, true, true};
 
-HostOptions hostOn(const Pty& pty) {
+HostOptions hostOn(const serial::PseudoTerminal& pty) {
   HostOptions options;
-  options.port = pty.path.toStdString();
+  options.port = pty.path();
   return options;
 }
 
@@ -156,17 +128,19 @@ class TestExoBoardLink : public QObject {
 
  private slots:
   void init() {
-    pty_ = std::make_unique<Pty>();
-    if (pty_->master < 0) {
+    auto pty = serial::PseudoTerminal::open();
+    if (!pty) {
       QFAIL("no pseudo-terminal available (openpty failed): these tests are the proof of the backend");
     }
+    // The slave stays open with it, so the master never sees a hang-up while the host reopens the slave.
+    pty_ = std::move(pty.value());
     hardware_ = std::make_unique<FakeHardware>();
-    board_ = std::make_unique<BoardFdRunner>(pty_->master, *hardware_);
+    board_ = std::make_unique<BoardFdRunner>(pty_.master(), *hardware_);
   }
   void cleanup() {
     board_.reset();
     hardware_.reset();
-    pty_.reset();
+    pty_.close();
   }
 
   void openFailsClearly() {
@@ -176,7 +150,7 @@ class TestExoBoardLink : public QObject {
     QVERIFY(!ExoBoardHost::open(HostOptions{}));
 
     // A port with nobody behind it (the board is not started).
-    HostOptions options = hostOn(*pty_);
+    HostOptions options = hostOn(pty_);
     options.connect_timeout_ms = 200;
     const auto t0 = Clock::now();
     auto silent = ExoBoardHost::open(options);
@@ -189,7 +163,7 @@ class TestExoBoardLink : public QObject {
     hardware_->set({0.25, -0.5, 1.125});
     const auto boardStart = Clock::now();  // before start(): the board's clock starts inside it
     board_->start();
-    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    auto opened = ExoBoardHost::open(hostOn(pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
     QVERIFY2(host.description().find("protocol 1.0") != std::string::npos, host.description().c_str());
@@ -235,7 +209,7 @@ class TestExoBoardLink : public QObject {
 
   void brakeCommandIsAcknowledgedAndReported() {
     board_->start();
-    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    auto opened = ExoBoardHost::open(hostOn(pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
     QVERIFY(QTest::qWaitFor([&] { return host.read().valid; }, 1000));  // the ack then updates a reading
@@ -273,7 +247,7 @@ class TestExoBoardLink : public QObject {
   // release as before) still goes out afterwards.
   void lockAllBrakesFromAnotherThread() {
     board_->start();
-    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    auto opened = ExoBoardHost::open(hostOn(pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
     const BrakeArray elbowFree{true, true, false};
@@ -291,7 +265,7 @@ class TestExoBoardLink : public QObject {
 
   void boardLocksWhenTheHostsHeartbeatStops() {
     board_->start();
-    RawHost raw(pty_->slave);
+    RawHost raw(pty_.slave());
     raw.heartbeat();
     const std::uint16_t command = raw.brakes(0x00);
     QVERIFY(QTest::qWaitFor(
@@ -356,7 +330,7 @@ class TestExoBoardLink : public QObject {
 
   void hostReadsInvalidWhenTheBoardStopsStreaming() {
     board_->start();
-    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    auto opened = ExoBoardHost::open(hostOn(pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
     QVERIFY(QTest::qWaitFor([&] { return host.read().valid; }, 1000));
@@ -424,7 +398,7 @@ class TestExoBoardLink : public QObject {
 
   void boardRestartKeepsTheTimeAdvancing() {
     board_->start();
-    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    auto opened = ExoBoardHost::open(hostOn(pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
     const BrakeArray elbowFree{true, true, false};
@@ -437,7 +411,7 @@ class TestExoBoardLink : public QObject {
 
     // Power-cycle: a new board on the same line, its clock from 0 and its brakes locked.
     board_.reset();
-    board_ = std::make_unique<BoardFdRunner>(pty_->master, *hardware_);
+    board_ = std::make_unique<BoardFdRunner>(pty_.master(), *hardware_);
     board_->start();
     QVERIFY(QTest::qWaitFor([&] { return host.counters().board_restarts == 1; }, 1000));
     QVERIFY(QTest::qWaitFor([&] { return host.read().valid; }, 1000));
@@ -452,7 +426,7 @@ class TestExoBoardLink : public QObject {
   void encoderFaultMakesReadingsInvalid() {
     hardware_->set({0.1, 0.2, 0.3});
     board_->start();
-    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    auto opened = ExoBoardHost::open(hostOn(pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     ExoBoardHost& host = *opened.value();
     QVERIFY(QTest::qWaitFor([&] { return host.read().valid; }, 1000));
@@ -471,13 +445,13 @@ class TestExoBoardLink : public QObject {
 
   void boardVanishing() {
     board_->start();
-    auto opened = ExoBoardHost::open(hostOn(*pty_));
+    auto opened = ExoBoardHost::open(hostOn(pty_));
     QVERIFY2(opened, opened ? "" : opened.error().c_str());
     std::unique_ptr<ExoBoardHost> host = std::move(opened.value());
     QVERIFY(QTest::qWaitFor([&] { return host->read().valid; }, 1000));
 
     board_->stop();
-    pty_->closeMaster();  // the cable is pulled
+    pty_.closeMaster();  // the cable is pulled
     const auto gone = Clock::now();
     while (host->read().valid && msSince(gone) < 1000) {
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -495,7 +469,7 @@ class TestExoBoardLink : public QObject {
   }
 
  private:
-  std::unique_ptr<Pty> pty_;
+  serial::PseudoTerminal pty_;
   std::unique_ptr<FakeHardware> hardware_;
   std::unique_ptr<BoardFdRunner> board_;
 };

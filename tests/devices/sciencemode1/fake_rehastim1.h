@@ -7,19 +7,16 @@
 // golden bytes (tst_sm1_device), so it is no copy of the encoder under test. A pty carries no parity and no
 // modem lines, so nothing here exercises parity or RTS/CTS.
 //
-// Threads: its own thread serves the pty; the accessors are for any thread.
+// Threads: its own thread serves the pty (support::FakeSerialDevice); the accessors are for any thread.
 
 #include "devices/sciencemode1/sm1_device.h"
-
-#include "devices/serial/pseudo_terminal.h"
+#include "tests/support/fake_serial_device.h"
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <mutex>
-#include <string>
-#include <thread>
 #include <vector>
 
 namespace reachstim::sciencemode1::testing {
@@ -42,25 +39,15 @@ struct Frame {
   std::chrono::steady_clock::time_point received;
 };
 
-class FakeRehastim1 {
+class FakeRehastim1 final : public support::FakeSerialDevice {
  public:
   // The script decides the reply to the n-th command (0-based) of each kind; the default acknowledges.
   using Script = std::function<Reply(Command command, int n)>;
 
   FakeRehastim1();
-  ~FakeRehastim1();
-  FakeRehastim1(const FakeRehastim1&) = delete;
-  FakeRehastim1& operator=(const FakeRehastim1&) = delete;
-
-  bool ok() const { return pty_.isOpen(); }
-  const std::string& path() const { return pty_.path(); }  // the slave device, for QSerialPort
+  ~FakeRehastim1() override;
 
   void setScript(Script script);
-  void setLateDelay(std::chrono::milliseconds delay) { lateDelay_us_ = delay.count() * 1000; }
-  // Writes raw bytes to the line now (unsolicited garbage).
-  void inject(const std::vector<std::uint8_t>& bytes);
-  // Closes the master side, as if the USB cable were pulled; returns once closed.
-  void vanish();
 
   std::vector<Frame> frames() const;
   int count(Command command) const;
@@ -68,29 +55,18 @@ class FakeRehastim1 {
   std::chrono::steady_clock::time_point lastReceived(Command command) const;
   int malformed() const { return malformed_.load(); }
   int updatesWhileStopped() const { return updatesWhileStopped_.load(); }
-  int lateWritten() const { return lateWritten_.load(); }
 
  private:
-  void serve();
-  void handle(const Sm1Device::Received& received);  // serve()'s thread
+  void onBytes(std::span<const std::uint8_t> bytes) override;
+  void handle(const Sm1Device::Received& received);  // the serving thread
 
-  serial::PseudoTerminal pty_;
-  std::thread thread_;
-  Sm1Device device_;  // serve()'s thread only
-  std::atomic<bool> quit_{false};
-  std::atomic<bool> vanish_{false};
-  std::atomic<bool> vanished_{false};
-  std::atomic<long long> lateDelay_us_{50000};
+  Sm1Device device_;  // the serving thread only
   std::atomic<int> malformed_{0};
   std::atomic<int> updatesWhileStopped_{0};
-  std::atomic<int> lateWritten_{0};
 
   mutable std::mutex mutex_;  // guards the members below
-  Script script_;
+  support::DeviceScript<Command, Reply> script_;
   std::vector<Frame> frames_;
-  std::vector<std::uint8_t> toInject_;
-  std::vector<std::uint8_t> lateQueue_;  // late replies handle() leaves for serve() to schedule
-  int perKind_[4] = {0, 0, 0, 0};
   std::chrono::steady_clock::time_point lastReceived_[4] = {};
 };
 

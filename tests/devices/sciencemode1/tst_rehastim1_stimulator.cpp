@@ -3,6 +3,7 @@
 // the 8N2 framing or RTS/CTS of a real FTDI port.
 #include "devices/sciencemode1/rehastim1_stimulator.h"
 #include "tests/devices/sciencemode1/fake_rehastim1.h"
+#include "tests/support/stimulator_checks.h"
 
 #include <QtTest>
 
@@ -27,19 +28,10 @@ std::unique_ptr<Rehastim1Stimulator> openOn(const FakeRehastim1& peer, int timeo
   options.port = peer.path();
   options.ack_timeout_ms = timeout_ms;
   options.init_timeout_ms = 2 * kTestTimeout_ms;
-  auto opened = Rehastim1Stimulator::open(options);
-  if (!opened) {
-    qWarning("%s", opened.error().c_str());
-    return nullptr;
-  }
-  return std::move(opened.value());
+  return support::openOrWarn<Rehastim1Stimulator>(options);
 }
 
 const MuscleArray kCharges{10.0, 0.0, 5.0, 63.5};
-
-bool consistent(const AckCounts& c) {
-  return c.sent == c.acked + c.nacked + c.missing;
-}
 
 }  // namespace
 
@@ -173,13 +165,13 @@ class TstRehastim1Stimulator : public QObject {
     QVERIFY(!stim->send(kCharges));  // garbage instead of an ack is no ack
     QCOMPARE(stim->counts().stray, std::uint64_t{6});
     QTRY_COMPARE(peer.count(Command::Stop), 1);  // the miss is followed by Stop
-    QTRY_VERIFY(consistent(stim->counts()));
+    QTRY_VERIFY(support::settled(stim->counts()));
     peer.inject({0x41, 0x41, 0x13});  // unsolicited bytes, even ack-shaped ones, answer nothing sent later
     QTRY_VERIFY2(stim->counts().stray >= 9, qPrintable(QString("stray %1").arg(stim->counts().stray)));
     peer.setScript([](Command, int) { return Reply::Silent; });
     peer.inject({0x41});
     QVERIFY(!stim->send(kCharges));
-    QTRY_VERIFY(consistent(stim->counts()));  // once the Stop after the miss has had its own timeout
+    QTRY_VERIFY(support::settled(stim->counts()));  // once the Stop after the miss has had its own timeout
   }
 
   void invalidChargesAreRefusedBeforeEncoding() {
@@ -211,37 +203,16 @@ class TstRehastim1Stimulator : public QObject {
     }
     peer.vanish();
     QVERIFY(!stim->send(kCharges));
-    QTRY_VERIFY(!stim->connected());
-    QVERIFY2(stim->description().find("disconnected") != std::string::npos, stim->description().c_str());
-    const auto t0 = Clock::now();
-    for (int i = 0; i < 5; ++i) {
-      QVERIFY(!stim->send(kCharges));
-    }
-    QVERIFY(Clock::now() - t0 < std::chrono::milliseconds(50));  // no waiting on a dead port
-    stim->stopAll();
-    stim.reset();  // closing a vanished port does not crash
+    support::checkGone(stim, kCharges);
   }
 
   void stopAllFromAnotherThread() {
     FakeRehastim1 peer;
     auto stim = openOn(peer);
     QVERIFY(stim);
-    std::atomic<bool> done{false};
-    std::atomic<int> stops{0};
-    std::thread stopper([&] {
-      while (!done) {
-        stim->stopAll();
-        ++stops;
-        std::this_thread::sleep_for(std::chrono::milliseconds(3));
-      }
-    });
-    int acked = 0;
-    for (int i = 0; i < 50 || stops < 10; ++i) {
-      acked += stim->send(kCharges) ? 1 : 0;
-    }
-    done = true;
-    stopper.join();
-    QTRY_VERIFY(consistent(stim->counts()));
+    const int acked = support::sendWhileStopping(*stim, std::chrono::milliseconds(3), 50,
+                                                 [&](int) { return stim->send(kCharges); });
+    QTRY_VERIFY(support::settled(stim->counts()));
     QTRY_VERIFY(peer.count(Command::Stop) >= 1);
     QCOMPARE(peer.malformed(), 0);            // no torn or interleaved command
     QCOMPARE(peer.updatesWhileStopped(), 0);  // every update after a Stop came after a new init

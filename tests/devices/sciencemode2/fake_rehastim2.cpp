@@ -1,10 +1,5 @@
 #include "tests/devices/sciencemode2/fake_rehastim2.h"
 
-#include <fcntl.h>
-#include <poll.h>
-#include <termios.h>
-#include <unistd.h>
-
 #include <array>
 
 namespace reachstim::sciencemode2::testing {
@@ -63,44 +58,23 @@ std::vector<std::uint8_t> frame(std::uint8_t number, std::uint8_t command,
 }  // namespace
 
 FakeRehastim2::FakeRehastim2(std::chrono::milliseconds init_interval, std::chrono::milliseconds watchdog)
-    : initInterval_(init_interval), watchdog_(watchdog) {
-  auto pty = serial::PseudoTerminal::open();
-  if (!pty) {
-    return;  // ok() says so
-  }
-  pty_ = std::move(pty.value());
-  thread_ = std::thread([this] { serve(); });
+    : FakeSerialDevice(std::chrono::milliseconds(300)), initInterval_(init_interval), watchdog_(watchdog) {
+  startServing();
 }
 
 FakeRehastim2::~FakeRehastim2() {
-  quit_ = true;
-  if (thread_.joinable()) {
-    thread_.join();
-  }
+  stopServing();
 }
 
 void FakeRehastim2::setScript(Script script) {
   std::lock_guard lock(mutex_);
-  script_ = std::move(script);
+  script_.set(std::move(script));
 }
 
 void FakeRehastim2::stimulationError(int code) {
   std::lock_guard lock(mutex_);
   listChannels_ = 0;
-  const auto f = frame(deviceNumber_++, 38, {static_cast<std::uint8_t>(static_cast<std::int8_t>(code))});
-  toSend_.insert(toSend_.end(), f.begin(), f.end());
-}
-
-void FakeRehastim2::inject(const std::vector<std::uint8_t>& bytes) {
-  std::lock_guard lock(mutex_);
-  toSend_.insert(toSend_.end(), bytes.begin(), bytes.end());
-}
-
-void FakeRehastim2::vanish() {
-  vanish_ = true;
-  while (!vanished_ && thread_.joinable()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
+  inject(frame(deviceNumber_++, 38, {static_cast<std::uint8_t>(static_cast<std::int8_t>(code))}));
 }
 
 std::vector<ReceivedPacket> FakeRehastim2::packets() const {
@@ -122,78 +96,40 @@ std::vector<std::array<int, 3>> FakeRehastim2::lastPulses() const {
   return lastPulses_;
 }
 
-void FakeRehastim2::writeAll(const std::vector<std::uint8_t>& bytes) {
-  serial::writeAll(pty_.master(), bytes);
+void FakeRehastim2::onTick(Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  if (connected_ && now - lastValid_ > watchdog_) {
+    // The watchdog (SCIENCEMODE.md 6.5): stop stimulating, reset the modes, ask for a host again.
+    connected_ = false;
+    listChannels_ = 0;
+    ++watchdogExpiries_;
+    nextInit_ = now;
+  }
+  if (!connected_ && sendsInit_ && now >= nextInit_) {
+    lastInitNumber_ = deviceNumber_;
+    write(frame(deviceNumber_++, 1, {1}));
+    ++initsSent_;
+    nextInit_ = now + initInterval_;
+  }
 }
 
-void FakeRehastim2::serve() {
-  std::vector<std::uint8_t> body;
-  bool inFrame = false;
-  auto nextInit = Clock::now();
-  {
-    std::lock_guard lock(mutex_);
-    lastValid_ = Clock::now();
-  }
-  while (!quit_) {
-    if (vanish_) {
-      pty_.closeMaster();
-      vanished_ = true;
-      return;
-    }
-    const auto now = Clock::now();
-    {
-      std::lock_guard lock(mutex_);
-      if (connected_ && now - lastValid_ > watchdog_) {
-        // The watchdog (SCIENCEMODE.md 6.5): stop stimulating, reset the modes, ask for a host again.
-        connected_ = false;
-        listChannels_ = 0;
-        ++watchdogExpiries_;
-        nextInit = now;
-      }
-      if (!connected_ && sendsInit_ && now >= nextInit) {
-        lastInitNumber_ = deviceNumber_;
-        const auto f = frame(deviceNumber_++, 1, {1});
-        toSend_.insert(toSend_.end(), f.begin(), f.end());
-        ++initsSent_;
-        nextInit = now + initInterval_;
-      }
-      for (auto it = late_.begin(); it != late_.end();) {
-        if (now >= it->first) {
-          toSend_.insert(toSend_.end(), it->second.begin(), it->second.end());
-          it = late_.erase(it);
-        } else {
-          ++it;
-        }
-      }
-      if (!toSend_.empty()) {
-        writeAll(toSend_);
-        toSend_.clear();
-      }
-    }
-    pollfd p{pty_.master(), POLLIN, 0};
-    if (::poll(&p, 1, 1) <= 0 || !(p.revents & POLLIN)) {
-      continue;
-    }
-    std::uint8_t buf[512];
-    const ssize_t n = ::read(pty_.master(), buf, sizeof buf);
-    for (ssize_t i = 0; i < n; ++i) {
-      const std::uint8_t b = buf[i];
-      if (inFrame && (body.size() == 1 || body.size() == 3)) {
-        body.push_back(b);  // the checksum's or length's value byte: any value
-      } else if (b == 0xF0) {
-        if (inFrame) {
-          ++malformed_;
-        }
-        inFrame = true;
-        body.clear();
-      } else if (!inFrame) {
+void FakeRehastim2::onBytes(std::span<const std::uint8_t> bytes) {
+  for (const std::uint8_t b : bytes) {
+    if (inFrame_ && (body_.size() == 1 || body_.size() == 3)) {
+      body_.push_back(b);  // the checksum's or length's value byte: any value
+    } else if (b == 0xF0) {
+      if (inFrame_) {
         ++malformed_;
-      } else if (b == 0x0F) {
-        inFrame = false;
-        handle(body);
-      } else {
-        body.push_back(b);
       }
+      inFrame_ = true;
+      body_.clear();
+    } else if (!inFrame_) {
+      ++malformed_;
+    } else if (b == 0x0F) {
+      inFrame_ = false;
+      handle(body_);
+    } else {
+      body_.push_back(b);
     }
   }
 }
@@ -227,8 +163,7 @@ void FakeRehastim2::handle(const std::vector<std::uint8_t>& body) {
   std::lock_guard lock(mutex_);
   lastValid_ = Clock::now();  // any valid packet resets the watchdog
   packets_.push_back(packet);
-  const int n = perCommand_[packet.command]++;
-  const Reply how = script_ ? script_(packet.command, n) : Reply::Ack;
+  const Reply how = script_.next(packet.command);
   const auto& d = packet.data;
   switch (packet.command) {
     case 2:  // InitAck
@@ -292,7 +227,7 @@ void FakeRehastim2::reply(std::uint8_t number, std::uint8_t command, std::vector
     case Reply::Silent:
       return;
     case Reply::Late:
-      late_.emplace_back(Clock::now() + std::chrono::microseconds(lateDelay_us_.load()), f);
+      writeLate(f);
       return;
     case Reply::GarbageThenAck:
       f.insert(f.begin(), {0x00, 0x55, 0x0F, 0x81, 0x13});
@@ -304,7 +239,7 @@ void FakeRehastim2::reply(std::uint8_t number, std::uint8_t command, std::vector
       f[5] ^= 0x02;  // the packet number (never special for the numbers the tests use)
       break;
   }
-  toSend_.insert(toSend_.end(), f.begin(), f.end());
+  write(f);
 }
 
 }  // namespace reachstim::sciencemode2::testing

@@ -8,9 +8,9 @@
 // is answered as its script says. A pty carries no parity and no modem lines: nothing here exercises
 // 8E1.
 //
-// Threads: its own thread serves the pty; the accessors are for any thread.
+// Threads: its own thread serves the pty (support::FakeSerialDevice); the accessors are for any thread.
 
-#include "devices/serial/pseudo_terminal.h"
+#include "tests/support/fake_serial_device.h"
 
 #include <array>
 #include <atomic>
@@ -18,8 +18,6 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
-#include <string>
-#include <thread>
 #include <vector>
 
 namespace reachstim::sciencemode2::testing {
@@ -41,29 +39,20 @@ struct ReceivedPacket {
   std::chrono::steady_clock::time_point received;  // when its stop byte was read
 };
 
-class FakeRehastim2 {
+class FakeRehastim2 final : public support::FakeSerialDevice {
  public:
   // The script decides the reply to the n-th command (0-based) of each id; the default acknowledges.
   using Script = std::function<Reply(std::uint8_t command, int n)>;
 
   explicit FakeRehastim2(std::chrono::milliseconds init_interval = std::chrono::milliseconds(500),
                          std::chrono::milliseconds watchdog = std::chrono::milliseconds(1200));
-  ~FakeRehastim2();
-  FakeRehastim2(const FakeRehastim2&) = delete;
-  FakeRehastim2& operator=(const FakeRehastim2&) = delete;
-
-  bool ok() const { return pty_.isOpen(); }
-  const std::string& path() const { return pty_.path(); }
+  ~FakeRehastim2() override;
 
   void setScript(Script script);
-  void setLateDelay(std::chrono::milliseconds delay) { lateDelay_us_ = delay.count() * 1000; }
   // Sends StimulationError with `code` (-1 emergency switch, -2 electrode, -3 module) and stops the list.
   void stimulationError(int code);
-  void inject(const std::vector<std::uint8_t>& bytes);
   // Whether it sends Init while not connected (a device that is off or not in ScienceMode does not).
   void setSendsInit(bool sends) { sendsInit_ = sends; }
-  // Closes the master side, as if the USB cable were pulled; returns once closed.
-  void vanish();
 
   std::vector<ReceivedPacket> packets() const;
   int count(std::uint8_t command) const;
@@ -79,19 +68,13 @@ class FakeRehastim2 {
   std::vector<std::array<int, 3>> lastPulses() const;
 
  private:
-  void serve();
+  void onTick(Clock::time_point now) override;  // the watchdog and the Init repetition
+  void onBytes(std::span<const std::uint8_t> bytes) override;
   void handle(const std::vector<std::uint8_t>& body);  // between start and stop byte
   void reply(std::uint8_t number, std::uint8_t command, std::vector<std::uint8_t> data, Reply how);
-  void writeAll(const std::vector<std::uint8_t>& bytes);
 
-  serial::PseudoTerminal pty_;
   const std::chrono::milliseconds initInterval_;
   const std::chrono::milliseconds watchdog_;
-  std::thread thread_;
-  std::atomic<bool> quit_{false};
-  std::atomic<bool> vanish_{false};
-  std::atomic<bool> vanished_{false};
-  std::atomic<long long> lateDelay_us_{300000};
   std::atomic<int> malformed_{0};
   std::atomic<bool> connected_{false};
   std::atomic<int> listChannels_{0};
@@ -101,16 +84,17 @@ class FakeRehastim2 {
   std::atomic<bool> sendsInit_{true};
   std::atomic<int> watchdogExpiries_{0};
   std::atomic<int> wrongMode_{0};
+  // The serving thread's.
+  std::vector<std::uint8_t> body_;
+  bool inFrame_ = false;
+  Clock::time_point nextInit_ = Clock::now();
 
   mutable std::mutex mutex_;  // guards the members below
-  Script script_;
+  support::DeviceScript<std::uint8_t, Reply> script_;
   std::vector<ReceivedPacket> packets_;
-  std::vector<std::uint8_t> toSend_;  // injected bytes and queued device packets for serve()
-  std::vector<std::pair<std::chrono::steady_clock::time_point, std::vector<std::uint8_t>>> late_;
   std::vector<std::array<int, 3>> lastPulses_;
-  int perCommand_[256] = {};
   std::uint8_t deviceNumber_ = 0;
-  std::chrono::steady_clock::time_point lastValid_;
+  Clock::time_point lastValid_ = Clock::now();
 };
 
 }  // namespace reachstim::sciencemode2::testing

@@ -3,6 +3,7 @@
 // not the 8E1 framing of a real FTDI port.
 #include "devices/sciencemode2/rehastim2_stimulator.h"
 #include "tests/devices/sciencemode2/fake_rehastim2.h"
+#include "tests/support/stimulator_checks.h"
 
 #include <QtTest>
 
@@ -37,12 +38,7 @@ Rehastim2Options optionsFor(const FakeRehastim2& peer, int timeout_ms = kTestTim
 }
 
 std::unique_ptr<Rehastim2Stimulator> openWith(const Rehastim2Options& options) {
-  auto opened = Rehastim2Stimulator::open(options);
-  if (!opened) {
-    qWarning("%s", opened.error().c_str());
-    return nullptr;
-  }
-  return std::move(opened.value());
+  return support::openOrWarn<Rehastim2Stimulator>(options);
 }
 
 std::unique_ptr<Rehastim2Stimulator> openOn(const FakeRehastim2& peer, int timeout_ms = kTestTimeout_ms) {
@@ -50,11 +46,6 @@ std::unique_ptr<Rehastim2Stimulator> openOn(const FakeRehastim2& peer, int timeo
 }
 
 const MuscleArray kCharges{10.0, 0.0, 5.0, 63.5};
-
-// Every command that expects an answer has had it or its timeout.
-bool settled(const Sm2Counts& c) {
-  return c.sent == c.acked + c.nacked + c.missing;
-}
 
 }  // namespace
 
@@ -147,7 +138,7 @@ class TstRehastim2Stimulator : public QObject {
     QVERIFY(stim);
     for (int i = 0; i < 3; ++i) {
       QVERIFY(stim->send(kCharges));
-      QTRY_VERIFY(settled(stim->counts()) && peer.count(kUpdate) == i + 1);
+      QTRY_VERIFY(support::settled(stim->counts()) && peer.count(kUpdate) == i + 1);
     }
     QCOMPARE(stim->counts().nacked, std::uint64_t{1});
     // The device may still repeat the last pulses it took: Stop follows at once.
@@ -215,7 +206,7 @@ class TstRehastim2Stimulator : public QObject {
     QVERIFY(stim->counts().garbage >= 5);
     QVERIFY(stim->send(kCharges));  // half an answer is no answer
     QTRY_COMPARE(stim->counts().missing, std::uint64_t{1});
-    QTRY_VERIFY(settled(stim->counts()));
+    QTRY_VERIFY(support::settled(stim->counts()));
     QVERIFY(!stim->send(kCharges));  // re-initialises; this update's answer has a flipped bit
     QTRY_COMPARE(stim->counts().missing, std::uint64_t{2});
     QVERIFY(stim->counts().bad_frames >= 2);            // the torn frame and the flipped one
@@ -314,39 +305,21 @@ class TstRehastim2Stimulator : public QObject {
     auto stim = openOn(peer);
     QVERIFY(stim);
     QVERIFY(stim->send(kCharges));
-    QTRY_VERIFY(settled(stim->counts()));
+    QTRY_VERIFY(support::settled(stim->counts()));
     peer.vanish();
-    QTRY_VERIFY(!stim->connected());
-    QVERIFY2(stim->description().find("disconnected") != std::string::npos, stim->description().c_str());
-    const auto t0 = Clock::now();
-    for (int i = 0; i < 5; ++i) {
-      QVERIFY(!stim->send(kCharges));
-    }
-    QVERIFY(Clock::now() - t0 < milliseconds(50));  // no waiting on a dead port
-    stim->stopAll();
-    stim.reset();  // closing a vanished port does not crash
+    support::checkGone(stim, kCharges);
   }
 
   void stopAllFromAnotherThread() {
     FakeRehastim2 peer(kFastInit);
     auto stim = openOn(peer);
     QVERIFY(stim);
-    std::atomic<bool> done{false};
-    std::atomic<int> stops{0};
-    std::thread stopper([&] {
-      while (!done) {
-        stim->stopAll();
-        ++stops;
-        std::this_thread::sleep_for(milliseconds(7));
-      }
-    });
-    for (int i = 0; i < 60 || stops < 10; ++i) {
+    support::sendWhileStopping(*stim, milliseconds(7), 60, [&](int) {
       stim->send(kCharges);
       std::this_thread::sleep_for(milliseconds(3));
-    }
-    done = true;
-    stopper.join();
-    QTRY_VERIFY(settled(stim->counts()));
+      return true;
+    });
+    QTRY_VERIFY(support::settled(stim->counts()));
     QVERIFY(peer.count(kStop) >= 1);
     QCOMPARE(peer.malformed(), 0);                // no torn or interleaved packet
     QCOMPARE(peer.updatesRefusedWrongMode(), 0);  // every update after a Stop came after a new init

@@ -1,17 +1,8 @@
 #include "tests/devices/sciencemode4/fake_rehamove3.h"
 
-#include "devices/sciencemode4/sm4_frame_finder.h"
-
-#include <fcntl.h>
-#include <poll.h>
-#include <termios.h>
-#include <unistd.h>
-
 namespace reachstim::sciencemode4::testing {
 
 namespace {
-
-using serial::writeAll;
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kWatchdog = std::chrono::milliseconds(2000);
@@ -50,42 +41,22 @@ bool parseUpdate(const Bytes& d, Received& r) {
 
 }  // namespace
 
-FakeRehamove3::FakeRehamove3() {
-  auto pty = serial::PseudoTerminal::open();
-  if (!pty) {
-    return;  // ok() says so
-  }
-  pty_ = std::move(pty.value());
-  thread_ = std::thread([this] { serve(); });
+FakeRehamove3::FakeRehamove3() : FakeSerialDevice(std::chrono::milliseconds(50)) {
+  startServing();
 }
 
 FakeRehamove3::~FakeRehamove3() {
-  quit_ = true;
-  if (thread_.joinable()) {
-    thread_.join();
-  }
+  stopServing();
 }
 
 void FakeRehamove3::setScript(Script script) {
   std::lock_guard lock(mutex_);
-  script_ = std::move(script);
+  script_.set(std::move(script));
 }
 
 void FakeRehamove3::setChannelState(int channel, ChannelState state) {
   std::lock_guard lock(mutex_);
   states_[channel - 1] = static_cast<std::uint8_t>(state);
-}
-
-void FakeRehamove3::inject(const Bytes& bytes) {
-  std::lock_guard lock(mutex_);
-  toInject_.insert(toInject_.end(), bytes.begin(), bytes.end());
-}
-
-void FakeRehamove3::vanish() {
-  vanish_ = true;
-  while (!vanished_ && thread_.joinable()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  }
 }
 
 std::vector<Received> FakeRehamove3::received() const {
@@ -102,54 +73,22 @@ int FakeRehamove3::count(Command command) const {
   return n;
 }
 
-void FakeRehamove3::serve() {
-  FrameFinder finder;
-  std::vector<std::pair<Clock::time_point, Bytes>> late;
-  for (;;) {
-    if (quit_) {
-      return;
-    }
-    if (vanish_) {
-      pty_.closeMaster();
-      vanished_ = true;
-      return;
-    }
-    {
-      std::lock_guard lock(mutex_);
-      if (!toInject_.empty()) {
-        writeAll(pty_.master(), toInject_);
-        toInject_.clear();
-      }
-      if (stimulating_ && Clock::now() - lastAlive_ > kWatchdog) {
-        stimulating_ = false;  // the device's own watchdog
-        ++watchdogExpiries_;
-      }
-    }
-    for (auto it = late.begin(); it != late.end();) {
-      if (Clock::now() >= it->first) {
-        writeAll(pty_.master(), it->second);
-        ++lateWritten_;
-        it = late.erase(it);
-      } else {
-        ++it;
-      }
-    }
-    pollfd p{pty_.master(), POLLIN, 0};
-    if (::poll(&p, 1, 1) <= 0 || !(p.revents & POLLIN)) {
-      continue;
-    }
-    std::uint8_t buf[512];
-    const ssize_t n = ::read(pty_.master(), buf, sizeof buf);
-    if (n > 0) {
-      finder.feed({buf, static_cast<std::size_t>(n)});
-    }
-    while (auto frame = finder.take()) {
-      handle(*frame, late);
-    }
+void FakeRehamove3::onTick(Clock::time_point now) {
+  std::lock_guard lock(mutex_);
+  if (stimulating_ && now - lastAlive_ > kWatchdog) {
+    stimulating_ = false;  // the device's own watchdog
+    ++watchdogExpiries_;
   }
 }
 
-void FakeRehamove3::handle(const Frame& frame, std::vector<std::pair<Clock::time_point, Bytes>>& late) {
+void FakeRehamove3::onBytes(std::span<const std::uint8_t> bytes) {
+  finder_.feed(bytes);
+  while (auto frame = finder_.take()) {
+    handle(*frame);
+  }
+}
+
+void FakeRehamove3::handle(const Frame& frame) {
   Received r;
   r.command = frame.command;
   r.packet_number = frame.packet_number;
@@ -193,9 +132,8 @@ void FakeRehamove3::handle(const Frame& frame, std::vector<std::pair<Clock::time
     default:
       break;
   }
-  const int n = perKind_[static_cast<int>(frame.command) % 128]++;
   received_.push_back(std::move(r));
-  const Answer answer = script_ ? script_(frame.command, n) : Answer{};
+  const Answer answer = script_.next(frame.command);
   if (answer.reply == Reply::Refuse) {
     result = answer.result;
     extra.clear();
@@ -206,29 +144,29 @@ void FakeRehamove3::handle(const Frame& frame, std::vector<std::pair<Clock::time
   switch (answer.reply) {
     case Reply::Ack:
     case Reply::Refuse:
-      writeAll(pty_.master(), ack);
+      write(ack);
       break;
     case Reply::Silent:
       break;
     case Reply::Late:
-      late.emplace_back(Clock::now() + std::chrono::microseconds(lateDelay_us_.load()), ack);
+      writeLate(ack);
       break;
     case Reply::GarbageThenAck: {
       Bytes out{0x00, 0x0F, 0x55, 0x81, 0x42};
       out.insert(out.end(), ack.begin(), ack.end());
-      writeAll(pty_.master(), out);
+      write(out);
       break;
     }
     case Reply::Truncated: {
       Bytes out(ack.begin(), ack.begin() + static_cast<std::ptrdiff_t>(ack.size() / 2));
       out.insert(out.end(), ack.begin(), ack.end());
-      writeAll(pty_.master(), out);
+      write(out);
       break;
     }
     case Reply::BitFlipped: {
       Bytes out = ack;
       out[10] ^= 0x08;  // the command byte: the CRC no longer matches
-      writeAll(pty_.master(), out);
+      write(out);
       break;
     }
   }

@@ -6,19 +6,17 @@
 // Ml_get_current_data, the device's watchdog) and answers each command as its script says. A pty carries
 // no parity and no modem lines, so nothing here exercises parity or RTS/CTS.
 //
-// Threads: its own thread serves the pty; the accessors are for any thread.
+// Threads: its own thread serves the pty (support::FakeSerialDevice); the accessors are for any thread.
 
+#include "devices/sciencemode4/sm4_frame_finder.h"
 #include "devices/sciencemode4/sm4_protocol.h"
-
-#include "devices/serial/pseudo_terminal.h"
+#include "tests/support/fake_serial_device.h"
 
 #include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <mutex>
-#include <string>
-#include <thread>
 #include <vector>
 
 namespace reachstim::sciencemode4::testing {
@@ -41,7 +39,7 @@ struct Received {
   std::vector<double> periods_ms;                            // Ml_update: per channel block
 };
 
-class FakeRehamove3 {
+class FakeRehamove3 final : public support::FakeSerialDevice {
  public:
   struct Answer {
     Reply reply = Reply::Ack;
@@ -51,45 +49,33 @@ class FakeRehamove3 {
   using Script = std::function<Answer(Command command, int n)>;
 
   FakeRehamove3();
-  ~FakeRehamove3();
-  FakeRehamove3(const FakeRehamove3&) = delete;
-  FakeRehamove3& operator=(const FakeRehamove3&) = delete;
-
-  bool ok() const { return pty_.isOpen(); }
-  const std::string& path() const { return pty_.path(); }
+  ~FakeRehamove3() override;
 
   void setScript(Script script);
-  void setLateDelay(std::chrono::milliseconds delay) { lateDelay_us_ = delay.count() * 1000; }
   // The state the device reports for channel 1..8 in Ml_get_current_data (ChannelState values).
   void setChannelState(int channel, ChannelState state);
-  void inject(const Bytes& bytes);
-  void vanish();  // closes the master side, as if the cable were pulled
 
   std::vector<Received> received() const;
   int count(Command command) const;
   bool stimulating() const { return stimulating_.load(); }
   int watchdogExpiries() const { return watchdogExpiries_.load(); }
   int updatesWhileStopped() const { return updatesWhileStopped_.load(); }
-  int lateWritten() const { return lateWritten_.load(); }
 
  private:
-  void serve();
-  void handle(const Frame& frame, std::vector<std::pair<std::chrono::steady_clock::time_point, Bytes>>& late);
+  void onTick(Clock::time_point now) override;  // the device's watchdog
+  void onBytes(std::span<const std::uint8_t> bytes) override;
+  void handle(const Frame& frame);
 
-  serial::PseudoTerminal pty_;
-  std::thread thread_;
-  std::atomic<bool> quit_{false}, vanish_{false}, vanished_{false}, stimulating_{false};
-  std::atomic<long long> lateDelay_us_{50000};
-  std::atomic<int> watchdogExpiries_{0}, updatesWhileStopped_{0}, lateWritten_{0};
+  FrameFinder finder_;  // the serving thread's
+  std::atomic<bool> stimulating_{false};
+  std::atomic<int> watchdogExpiries_{0}, updatesWhileStopped_{0};
 
   mutable std::mutex mutex_;  // guards the members below
-  Script script_;
+  support::DeviceScript<Command, Answer> script_;
   std::vector<Received> received_;
-  Bytes toInject_;
   std::uint8_t states_[kDeviceChannels] = {};
-  int perKind_[128] = {};
   bool initialised_ = false;
-  std::chrono::steady_clock::time_point lastAlive_;
+  Clock::time_point lastAlive_;
 };
 
 }  // namespace reachstim::sciencemode4::testing

@@ -3,6 +3,7 @@
 // 8N2 framing, the 3 Mbaud rate or RTS/CTS of a real FTDI port.
 #include "devices/sciencemode4/rehamove3_stimulator.h"
 #include "tests/devices/sciencemode4/fake_rehamove3.h"
+#include "tests/support/stimulator_checks.h"
 
 #include <QtTest>
 
@@ -27,19 +28,10 @@ std::unique_ptr<Rehamove3Stimulator> openOn(const FakeRehamove3& peer, int timeo
   options.ack_timeout_ms = timeout_ms;
   options.init_timeout_ms = 2 * kTestTimeout_ms;
   options.keepalive_ms = keepalive_ms;
-  auto opened = Rehamove3Stimulator::open(options);
-  if (!opened) {
-    qWarning("%s", opened.error().c_str());
-    return nullptr;
-  }
-  return std::move(opened.value());
+  return support::openOrWarn<Rehamove3Stimulator>(options);
 }
 
 const MuscleArray kCharges{10.0, 0.0, 5.0, 63.5};
-
-bool consistent(const AckCounts& c) {
-  return c.sent == c.acked + c.nacked + c.missing;
-}
 
 FakeRehamove3::Script refuseNth(Command command, int nth, Reply reply, std::uint8_t result = 2) {
   return [=](Command c, int n) {
@@ -214,7 +206,7 @@ class TstRehamove3Stimulator : public QObject {
     peer.inject({0xF0, 0x81, 0x00, 0x0F, 0x12, 0x34});  // unsolicited junk between commands
     QTRY_VERIFY(stim->counts().rejected >= 5);
     QVERIFY(stim->send({3.0, 0.0, 0.0, 0.0}));
-    QTRY_VERIFY(consistent(stim->counts()));
+    QTRY_VERIFY(support::settled(stim->counts()));
   }
 
   void electrodeErrorInTheChannelStates() {
@@ -273,37 +265,17 @@ class TstRehamove3Stimulator : public QObject {
     QVERIFY(stim->send(kCharges));
     peer.vanish();
     QVERIFY(!stim->send({1.0, 0.0, 0.0, 0.0}));
-    QTRY_VERIFY(!stim->connected());
-    QVERIFY2(stim->description().find("disconnected") != std::string::npos, stim->description().c_str());
-    const auto t0 = Clock::now();
-    for (int i = 0; i < 5; ++i) {
-      QVERIFY(!stim->send(kCharges));
-    }
-    QVERIFY(Clock::now() - t0 < std::chrono::milliseconds(50));
-    stim->stopAll();
-    stim.reset();
+    support::checkGone(stim, kCharges);
   }
 
   void stopAllFromAnotherThread() {
     FakeRehamove3 peer;
     auto stim = openOn(peer);
     QVERIFY(stim);
-    std::atomic<bool> done{false};
-    std::atomic<int> stops{0};
-    std::thread stopper([&] {
-      while (!done) {
-        stim->stopAll();
-        ++stops;
-        std::this_thread::sleep_for(std::chrono::milliseconds(3));
-      }
+    const int acked = support::sendWhileStopping(*stim, std::chrono::milliseconds(3), 50, [&](int i) {
+      return stim->send({0.5 + 0.1 * (i % 7), 0.0, 0.0, 0.0});
     });
-    int acked = 0;
-    for (int i = 0; i < 50 || stops < 10; ++i) {
-      acked += stim->send({0.5 + 0.1 * (i % 7), 0.0, 0.0, 0.0}) ? 1 : 0;
-    }
-    done = true;
-    stopper.join();
-    QTRY_VERIFY(consistent(stim->counts()));
+    QTRY_VERIFY(support::settled(stim->counts()));
     QVERIFY(peer.count(Command::MlStop) >= 1);
     QCOMPARE(peer.updatesWhileStopped(), 0);  // every update after a stop came after a new Ml_init
     QVERIFY(acked > 0);
