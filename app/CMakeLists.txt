@@ -2,6 +2,7 @@
 add_subdirectory(i18n)
 add_subdirectory(task_files)
 add_subdirectory(bedside)
+add_subdirectory(link)
 add_subdirectory(backends)
 add_subdirectory(emulator)
 add_subdirectory(reports)

@@ -107,11 +107,38 @@ void ArmSystem::applyCommands(double now_s) {
                                   Eigen::Vector3d(c.values[0], c.values[1], c.values[2]));
         }
         break;
+      case TaskCommand::MoveHand:
+        handMovePending_ = true;
+        handTarget_g_ = Eigen::Vector3d(c.values[0], c.values[1], c.values[2]);
+        break;
     }
   }
 }
 
+bool ArmSystem::startHandMove(double now_s, const SensorFrame& frame) {
+  handMovePending_ = false;
+  if (movementRunning_ || task_.running() || step_.latched()) {
+    publish(Event::make(now_s, EventKind::Info, "move_hand refused: %s",
+                        step_.latched() ? "safe state" : "a movement or task is running"));
+    return false;
+  }
+  const auto command = motion::MovementCommand::handTo(handTarget_g_);
+  if (!frame.angles_valid || !mover_.start(command, frame.angles)) {
+    publish(Event::make(now_s, EventKind::Info, "move_hand refused: %.70s",
+                        frame.angles_valid ? mover_.failureReason() : "no valid joint angles"));
+    return false;
+  }
+  linkMovement_ = true;
+  movementRunning_ = true;
+  publish(Event::make(now_s, EventKind::PhaseChange, "move_hand to %.3f %.3f %.3f started", handTarget_g_.x(),
+                      handTarget_g_.y(), handTarget_g_.z()));
+  return true;
+}
+
 void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
+  if (handMovePending_ && startHandMove(now_s, frame)) {
+    return;
+  }
   if (movementRunning_ || task_.state() != tasks::TaskState::WaitingForMover) {
     return;
   }
@@ -136,6 +163,12 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
 
 void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
   movementRunning_ = false;
+  if (linkMovement_) {  // not a step of the task: no report row, the task goes on as it was
+    linkMovement_ = false;
+    publish(
+        Event::make(now_s, EventKind::PhaseChange, "move_hand ended: %s", trials::name(mover_.outcome())));
+    return;
+  }
   current_.end_s = now_s;
   current_.active_s = mover_.activeSeconds();
   const Eigen::Vector3d exo = handFromAngles(frame.angles);
@@ -184,12 +217,17 @@ void ArmSystem::publish(const SupervisedOutput& output, TelemetryRecord& record,
     task_.emergencyStop(now);  // in any state, so nothing offers START until the therapist resets
   }
   const bool ended = wasBusy_ && !mover_.busy();
+  const bool taskMovement = (movementRunning_ || ended) && !linkMovement_;
   if (ended) {
     finishMovement(now, output.frame);
   }
 
   record.reference = moved_.reference;
-  record.movement = movementRunning_ || ended ? current_.movement : -1;
+  record.movement = taskMovement ? current_.movement : -1;
+  movement_.store(!movementRunning_ ? -1
+                  : linkMovement_   ? kLinkMovement
+                                    : current_.movement,
+                  std::memory_order_release);
   record.active_joint = moved_.active_joint;
   record.phase = static_cast<std::int32_t>(moved_.phase);
   telemetry_.tryPush(record);

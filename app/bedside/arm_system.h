@@ -32,6 +32,7 @@ enum class TaskCommand : std::uint16_t {
   HandActionDone,
   Abort,
   SetObject,  // argument = objectSlot(name), values = position in the global frame
+  MoveHand,   // values = hand target, global frame (the module link); only while no task runs
 };
 
 // One row of the per-movement report, fixed size so it can leave the tick through a queue.
@@ -88,6 +89,9 @@ class ArmSystem final : public TickHandler, private StepClient {
   tasks::TaskState taskState() const { return taskState_.load(std::memory_order_acquire); }
   tasks::Question question() const { return question_.load(std::memory_order_acquire); }
   bool safetyLatched() const { return step_.latched(); }
+  // The running movement's ordinal (TaskStateMachine::movementName), kLinkMovement for a MoveHand, -1.
+  int currentMovement() const { return movement_.load(std::memory_order_acquire); }
+  static constexpr int kLinkMovement = -2;
 
   // Consumer side of the queues (one consumer thread each).
   SpscQueue<TelemetryRecord, kTelemetryCapacity>& telemetry() { return telemetry_; }
@@ -120,6 +124,7 @@ class ArmSystem final : public TickHandler, private StepClient {
                const TickContext& context) noexcept override;
   void applyCommands(double now_s);
   void startMovementIfDue(double now_s, const SensorFrame& frame);
+  bool startHandMove(double now_s, const SensorFrame& frame);
   void finishMovement(double now_s, const SensorFrame& frame);
   Eigen::Vector3d handFromAngles(const JointArray& angles) const;
 
@@ -141,6 +146,10 @@ class ArmSystem final : public TickHandler, private StepClient {
   bool wasBusy_ = false;
   MovementReport current_;
   bool movementRunning_ = false;
+  bool handMovePending_ = false;  // a MoveHand waits for startMovementIfDue
+  Eigen::Vector3d handTarget_g_{0, 0, 0};
+  bool linkMovement_ = false;  // the running movement is a MoveHand, not a step of the task
+  std::atomic<int> movement_{-1};
   std::atomic<tasks::TaskState> taskState_{tasks::TaskState::Unloaded};
   std::atomic<tasks::Question> question_{tasks::Question::None};
 };

@@ -199,11 +199,18 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
     return started && taskEnded(system->taskState());
   };
   // Hardware keeps its own time: without a clock to advance there is only the wall clock.
-  if (options.realtime || backends.clock == nullptr) {
+  if (options.realtime || options.commander || backends.clock == nullptr) {
     // 25 Hz on the wall clock through the real-time runner; this thread drains and answers meanwhile.
     RealtimeRunner runner;
-    if (auto ok = runner.start(plant); !ok) {
-      return Error{"real-time runner: " + ok.error()};
+    if (options.commander) {
+      options.commander->attach(*system, emergencyStop, [&runner] { return runner.elapsedSeconds(); });
+    }
+    auto started = runner.start(plant);
+    if (!started) {
+      if (options.commander) {
+        options.commander->detach();
+      }
+      return Error{"real-time runner: " + started.error()};
     }
     if (runner.schedulingWarning()[0] != '\0') {
       std::fprintf(stderr, "warning: %s\n", runner.schedulingWarning());
@@ -217,6 +224,11 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
       answer(now);
     }
     runner.stop();
+    if (options.commander) {
+      for (const Event& e : options.commander->detach()) {
+        record.events.push_back(e);
+      }
+    }
   } else {
     VirtualClockRunner runner;
     const auto maxTicks = static_cast<std::uint64_t>(options.max_trial_s / kSamplePeriod);
@@ -236,6 +248,8 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
   }
   faults.clear();  // the drill is over; no tick runs now (this thread was the tick thread, or it stopped)
   drain();
+  std::stable_sort(record.events.begin(), record.events.end(),
+                   [](const Event& a, const Event& b) { return a.time_s < b.time_s; });
   record.outcome =
       taskEnded(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;
   intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};

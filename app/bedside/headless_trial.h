@@ -9,6 +9,7 @@
 #include "app/bedside/backends.h"
 #include "app/bedside/fault_schedule.h"
 #include "app/bedside/setup_result.h"
+#include "app/bedside/trial_commander.h"
 #include "engine/tasks/task_definition.h"
 #include "engine/trials/trial_record.h"
 
@@ -44,6 +45,9 @@ struct HeadlessTrialOptions {
   // A drill: each fault injected at the first tick whose task time is >= its time_s, repaired when the
   // trial ends. Needs backends.faults (the virtual patient) unless every fault is an emergency stop.
   std::vector<FaultSpec> faults;
+  // Commands from outside while the task runs (the module link). It lives on the wall clock, so a
+  // trial with a commander runs through the real-time runner, as `realtime` does.
+  TrialCommander* commander = nullptr;
 };
 
 // How long a trial that ended in the safe state keeps recording (brakes locked, no charge), so what the

@@ -31,7 +31,7 @@ add_library(reachstim_trial_lib STATIC
   database_session.cpp
 )
 target_link_libraries(reachstim_trial_lib PUBLIC reachstim_cli_lib reachstim_bedside reachstim_backends reachstim_reports
-                      reachstim::tasks_io reachstim_storage)
+                      reachstim::tasks_io reachstim_storage reachstim_link)
 
 # Recorded trials in the database (app/storage): export (app/reports) and db check.
 target_sources(reachstim-cli PRIVATE export_command.cpp db_command.cpp)

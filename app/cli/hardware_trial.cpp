@@ -134,7 +134,7 @@ int runHardwareTrial(const HardwareTrialRequest& request, const tasks::TaskDefin
     std::fprintf(stderr, "reachstim-cli trial: %s\n", run.error().c_str());
     return 1;
   }
-  auto summary = writeTrialDirectory(request.out, *run);
+  auto summary = writeTrialDirectory(request.out, *run, options.link);
   if (!summary) {
     return fail("trial", summary.error());
   }

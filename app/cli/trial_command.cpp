@@ -68,6 +68,15 @@ int runTrialCommand(CommandOptions& args) {
                      "a fault drill on the virtual patient at T s of the task clock; repeatable (KIND: "
                      "estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, "
                      "brake_open:JOINT, extra_load:JOINT:NM, tracker_lost; docs/SAFETY.md)"));
+  args.addOption("link", "udp:HOST:PORT",
+                 QCoreApplication::translate(
+                     "Cli",
+                     "listen for the MUNDUS central controller's datagrams during the task (runs on the wall "
+                     "clock; docs/MODULE_LINK.md)"));
+  args.addOption(
+      "link-key", "FILE",
+      QCoreApplication::translate(
+          "Cli", "with --link: the HMAC-SHA256 key (the file's bytes without a trailing newline)"));
   args.addOption("out", "DIR", QCoreApplication::translate("Cli", "folder for the report files"));
   if (auto exit = args.parse()) {
     return *exit;
@@ -138,6 +147,23 @@ int runTrialCommand(CommandOptions& args) {
     }
     options.faults.push_back(*fault);
   }
+  if (args.has("link-key") && !args.has("link")) {
+    return fail(command, "--link-key needs --link udp:HOST:PORT");
+  }
+  std::unique_ptr<link::LinkListener> listener;
+  if (args.has("link")) {
+    auto spec = link::linkSpecFromOptions(args.value("link"), args.value("link-key"));
+    if (!spec) {
+      return fail(command, spec.error());
+    }
+    auto opened = link::LinkListener::open(*spec);
+    if (!opened) {
+      return fail(command, opened.error());
+    }
+    listener = std::move(opened.value());
+    options.link = listener.get();
+    std::fprintf(stderr, "link: listening on udp:%s:%u\n", spec->host.c_str(), listener->port());
+  }
   if (args.has("stimulator") || args.has("exoskeleton")) {
     if (!options.faults.empty()) {
       return fail(command,
@@ -170,7 +196,7 @@ int runTrialCommand(CommandOptions& args) {
     std::fprintf(stderr, "reachstim-cli trial: %s\n", run.error().c_str());
     return 1;  // the run failed, not the input
   }
-  auto summary = writeTrialDirectory(*out, *run);
+  auto summary = writeTrialDirectory(*out, *run, options.link);
   if (!summary) {
     return fail(command, summary.error());
   }

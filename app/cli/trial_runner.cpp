@@ -149,6 +149,7 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
     trialOptions.slip_correction = options.slip_correction;
     trialOptions.realtime = options.realtime;
     trialOptions.observer = recording ? &*recording : nullptr;
+    trialOptions.commander = options.link;
     trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);
     auto trial = bedside::runHeadlessTrial(backends, run.setup, task, trialOptions, intensities);
     if (!trial) {
@@ -182,7 +183,8 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
   return run;
 }
 
-Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& run) {
+Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& run,
+                                        const link::LinkListener* link) {
   if (!QDir().mkpath(dir)) {
     return Error{"cannot create the output folder '" + dir.toStdString() + "'"};
   }
@@ -210,6 +212,9 @@ Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& ru
   summary["shoulder_delay"] = run.setup.shoulder.fit.model.delay;
   summary["shoulder_fit_percent"] = run.setup.shoulder.fit.fit_percent;
   summary["setup_duration_s"] = run.setup.duration_s;
+  if (link) {
+    summary["link"] = link::countsJson(link->counts());
+  }
   if (auto written = writeJson(out.filePath("summary.json"), summary); !written) {
     return Error{written.error()};
   }

@@ -5,6 +5,7 @@
 
 #include "app/bedside/backends.h"
 #include "app/bedside/setup_result.h"
+#include "app/link/link_listener.h"
 #include "devices/sim/subject.h"
 #include "engine/tasks/task_definition.h"
 #include "engine/trials/trial_record.h"
@@ -33,6 +34,8 @@ struct TrialRunOptions {
   // Object positions (global frame, m) given on the command line; a backend without a camera has no other.
   std::map<std::string, Eigen::Vector3d> objects;
   std::vector<FaultSpec> faults;  // a drill in every trial (--fault KIND@T; the virtual patient only)
+  // The module link (--link): commands every trial on the wall clock; its counts go into summary.json.
+  link::LinkListener* link = nullptr;
 };
 
 struct SubjectRun {
@@ -51,7 +54,9 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
                              const TrialRunOptions& options);
 
 // Writes movements.csv, timeseries.csv, events.csv, calibration.json, poses.csv, step_response.csv and
-// summary.json into `dir` (created if needed); the summary object is also returned for stdout.
-Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& run);
+// summary.json into `dir` (created if needed); the summary object is also returned for stdout. With a
+// link the summary gains "link" with its counts (docs/MODULE_LINK.md "Counts").
+Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& run,
+                                        const link::LinkListener* link = nullptr);
 
 }  // namespace reachstim::cli

@@ -185,6 +185,23 @@ void GazeSelection::enterEmergencyStopped() {
   setState(SelectionState::EmergencyStopped);
 }
 
+std::optional<Intent> GazeSelection::trackerLost(double time_s) {
+  const Target* pending = pendingTarget();
+  const std::string id = pending ? pending->id : std::string();
+  switch (state_) {
+    case SelectionState::ConfirmingStart:
+      setState(SelectionState::Standby);
+      return Intent{IntentKind::Cancelled, id, false, time_s};
+    case SelectionState::ConfirmingTarget:
+      setState(SelectionState::Workspace);
+      return Intent{IntentKind::Cancelled, id, false, time_s};
+    default:
+      detector_.reset();  // a dwell under way is forgotten: the gaze it measured is gone
+      emergency_detector_.reset();
+      return std::nullopt;
+  }
+}
+
 const Target* GazeSelection::pendingTarget() const {
   return pending_ >= 0 ? &targets_[pending_] : nullptr;
 }

@@ -95,6 +95,10 @@ class GazeSelection {
   bool askGoStop();
   // Owner thread. An emergency stop raised elsewhere (button, key, UDP): show it here too.
   void enterEmergencyStopped();
+  // Owner thread. The eye tracker was lost: a selection awaiting confirmation is cancelled (intent
+  // Cancelled with its id; ConfirmingStart -> Standby, ConfirmingTarget -> Workspace) and any dwell under
+  // way is forgotten. Nothing changes in the other states; nothing is returned then.
+  std::optional<Intent> trackerLost(double time_s);
 
   // Owner thread (all queries).
   SelectionState state() const { return state_; }

@@ -134,13 +134,18 @@ void RealtimeRunner::setUpThread() noexcept {
   prefaultStack();
 }
 
+double RealtimeRunner::elapsedSeconds() const noexcept {
+  return static_cast<double>(monotonicNs() - originNs_.load(std::memory_order_acquire)) / 1e9;
+}
+
 void RealtimeRunner::loop(TickHandler* handler) noexcept {
   setUpThread();
+  const std::int64_t periodNs = std::llround(options_.period_s * 1e9);
+  const std::int64_t origin = monotonicNs() + periodNs;  // tick 0 is due one period from now
+  originNs_.store(origin, std::memory_order_release);
   ready_.store(true, std::memory_order_release);
   ready_.notify_all();
 
-  const std::int64_t periodNs = std::llround(options_.period_s * 1e9);
-  const std::int64_t origin = monotonicNs() + periodNs;  // tick 0 is due one period from now
   std::int64_t deadline = origin;
   std::uint64_t index = 0;
   std::uint64_t slot = 0;  // periods since origin, including skipped ones

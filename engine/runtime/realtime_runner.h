@@ -60,6 +60,10 @@ class RealtimeRunner {
   // line per refusal for the GUI / CLI to show. Stable until the next start().
   const char* schedulingWarning() const noexcept { return warning_.data(); }
 
+  // Any thread, after start(); real-time safe. Now on the ticks' clock (TickContext::now_s: seconds since
+  // tick 0 was due, CLOCK_MONOTONIC), e.g. to stamp what another thread saw arrive.
+  double elapsedSeconds() const noexcept;
+
   // Any thread; real-time safe (the reference; TimingStats::snapshot() itself allocates).
   const TimingStats& stats() const noexcept { return stats_; }
   // Any thread; real-time safe.
@@ -76,7 +80,8 @@ class RealtimeRunner {
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> ready_{false};
   std::atomic<bool> granted_{false};
-  std::array<char, 512> warning_{};  // written before ready_, read after it
+  std::atomic<std::int64_t> originNs_{0};  // when tick 0 is due, CLOCK_MONOTONIC ns; set before ready_
+  std::array<char, 512> warning_{};        // written before ready_, read after it
   TimingStats stats_;
 };
 

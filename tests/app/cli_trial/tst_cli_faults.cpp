@@ -14,6 +14,7 @@
 #include <QtTest>
 
 #include "tests/support/cli_process.h"
+#include "tests/support/trial_table.h"
 
 #include <cmath>
 
@@ -24,52 +25,10 @@ using reachstim::testing::runCli;
 
 constexpr double kTick = 0.04;
 
-// A CSV file as rows of named columns.
-struct Table {
-  QStringList header;
-  std::vector<QStringList> rows;
-  int column(const char* name) const { return static_cast<int>(header.indexOf(name)); }
-  QString at(std::size_t row, const char* name) const { return rows[row][column(name)]; }
-  double number(std::size_t row, const char* name) const { return at(row, name).toDouble(); }
-};
-
-Table readCsv(const QString& path) {
-  Table t;
-  QFile f(path);
-  if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) {
-    return t;
-  }
-  const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
-  for (qsizetype i = 0; i < lines.size(); ++i) {
-    (i == 0 ? t.header : t.rows.emplace_back()) = lines[i].split(',');
-  }
-  return t;
-}
-
-const char* const kCharges[] = {"q_biceps", "q_deltoid_ant", "q_deltoid_med", "q_deltoid_post"};
-const char* const kBrakes[] = {"brake_theta_u", "brake_phi_u", "brake_theta_f"};
-
-bool safeRow(const Table& ts, std::size_t row) {
-  for (const char* q : kCharges) {
-    if (ts.number(row, q) != 0.0) {
-      return false;
-    }
-  }
-  for (const char* b : kBrakes) {
-    if (ts.at(row, b) != "1") {
-      return false;
-    }
-  }
-  return true;
-}
-
-std::size_t firstRowAtOrAfter(const Table& ts, double t) {
-  std::size_t i = 0;
-  while (i < ts.rows.size() && ts.number(i, "time_s") < t - 1e-6) {
-    ++i;
-  }
-  return i;
-}
+using reachstim::testing::firstRowAtOrAfter;
+using reachstim::testing::readCsv;
+using reachstim::testing::safeRow;
+using reachstim::testing::Table;
 
 QString rowText(const Table& ts, std::size_t row) {
   return row < ts.rows.size() ? ts.rows[row].join(',') : QString("(no row)");

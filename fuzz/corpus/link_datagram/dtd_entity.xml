@@ -1,0 +1,1 @@
+<!DOCTYPE command [<!ENTITY e "go">]><command seq="1" type="&e;"/>

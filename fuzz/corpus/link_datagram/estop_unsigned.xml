@@ -1,0 +1,1 @@
+<command seq="1" type="emergency_stop"/>

@@ -1,0 +1,1 @@
+<command seq="1" type="start"><command seq="2" type="go"/></command>
