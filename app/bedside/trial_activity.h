@@ -57,6 +57,7 @@ class TrialActivity final : public Activity {
   bool paused() const { return paused_.load(std::memory_order_acquire); }
   // Any thread; the task's static information.
   const ArmSystem& system() const { return *system_; }
+  ArmSystem& system() { return *system_; }  // for a TrialCommander (trial_commander.h)
   const tasks::TaskDefinition& task() const { return task_; }
   const TrialActivityOptions& options() const { return options_; }
   // Any thread; real-time safe. The activity-clock time of the tick after which the task had ended (its

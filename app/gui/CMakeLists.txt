@@ -19,7 +19,7 @@ add_library(reachstim_gui_lib STATIC
   main_window.cpp
 )
 target_include_directories(reachstim_gui_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(reachstim_gui_lib PUBLIC reachstim::engine reachstim::widgets reachstim::settings
+target_link_libraries(reachstim_gui_lib PUBLIC reachstim::engine reachstim::widgets reachstim::settings reachstim_link
                       reachstim_bedside reachstim_bedside_files reachstim_reports reachstim_storage
                       reachstim::tasks_io reachstim_i18n Qt6::Widgets)
 set_target_properties(reachstim_gui_lib PROPERTIES AUTOMOC ON)

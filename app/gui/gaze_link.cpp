@@ -4,6 +4,10 @@
 #include "app/task_files/task_library.h"
 #include "widgets/gaze/gaze_screen.h"
 
+#include <QTimer>
+
+#include <chrono>
+
 namespace reachstim::gui {
 
 namespace {
@@ -12,8 +16,18 @@ constexpr int kIdle = 101;
 }  // namespace
 
 GazeLink::GazeLink(GazeScreen& screen, TrialController& trials, BedsideController& controller,
-                   const settings::AppSettings& settings, QObject* parent)
-    : QObject(parent), screen_(screen), trials_(trials), controller_(controller) {
+                   const settings::AppSettings& settings, GazeSource* source, QObject* parent)
+    : QObject(parent), screen_(screen), trials_(trials), controller_(controller), source_(source) {
+  if (source_) {
+    // The tracker's samples carry steady-clock seconds (GazePoint); the pointer's must share that clock.
+    screen_.setClock([] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    });
+    auto* poll = new QTimer(this);
+    poll->setInterval(GazeScreen::kPointerPollMs);
+    connect(poll, &QTimer::timeout, this, &GazeLink::pollTracker);
+    poll->start();
+  }
   gaze::SelectionSettings selection;
   selection.dwell_s = settings.gazeDwellSeconds();
   selection.dispersion = settings.gazeDispersion();
@@ -31,6 +45,32 @@ GazeLink::GazeLink(GazeScreen& screen, TrialController& trials, BedsideControlle
   });
   connect(&trials_, &TrialController::statusChanged, this, &GazeLink::sync);
   sync();
+}
+
+void GazeLink::pollTracker() {
+  const GazeSourceState state = source_->state();
+  if (state != trackerState_) {
+    const bool lost = trackerState_ == GazeSourceState::Tracking;
+    trackerState_ = state;
+    screen_.setPointerAsGaze(state != GazeSourceState::Tracking);
+    if (state == GazeSourceState::Tracking) {
+      emit message(tr("Eye tracker: tracking (%1).").arg(QString::fromStdString(source_->describe())));
+    } else if (lost) {
+      const bool pending = screen_.selection().pendingTarget() != nullptr;
+      screen_.trackerLost();
+      emit message(pending ? tr("Eye tracker lost: the selection was cancelled. The mouse is the gaze until "
+                                "it is back.")
+                           : tr("Eye tracker lost. The mouse is the gaze until it is back."));
+    }
+  }
+  GazePoint points[64];
+  const std::size_t n = source_->drain(points, 64);
+  if (state != GazeSourceState::Tracking) {
+    return;  // stale samples of a lost tracker say nothing about now
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    screen_.feedGaze(points[i].time_s, QPointF(points[i].x, points[i].y), points[i].valid);
+  }
 }
 
 void GazeLink::onStart() {

@@ -1,15 +1,18 @@
 // reachstim: the clinician's application, on the virtual patient (--backend sim, the default), or on
 // real devices in its place.
 //   reachstim [--backend sim] [--stimulator rehastim1:PORT|rehastim2:PORT|rehamove3:PORT] [--exoskeleton
-//   exoboard:PORT[@BAUD]]
+//   exoboard:PORT[@BAUD]] [--gaze mouse|pupil:tcp://HOST:PORT[/SURFACE]] [--link udp:HOST:PORT [--link-key
+//   FILE]]
 //             [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it] [--db FILE]
 // Options given here override the stored preferences for this run only. A device spec that is wrong or
 // a device that cannot be opened ends the program before any window opens (exit code 2, the reason on
 // stderr and, on a display, in a message box): starting anyway on other devices than the therapist
 // chose would be worse than not starting (app/gui/README.md "Real devices").
 #include "app/backends/backend_factory.h"
+#include "app/backends/gaze_spec.h"
 #include "app/gui/main_window.h"
 #include "app/i18n/language.h"
+#include "app/link/link_listener.h"
 #include "app/settings/app_settings.h"
 #include "app/storage/database_file.h"
 
@@ -49,11 +52,24 @@ struct Options {
       QApplication::translate("main",
                               "A real exoskeleton in place of the backend's own: exoboard:PORT[@BAUD]."),
       "spec"};
+  QCommandLineOption gaze{
+      "gaze",
+      QApplication::translate("main",
+                              "The gaze source: mouse (the default) or pupil:tcp://HOST:PORT[/SURFACE]."),
+      "spec"};
+  QCommandLineOption link{
+      "link",
+      QApplication::translate("main", "Listen for the MUNDUS central controller's datagrams: udp:HOST:PORT."),
+      "spec"};
+  QCommandLineOption linkKey{
+      "link-key", QApplication::translate("main", "The link's HMAC-SHA256 key file (needed off loopback)."),
+      "file"};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription(QApplication::translate("main", "ReachStim on the virtual patient"));
     parser.addHelpOption();
-    parser.addOptions({backend, stimulator, exoskeleton, fast, factor, subject, seed, db, language});
+    parser.addOptions(
+        {backend, stimulator, exoskeleton, gaze, link, linkKey, fast, factor, subject, seed, db, language});
   }
 };
 
@@ -91,7 +107,8 @@ int main(int argc, char** argv) {
   const Options o;
   o.addTo(parser);
   parser.process(app);
-  const auto& [fast, factor, subject, seed, db, language, backend, stimulator, exoskeleton] = o;
+  const auto& [fast, factor, subject, seed, db, language, backend, stimulator, exoskeleton, gaze, link,
+               linkKey] = o;
 
   reachstim::gui::BedsideOptions options;
   options.subject = parser.isSet(subject) ? parser.value(subject) : settings.subject();
@@ -114,9 +131,36 @@ int main(int argc, char** argv) {
   devices.subject = options.subject.toStdString();
   devices.seed = options.seed;
   auto backends = reachstim::backends::makeBackends(devices);
-  if (!backends) {
+  // The eye tracker and the module link: a wrong spec, or one that cannot be opened, ends the program as
+  // a device does (the therapist chose them).
+  std::string error = backends ? std::string() : backends.error();
+  std::unique_ptr<reachstim::GazeSource> gazeSource;
+  if (error.empty()) {
+    auto made = reachstim::backends::makeGazeSource(
+        (parser.isSet(gaze) ? parser.value(gaze) : settings.gaze()).toStdString());
+    if (made) {
+      gazeSource = std::move(made.value());
+    } else {
+      error = made.error();
+    }
+  }
+  std::unique_ptr<reachstim::link::LinkListener> listener;
+  if (error.empty() && parser.isSet(linkKey) && !parser.isSet(link)) {
+    error = "--link-key needs --link udp:HOST:PORT";
+  } else if (error.empty() && parser.isSet(link)) {
+    auto spec = reachstim::link::linkSpecFromOptions(parser.value(link), parser.value(linkKey));
+    auto opened = spec ? reachstim::link::LinkListener::open(*spec)
+                       : reachstim::Result<std::unique_ptr<reachstim::link::LinkListener>>(
+                             reachstim::Error{spec.error()});
+    if (opened) {
+      listener = std::move(opened.value());
+    } else {
+      error = opened.error();
+    }
+  }
+  if (!error.empty()) {
     const QString message = QApplication::translate("main", "The devices could not be opened: %1")
-                                .arg(QString::fromStdString(backends.error()));
+                                .arg(QString::fromStdString(error));
     std::fprintf(stderr, "%s\n", qPrintable(message));
     // Started from a desktop launcher nobody reads stderr; headless (tests, CI) nobody could click.
     const QString platform = QGuiApplication::platformName();
@@ -126,7 +170,10 @@ int main(int argc, char** argv) {
     return 2;
   }
 
+  // The gaze source and the link outlive the window (declared before it).
   reachstim::gui::MainWindow window(settings, options, std::move(backends.value()));
+  window.setGazeSource(gazeSource.get());
+  window.setLink(listener.get());
   window.show();
   return QApplication::exec();
 }

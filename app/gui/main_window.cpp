@@ -12,6 +12,7 @@
 #include "app/gui/task_texts.h"
 #include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
+#include "app/link/link_listener.h"
 #include "engine/kinematics/arm_geometry.h"
 #include "widgets/arm_view/arm_view.h"
 #include "widgets/gaze/gaze_screen.h"
@@ -137,6 +138,9 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::BedsideOption
 }
 
 MainWindow::~MainWindow() {
+  if (link_) {
+    link_->setStandingStop(nullptr);  // the controller's stop goes with this window; the trial lets go below
+  }
   // Explicit order: the views and sessions go before the controller, which stops the tick and only then
   // lets the patient and the activities go (members are destroyed before Qt deletes the children).
   gazeScreen_.reset();
@@ -181,11 +185,20 @@ QWidget* MainWindow::buildHeader() {
   return header;
 }
 
+void MainWindow::setLink(link::LinkListener* link) {
+  link_ = link;
+  trials_->setCommander(link);
+  if (link) {
+    link->setStandingStop(&controller_->emergencyStopFlag());
+  }
+}
+
 void MainWindow::showGazeScreen() {
   if (!gazeScreen_) {
     gazeScreen_ = std::make_unique<GazeScreen>();
     gazeScreen_->setWindowTitle(tr("ReachStim — gaze screen"));
-    gazeLink_ = new gui::GazeLink(*gazeScreen_, *trials_, *controller_, settings_, gazeScreen_.get());
+    gazeLink_ =
+        new gui::GazeLink(*gazeScreen_, *trials_, *controller_, settings_, gazeSource_, gazeScreen_.get());
     connect(gazeLink_, &gui::GazeLink::taskRequested, trialPanel_, &gui::TrialPanel::runFromGaze);
     connect(gazeLink_, &gui::GazeLink::message, this,
             [this](const QString& text) { statusBar()->showMessage(text); });

@@ -24,12 +24,17 @@ class ArmView;
 class ElidedLabel;
 class EmergencyStopButton;
 class GazeScreen;
+class GazeSource;
 
 namespace plots {
 class MonitorView;
 }
 
 }  // namespace reachstim
+
+namespace reachstim::link {
+class LinkListener;
+}
 
 namespace reachstim::gui {
 
@@ -74,6 +79,12 @@ class MainWindow : public QMainWindow {
   GazeScreen* gazeScreen() const { return gazeScreen_.get(); }
   // GUI thread. Opens (or raises) the gaze screen window for the user's monitor.
   void showGazeScreen();
+  // GUI thread, before the gaze screen first opens. The eye tracker (null: the mouse); it must outlive
+  // the window.
+  void setGazeSource(GazeSource* source) { gazeSource_ = source; }
+  // GUI thread. The module link (docs/MODULE_LINK.md): its emergency_stop raises this window's stop,
+  // its commands reach every trial from the next on. It must outlive the window.
+  void setLink(link::LinkListener* link);
   // GUI thread. The ticks the current activity had started when the stop was last pressed.
   std::uint64_t lastStopTick() const { return lastStopTick_; }
 
@@ -111,6 +122,8 @@ class MainWindow : public QMainWindow {
   ArmView* armView_ = nullptr;
   std::unique_ptr<GazeScreen> gazeScreen_;
   gui::GazeLink* gazeLink_ = nullptr;
+  GazeSource* gazeSource_ = nullptr;
+  link::LinkListener* link_ = nullptr;
   std::uint64_t lastStopTick_ = 0;
   std::array<bedside::DeviceReport, bedside::kDeviceRoles> reports_{};  // polled every kDevicePollMs
 };

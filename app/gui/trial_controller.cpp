@@ -8,11 +8,20 @@
 
 #include <QDir>
 
+#include <algorithm>
+#include <chrono>
+
 namespace reachstim::gui {
 
 TrialController::TrialController(BedsideController& controller, QObject* parent)
     : QObject(parent), controller_(controller) {
   connect(&controller_, &BedsideController::drained, this, &TrialController::onDrained);
+}
+
+TrialController::~TrialController() {
+  if (commander_ && running()) {
+    commander_->detach();  // the activity may outlive this controller on the loop; the commander lets go now
+  }
 }
 
 void TrialController::setSetup(const bedside::SetupResult& setup) {
@@ -65,6 +74,14 @@ Result<bool> TrialController::run(const QString& taskName, bool simulatedUser, s
   activity_ = std::shared_ptr<bedside::TrialActivity>(std::move(created.value()));
   movements_.clear();
   finished_ = false;
+  if (commander_) {
+    // The GUI's activity clock is the tick's, not readable from the commander's thread: wall time since
+    // the start stamps its events (the same clock in real time; in fast mode the record says so).
+    const auto started = std::chrono::steady_clock::now();
+    commander_->attach(activity_->system(), controller_.emergencyStopFlag(), [started] {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    });
+  }
   controller_.start(activity_);
   emit trialStarted(taskName);
   return true;
@@ -165,6 +182,13 @@ void TrialController::onDrained() {
     if (e.time_s <= end_s + 1e-9) {
       record.events.push_back(e);
     }
+  }
+  if (commander_) {
+    for (const Event& e : commander_->detach()) {
+      record.events.push_back(e);
+    }
+    std::stable_sort(record.events.begin(), record.events.end(),
+                     [](const Event& a, const Event& b) { return a.time_s < b.time_s; });
   }
   record.movements = movements_;
   record.outcome = bedside::outcomeOf(s.task);

@@ -9,6 +9,7 @@
 
 #include "app/bedside/setup_result.h"
 #include "app/bedside/trial_activity.h"
+#include "app/bedside/trial_commander.h"
 #include "app/gui/bedside_controller.h"
 #include "engine/trials/trial_record.h"
 
@@ -25,6 +26,7 @@ class TrialController : public QObject {
  public:
   // GUI thread. The controller must outlive the session.
   explicit TrialController(BedsideController& controller, QObject* parent = nullptr);
+  ~TrialController() override;
 
   // GUI thread. The set-up the trials use (from the wizard or a calibration.json).
   void setSetup(const bedside::SetupResult& setup);
@@ -36,6 +38,9 @@ class TrialController : public QObject {
   // GUI thread. Whether the next trials also fill the recorder's rings (GuiRecording turns it on when the
   // database is open); the recording itself is GuiRecording's.
   void setRecording(bool on) { recording_ = on; }
+  // GUI thread. Commands from outside (the module link) for every trial from the next on; null for
+  // none. It must outlive this controller; its events join each trial's record.
+  void setCommander(bedside::TrialCommander* commander) { commander_ = commander; }
   bool recording() const { return recording_; }
 
   // GUI thread. The shipped tasks (their file names: the key a trial is started and recorded by).
@@ -85,6 +90,7 @@ class TrialController : public QObject {
   std::vector<trials::TrialRecord> trials_;
   bool finished_ = false;
   bool recording_ = false;
+  bedside::TrialCommander* commander_ = nullptr;
   std::array<double, 2> intensities_{0, 0};
 };
 

@@ -60,10 +60,18 @@ void LinkListener::attach(bedside::ArmSystem& system, EmergencyStop& stop,
   clock_ = std::move(taskClock);
 }
 
+void LinkListener::setStandingStop(EmergencyStop* stop) {
+  std::lock_guard lock(mutex_);
+  standing_ = stop;
+  if (!system_) {
+    stop_ = stop;
+  }
+}
+
 std::vector<Event> LinkListener::detach() {
   std::lock_guard lock(mutex_);  // the listener is not inside handle() once this is held
   system_ = nullptr;
-  stop_ = nullptr;
+  stop_ = standing_;
   clock_ = nullptr;
   return std::exchange(events_, {});
 }

@@ -37,8 +37,12 @@ class LinkListener final : public bedside::TrialCommander {
   // Any thread. Datagrams seen so far (accepted or dropped), for tests waiting on the listener.
   std::uint64_t seen() const { return seen_.load(std::memory_order_acquire); }
 
+  // Any thread. The stop an emergency_stop raises while no trial is attached (the GUI's, which the
+  // button raises too); without one, only an attached trial's stop can be raised.
+  void setStandingStop(EmergencyStop* stop);
+
   // bedside::TrialCommander. Until attach() (and after detach()) accepted commands are answered with
-  // state "idle" and acted on only as far as they can be: there is no task to command.
+  // state "idle" and only emergency_stop acts (on the standing stop): there is no task to command.
   void attach(bedside::ArmSystem& system, EmergencyStop& stop, std::function<double()> taskClock) override;
   std::vector<Event> detach() override;
 
@@ -61,7 +65,8 @@ class LinkListener final : public bedside::TrialCommander {
   mutable std::mutex mutex_;  // the fields below; never taken by the tick
   LinkCounts counts_;
   bedside::ArmSystem* system_ = nullptr;
-  EmergencyStop* stop_ = nullptr;
+  EmergencyStop* stop_ = nullptr;  // the attached trial's, else the standing one
+  EmergencyStop* standing_ = nullptr;
   std::function<double()> clock_;
   std::vector<Event> events_;
 

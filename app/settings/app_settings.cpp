@@ -21,6 +21,7 @@ constexpr const char* kFastFactor = "session/fast_factor";
 constexpr const char* kBackend = "devices/backend";
 constexpr const char* kStimulator = "devices/stimulator";
 constexpr const char* kExoskeleton = "devices/exoskeleton";
+constexpr const char* kGaze = "devices/gaze";
 constexpr const char* kSubject = "session/subject";
 constexpr const char* kSeed = "session/seed";
 constexpr const char* kExportDir = "reports/export_dir";
@@ -160,6 +161,14 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        {},
        "",
        "a real exoskeleton in place of the backend's own (exoboard:PORT[@BAUD]); empty = the backend's own"},
+      {kGaze,
+       SettingType::String,
+       QString(),
+       {},
+       {},
+       {},
+       "",
+       "the gaze source (mouse, or pupil:tcp://HOST:PORT[/SURFACE] for Pupil Core); empty = the mouse"},
       {kSubject,
        SettingType::String,
        "S1",
@@ -289,6 +298,12 @@ QString AppSettings::exoskeleton() const {
 }
 void AppSettings::setExoskeleton(const QString& spec) {
   setValue(kExoskeleton, spec);
+}
+QString AppSettings::gaze() const {
+  return value(kGaze).toString();
+}
+void AppSettings::setGaze(const QString& spec) {
+  setValue(kGaze, spec);
 }
 QString AppSettings::subject() const {
   return value(kSubject).toString();

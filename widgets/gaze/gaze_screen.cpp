@@ -129,6 +129,15 @@ void GazeScreen::feedGaze(double time_s, QPointF normalised, bool valid) {
   }
 }
 
+void GazeScreen::trackerLost() {
+  gaze_valid_ = false;
+  const auto intent = selection_.trackerLost(clock_());
+  update();
+  if (intent) {
+    handle(*intent);
+  }
+}
+
 void GazeScreen::pollPointer() {
   if (!pointer_as_gaze_ || width() <= 0 || height() <= 0) {
     return;

@@ -78,6 +78,9 @@ class GazeScreen : public QWidget {
   void showEmergencyStopped();
   // GUI thread. One sample from a gaze tracker, normalised screen coordinates.
   void feedGaze(double time_s, QPointF normalised, bool valid);
+  // GUI thread. The eye tracker was lost: a selection awaiting confirmation is cancelled
+  // (selectionCancelled), a dwell under way is forgotten (gaze::GazeSelection::trackerLost).
+  void trackerLost();
   // GUI thread. Feeds the last pointer position (invalid when outside) at the clock's time; the poll
   // timer calls it.
   void pollPointer();

@@ -5,3 +5,5 @@ reachstim_add_test(NAME tst_stimulator_spec SOURCES tst_stimulator_spec.cpp
 # The backends factory's device specs (the virtual patient with the exoskeleton board on a pty).
 reachstim_add_test(NAME tst_exoskeleton_spec SOURCES tst_exoskeleton_spec.cpp
                    LIBRARIES reachstim_backends reachstim::exoboard util LABELS sim)
+# The --gaze spec (mouse, or Pupil Core against the fake Pupil).
+reachstim_add_test(NAME tst_gaze_spec SOURCES tst_gaze_spec.cpp LIBRARIES reachstim_backends msgpackc-cxx LABELS unit)

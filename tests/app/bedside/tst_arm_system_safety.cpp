@@ -6,9 +6,10 @@
 // injected in the patient end in the same safe state within the supervisor's documented allowance, with
 // a SafetyFault event.
 #include "app/backends/simulated_backends.h"
-#include "app/bedside/simulated_setup.h"
 #include "app/bedside/headless_trial.h"
+#include "app/bedside/simulated_setup.h"
 #include "app/task_files/task_library.h"
+#include "engine/kinematics/arm_geometry.h"
 #include "engine/runtime/virtual_clock_runner.h"
 
 #include <QtTest>
@@ -255,6 +256,42 @@ class TstArmSystemSafety : public QObject {
     auto task = task_files::loadTaskResource("drinking");
     QVERIFY(task.ok());
     drinking_ = *task;
+  }
+
+  // TaskCommand::MoveHand (the module link's move_hand, docs/MODULE_LINK.md): a hand movement through IK
+  // and the mover while no task runs, no row of the task's report, refused while the task moves the arm.
+  void moveHandMovesOnlyWhileNoTaskRuns() {
+    Bench b;
+    makeBench(b);
+    QVERIFY(b.ok());
+    QVERIFY(driveInto(b, "standby"));
+    const Eigen::Vector3d target = forwardKinematics(
+        setup_.kinematics.params.arm, Eigen::Vector3d(setup_.mouth[0], setup_.mouth[1], setup_.mouth[2]));
+    QVERIFY(b.system->post(bedside::TaskCommand::MoveHand, -1, target));
+    bool sawLinkMovement = false;
+    QVERIFY(b.runUntil([&] {
+      sawLinkMovement = sawLinkMovement || b.system->currentMovement() == bedside::ArmSystem::kLinkMovement;
+      return b.eventThisTick(EventKind::PhaseChange, "move_hand ended");
+    }));
+    QVERIFY(sawLinkMovement);
+    QVERIFY(b.movements.empty());  // not a movement of the task
+    QCOMPARE(b.system->currentMovement(), -1);
+    for (const TelemetryRecord& r : b.records) {
+      QCOMPARE(r.movement, -1);
+    }
+    const JointArray& a = b.last().angles;
+    const Eigen::Vector3d reached =
+        forwardKinematics(setup_.kinematics.params.arm, Eigen::Vector3d(a[0], a[1], a[2]));
+    QVERIFY2((reached - target).norm() < 0.05,
+             qPrintable(QString("%1 m from the target").arg((reached - target).norm())));
+    QCOMPARE(static_cast<int>(b.system->taskState()), static_cast<int>(TaskState::Standby));
+
+    b.answerStart = true;
+    QVERIFY(driveInto(b, "active"));
+    QVERIFY(b.system->post(bedside::TaskCommand::MoveHand, -1, target));
+    b.tick();
+    QVERIFY(b.eventThisTick(EventKind::Info, "move_hand refused"));
+    QVERIFY(b.system->currentMovement() >= 0);  // the task's movement goes on
   }
 
   void emergencyStopInEveryStateIsSafeInTheNextRecord_data() {

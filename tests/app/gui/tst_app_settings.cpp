@@ -58,10 +58,13 @@ class TstAppSettings : public QObject {
     QVERIFY(s.exoskeleton().isEmpty());  // the backend's own
     s.setExoskeleton("exoboard:/dev/ttyACM0");
     s.setStimulator("rehastim1:/dev/ttyUSB0");
+    QVERIFY(s.gaze().isEmpty());  // the mouse
+    s.setGaze("pupil:tcp://127.0.0.1:50020/screen");
     s.sync();
     QSettings raw(dir_.filePath("devices.ini"), QSettings::IniFormat);
     QCOMPARE(raw.value("devices/exoskeleton").toString(), QString("exoboard:/dev/ttyACM0"));
     QCOMPARE(raw.value("devices/stimulator").toString(), QString("rehastim1:/dev/ttyUSB0"));
+    QCOMPARE(raw.value("devices/gaze").toString(), QString("pupil:tcp://127.0.0.1:50020/screen"));
   }
 
   void aHandEditedFileCannotLeaveTheSchema() {

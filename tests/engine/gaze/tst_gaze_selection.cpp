@@ -117,6 +117,36 @@ class TstGazeSelection : public QObject {
     QCOMPARE(u.look(kStartRect, 0.04).size(), std::size_t(1));
   }
 
+  void losingTheTrackerCancelsThePendingSelection() {
+    GazeSelection s(settings());
+    QVERIFY(s.setTargets(layoutWithWorkspace()));
+    User u(s);
+    u.look(kStartRect, 1.02);
+    QCOMPARE(s.state(), SelectionState::ConfirmingStart);
+    auto lost = s.trackerLost(u.t);
+    QVERIFY(lost && lost->kind == IntentKind::Cancelled);
+    QCOMPARE(QString::fromStdString(lost->target_id), QString(kStartId));
+    QCOMPARE(s.state(), SelectionState::Standby);
+
+    u.look(kStartRect, 1.02);
+    u.look(kConfirmRect, 1.02);
+    u.look(u.target("cup").rect, 1.02);
+    QCOMPARE(s.state(), SelectionState::ConfirmingTarget);
+    u.look(kConfirmRect, 0.6);  // most of the confirm dwell, then the tracker goes
+    lost = s.trackerLost(u.t);
+    QVERIFY(lost && lost->kind == IntentKind::Cancelled);
+    QCOMPARE(QString::fromStdString(lost->target_id), QString("cup"));
+    QCOMPARE(s.state(), SelectionState::Workspace);
+    QVERIFY(s.pendingTarget() == nullptr);
+
+    // Nothing pending: no intent, but the dwell under way is forgotten.
+    u.look(u.target("cup").rect, 0.9);
+    QVERIFY(!s.trackerLost(u.t));
+    QCOMPARE(s.state(), SelectionState::Workspace);
+    QVERIFY(u.look(u.target("cup").rect, 0.9).empty());  // would have completed without the loss
+    QCOMPARE(s.state(), SelectionState::Workspace);
+  }
+
   void cancelReturnsOneStep() {
     GazeSelection s(settings());
     QVERIFY(s.setTargets(layoutWithWorkspace()));
