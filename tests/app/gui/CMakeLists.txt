@@ -15,3 +15,6 @@ reachstim_add_test(NAME tst_device_lost SOURCES tst_device_lost.cpp
                    LIBRARIES reachstim_gui_lib reachstim_backends reachstim_fake_rehastim1 reachstim::exoboard util
                    LABELS gui)
 add_dependencies(tst_device_lost reachstim)
+# The gaze screen fed by Pupil Core (the fake Pupil); the tracker lost mid-selection.
+reachstim_add_test(NAME tst_gaze_tracker SOURCES tst_gaze_tracker.cpp LIBRARIES reachstim_gui_lib reachstim_backends
+                   msgpackc-cxx LABELS gui)

@@ -65,6 +65,29 @@ class TstCliTrialLink : public QObject {
   }
 
  private slots:
+  // Bad link options end the command before anything runs: exit 2, one line on stderr.
+  void badLinkOptionsAreRefused_data() {
+    QTest::addColumn<QStringList>("link");
+    QTest::addColumn<QString>("mentions");
+    QTest::newRow("not loopback, no key") << QStringList{"--link", "udp:0.0.0.0:0"} << "needs --link-key";
+    QTest::newRow("not udp") << QStringList{"--link", "tcp:127.0.0.1:0"} << "udp:HOST:PORT";
+    QTest::newRow("key file missing") << QStringList{"--link", "udp:127.0.0.1:0", "--link-key", "/nonexistent/key"}
+                                      << "cannot read";
+    QTest::newRow("key without link") << QStringList{"--link-key", "/nonexistent/key"} << "needs --link";
+  }
+  void badLinkOptionsAreRefused() {
+    QFETCH(QStringList, link);
+    QFETCH(QString, mentions);
+    QTemporaryDir dir;
+    QProcess cli;
+    cli.start(REACHSTIM_BINARY_DIR "/reachstim-cli", QStringList{"trial", "--out", dir.filePath("out")} + link);
+    QVERIFY(cli.waitForFinished(30000));
+    const QByteArray err = cli.readAllStandardError();
+    QCOMPARE(cli.exitCode(), 2);
+    QVERIFY2(err.count('\n') == 1 && err.contains(mentions.toUtf8()), err.constData());
+    QVERIFY(!QDir(dir.filePath("out")).exists());
+  }
+
   void linkCommandsTheTrialAndDropsWhatItMust() {
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
