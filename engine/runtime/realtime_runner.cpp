@@ -135,7 +135,8 @@ void RealtimeRunner::setUpThread() noexcept {
 }
 
 double RealtimeRunner::elapsedSeconds() const noexcept {
-  return static_cast<double>(monotonicNs() - originNs_.load(std::memory_order_acquire)) / 1e9;
+  const std::int64_t origin = originNs_.load(std::memory_order_acquire);
+  return origin == 0 ? 0.0 : static_cast<double>(monotonicNs() - origin) / 1e9;  // 0 before start()
 }
 
 void RealtimeRunner::loop(TickHandler* handler) noexcept {

@@ -61,7 +61,8 @@ class RealtimeRunner {
   const char* schedulingWarning() const noexcept { return warning_.data(); }
 
   // Any thread, after start(); real-time safe. Now on the ticks' clock (TickContext::now_s: seconds since
-  // tick 0 was due, CLOCK_MONOTONIC), e.g. to stamp what another thread saw arrive.
+  // tick 0 was due, CLOCK_MONOTONIC; 0 before the first start()), e.g. to stamp what another thread saw
+  // arrive.
   double elapsedSeconds() const noexcept;
 
   // Any thread; real-time safe (the reference; TimingStats::snapshot() itself allocates).
