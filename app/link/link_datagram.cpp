@@ -175,7 +175,7 @@ QByteArray commandBody(const LinkCommand& command) {
     }
   }
   xml.writeEndDocument();
-  return out;
+  return out.trimmed();  // the writer ends the document with a newline; the body is the element alone
 }
 
 QByteArray statusBody(std::uint64_t seq, std::uint64_t ack, const LinkStatus& status) {
@@ -189,7 +189,7 @@ QByteArray statusBody(std::uint64_t seq, std::uint64_t ack, const LinkStatus& st
   xml.writeAttribute("movement", status.movement);
   xml.writeAttribute("estop", status.estop ? "1" : "0");
   xml.writeEndDocument();
-  return out;
+  return out.trimmed();  // the writer ends the document with a newline; the body is the element alone
 }
 
 const char* name(CommandType type) {
