@@ -110,9 +110,9 @@ void LinkListener::handle(const char* data, qsizetype size, bool truncated, cons
     record(EventKind::Info, QString("link dropped (%1): %2").arg(name(decoded.verdict), decoded.reason));
     return;  // never answered: an answer would tell a forger what works
   }
+  act(decoded.command);  // first: a tick that starts after the stamp below has seen the stop
   record(decoded.command.type == CommandType::EmergencyStop ? EventKind::EmergencyStop : EventKind::Info,
          QString("link %1 seq %2").arg(name(decoded.command.type)).arg(decoded.command.seq));
-  act(decoded.command);
   const QByteArray answer = frameDatagram(statusBody(++answerSeq_, decoded.command.seq, status()), key_);
   ::sendto(socket_, answer.constData(), static_cast<std::size_t>(answer.size()), 0,
            static_cast<const sockaddr*>(from), fromLength);

@@ -71,8 +71,8 @@ class TstCliTrialLink : public QObject {
     QTest::addColumn<QString>("mentions");
     QTest::newRow("not loopback, no key") << QStringList{"--link", "udp:0.0.0.0:0"} << "needs --link-key";
     QTest::newRow("not udp") << QStringList{"--link", "tcp:127.0.0.1:0"} << "udp:HOST:PORT";
-    QTest::newRow("key file missing") << QStringList{"--link", "udp:127.0.0.1:0", "--link-key", "/nonexistent/key"}
-                                      << "cannot read";
+    QTest::newRow("key file missing")
+        << QStringList{"--link", "udp:127.0.0.1:0", "--link-key", "/nonexistent/key"} << "cannot read";
     QTest::newRow("key without link") << QStringList{"--link-key", "/nonexistent/key"} << "needs --link";
   }
   void badLinkOptionsAreRefused() {
@@ -80,7 +80,8 @@ class TstCliTrialLink : public QObject {
     QFETCH(QString, mentions);
     QTemporaryDir dir;
     QProcess cli;
-    cli.start(REACHSTIM_BINARY_DIR "/reachstim-cli", QStringList{"trial", "--out", dir.filePath("out")} + link);
+    cli.start(REACHSTIM_BINARY_DIR "/reachstim-cli",
+              QStringList{"trial", "--out", dir.filePath("out")} + link);
     QVERIFY(cli.waitForFinished(30000));
     const QByteArray err = cli.readAllStandardError();
     QCOMPARE(cli.exitCode(), 2);
@@ -171,12 +172,16 @@ class TstCliTrialLink : public QObject {
     QCOMPARE(droppedEvents, 4);
     QVERIFY2(arrived > 0 && latched >= arrived,
              qPrintable(QString("arrived %1, latched %2").arg(arrived).arg(latched)));
-    // now_s is when the tick started; ticks are one period apart, so the next one is within a period.
-    QVERIFY2(latched - arrived <= kTick + 0.005,
-             qPrintable(QString("latched %1 s after arrival").arg(latched - arrived)));
+    // The tick that latched is the first one that started after the datagram was read: the row before it
+    // started no later than the arrival (on an idle machine the latch comes less than one 40 ms period
+    // after it; a tick woken late by load is still the next one). Times in the files have 1 ms steps.
     const Table ts = readCsv(dir.filePath("out/timeseries.csv"));
     const std::size_t at = firstRowAtOrAfter(ts, latched);
     QVERIFY(at > 0 && at < ts.rows.size());
+    QVERIFY2(ts.number(at - 1, "time_s") <= arrived + 0.001,
+             qPrintable(QString("a tick at %1 s started after the arrival (%2 s) and did not latch")
+                            .arg(ts.number(at - 1, "time_s"))
+                            .arg(arrived)));
     QVERIFY2(safeRow(ts, at), qPrintable(ts.rows[at].join(',')));
     for (std::size_t i = at; i < ts.rows.size(); ++i) {
       QVERIFY2(safeRow(ts, i), qPrintable(ts.rows[i].join(',')));
