@@ -134,13 +134,19 @@ void RealtimeRunner::setUpThread() noexcept {
   prefaultStack();
 }
 
+double RealtimeRunner::elapsedSeconds() const noexcept {
+  const std::int64_t origin = originNs_.load(std::memory_order_acquire);
+  return origin == 0 ? 0.0 : static_cast<double>(monotonicNs() - origin) / 1e9;  // 0 before start()
+}
+
 void RealtimeRunner::loop(TickHandler* handler) noexcept {
   setUpThread();
+  const std::int64_t periodNs = std::llround(options_.period_s * 1e9);
+  const std::int64_t origin = monotonicNs() + periodNs;  // tick 0 is due one period from now
+  originNs_.store(origin, std::memory_order_release);
   ready_.store(true, std::memory_order_release);
   ready_.notify_all();
 
-  const std::int64_t periodNs = std::llround(options_.period_s * 1e9);
-  const std::int64_t origin = monotonicNs() + periodNs;  // tick 0 is due one period from now
   std::int64_t deadline = origin;
   std::uint64_t index = 0;
   std::uint64_t slot = 0;  // periods since origin, including skipped ones
