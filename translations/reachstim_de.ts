@@ -307,6 +307,14 @@
         <source>folder for soak.csv and summary.json</source>
         <translation>Ordner für soak.csv und summary.json</translation>
     </message>
+    <message>
+        <source>listen for the MUNDUS central controller&apos;s datagrams during the task (runs on the wall clock; docs/MODULE_LINK.md)</source>
+        <translation>während der Aufgabe auf die Datagramme der zentralen MUNDUS-Steuerung hören (läuft in Echtzeit; docs/MODULE_LINK.md)</translation>
+    </message>
+    <message>
+        <source>with --link: the HMAC-SHA256 key (the file&apos;s bytes without a trailing newline)</source>
+        <translation>mit --link: der HMAC-SHA256-Schlüssel (die Bytes der Datei ohne abschließenden Zeilenumbruch)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -592,6 +600,18 @@
         <source>A real exoskeleton in place of the backend&apos;s own: exoboard:PORT[@BAUD].</source>
         <translation>Ein echtes Exoskelett statt des eigenen des Backends: exoboard:PORT[@BAUD].</translation>
     </message>
+    <message>
+        <source>The gaze source: mouse (the default) or pupil:tcp://HOST:PORT[/SURFACE].</source>
+        <translation>Die Blickquelle: mouse (Standard) oder pupil:tcp://HOST:PORT[/SURFACE].</translation>
+    </message>
+    <message>
+        <source>Listen for the MUNDUS central controller&apos;s datagrams: udp:HOST:PORT.</source>
+        <translation>Auf die Datagramme der zentralen MUNDUS-Steuerung hören: udp:HOST:PORT.</translation>
+    </message>
+    <message>
+        <source>The link&apos;s HMAC-SHA256 key file (needed off loopback).</source>
+        <translation>Die Schlüsseldatei (HMAC-SHA256) der Verbindung (nötig außerhalb von Loopback).</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -793,6 +813,18 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>Gaze choice &apos;%1&apos; starts no task.</source>
         <translation>Die Blickauswahl „%1“ startet keine Aufgabe.</translation>
+    </message>
+    <message>
+        <source>Eye tracker: tracking (%1).</source>
+        <translation>Eyetracker: verfolgt (%1).</translation>
+    </message>
+    <message>
+        <source>Eye tracker lost: the selection was cancelled. The mouse is the gaze until it is back.</source>
+        <translation>Eyetracker verloren: die Auswahl wurde abgebrochen. Bis er zurück ist, dient die Maus als Blick.</translation>
+    </message>
+    <message>
+        <source>Eye tracker lost. The mouse is the gaze until it is back.</source>
+        <translation>Eyetracker verloren. Bis er zurück ist, dient die Maus als Blick.</translation>
     </message>
 </context>
 <context>

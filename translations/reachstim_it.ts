@@ -307,6 +307,14 @@
         <source>folder for soak.csv and summary.json</source>
         <translation>cartella per soak.csv e summary.json</translation>
     </message>
+    <message>
+        <source>listen for the MUNDUS central controller&apos;s datagrams during the task (runs on the wall clock; docs/MODULE_LINK.md)</source>
+        <translation>ascolta i datagrammi del controllore centrale MUNDUS durante il compito (in tempo reale; docs/MODULE_LINK.md)</translation>
+    </message>
+    <message>
+        <source>with --link: the HMAC-SHA256 key (the file&apos;s bytes without a trailing newline)</source>
+        <translation>con --link: la chiave HMAC-SHA256 (i byte del file senza il ritorno a capo finale)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -592,6 +600,18 @@
         <source>A real exoskeleton in place of the backend&apos;s own: exoboard:PORT[@BAUD].</source>
         <translation>Un esoscheletro reale al posto di quello del backend: exoboard:PORT[@BAUD].</translation>
     </message>
+    <message>
+        <source>The gaze source: mouse (the default) or pupil:tcp://HOST:PORT[/SURFACE].</source>
+        <translation>La sorgente dello sguardo: mouse (predefinita) o pupil:tcp://HOST:PORT[/SURFACE].</translation>
+    </message>
+    <message>
+        <source>Listen for the MUNDUS central controller&apos;s datagrams: udp:HOST:PORT.</source>
+        <translation>Ascolta i datagrammi del controllore centrale MUNDUS: udp:HOST:PORT.</translation>
+    </message>
+    <message>
+        <source>The link&apos;s HMAC-SHA256 key file (needed off loopback).</source>
+        <translation>Il file della chiave HMAC-SHA256 del collegamento (necessario fuori dal loopback).</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -793,6 +813,18 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>Gaze choice &apos;%1&apos; starts no task.</source>
         <translation>La scelta con lo sguardo «%1» non avvia alcuna attività.</translation>
+    </message>
+    <message>
+        <source>Eye tracker: tracking (%1).</source>
+        <translation>Eye tracker: in tracciamento (%1).</translation>
+    </message>
+    <message>
+        <source>Eye tracker lost: the selection was cancelled. The mouse is the gaze until it is back.</source>
+        <translation>Eye tracker perso: la selezione è stata annullata. Finché non torna, il mouse fa da sguardo.</translation>
+    </message>
+    <message>
+        <source>Eye tracker lost. The mouse is the gaze until it is back.</source>
+        <translation>Eye tracker perso. Finché non torna, il mouse fa da sguardo.</translation>
     </message>
 </context>
 <context>
