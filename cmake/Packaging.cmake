@@ -24,7 +24,8 @@ install(TARGETS reachstim reachstim-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BIND
 install(FILES ${man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES resources/desktop/reachstim.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES resources/icons/reachstim.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
-install(FILES resources/udev/99-reachstim-ftdi.rules DESTINATION lib/udev/rules.d)
+install(FILES resources/udev/99-reachstim-ftdi.rules resources/udev/99-reachstim-kinect.rules
+        DESTINATION lib/udev/rules.d)
 install(DIRECTORY resources/tasks resources/models DESTINATION ${CMAKE_INSTALL_DATADIR}/reachstim)
 set(doc_dir ${CMAKE_INSTALL_DATADIR}/doc/reachstim)  # Debian's place: the package's name
 install(FILES README.md DESTINATION ${doc_dir})

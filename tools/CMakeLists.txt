@@ -16,3 +16,11 @@ target_link_libraries(reachstim-screenshots PRIVATE reachstim_scripted_therapist
 add_library(reachstim_arm_drop_probe STATIC arm_drop/arm_drop_probe.cpp)
 target_include_directories(reachstim_arm_drop_probe PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(reachstim_arm_drop_probe PUBLIC reachstim_backends)
+
+# Synthetic RGB-D frames of marker balls with known centres: the camera tracker's tests, its benchmark
+# and the shipped recording resources/camera/demo_replay (reachstim-marker-scene DIR).
+add_library(reachstim_marker_scene STATIC marker_scene/marker_scene.cpp)
+target_include_directories(reachstim_marker_scene PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(reachstim_marker_scene PUBLIC reachstim::camera)
+add_executable(reachstim-marker-scene marker_scene/marker_scene_main.cpp)
+target_link_libraries(reachstim-marker-scene PRIVATE reachstim_marker_scene)

@@ -3,6 +3,7 @@
 #include "app/backends/exoskeleton_spec.h"
 #include "app/backends/simulated_backends.h"
 #include "app/backends/stimulator_spec.h"
+#include "app/backends/tracker_spec.h"
 
 #include <memory>
 
@@ -33,7 +34,7 @@ std::vector<std::string> knownBackends() {
 
 namespace {
 
-// No camera is connected yet: a tracker that never sees the hand, so every tracker cell of the reports
+// Hardware without --tracker: a tracker that never sees the hand, so every tracker cell of the reports
 // stays empty (not zero) and no position is taken from it.
 class AbsentTracker final : public HandTracker {
  public:
@@ -41,7 +42,7 @@ class AbsentTracker final : public HandTracker {
 };
 
 // Only the devices the specs name: no clock (the world keeps its own time), no hands, no cues, no
-// objects, no tracker.
+// objects, and a tracker only when --tracker names a camera (tracker_spec.h, applied by makeBackends).
 Result<bedside::Backends> makeHardware(const BackendOptions& options) {
   if (options.stimulator.empty() || options.exoskeleton.empty()) {
     return Error{"the hardware backend needs --stimulator SPEC and --exoskeleton SPEC"};
@@ -50,7 +51,7 @@ Result<bedside::Backends> makeHardware(const BackendOptions& options) {
   bedside::Backends b;
   b.tracker = tracker.get();
   b.owner = tracker;
-  b.description = "hardware (no tracker)";
+  b.description = options.tracker.empty() ? "hardware (no tracker)" : "hardware";
   auto withExo = withExoskeleton(b, options.exoskeleton);
   if (!withExo) {
     return withExo;
@@ -75,9 +76,8 @@ Result<bedside::Backends> makeSimulated(const BackendOptions& options) {
   return b;
 }
 
-}  // namespace
-
-Result<bedside::Backends> makeBackends(const BackendOptions& options) {
+// The backend's devices, with the stimulator and exoskeleton its specs name.
+Result<bedside::Backends> makeDevices(const BackendOptions& options) {
   if (options.backend == "sim") {
     auto simulated = withExoskeleton(makeSimulated(options), options.exoskeleton);
     if (!simulated || options.stimulator.empty()) {
@@ -93,6 +93,12 @@ Result<bedside::Backends> makeBackends(const BackendOptions& options) {
     known += (known.empty() ? "" : ", ") + name;
   }
   return Error{"unknown backend '" + options.backend + "' (known: " + known + ")"};
+}
+
+}  // namespace
+
+Result<bedside::Backends> makeBackends(const BackendOptions& options) {
+  return withTracker(makeDevices(options), options.tracker);
 }
 
 }  // namespace reachstim::backends

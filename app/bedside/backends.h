@@ -9,6 +9,7 @@
 
 #include "app/bedside/device_report.h"
 #include "devices/interfaces/arm_guide.h"
+#include "devices/interfaces/camera_view.h"
 #include "devices/interfaces/exoskeleton.h"
 #include "devices/interfaces/fault_drill.h"
 #include "devices/interfaces/hand_tracker.h"
@@ -32,6 +33,7 @@ struct Backends {
   PatientCues* cues = nullptr;       // visible contraction, tolerated charge
   ObjectLocator* objects = nullptr;  // where the camera sees the task's objects
   FaultDrill* faults = nullptr;      // faults on request, for drills (app/bedside/fault_schedule.h)
+  CameraView* camera = nullptr;      // the camera's image of the workspace (the gaze screen shows it)
   std::string description;           // for the therapist ("virtual patient S1 (seed 1)")
   DeviceReporters reporters;         // per device, for the status header (device_report.h)
   std::shared_ptr<void> owner;       // keeps the devices alive; empty when the caller owns them

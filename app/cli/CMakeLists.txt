@@ -47,3 +47,6 @@ target_sources(reachstim-cli PRIVATE emulate_command.cpp)
 target_link_libraries(reachstim-cli PRIVATE reachstim_emulator)
 # Bench stimulation of one channel on a real stimulator (the backends factory's device specs).
 target_sources(reachstim-cli PRIVATE stim_command.cpp)
+# The colour-marker camera on a recorded sequence (devices/camera).
+target_sources(reachstim-cli PRIVATE track_command.cpp)
+target_link_libraries(reachstim-cli PRIVATE reachstim::camera)

@@ -18,6 +18,7 @@ int runReportCommand(CommandOptions& options);
 int runProgressCommand(CommandOptions& options);
 int runEmulateCommand(CommandOptions& options);
 int runStimCommand(CommandOptions& options);
+int runTrackCommand(CommandOptions& options);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -57,6 +58,9 @@ constexpr Command kCommands[] = {
     {"stim", "stim --device rehastim1:PORT --channel N --charge Q --seconds S [--ack-timeout-ms MS]",
      QT_TRANSLATE_NOOP("Cli", "bench check of one channel on a real stimulator (ramp, hold, Stop)"),
      runStimCommand},
+    {"track", "track --replay DIR --out FILE.csv",
+     QT_TRANSLATE_NOOP("Cli", "colour-marker positions (camera frame, m) of a recorded RGB-D sequence"),
+     runTrackCommand},
 };
 }  // namespace
 

@@ -1,0 +1,112 @@
+#include "app/backends/tracker_spec.h"
+
+#include "devices/camera/camera_files.h"
+#include "devices/camera/camera_tracker.h"
+#include "devices/camera/kinect1_source.h"
+#include "devices/camera/replay_source.h"
+
+#include <filesystem>
+#include <memory>
+
+namespace reachstim::backends {
+
+namespace {
+
+constexpr std::string_view kReplay = "replay:";
+constexpr std::string_view kKinect = "kinect1";
+
+bool startsWith(const std::string& text, std::string_view prefix) {
+  return text.compare(0, prefix.size(), prefix) == 0;
+}
+
+// kinect1's set-up: DIR/markers.json and DIR/intrinsics.json where they exist, else the defaults.
+Result<camera::CameraSetup> kinectSetup(const std::string& dir) {
+  camera::CameraSetup setup{camera::CameraIntrinsics{}, camera::defaultMarkers()};
+  if (dir.empty()) {
+    return setup;
+  }
+  if (!std::filesystem::is_directory(dir)) {
+    return Error{"kinect1: " + dir + " is not a folder (kinect1:DIR with markers.json, intrinsics.json)"};
+  }
+  const std::filesystem::path root(dir);
+  if (std::filesystem::exists(root / "markers.json")) {
+    auto markers = camera::readMarkersFile((root / "markers.json").string());
+    if (!markers) {
+      return Error{markers.error()};
+    }
+    setup.markers = *markers;
+  }
+  if (std::filesystem::exists(root / "intrinsics.json")) {
+    auto intrinsics = camera::readIntrinsicsFile((root / "intrinsics.json").string());
+    if (!intrinsics) {
+      return Error{intrinsics.error()};
+    }
+    setup.intrinsics = *intrinsics;
+  }
+  return setup;
+}
+
+Result<std::unique_ptr<camera::CameraTracker>> openCamera(const std::string& spec) {
+  if (startsWith(spec, kReplay)) {
+    auto folder = camera::ReplayFolder::open(spec.substr(kReplay.size()));
+    if (!folder) {
+      return Error{folder.error()};
+    }
+    camera::CameraSetup setup = folder->setup();
+    return std::make_unique<camera::CameraTracker>(
+        std::make_unique<camera::ReplaySource>(std::move(folder.value())), std::move(setup));
+  }
+  if (spec == kKinect || startsWith(spec, std::string(kKinect) + ":")) {
+    auto setup = kinectSetup(spec.size() > kKinect.size() ? spec.substr(kKinect.size() + 1) : std::string());
+    if (!setup) {
+      return Error{setup.error()};
+    }
+    auto source = camera::Kinect1Source::open();
+    if (!source) {
+      return Error{source.error()};
+    }
+    return std::make_unique<camera::CameraTracker>(std::move(source.value()), std::move(setup.value()));
+  }
+  std::string known;
+  for (const auto& name : knownTrackerSpecs()) {
+    known += (known.empty() ? "" : ", ") + name;
+  }
+  return Error{"unknown tracker '" + spec + "' (known: " + known + ")"};
+}
+
+}  // namespace
+
+std::vector<std::string> knownTrackerSpecs() {
+  return {"kinect1[:DIR]", "replay:DIR"};
+}
+
+Result<bedside::Backends> withTracker(Result<bedside::Backends> bundle, const std::string& spec) {
+  if (spec.empty() || !bundle) {
+    return bundle;
+  }
+  auto opened = openCamera(spec);
+  if (!opened) {
+    return Error{opened.error()};
+  }
+  // One owner for both: the camera's thread stops first, then the rest.
+  struct Owners {
+    std::shared_ptr<void> rest;
+    std::unique_ptr<camera::CameraTracker> camera;
+  };
+  auto owners = std::make_shared<Owners>(Owners{bundle->owner, std::move(opened.value())});
+  bedside::Backends replaced = bundle.value();
+  camera::CameraTracker* tracker = owners->camera.get();
+  replaced.tracker = tracker;
+  replaced.objects = tracker;
+  replaced.camera = tracker;
+  replaced.reporters[static_cast<std::size_t>(bedside::DeviceRole::Tracker)] = [tracker] {
+    const camera::CameraStatus status = tracker->status();
+    return bedside::DeviceReport{"camera", "", status.running,
+                                 status.running ? tracker->description() : status.failure};
+  };
+  replaced.description += "; tracker: " + tracker->description();
+  replaced.owner = owners;
+  return replaced;
+}
+
+}  // namespace reachstim::backends
