@@ -14,6 +14,7 @@ namespace {
 
 constexpr std::string_view kReplay = "replay:";
 constexpr std::string_view kKinect = "kinect1";
+constexpr int kFirstFrameMs = 3000;  // a Kinect delivers its first frames within about a second
 
 bool startsWith(const std::string& text, std::string_view prefix) {
   return text.compare(0, prefix.size(), prefix) == 0;
@@ -46,9 +47,13 @@ Result<camera::CameraSetup> kinectSetup(const std::string& dir) {
   return setup;
 }
 
-Result<std::unique_ptr<camera::CameraTracker>> openCamera(const std::string& spec) {
-  if (startsWith(spec, kReplay)) {
-    auto folder = camera::ReplayFolder::open(spec.substr(kReplay.size()));
+Result<std::unique_ptr<camera::CameraTracker>> openCamera(const std::string& text) {
+  auto spec = parseTrackerSpec(text);
+  if (!spec) {
+    return Error{spec.error()};
+  }
+  if (spec->kind == "replay") {
+    auto folder = camera::ReplayFolder::open(spec->dir);
     if (!folder) {
       return Error{folder.error()};
     }
@@ -56,28 +61,41 @@ Result<std::unique_ptr<camera::CameraTracker>> openCamera(const std::string& spe
     return std::make_unique<camera::CameraTracker>(
         std::make_unique<camera::ReplaySource>(std::move(folder.value())), std::move(setup));
   }
-  if (spec == kKinect || startsWith(spec, std::string(kKinect) + ":")) {
-    auto setup = kinectSetup(spec.size() > kKinect.size() ? spec.substr(kKinect.size() + 1) : std::string());
-    if (!setup) {
-      return Error{setup.error()};
-    }
-    auto source = camera::Kinect1Source::open();
-    if (!source) {
-      return Error{source.error()};
-    }
-    return std::make_unique<camera::CameraTracker>(std::move(source.value()), std::move(setup.value()));
+  auto setup = kinectSetup(spec->dir);
+  if (!setup) {
+    return Error{setup.error()};
   }
-  std::string known;
-  for (const auto& name : knownTrackerSpecs()) {
-    known += (known.empty() ? "" : ", ") + name;
+  auto source = camera::Kinect1Source::open();
+  if (!source) {
+    return Error{source.error()};
   }
-  return Error{"unknown tracker '" + spec + "' (known: " + known + ")"};
+  return std::make_unique<camera::CameraTracker>(std::move(source.value()), std::move(setup.value()));
 }
 
 }  // namespace
 
 std::vector<std::string> knownTrackerSpecs() {
   return {"kinect1[:DIR]", "replay:DIR"};
+}
+
+Result<TrackerSpec> parseTrackerSpec(const std::string& spec) {
+  if (startsWith(spec, kReplay)) {
+    if (spec.size() == kReplay.size()) {
+      return Error{"tracker '" + spec + "': no folder (replay:DIR)"};
+    }
+    return TrackerSpec{"replay", spec.substr(kReplay.size())};
+  }
+  if (spec == kKinect) {
+    return TrackerSpec{"kinect1", ""};
+  }
+  if (startsWith(spec, std::string(kKinect) + ":")) {
+    return TrackerSpec{"kinect1", spec.substr(kKinect.size() + 1)};
+  }
+  std::string known;
+  for (const auto& name : knownTrackerSpecs()) {
+    known += (known.empty() ? "" : ", ") + name;
+  }
+  return Error{"unknown tracker '" + spec + "' (known: " + known + ")"};
 }
 
 Result<bedside::Backends> withTracker(Result<bedside::Backends> bundle, const std::string& spec) {
@@ -87,6 +105,13 @@ Result<bedside::Backends> withTracker(Result<bedside::Backends> bundle, const st
   auto opened = openCamera(spec);
   if (!opened) {
     return Error{opened.error()};
+  }
+  // Opened means seeing: the task asks where its objects are as soon as it loads.
+  if (!opened.value()->waitForFirstFrame(kFirstFrameMs)) {
+    const camera::CameraStatus status = opened.value()->status();
+    return Error{"tracker '" + spec + "': " +
+                 (status.running ? "no camera frame within " + std::to_string(kFirstFrameMs / 1000) + " s"
+                                 : status.failure)};
   }
   // One owner for both: the camera's thread stops first, then the rest.
   struct Owners {

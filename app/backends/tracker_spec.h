@@ -20,6 +20,13 @@ namespace reachstim::backends {
 // The tracker specs this build knows, for --help texts and error messages.
 std::vector<std::string> knownTrackerSpecs();
 
+struct TrackerSpec {
+  std::string kind;  // "kinect1", "replay"
+  std::string dir;   // the folder; may be empty for kinect1
+};
+// Splits and checks `spec` without opening anything; the error names the spec and lists the known kinds.
+Result<TrackerSpec> parseTrackerSpec(const std::string& spec);
+
 // `bundle` with its tracker, object locator and camera view replaced by the camera of `spec` (and its
 // report); the bundle unchanged when `spec` is empty or `bundle` is an error. The error is one line
 // naming the spec and what was wrong (unknown kind, a bad folder, no Kinect, no permission).

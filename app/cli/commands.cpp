@@ -37,7 +37,8 @@ constexpr Command kCommands[] = {
     {"trial",
      "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
      "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] "
-     "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] --out DIR",
+     "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] [--tracker SPEC] "
+     "--out DIR",
      QT_TRANSLATE_NOOP("Cli", "headless trials on a virtual patient, with their report files"),
      runTrialCommand},
     {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR",

@@ -31,11 +31,10 @@ int runDesignCommand(CommandOptions& args) {
       {"d2", &spec.d2, false, QT_TRANSLATE_NOOP("Cli", "damping factor of A_cl2")}};
   for (const auto& option : options) {
     const QString description = QCoreApplication::translate("Cli", option.description);
-    args.addOption(
-        option.name, "X",
-        option.required
-            ? description
-            : QCoreApplication::translate("Cli", "%1 (default %2)").arg(description, QString::number(*option.value)));
+    args.addOption(option.name, "X",
+                   option.required ? description
+                                   : QCoreApplication::translate("Cli", "%1 (default %2)")
+                                         .arg(description, QString::number(*option.value)));
   }
   args.addOption("delay", "N",
                  QCoreApplication::translate("Cli", "dead time in samples, 1 to %1 (default %2)")

@@ -118,6 +118,7 @@ int runHardwareTrial(const HardwareTrialRequest& request, const tasks::TaskDefin
   backendOptions.backend = "hardware";
   backendOptions.stimulator = request.stimulator;
   backendOptions.exoskeleton = request.exoskeleton;
+  backendOptions.tracker = request.tracker;
   auto devices = [&] {
     RealtimeDeviceThreads realtime;
     return backends::makeBackends(backendOptions);

@@ -1,7 +1,8 @@
 #pragma once
 // `reachstim-cli trial --stimulator SPEC --exoskeleton SPEC --calibration FILE`: the task on real devices
-// (or the emulator's), on the wall clock, from an earlier set-up. No camera exists yet: the tracker columns
-// stay empty and the task's objects come from --object NAME=X,Y,Z (global frame, m).
+// (or the emulator's), on the wall clock, from an earlier set-up. With --tracker SPEC the camera tracks
+// the hand and locates the task's objects; without it the tracker columns stay empty and the objects
+// come from --object NAME=X,Y,Z (global frame, m), which also overrides what a camera sees.
 
 #include "app/cli/trial_runner.h"
 
@@ -13,6 +14,7 @@ namespace reachstim::cli {
 struct HardwareTrialRequest {
   std::string stimulator;   // rehastim1:PORT
   std::string exoskeleton;  // exoboard:PORT[@BAUD]
+  std::string tracker;      // kinect1[:DIR], replay:DIR; empty: no camera
   std::string subject;      // names the trial in the files
   QString out;              // the report folder
 };

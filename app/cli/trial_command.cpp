@@ -5,7 +5,9 @@
 // The whole set-up and then the task on the virtual patient, without a display, the user's confirmations
 // answered automatically; the report files go into DIR and the summary to stdout.
 // With --stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z ...] the task runs on
-// those devices instead, on the wall clock (hardware_trial.h).
+// those devices instead, on the wall clock (hardware_trial.h). --tracker SPEC puts a camera in place of
+// the backend's tracker for the trials (app/backends/tracker_spec.h).
+#include "app/backends/tracker_spec.h"
 #include "app/bedside/fault_schedule.h"
 #include "app/bedside/files/calibration_json.h"
 #include "app/cli/cli_output.h"
@@ -58,6 +60,11 @@ int runTrialCommand(CommandOptions& args) {
           "and --calibration"));
   args.addOption("exoskeleton", "SPEC",
                  QCoreApplication::translate("Cli", "run on this exoskeleton (exoboard:PORT[@BAUD])"));
+  args.addOption("tracker", "SPEC",
+                 QCoreApplication::translate(
+                     "Cli",
+                     "the camera that sees the hand and the objects during the trials (kinect1[:DIR] "
+                     "or replay:DIR; docs/CAMERA_TRACKER.md)"));
   args.addOption(
       "object", "NAME=X,Y,Z",
       QCoreApplication::translate(
@@ -97,6 +104,10 @@ int runTrialCommand(CommandOptions& args) {
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
   options.realtime = args.has("realtime");
+  options.tracker = args.value("tracker").toStdString();
+  if (auto spec = backends::parseTrackerSpec(options.tracker); args.has("tracker") && !spec) {
+    return fail(command, "--tracker: " + spec.error());
+  }
   options.database = args.value("db");
   options.patient = args.value("patient").trimmed();
   if ((args.has("patient") || args.has("date")) && options.database.isEmpty()) {
@@ -156,13 +167,14 @@ int runTrialCommand(CommandOptions& args) {
       return fail(command,
                   "with hardware --repeat must be 1 (the rest between trials runs on the virtual clock)");
     }
-    if (const auto missing = missingObjects(*task, options.objects); !missing.empty()) {
+    if (const auto missing = missingObjects(*task, options.objects);
+        !missing.empty() && options.tracker.empty()) {
       return fail(command, "task '" + task->name + "' needs the position of '" + missing.front() +
                                "' (no camera): give --object " + missing.front() +
                                "=X,Y,Z (global frame, m)");
     }
     return runHardwareTrial({args.value("stimulator").toStdString(), args.value("exoskeleton").toStdString(),
-                             subject->name, *out},
+                             options.tracker, subject->name, *out},
                             *task, options);
   }
   auto run = runSubject(*subject, *task, options);

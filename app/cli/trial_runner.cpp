@@ -1,6 +1,7 @@
 #include "app/cli/trial_runner.h"
 
 #include "app/backends/simulated_backends.h"
+#include "app/backends/tracker_spec.h"
 #include "app/bedside/files/calibration_json.h"
 #include "app/bedside/headless_bedside.h"
 #include "app/bedside/headless_trial.h"
@@ -93,6 +94,11 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
     return Error{"virtual patient " + s.name + ": " + created.error()};
   }
   const bedside::Backends backends = backends::simulatedBackends(**created);
+  // Opened before the set-up so a bad spec costs no set-up; the set-up keeps the simulated camera.
+  auto withCamera = backends::withTracker(backends, options.tracker);
+  if (!withCamera) {
+    return Error{withCamera.error()};
+  }
   SubjectRun run;
   if (options.calibration) {
     run.setup = *options.calibration;
@@ -106,7 +112,7 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
     }
     run.setup = *setup;
   }
-  return runTrials(backends, s.name, run.setup, task, options);
+  return runTrials(*withCamera, s.name, run.setup, task, options);
 }
 
 Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::string& subject,

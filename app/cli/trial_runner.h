@@ -33,6 +33,9 @@ struct TrialRunOptions {
   // Object positions (global frame, m) given on the command line; a backend without a camera has no other.
   std::map<std::string, Eigen::Vector3d> objects;
   std::vector<FaultSpec> faults;  // a drill in every trial (--fault KIND@T; the virtual patient only)
+  // --tracker SPEC (app/backends/tracker_spec.h): the camera that sees the hand and the objects during the
+  // trials; on the virtual patient its own simulated camera still serves the set-up. Empty: the backend's.
+  std::string tracker;
 };
 
 struct SubjectRun {

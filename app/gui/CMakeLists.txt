@@ -2,6 +2,7 @@
 add_library(reachstim_gui_lib STATIC
   device_status.cpp
   gaze_link.cpp
+  camera_feed.cpp
   gui_recording.cpp
   recording_panel.cpp
   results_panel.cpp

@@ -1,7 +1,7 @@
 // reachstim: the clinician's application, on the virtual patient (--backend sim, the default), or on
 // real devices in its place.
 //   reachstim [--backend sim] [--stimulator rehastim1:PORT|rehastim2:PORT|rehamove3:PORT] [--exoskeleton
-//   exoboard:PORT[@BAUD]]
+//   exoboard:PORT[@BAUD]] [--tracker kinect1[:DIR]|replay:DIR]
 //             [--fast [--factor N]] [--subject S1..S5] [--seed N] [--language system|en|de|it] [--db FILE]
 // Options given here override the stored preferences for this run only. A device spec that is wrong or
 // a device that cannot be opened ends the program before any window opens (exit code 2, the reason on
@@ -49,11 +49,16 @@ struct Options {
       QApplication::translate("main",
                               "A real exoskeleton in place of the backend's own: exoboard:PORT[@BAUD]."),
       "spec"};
+  QCommandLineOption tracker{
+      "tracker",
+      QApplication::translate(
+          "main", "A camera in place of the backend's hand tracker: kinect1[:DIR] or replay:DIR."),
+      "spec"};
 
   void addTo(QCommandLineParser& parser) const {
     parser.setApplicationDescription(QApplication::translate("main", "ReachStim on the virtual patient"));
     parser.addHelpOption();
-    parser.addOptions({backend, stimulator, exoskeleton, fast, factor, subject, seed, db, language});
+    parser.addOptions({backend, stimulator, exoskeleton, tracker, fast, factor, subject, seed, db, language});
   }
 };
 
@@ -91,7 +96,7 @@ int main(int argc, char** argv) {
   const Options o;
   o.addTo(parser);
   parser.process(app);
-  const auto& [fast, factor, subject, seed, db, language, backend, stimulator, exoskeleton] = o;
+  const auto& [fast, factor, subject, seed, db, language, backend, stimulator, exoskeleton, tracker] = o;
 
   reachstim::gui::BedsideOptions options;
   options.subject = parser.isSet(subject) ? parser.value(subject) : settings.subject();
@@ -111,6 +116,7 @@ int main(int argc, char** argv) {
       (parser.isSet(stimulator) ? parser.value(stimulator) : settings.stimulator()).toStdString();
   devices.exoskeleton =
       (parser.isSet(exoskeleton) ? parser.value(exoskeleton) : settings.exoskeleton()).toStdString();
+  devices.tracker = (parser.isSet(tracker) ? parser.value(tracker) : settings.tracker()).toStdString();
   devices.subject = options.subject.toStdString();
   devices.seed = options.seed;
   auto backends = reachstim::backends::makeBackends(devices);

@@ -1,6 +1,7 @@
 #include "app/gui/main_window.h"
 
 #include "app/bedside/activity.h"
+#include "app/gui/camera_feed.h"
 #include "app/gui/device_status.h"
 #include "app/gui/gaze_link.h"
 #include "app/gui/gui_recording.h"
@@ -191,6 +192,9 @@ void MainWindow::showGazeScreen() {
             [this](const QString& text) { statusBar()->showMessage(text); });
     connect(gazeScreen_.get(), &GazeScreen::emergencyStopRequested, this,
             [this] { onEmergencyStop(EStopSource::GazeIcon); });
+    if (const CameraView* camera = controller_->backends().camera) {
+      new gui::CameraFeed(*camera, *gazeScreen_, gazeScreen_.get());  // the workspace as the camera sees it
+    }
   }
   gazeScreen_->show();
   gazeScreen_->raise();

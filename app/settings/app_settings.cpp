@@ -21,6 +21,7 @@ constexpr const char* kFastFactor = "session/fast_factor";
 constexpr const char* kBackend = "devices/backend";
 constexpr const char* kStimulator = "devices/stimulator";
 constexpr const char* kExoskeleton = "devices/exoskeleton";
+constexpr const char* kTracker = "devices/tracker";
 constexpr const char* kSubject = "session/subject";
 constexpr const char* kSeed = "session/seed";
 constexpr const char* kExportDir = "reports/export_dir";
@@ -160,6 +161,15 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        {},
        "",
        "a real exoskeleton in place of the backend's own (exoboard:PORT[@BAUD]); empty = the backend's own"},
+      {kTracker,
+       SettingType::String,
+       QString(),
+       {},
+       {},
+       {},
+       "",
+       "the camera that tracks the hand and the objects (kinect1[:DIR] or replay:DIR); empty = the backend's "
+       "own"},
       {kSubject,
        SettingType::String,
        "S1",
@@ -289,6 +299,12 @@ QString AppSettings::exoskeleton() const {
 }
 void AppSettings::setExoskeleton(const QString& spec) {
   setValue(kExoskeleton, spec);
+}
+QString AppSettings::tracker() const {
+  return value(kTracker).toString();
+}
+void AppSettings::setTracker(const QString& spec) {
+  setValue(kTracker, spec);
 }
 QString AppSettings::subject() const {
   return value(kSubject).toString();

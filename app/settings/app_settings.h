@@ -78,6 +78,8 @@ class AppSettings {
   void setStimulator(const QString& spec);
   QString exoskeleton() const;  // --exoskeleton: "" (the backend's own) or e.g. "exoboard:/dev/ttyACM0"
   void setExoskeleton(const QString& spec);
+  QString tracker() const;  // --tracker: "" (the backend's own) or e.g. "kinect1", "replay:/data/session"
+  void setTracker(const QString& spec);
   QString subject() const;  // virtual patient preset
   void setSubject(const QString& subject);
   int seed() const;  // virtual patient noise and object placement

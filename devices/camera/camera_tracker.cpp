@@ -37,6 +37,7 @@ void CameraTracker::run() {
       status_.running = false;
       status_.failure = got.error();
       hand_.publish(HandSample{});  // no camera, no hand: never the last position seen
+      tracked_.notify_all();
       return;
     }
     if (!*got) {
@@ -58,7 +59,14 @@ void CameraTracker::run() {
     image_.height = frame.rgb.rows;
     image_.rgb.assign(frame.rgb.datastart, frame.rgb.dataend);
     image_.frame = status_.frames;
+    image_.spots.clear();
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (seen[i].valid) {
+        image_.spots.push_back({setup_.markers[i].name, seen[i].centroid_px.x(), seen[i].centroid_px.y()});
+      }
+    }
     ++status_.frames;
+    tracked_.notify_all();
   }
 }
 
@@ -94,6 +102,13 @@ bool CameraTracker::latestImage(CameraImage* out) const {
   }
   *out = image_;
   return true;
+}
+
+bool CameraTracker::waitForFirstFrame(int timeout_ms) const {
+  std::unique_lock lock(mutex_);
+  tracked_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+                    [this] { return status_.frames > 0 || !status_.running; });
+  return status_.frames > 0;
 }
 
 CameraStatus CameraTracker::status() const {

@@ -14,6 +14,7 @@
 #include "engine/runtime/latest_value.h"
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -49,6 +50,9 @@ class CameraTracker final : public HandTracker, public ObjectLocator, public Cam
   bool latestImage(CameraImage* out) const override;
 
   CameraStatus status() const;
+  // Waits up to `timeout_ms` for the first tracked frame; false when none came or the source failed.
+  // Any thread but the tick; blocks.
+  bool waitForFirstFrame(int timeout_ms) const;
   std::string description() const { return description_; }
 
  private:
@@ -65,6 +69,7 @@ class CameraTracker final : public HandTracker, public ObjectLocator, public Cam
   std::vector<Eigen::Vector3d> objects_;  // by marker, NaN when the newest frame did not see it
   CameraImage image_;
   CameraStatus status_;
+  mutable std::condition_variable tracked_;  // a frame was tracked, or the source failed
 
   std::thread thread_;  // last: starts after everything it uses exists
 };

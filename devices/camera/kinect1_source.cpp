@@ -47,29 +47,24 @@ struct Kinect1Device {
     return static_cast<Kinect1Device*>(freenect_get_user(dev));
   }
 
-  static void onVideo(freenect_device* dev, void* data, uint32_t /*timestamp*/) {
+  // One image of a stream, copied while libfreenect's buffer is valid (the callback's duration).
+  static void store(freenect_device* dev, const void* data, bool video) {
     Kinect1Device* self = of(dev);
     std::lock_guard lock(self->mutex);
-    std::memcpy(self->rgb.data, data, self->rgb.total() * self->rgb.elemSize());
-    self->fresh_rgb = true;
+    cv::Mat& image = video ? self->rgb : self->depth;
+    std::memcpy(image.data, data, image.total() * image.elemSize());
+    (video ? self->fresh_rgb : self->fresh_depth) = true;
     self->arrived.notify_one();
   }
-  static void onDepth(freenect_device* dev, void* data, uint32_t /*timestamp*/) {
-    Kinect1Device* self = of(dev);
-    std::lock_guard lock(self->mutex);
-    std::memcpy(self->depth.data, data, self->depth.total() * self->depth.elemSize());
-    self->fresh_depth = true;
-    self->arrived.notify_one();
-  }
+  static void onVideo(freenect_device* dev, void* data, uint32_t /*timestamp*/) { store(dev, data, true); }
+  static void onDepth(freenect_device* dev, void* data, uint32_t /*timestamp*/) { store(dev, data, false); }
 
   void runEvents() {
+    constexpr int kNoDevice = -4;  // LIBUSB_ERROR_NO_DEVICE, which libfreenect passes on
     while (running) {
       timeval timeout{0, 100000};
-      const int code = freenect_process_events_timeout(context, &timeout);
-      if (code < 0 && code != -4 /* LIBUSB_ERROR_NO_DEVICE is -4 */) {
-        continue;  // a transfer hiccup (interrupted, timed out): libfreenect resubmits
-      }
-      if (code == -4) {
+      // Other negative codes are transfer hiccups (interrupted, timed out); libfreenect resubmits.
+      if (freenect_process_events_timeout(context, &timeout) == kNoDevice) {
         std::lock_guard lock(mutex);
         failure = "kinect1: the Kinect " + std::to_string(index) + " was disconnected";
         arrived.notify_one();

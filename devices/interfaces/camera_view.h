@@ -3,15 +3,24 @@
 // objects the camera sees). Only a real camera (or a replayed recording) has one.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace reachstim {
+
+// Where a marker shows in the image (pixels), for putting its target on the gaze screen over it.
+struct MarkerSpot {
+  std::string name;  // the marker's name in markers.json ("cup")
+  double u_px = 0.0;
+  double v_px = 0.0;
+};
 
 struct CameraImage {
   int width = 0;
   int height = 0;
   std::vector<std::uint8_t> rgb;  // width * height * 3 bytes, row by row
   std::int64_t frame = -1;        // the camera's frame number; -1 before the first
+  std::vector<MarkerSpot> spots;  // the markers this frame saw (valid ones only)
 };
 
 class CameraView {

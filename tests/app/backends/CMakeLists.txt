@@ -5,3 +5,5 @@ reachstim_add_test(NAME tst_stimulator_spec SOURCES tst_stimulator_spec.cpp
 # The backends factory's device specs (the virtual patient with the exoskeleton board on a pty).
 reachstim_add_test(NAME tst_exoskeleton_spec SOURCES tst_exoskeleton_spec.cpp
                    LIBRARIES reachstim_backends reachstim::exoboard util LABELS sim)
+# The backends factory's --tracker spec (the camera on the shipped demo recording; no Kinect here).
+reachstim_add_test(NAME tst_tracker_spec SOURCES tst_tracker_spec.cpp LIBRARIES reachstim_backends LABELS sim)

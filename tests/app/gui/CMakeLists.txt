@@ -5,6 +5,7 @@ reachstim_add_test(NAME tst_bedside_controller SOURCES tst_bedside_controller.cp
 reachstim_add_test(NAME tst_setup_wizard SOURCES tst_setup_wizard.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
 reachstim_add_test(NAME tst_gui_trial SOURCES tst_gui_trial.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
 reachstim_add_test(NAME tst_device_status SOURCES tst_device_status.cpp LIBRARIES reachstim_gui_lib LABELS unit)
+reachstim_add_test(NAME tst_camera_feed SOURCES tst_camera_feed.cpp LIBRARIES reachstim_gui_lib LABELS gui)
 reachstim_add_test(NAME tst_gui_recording SOURCES tst_gui_recording.cpp LIBRARIES reachstim_scripted_therapist reachstim_backends
                    LABELS gui sim TIMEOUT 300)
 reachstim_add_test(NAME tst_gaze_tasks SOURCES tst_gaze_tasks.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)

@@ -64,6 +64,16 @@ class TstAppSettings : public QObject {
     QCOMPARE(raw.value("devices/stimulator").toString(), QString("rehastim1:/dev/ttyUSB0"));
   }
 
+  void theTrackerSpecIsStoredUnderDevices() {
+    AppSettings s(iniFile("tracker.ini"));
+    QVERIFY(s.tracker().isEmpty());  // the backend's own
+    s.setTracker("replay:/data/session");
+    s.sync();
+    QSettings raw(dir_.filePath("tracker.ini"), QSettings::IniFormat);
+    QCOMPARE(raw.value("devices/tracker").toString(), QString("replay:/data/session"));
+    QCOMPARE(AppSettings(iniFile("tracker.ini")).tracker(), QString("replay:/data/session"));
+  }
+
   void aHandEditedFileCannotLeaveTheSchema() {
     {
       QSettings raw(dir_.filePath("edited.ini"), QSettings::IniFormat);
