@@ -26,7 +26,7 @@ install(FILES resources/desktop/reachstim.desktop DESTINATION ${CMAKE_INSTALL_DA
 install(FILES resources/icons/reachstim.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES resources/udev/99-reachstim-ftdi.rules resources/udev/99-reachstim-kinect.rules
         DESTINATION lib/udev/rules.d)
-install(DIRECTORY resources/tasks resources/models DESTINATION ${CMAKE_INSTALL_DATADIR}/reachstim)
+install(DIRECTORY resources/tasks resources/models resources/camera DESTINATION ${CMAKE_INSTALL_DATADIR}/reachstim)
 set(doc_dir ${CMAKE_INSTALL_DATADIR}/doc/reachstim)  # Debian's place: the package's name
 install(FILES README.md DESTINATION ${doc_dir})
 install(DIRECTORY docs/ DESTINATION ${doc_dir} FILES_MATCHING PATTERN "*.md" PATTERN screenshots EXCLUDE)

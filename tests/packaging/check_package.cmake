@@ -33,6 +33,7 @@ foreach(path ./usr/bin/reachstim ./usr/bin/reachstim-cli ./usr/share/application
              ./usr/share/icons/hicolor/scalable/apps/reachstim.svg ./usr/share/man/man1/reachstim.1.gz
              ./usr/share/man/man1/reachstim-cli.1.gz ./usr/share/reachstim/tasks/drinking.json
              ./usr/share/reachstim/models/exo_arm.xml ./usr/lib/udev/rules.d/99-reachstim-ftdi.rules
+             ./usr/lib/udev/rules.d/99-reachstim-kinect.rules
              ./usr/share/doc/reachstim/README.md)
   string(FIND "${contents}" " ${path}\n" at)
   if(at EQUAL -1)
