@@ -1,7 +1,8 @@
 // Time per 640x480 frame of the colour-marker tracker (devices/camera/marker_tracking.h): HSV
 // conversion, then per marker inRange, the largest blob, its median depth and the deprojection, for the
 // three markers of the shipped demo recording, on its 20 frames rendered in memory (tools/marker_scene;
-// no file I/O in the timing). Also the accuracy against the recording's true centres.
+// no file I/O in the timing). Wall time and the thread's CPU time per frame: on a loaded machine the
+// difference is time spent waiting for a core. Also the accuracy against the recording's true centres.
 //
 //   bench_marker_tracker [--rounds N=20]     (N x 20 frames timed)
 #include "devices/camera/marker_tracking.h"
@@ -11,11 +12,20 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
 using namespace reachstim;
 using Clock = std::chrono::steady_clock;
+
+namespace {
+double threadCpuMs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   int rounds = 20;
@@ -53,10 +63,13 @@ int main(int argc, char** argv) {
     }
   }
   std::vector<double> ms;
+  std::vector<double> cpu_ms;
   for (int r = 0; r < rounds; ++r) {
     for (const auto& frame : frames) {
       const auto start = Clock::now();
+      const double cpu_start = threadCpuMs();
       const auto seen = tracker.track(frame.rgb, frame.depth);
+      cpu_ms.push_back(threadCpuMs() - cpu_start);
       ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - start).count());
       if (seen.size() != sequence.setup.markers.size()) {
         return 1;
@@ -64,15 +77,17 @@ int main(int argc, char** argv) {
     }
   }
   std::sort(ms.begin(), ms.end());
-  const auto at = [&](double q) {
-    return ms[static_cast<std::size_t>(q * static_cast<double>(ms.size() - 1))];
+  std::sort(cpu_ms.begin(), cpu_ms.end());
+  const auto at = [](const std::vector<double>& v, double q) {
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
   };
   std::printf(
       "{\"frames_timed\": %zu, \"width\": %d, \"height\": %d, \"markers\": %zu,\n"
       " \"ms_per_frame\": {\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f},\n"
+      " \"cpu_ms_per_frame\": {\"median\": %.3f, \"p95\": %.3f, \"max\": %.3f},\n"
       " \"accuracy\": {\"valid\": %d, \"of\": %d, \"mean_error_mm\": %.2f, \"max_error_mm\": %.2f}}\n",
       ms.size(), sequence.setup.intrinsics.width, sequence.setup.intrinsics.height,
-      sequence.setup.markers.size(), at(0.5), at(0.95), ms.back(), valid, total,
-      1000 * sum_m / std::max(valid, 1), 1000 * worst_m);
+      sequence.setup.markers.size(), at(ms, 0.5), at(ms, 0.95), ms.back(), at(cpu_ms, 0.5), at(cpu_ms, 0.95),
+      cpu_ms.back(), valid, total, 1000 * sum_m / std::max(valid, 1), 1000 * worst_m);
   return 0;
 }
