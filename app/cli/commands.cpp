@@ -19,6 +19,7 @@ int runProgressCommand(CommandOptions& options);
 int runEmulateCommand(CommandOptions& options);
 int runStimCommand(CommandOptions& options);
 int runSoakCommand(CommandOptions& options);
+int runTrackCommand(CommandOptions& options);
 
 namespace {
 // Register new commands here, in the order "help" lists them.
@@ -37,7 +38,8 @@ constexpr Command kCommands[] = {
     {"trial",
      "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
      "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] "
-     "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] --out DIR",
+     "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] [--tracker SPEC] "
+     "--out DIR",
      QT_TRANSLATE_NOOP("Cli", "headless trials on a virtual patient, with their report files"),
      runTrialCommand},
     {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR",
@@ -61,6 +63,9 @@ constexpr Command kCommands[] = {
     {"soak", "soak --trials N --seed S [--keep-timeseries] --out DIR",
      QT_TRANSLATE_NOOP("Cli", "randomised trials with faults, each checked for the safety property"),
      runSoakCommand},
+    {"track", "track --replay DIR --out FILE.csv",
+     QT_TRANSLATE_NOOP("Cli", "colour-marker positions (camera frame, m) of a recorded RGB-D sequence"),
+     runTrackCommand},
 };
 }  // namespace
 

@@ -36,6 +36,9 @@ struct TrialRunOptions {
   std::vector<FaultSpec> faults;  // a drill in every trial (--fault KIND@T; the virtual patient only)
   // The module link (--link): commands every trial on the wall clock; its counts go into summary.json.
   link::LinkListener* link = nullptr;
+  // --tracker SPEC (app/backends/tracker_spec.h): the camera that sees the hand and the objects during the
+  // trials; on the virtual patient its own simulated camera still serves the set-up. Empty: the backend's.
+  std::string tracker;
 };
 
 struct SubjectRun {

@@ -22,6 +22,7 @@ constexpr const char* kBackend = "devices/backend";
 constexpr const char* kStimulator = "devices/stimulator";
 constexpr const char* kExoskeleton = "devices/exoskeleton";
 constexpr const char* kGaze = "devices/gaze";
+constexpr const char* kTracker = "devices/tracker";
 constexpr const char* kSubject = "session/subject";
 constexpr const char* kSeed = "session/seed";
 constexpr const char* kExportDir = "reports/export_dir";
@@ -169,6 +170,15 @@ const std::vector<SettingSpec>& AppSettings::schema() {
        {},
        "",
        "the gaze source (mouse, or pupil:tcp://HOST:PORT[/SURFACE] for Pupil Core); empty = the mouse"},
+      {kTracker,
+       SettingType::String,
+       QString(),
+       {},
+       {},
+       {},
+       "",
+       "the camera that tracks the hand and the objects (kinect1[:DIR] or replay:DIR); empty = the backend's "
+       "own"},
       {kSubject,
        SettingType::String,
        "S1",
@@ -304,6 +314,12 @@ QString AppSettings::gaze() const {
 }
 void AppSettings::setGaze(const QString& spec) {
   setValue(kGaze, spec);
+}
+QString AppSettings::tracker() const {
+  return value(kTracker).toString();
+}
+void AppSettings::setTracker(const QString& spec) {
+  setValue(kTracker, spec);
 }
 QString AppSettings::subject() const {
   return value(kSubject).toString();

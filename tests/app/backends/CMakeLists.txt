@@ -7,3 +7,5 @@ reachstim_add_test(NAME tst_exoskeleton_spec SOURCES tst_exoskeleton_spec.cpp
                    LIBRARIES reachstim_backends reachstim::exoboard reachstim_board_on_pty LABELS sim)
 # The --gaze spec (mouse, or Pupil Core against the fake Pupil).
 reachstim_add_test(NAME tst_gaze_spec SOURCES tst_gaze_spec.cpp LIBRARIES reachstim_backends msgpackc-cxx LABELS unit)
+# The backends factory's --tracker spec (the camera on the shipped demo recording; no Kinect here).
+reachstim_add_test(NAME tst_tracker_spec SOURCES tst_tracker_spec.cpp LIBRARIES reachstim_backends LABELS sim)
