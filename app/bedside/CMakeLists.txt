@@ -13,6 +13,7 @@ add_library(reachstim_bedside STATIC
   simulated_hands.cpp
   simulated_setup.cpp
   headless_trial.cpp
+  live_fault_drill.cpp
   simulated_user.cpp
   stop_reactions.cpp
   threshold_poses.cpp

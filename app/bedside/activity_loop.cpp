@@ -48,6 +48,9 @@ void ActivityLoop::tick(const TickContext& context) noexcept {
     return;  // nothing submitted yet: the devices keep their safe power-up state
   }
   const TickContext local = localContext(context);
+  if (drill_) {
+    drill_->apply(context.now_s);  // so the tick a fault is due in already reads the broken devices
+  }
   current_->tick(local);
   if (clock_) {
     clock_->advance(kSamplePeriod);

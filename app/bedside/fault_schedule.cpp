@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace reachstim::bedside {
 
@@ -27,12 +28,7 @@ Result<Joint> jointNamed(std::string_view text) {
   return Error{"unknown joint '" + std::string(text) + "' (theta_u, phi_u or theta_f)"};
 }
 
-struct KindName {
-  std::string_view name;
-  FaultKind kind;
-  int joint;  // 0: none, 1: optional, 2: required
-};
-constexpr KindName kKinds[] = {
+constexpr FaultKindName kKinds[] = {
     {"estop", FaultKind::EStop, 0},
     {"encoder_freeze", FaultKind::EncoderFreeze, 0},
     {"encoder_nan", FaultKind::EncoderNan, 1},
@@ -45,6 +41,25 @@ constexpr KindName kKinds[] = {
 };
 
 }  // namespace
+
+std::span<const FaultKindName> faultKinds() {
+  return kKinds;
+}
+
+std::string faultText(const FaultSpec& spec) {
+  const auto* kind = std::find_if(std::begin(kKinds), std::end(kKinds),
+                                  [&](const FaultKindName& k) { return k.kind == spec.kind; });
+  std::string text(kind->name);
+  if (kind->joint != 0) {
+    text += ':' + std::string(name(spec.joint));
+  }
+  if (spec.kind == FaultKind::ExtraLoad) {
+    char torque[32];
+    std::snprintf(torque, sizeof torque, ":%g", spec.torque_Nm);
+    text += torque;
+  }
+  return text;
+}
 
 Result<FaultSpec> parseFaultSpec(std::string_view text) {
   const std::string whole(text);
@@ -68,7 +83,7 @@ Result<FaultSpec> parseFaultSpec(std::string_view text) {
   parts.push_back(rest);
 
   const auto* kind = std::find_if(std::begin(kKinds), std::end(kKinds),
-                                  [&](const KindName& k) { return k.name == parts[0]; });
+                                  [&](const FaultKindName& k) { return k.name == parts[0]; });
   if (kind == std::end(kKinds)) {
     return Error{"unknown fault '" + std::string(parts[0]) +
                  "' (estop, encoder_freeze, encoder_nan, encoder_jump, stim_no_ack, stim_unplugged, "
@@ -107,28 +122,48 @@ bool endangersUser(FaultKind kind) {
   return kind != FaultKind::TrackerLost && kind != FaultKind::ExtraLoad;
 }
 
-FaultSchedule::FaultSchedule(std::vector<FaultSpec> faults, FaultDrill* drill, EmergencyStop& emergencyStop)
+FaultSchedule::FaultSchedule(std::vector<FaultSpec> faults, FaultDrill* drill, EmergencyStop& emergencyStop,
+                             std::size_t capacity)
     : faults_(std::move(faults)), drill_(drill), emergencyStop_(emergencyStop) {
   std::stable_sort(faults_.begin(), faults_.end(),
                    [](const FaultSpec& a, const FaultSpec& b) { return a.time_s < b.time_s; });
+  faults_.reserve(std::max(capacity, faults_.size()));
 }
 
-void FaultSchedule::apply(double now_s) noexcept {
+bool FaultSchedule::add(const FaultSpec& fault) noexcept {
+  if (faults_.size() == faults_.capacity()) {
+    return false;  // inserting would allocate
+  }
+  const auto at =
+      std::upper_bound(faults_.begin() + static_cast<std::ptrdiff_t>(next_), faults_.end(), fault,
+                       [](const FaultSpec& a, const FaultSpec& b) { return a.time_s < b.time_s; });
+  faults_.insert(at, fault);
+  return true;
+}
+
+std::size_t FaultSchedule::apply(double now_s, FaultSpec* last) noexcept {
+  std::size_t injected = 0;
   // The tick clock is a multiple of 0.04 s summed up: a fault at T = 2.0 belongs to the tick at 2.0.
-  for (; next_ < faults_.size() && faults_[next_].time_s <= now_s + 1e-9; ++next_) {
+  for (; next_ < faults_.size() && faults_[next_].time_s <= now_s + 1e-9; ++next_, ++injected) {
     const FaultSpec& f = faults_[next_];
     if (f.kind == FaultKind::EStop) {
       emergencyStop_.raise(EStopSource::Button);
     } else if (drill_) {
       drill_->inject(f);
     }
+    if (last) {
+      *last = f;
+    }
   }
+  return injected;
 }
 
 void FaultSchedule::clear() noexcept {
   if (drill_) {
     drill_->clearFaults();
   }
+  faults_.clear();  // keeps the capacity
+  next_ = 0;
 }
 
 }  // namespace reachstim::bedside

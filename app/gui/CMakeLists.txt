@@ -1,6 +1,7 @@
 # The GUI's windows and wiring live in a library so tests drive the same code the executable runs.
 add_library(reachstim_gui_lib STATIC
   device_status.cpp
+  fault_drill_dialog.cpp
   gaze_link.cpp
   gui_recording.cpp
   recording_panel.cpp

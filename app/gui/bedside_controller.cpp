@@ -26,7 +26,11 @@ BedsideController::BedsideController(bedside::Backends backends, const BedsideOp
                  .arg(QString::fromStdString(backends_.description));
     return;
   }
-  loop_ = std::make_unique<bedside::ActivityLoop>(backends_.clock, options.mode == settings::RunMode::Fast);
+  if (backends_.faults) {
+    drill_ = std::make_unique<bedside::LiveFaultDrill>(*backends_.faults, emergencyStop_);
+  }
+  loop_ = std::make_unique<bedside::ActivityLoop>(backends_.clock, options.mode == settings::RunMode::Fast,
+                                                  drill_.get());
   timer_ = new QTimer(this);
   timer_->setInterval(kDrainIntervalMs);
   connect(timer_, &QTimer::timeout, this, &BedsideController::drain);
@@ -99,6 +103,28 @@ void BedsideController::therapistReset() {
   }
 }
 
+Result<FaultSpec> BedsideController::armFault(const QString& text) {
+  if (!drill_) {
+    return Error{tr("Fault drills are for the virtual patient; %1 cannot break on request.")
+                     .arg(QString::fromStdString(backends_.description))
+                     .toStdString()};
+  }
+  auto fault = bedside::parseFaultSpec(text.toStdString());
+  if (!fault) {
+    return fault;
+  }
+  if (!drill_->arm(*fault)) {
+    return Error{tr("Too many faults waiting to be armed; try again.").toStdString()};
+  }
+  return fault;
+}
+
+void BedsideController::repairFaults() {
+  if (drill_) {
+    drill_->requestRepair();
+  }
+}
+
 void BedsideController::drainInto(bedside::Activity& activity, bool emitSignals) {
   bedside::ActivityLog& log = activity.log();
   const auto firstRecord = static_cast<int>(log.telemetry.size());
@@ -148,6 +174,13 @@ void BedsideController::drain() {
   }
   if (current_) {
     drainInto(*current_, true);
+  }
+  if (drill_ && drill_->injectedCount() != drillReported_) {
+    FaultSpec last;
+    drill_->takeInjected(&last);
+    const auto count = static_cast<int>(drill_->injectedCount() - drillReported_);
+    drillReported_ = drill_->injectedCount();
+    emit faultInjected(QString::fromStdString(bedside::faultText(last)), count);
   }
   emit drained();
 }

@@ -20,6 +20,7 @@
 #include "app/bedside/activity.h"
 #include "app/bedside/activity_loop.h"
 #include "app/bedside/backends.h"
+#include "app/bedside/live_fault_drill.h"
 #include "app/settings/app_settings.h"
 #include "engine/runtime/fast_runner.h"
 #include "engine/runtime/realtime_runner.h"
@@ -83,6 +84,16 @@ class BedsideController : public QObject {
   // GUI thread. The therapist's explicit reset of the safe state, carried out by the next tick.
   void therapistReset();
 
+  // GUI thread. Whether the backend can break itself on request (the virtual patient's FaultDrill), for
+  // the training menu; hardware cannot.
+  bool faultDrillAvailable() const { return drill_ != nullptr; }
+  // GUI thread. Arms a fault drill "KIND@DELAY" (the faults of `reachstim-cli trial --fault`, parsed by
+  // the same parser; DELAY in s from the next tick that runs an activity, 0 = that tick). An error says
+  // why it was refused.
+  Result<FaultSpec> armFault(const QString& text);
+  // GUI thread. Repairs every drilled device and drops the faults not injected yet (by the next tick).
+  void repairFaults();
+
   // GUI thread. One drain pass now (the timer runs one every kDrainIntervalMs).
   void drain();
 
@@ -98,6 +109,9 @@ class BedsideController : public QObject {
   void drained();
   // GUI thread. emergencyStop() was called.
   void emergencyStopRequested(EStopSource source);
+  // GUI thread. The tick injected an armed fault (its text without the time, "brake_open:theta_u"); when
+  // several went in since the last drain pass, the last of them and how many.
+  void faultInjected(const QString& fault, int count);
 
  private:
   void startRunner();
@@ -108,6 +122,8 @@ class BedsideController : public QObject {
   QString runnerWarning_;
   bedside::Backends backends_;
   EmergencyStop emergencyStop_;
+  std::unique_ptr<bedside::LiveFaultDrill> drill_;  // only with a FaultDrill; used by the loop's tick
+  std::uint64_t drillReported_ = 0;                 // injected faults already signalled
   std::unique_ptr<bedside::ActivityLoop> loop_;
   std::shared_ptr<bedside::Activity> current_;
   std::shared_ptr<bedside::Activity> waiting_;  // to be handed over once the slot is free

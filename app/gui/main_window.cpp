@@ -2,6 +2,7 @@
 
 #include "app/bedside/activity.h"
 #include "app/gui/device_status.h"
+#include "app/gui/fault_drill_dialog.h"
 #include "app/gui/gaze_link.h"
 #include "app/gui/gui_recording.h"
 #include "app/gui/progress_tab.h"
@@ -23,6 +24,7 @@
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QHBoxLayout>
+#include <QMenuBar>
 #include <QPushButton>
 #include <QShortcut>
 #include <QSplitter>
@@ -74,6 +76,7 @@ MainWindow::MainWindow(settings::AppSettings& settings, const gui::BedsideOption
   splitter->setStretchFactor(1, 1);
   layout->addWidget(splitter, 1);
   setCentralWidget(central);
+  buildMenus();
 
   connect(emergencyStop_, &EmergencyStopButton::emergencyStopRequested, this,
           [this] { onEmergencyStop(EStopSource::Button); });
@@ -179,6 +182,30 @@ QWidget* MainWindow::buildHeader() {
   stopColumn->addWidget(reset_);
   row->addLayout(stopColumn);
   return header;
+}
+
+void MainWindow::buildMenus() {
+  QMenu* training = menuBar()->addMenu(tr("&Training"));
+  faultDrillAction_ = training->addAction(tr("&Fault drill…"), this, &MainWindow::showFaultDrill);
+  faultDrillAction_->setObjectName("faultDrillAction");
+  faultDrillAction_->setEnabled(controller_->faultDrillAvailable());
+  faultDrillAction_->setStatusTip(controller_->faultDrillAvailable()
+                                      ? tr("Break the virtual patient on purpose, to rehearse the safe stop.")
+                                      : tr("Fault drills need the virtual patient; real devices cannot break "
+                                           "on request."));
+}
+
+void MainWindow::showFaultDrill() {
+  if (!controller_->faultDrillAvailable()) {
+    return;
+  }
+  if (!faultDrill_) {
+    faultDrill_ = new gui::FaultDrillDialog(*controller_, this);
+    connect(faultDrill_, &gui::FaultDrillDialog::message, this,
+            [this](const QString& text) { statusBar()->showMessage(text); });
+  }
+  faultDrill_->show();
+  faultDrill_->raise();
 }
 
 void MainWindow::showGazeScreen() {

@@ -15,6 +15,7 @@
 #include <array>
 #include <memory>
 
+class QAction;
 class QPushButton;
 class QTabWidget;
 
@@ -34,6 +35,7 @@ class MonitorView;
 namespace reachstim::gui {
 
 class DeviceStatusPanel;
+class FaultDrillDialog;
 class GuiRecording;
 class RecordingPanel;
 class SessionRecords;
@@ -72,6 +74,10 @@ class MainWindow : public QMainWindow {
   plots::MonitorView* monitor() const { return monitor_; }
   ArmView* armView() const { return armView_; }
   GazeScreen* gazeScreen() const { return gazeScreen_.get(); }
+  // GUI thread. "Training > Fault drill...": enabled only when the backend can break on request.
+  QAction* faultDrillAction() const { return faultDrillAction_; }
+  // GUI thread. The drill's form once the action opened it (null before).
+  gui::FaultDrillDialog* faultDrillDialog() const { return faultDrill_; }
   // GUI thread. Opens (or raises) the gaze screen window for the user's monitor.
   void showGazeScreen();
   // GUI thread. The ticks the current activity had started when the stop was last pressed.
@@ -82,6 +88,8 @@ class MainWindow : public QMainWindow {
 
  private:
   QWidget* buildHeader();
+  void buildMenus();
+  void showFaultDrill();
   void onEmergencyStop(EStopSource source);
   void onTelemetry(int first, int count);
   void onEvents(int first, int count);
@@ -111,6 +119,8 @@ class MainWindow : public QMainWindow {
   ArmView* armView_ = nullptr;
   std::unique_ptr<GazeScreen> gazeScreen_;
   gui::GazeLink* gazeLink_ = nullptr;
+  QAction* faultDrillAction_ = nullptr;
+  gui::FaultDrillDialog* faultDrill_ = nullptr;
   std::uint64_t lastStopTick_ = 0;
   std::array<bedside::DeviceReport, bedside::kDeviceRoles> reports_{};  // polled every kDevicePollMs
 };

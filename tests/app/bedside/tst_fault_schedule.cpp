@@ -2,6 +2,7 @@
 // read as written, anything else is refused with a message naming the problem, and each fault is injected
 // once, at the first tick whose time is >= T.
 #include "app/bedside/fault_schedule.h"
+#include "app/bedside/live_fault_drill.h"
 
 #include <QtTest>
 
@@ -142,6 +143,68 @@ class TstFaultSchedule : public QObject {
     QCOMPARE(drill.injected.size(), std::size_t{2});  // each once
     schedule.clear();
     QCOMPARE(drill.cleared, 1);
+  }
+
+  // Every kind's text, read back by the parser, is the same fault (the GUI builds its text this way).
+  void faultTextReadsBackAsTheSameFault() {
+    QCOMPARE(faultKinds().size(), std::size_t{9});
+    for (const char* text : {"estop", "encoder_nan:phi_u", "brake_open:theta_f", "extra_load:theta_u:-2.5",
+                             "tracker_lost", "stim_unplugged"}) {
+      const auto spec = parseFaultSpec(std::string(text) + "@1");
+      QVERIFY2(spec, text);
+      QCOMPARE(QString::fromStdString(faultText(*spec)), QString(text));
+    }
+  }
+
+  // Faults added while the schedule runs keep the time order among those not injected yet, are refused
+  // once the reserved room is used (so the tick never allocates), and a clear drops the waiting ones.
+  void addedFaultsRunInTimeOrderWithinTheReservedRoom() {
+    RecordingDrill drill;
+    EmergencyStop stop;
+    FaultSchedule schedule({}, &drill, stop, 3);
+    QVERIFY(schedule.add(*parseFaultSpec("tracker_lost@0.2")));
+    QVERIFY(schedule.add(*parseFaultSpec("encoder_freeze@0.1")));
+    QVERIFY(schedule.add(*parseFaultSpec("stim_no_ack@0.3")));
+    QVERIFY(!schedule.add(*parseFaultSpec("stim_unplugged@0.4")));  // no room left
+    FaultSpec last;
+    QCOMPARE(schedule.apply(0.15, &last), std::size_t{1});
+    QCOMPARE(int(last.kind), int(FaultKind::EncoderFreeze));
+    QCOMPARE(schedule.apply(0.25, &last), std::size_t{1});
+    QCOMPARE(int(last.kind), int(FaultKind::TrackerLost));
+    schedule.clear();  // stim_no_ack never comes
+    QCOMPARE(schedule.apply(1.0), std::size_t{0});
+    QCOMPARE(drill.injected.size(), std::size_t{2});
+    QVERIFY(schedule.add(*parseFaultSpec("estop@0")));  // the room is free again
+  }
+
+  // The GUI's drill: a fault's time is a delay from the tick that takes it; the injected fault and the
+  // count come back; a repair clears the devices and drops what waits.
+  void liveDrillCountsTheDelayFromTheTickThatTakesIt() {
+    RecordingDrill drill;
+    EmergencyStop stop;
+    LiveFaultDrill live(drill, stop);
+    QVERIFY(live.arm(*parseFaultSpec("brake_open:phi_u@0.08")));
+    live.apply(10.0);  // taken here: due at 10.08
+    live.apply(10.04);
+    QVERIFY(drill.injected.empty());
+    FaultSpec shown;
+    QVERIFY(!live.takeInjected(&shown));
+    live.apply(10.08);
+    QCOMPARE(drill.injected.size(), std::size_t{1});
+    QCOMPARE(int(drill.injected[0].joint), int(Joint::ShoulderRotation));
+    QCOMPARE(live.injectedCount(), std::uint64_t{1});
+    QVERIFY(live.takeInjected(&shown));
+    QCOMPARE(int(shown.kind), int(FaultKind::BrakeOpen));
+    QVERIFY(live.arm(*parseFaultSpec("estop@0")));
+    live.apply(10.12);  // "now": the very tick that takes it
+    QVERIFY(stop.raised());
+    QVERIFY(live.arm(*parseFaultSpec("stim_no_ack@1")));
+    live.requestRepair();
+    live.apply(10.16);
+    live.apply(20.0);
+    QCOMPARE(drill.cleared, 1);
+    QCOMPARE(drill.injected.size(), std::size_t{1});  // the waiting one was dropped by the repair
+    QCOMPARE(live.injectedCount(), std::uint64_t{2});
   }
 };
 

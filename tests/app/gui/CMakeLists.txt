@@ -15,3 +15,4 @@ reachstim_add_test(NAME tst_device_lost SOURCES tst_device_lost.cpp
                    LIBRARIES reachstim_gui_lib reachstim_backends reachstim_fake_rehastim1 reachstim::exoboard util
                    LABELS gui)
 add_dependencies(tst_device_lost reachstim)
+reachstim_add_test(NAME tst_fault_drill_menu SOURCES tst_fault_drill_menu.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
