@@ -100,7 +100,13 @@ Result<Event> readEvent(const QSqlQuery& query) {
   }
   e.kind = *kind;
   const QByteArray detail = query.value(2).toString().toUtf8();
-  const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(detail.size()), e.detail.size() - 1);
+  std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(detail.size()), e.detail.size() - 1);
+  // A long text is cut at a character boundary: half a UTF-8 sequence would be invalid text in the exports
+  // (found by fuzz_db_rows).
+  while (n > 0 && n < static_cast<std::size_t>(detail.size()) &&
+         (static_cast<unsigned char>(detail[static_cast<qsizetype>(n)]) & 0xC0) == 0x80) {
+    --n;
+  }
   std::memcpy(e.detail.data(), detail.constData(), n);
   return e;
 }
