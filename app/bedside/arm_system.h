@@ -88,6 +88,8 @@ class ArmSystem final : public TickHandler, private StepClient {
   tasks::TaskState taskState() const { return taskState_.load(std::memory_order_acquire); }
   tasks::Question question() const { return question_.load(std::memory_order_acquire); }
   bool safetyLatched() const { return step_.latched(); }
+  // Tick thread only; real-time safe. Why the supervisor latched last ("" if it never did).
+  const char* faultReason() const noexcept { return step_.faultReason(); }
 
   // Consumer side of the queues (one consumer thread each).
   SpscQueue<TelemetryRecord, kTelemetryCapacity>& telemetry() { return telemetry_; }

@@ -1,5 +1,7 @@
 #include "app/bedside/trial_activity.h"
 
+#include <cstdio>
+
 #include "app/bedside/trial_outcome.h"
 
 #include "app/bedside/headless_trial.h"
@@ -54,6 +56,10 @@ void TrialActivity::afterAdvance(const TickContext& local) noexcept {
   ActivityStatus status;
   status.time_s = local.now_s;
   status.latched = system_->safetyLatched();
+  if (status.latched) {
+    // The header's safe-state line names the cause, as for the set-up activities.
+    std::snprintf(status.fault.data(), status.fault.size(), "%s", system_->faultReason());
+  }
   TrialStatus& t = status.trial;
   t.task = state;
   t.question = system_->question();
