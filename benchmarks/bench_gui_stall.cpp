@@ -6,8 +6,11 @@
 // also timed (QApplication::notify), to name what the longest one was.
 //
 //   bench_gui_stall [--fast F] [--subject S1..S5] [--probe-ms 5] [--no-gaze] [--task drinking]
+//                   [--seconds S]
 // --fast F runs the trial on the virtual clock F times faster than real time (more telemetry per GUI
-// tick: a heavier load on the event loop than a clinic ever sees).
+// tick: a heavier load on the event loop than a clinic ever sees). --seconds S runs trial after trial
+// until S s of wall time have passed (the GUI plotting a trial all along: the load of
+// latency_vs_cyclictest.sh's "loaded" case).
 #include "app/backends/simulated_backends.h"
 #include "app/bedside/files/calibration_json.h"
 #include "app/bedside/simulated_setup.h"
@@ -16,6 +19,7 @@
 #include "app/gui/setup_tab.h"
 #include "app/gui/trial_controller.h"
 #include "app/gui/trial_panel.h"
+#include "benchmarks/gui_probe.h"
 #include "tests/support/simulated_bedside.h"
 #include "widgets/gaze/gaze_screen.h"
 
@@ -38,68 +42,8 @@
 #include <vector>
 
 using namespace reachstim;
+using reachstim::bench::TimedApplication;
 using reachstim::gui::MainWindow;
-
-namespace {
-
-// Times each outermost event dispatch; keeps the longest with what received it.
-class TimedApplication : public QApplication {
- public:
-  using QApplication::QApplication;
-
-  bool notify(QObject* receiver, QEvent* event) override {
-    if (depth_++ > 0) {
-      const bool handled = QApplication::notify(receiver, event);
-      --depth_;
-      return handled;
-    }
-    const qint64 start = clock_.nsecsElapsed();
-    const int type = event->type();  // the event may be deleted by its handler
-    const char* name = receiver->metaObject()->className();
-    const bool handled = QApplication::notify(receiver, event);
-    const double ms = static_cast<double>(clock_.nsecsElapsed() - start) * 1e-6;
-    --depth_;
-    if (measuring_ && ms > longest_ms_) {
-      longest_ms_ = ms;
-      longest_receiver_ = name;
-      longest_type_ = type;
-    }
-    return handled;
-  }
-
-  void startMeasuring() {
-    clock_.start();
-    measuring_ = true;
-  }
-  void stopMeasuring() { measuring_ = false; }
-  double longestMs() const { return longest_ms_; }
-  const char* longestReceiver() const { return longest_receiver_; }
-  int longestType() const { return longest_type_; }
-
- private:
-  QElapsedTimer clock_;
-  int depth_ = 0;
-  bool measuring_ = false;
-  double longest_ms_ = 0.0;
-  const char* longest_receiver_ = "";
-  int longest_type_ = 0;
-};
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) {
-    return 0.0;
-  }
-  std::sort(v.begin(), v.end());
-  return v[static_cast<std::size_t>(std::lround(p * static_cast<double>(v.size() - 1)))];
-}
-
-// The machine's load (other processes compete for the cores the GUI thread needs).
-QString loadAverage() {
-  QFile file("/proc/loadavg");
-  return file.open(QIODevice::ReadOnly) ? QString::fromLatin1(file.readLine()).section(' ', 0, 2) : "?";
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
@@ -110,6 +54,7 @@ int main(int argc, char** argv) {
   int probe_ms = 5;
   bool gaze = true;
   QString task = "drinking";
+  double seconds = 0.0;  // 0: one trial
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--fast") && i + 1 < argc) {
       options.mode = settings::RunMode::Fast;
@@ -120,6 +65,8 @@ int main(int argc, char** argv) {
       probe_ms = std::max(1, std::atoi(argv[++i]));
     } else if (!std::strcmp(argv[i], "--task") && i + 1 < argc) {
       task = argv[++i];
+    } else if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) {
+      seconds = std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--no-gaze")) {
       gaze = false;
     } else {
@@ -174,31 +121,40 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  std::vector<double> lateness_ms;  // per probe: how long after it was due it ran
-  lateness_ms.reserve(1 << 16);
-  QElapsedTimer since;
-  QTimer probe;
-  probe.setTimerType(Qt::PreciseTimer);
-  probe.setInterval(probe_ms);
-  QObject::connect(&probe, &QTimer::timeout, [&] {
-    const double elapsed = static_cast<double>(since.nsecsElapsed()) * 1e-6;
-    since.start();
-    lateness_ms.push_back(std::max(0.0, elapsed - probe_ms));
-  });
-
-  bool done = false;
-  QObject::connect(&window.trialSession(), &gui::TrialController::trialFinished, [&] { done = true; });
+  bench::StallProbe probe(probe_ms);
+  int finished = 0;
+  QObject::connect(&window.trialSession(), &gui::TrialController::trialFinished, [&] { ++finished; });
   QElapsedTimer wall;
   wall.start();
   app.startMeasuring();
-  since.start();
   probe.start();
-  QTest::mouseClick(window.trialPanel()->runButton(), Qt::LeftButton);
-  while (!done && wall.elapsed() < 15 * 60 * 1000) {
+  const qint64 limit_ms = seconds > 0.0 ? static_cast<qint64>(seconds * 1000.0) : 15 * 60 * 1000;
+  int started = 0;
+  bool timedOut = false;
+  bool aborted = false;
+  while (true) {
+    if (finished == started) {
+      if (started > 0 && (seconds <= 0.0 || wall.elapsed() >= limit_ms)) {
+        break;
+      }
+      QTest::mouseClick(window.trialPanel()->runButton(), Qt::LeftButton);
+      ++started;
+    }
+    if (wall.elapsed() >= limit_ms && finished < started) {
+      if (seconds <= 0.0) {
+        timedOut = true;
+        break;
+      }
+      if (!aborted) {
+        window.trialSession().abort();  // time is up: the running trial ends as aborted
+        aborted = true;
+      }
+    }
     QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
   }
   probe.stop();
   app.stopMeasuring();
+  const bool done = !timedOut;
   const double trial_s = static_cast<double>(wall.elapsed()) * 1e-3;
   if (!done) {
     std::fprintf(stderr, "the trial did not finish within 15 minutes\n");
@@ -206,28 +162,26 @@ int main(int argc, char** argv) {
   }
 
   const auto& trials = window.trialSession().trials();
-  const auto count = [&](double above_ms) {
-    return std::count_if(lateness_ms.begin(), lateness_ms.end(), [&](double v) { return v > above_ms; });
-  };
   std::printf("GUI event loop during a %s trial, subject %s, %s, platform %s, gaze screen %s\n",
               qPrintable(task), qPrintable(options.subject),
               options.mode == settings::RunMode::RealTime
                   ? "25 Hz RealtimeRunner (wall clock)"
                   : qPrintable(QString("fast mode %1x").arg(options.fast_factor)),
               qPrintable(QGuiApplication::platformName()), gaze ? "shown" : "hidden");
-  std::printf("trial: %.1f s wall, outcome %s, %zu movements, telemetry dropped for the display: %llu\n",
-              trial_s, trials.empty() ? "none" : trials::name(trials.front().outcome),
-              trials.empty() ? std::size_t(0) : trials.front().movements.size(),
-              static_cast<unsigned long long>(window.trialSession().activity()->telemetryDropped()));
+  std::printf(
+      "trials: %d in %.1f s wall; the first: outcome %s, %zu movements; telemetry dropped for the "
+      "display (last trial): %llu\n",
+      finished, trial_s, trials.empty() ? "none" : trials::name(trials.front().outcome),
+      trials.empty() ? std::size_t(0) : trials.front().movements.size(),
+      static_cast<unsigned long long>(window.trialSession().activity()->telemetryDropped()));
   std::printf("probe every %d ms: %zu probes; lateness median %.2f ms, p99 %.2f ms, p99.9 %.2f ms\n",
-              probe_ms, lateness_ms.size(), percentile(lateness_ms, 0.5), percentile(lateness_ms, 0.99),
-              percentile(lateness_ms, 0.999));
+              probe_ms, probe.probes(), probe.percentileMs(0.5), probe.percentileMs(0.99),
+              probe.percentileMs(0.999));
   std::printf("longest event-loop stall: %.1f ms; stalls over 40 ms (one tick): %ld, over 100 ms: %ld\n",
-              lateness_ms.empty() ? 0.0 : *std::max_element(lateness_ms.begin(), lateness_ms.end()),
-              static_cast<long>(count(40.0)), static_cast<long>(count(100.0)));
+              probe.longestMs(), probe.countOver(40.0), probe.countOver(100.0));
   const char* type = QMetaEnum::fromType<QEvent::Type>().valueToKey(app.longestType());
   std::printf("longest single event dispatch: %.1f ms (%s, %s)\n", app.longestMs(), app.longestReceiver(),
               type ? type : "user event");
-  std::printf("load average at the end: %s\n", qPrintable(loadAverage()));
+  std::printf("load average at the end: %s\n", qPrintable(bench::loadAverage()));
   return 0;
 }

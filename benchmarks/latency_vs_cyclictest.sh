@@ -6,14 +6,25 @@
 # cyclictest holds /dev/cpu_dma_latency at 0 us while it runs; that request is system-wide, so the
 # benchmark, running at the same time, gets the same C-state treatment.
 #
-#   benchmarks/latency_vs_cyclictest.sh [SECONDS=60] [PRIORITY=80] [BUILD_DIR=build]
+# MODE "loaded" measures under load: the GUI plotting trials (bench_gui_stall --seconds: the real main
+# window running drinking trials on the virtual patient in real time, under xvfb-run when it is installed,
+# else offscreen) plus two CPU hogs (busy shell loops, SCHED_OTHER), started before and stopped after the
+# measurement. The GUI's own 25 Hz trial loop is a third SCHED_FIFO thread then, as at the bedside.
+#
+#   benchmarks/latency_vs_cyclictest.sh [SECONDS=60] [PRIORITY=80] [BUILD_DIR=build] [MODE=idle|loaded]
 set -euo pipefail
 
 seconds="${1:-60}"
 priority="${2:-80}"
 here="$(cd "$(dirname "$0")/.." && pwd)"
 build="${3:-$here/build}"
+mode="${4:-idle}"
 bench="$build/bin/bench_realtime_latency"
+gui="$build/bin/bench_gui_stall"
+case "$mode" in
+  idle | loaded) ;;
+  *) echo "MODE must be idle or loaded, not '$mode'" >&2; exit 2 ;;
+esac
 interval_us=40000
 loops=$(( seconds * 1000000 / interval_us ))
 
@@ -30,8 +41,35 @@ if [ ! -x "$bench" ]; then
   exit 2
 fi
 
+if [ "$mode" = loaded ] && [ ! -x "$gui" ]; then
+  echo "no $gui: build it first (cmake --build $build --target bench_gui_stall)" >&2
+  exit 2
+fi
+
 tmp="$(mktemp -d)"
-trap 'rm -rf "$tmp"' EXIT
+load_pids=()
+stop_load() {
+  for pid in "${load_pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+}
+trap 'stop_load; rm -rf "$tmp"' EXIT
+
+gui_pid=""
+if [ "$mode" = loaded ]; then
+  settle=15  # the GUI runs a headless set-up, opens the window and starts its first trial
+  if command -v xvfb-run >/dev/null 2>&1; then
+    xvfb-run -a -s "-screen 0 1920x1080x24" "$gui" --seconds $(( seconds + settle + 5 )) >"$tmp/gui.txt" 2>&1 &
+  else
+    QT_QPA_PLATFORM=offscreen "$gui" --seconds $(( seconds + settle + 5 )) >"$tmp/gui.txt" 2>&1 &
+  fi
+  gui_pid=$!
+  for _ in 1 2; do
+    ( while :; do :; done ) &
+    load_pids+=("$!")
+  done
+  echo "load: the GUI plotting trials (pid $gui_pid) and two CPU hogs (${load_pids[*]}); ${settle} s to settle" >&2
+  sleep "$settle"
+fi
+echo "machine before: $(uptime)" >&2
 
 echo "running both for ${seconds} s: interval ${interval_us} us, SCHED_FIFO priority ${priority}, mlockall" >&2
 "$bench" --seconds "$seconds" --priority "$priority" --period-ms 40 >"$tmp/bench.txt" 2>&1 &
@@ -42,6 +80,12 @@ ct_pid=$!
 bench_rc=0; ct_rc=0
 wait "$bench_pid" || bench_rc=$?
 wait "$ct_pid" || ct_rc=$?
+echo "machine after: $(uptime)" >&2
+stop_load
+gui_rc=0
+if [ -n "$gui_pid" ]; then
+  wait "$gui_pid" || gui_rc=$?
+fi
 if [ "$bench_rc" -ne 0 ] || [ "$ct_rc" -ne 0 ]; then
   echo "benchmark exit $bench_rc, cyclictest exit $ct_rc" >&2
   cat "$tmp/bench.txt" "$tmp/ct.txt" >&2
@@ -73,9 +117,14 @@ read -r c_ticks c_min c_p50 c_p99 c_max c_avg c_ov <<<"$ct_stats"
 c_fifo="granted"
 grep -qi "unable to change scheduling policy" "$tmp/ct.txt" && c_fifo="refused"
 
-printf '\nwake-up latency, %s s, interval %s us, SCHED_FIFO priority %s, same run\n' "$seconds" "$interval_us" "$priority"
+printf '\nwake-up latency, %s s, interval %s us, SCHED_FIFO priority %s, same run, %s\n' "$seconds" "$interval_us" \
+  "$priority" "$mode"
 printf '%-24s %10s %10s %10s %10s %10s %10s %9s\n' "" cycles "min us" "p50 us" "p99 us" "max us" "avg us" fifo
 printf '%-24s %10s %10s %10s %10s %10s %10s %9s\n' bench_realtime_latency "$b_ticks" "$b_min" "$b_p50" "$b_p99" "$b_max" "$b_avg" "$b_fifo"
 printf '%-24s %10s %10s %10s %10s %10s %10s %9s\n' cyclictest "$c_ticks" "$c_min" "$c_p50" "$c_p99" "$c_max" "$c_avg" "$c_fifo"
 printf 'benchmark overruns: %s; cyclictest samples over 10 ms: %s\n' "$b_over" "$c_ov"
 grep '^warning:' "$tmp/bench.txt" || true
+if [ -n "$gui_pid" ]; then
+  printf 'load: the GUI (exit %s) and two CPU hogs; the GUI reported:\n' "$gui_rc"
+  sed 's/^/  /' "$tmp/gui.txt"
+fi
