@@ -23,6 +23,7 @@
 #include <QMetaEnum>
 #include <QPushButton>
 #include <QSettings>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -122,12 +123,33 @@ int main(int argc, char** argv) {
                      }
                    });
   int started = 0;
+  int resets = 0;  // therapist resets after a trial that ended in the safe state
   while (setup_s + trials_s < session_s) {
     if (finished == started) {
-      QTest::mouseClick(window.trialPanel()->runButton(), Qt::LeftButton);
+      auto& trials = window.trialSession();
+      if (!trials.canRun()) {
+        // A trial that ended in the safe state (a fault the session met) needs the therapist's reset,
+        // as at the bedside; the next trial starts after it.
+        window.controller().therapistReset();
+        ++resets;
+        if (!tools::ScriptedTherapist::waitFor([&] { return trials.canRun(); }, 10.0)) {
+          std::fprintf(stderr, "trial %d cannot start (last outcome %s, emergency stop %d)\n", started + 1,
+                       trials.trials().empty() ? "none" : trials::name(trials.trials().back().outcome),
+                       int(window.controller().emergencyStopRaised()));
+          return 1;
+        }
+      }
+      // The Run button is enabled once the panel has taken in the last trial (and its recording closed).
+      QPushButton* run = window.trialPanel()->runButton();
+      if (!tools::ScriptedTherapist::waitFor([&] { return run->isEnabled(); }, 10.0)) {
+        std::fprintf(stderr, "trial %d: the Run button stays disabled\n", started + 1);
+        return 1;
+      }
+      QTest::mouseClick(run, Qt::LeftButton);
       ++started;
-      if (!window.trialSession().running()) {
-        std::fprintf(stderr, "trial %d did not start\n", started);
+      if (!trials.running()) {
+        std::fprintf(stderr, "trial %d did not start: %s\n", started,
+                     qPrintable(window.statusBar()->currentMessage()));
         return 1;
       }
     }
@@ -139,8 +161,12 @@ int main(int argc, char** argv) {
   const double rssEnd = bench::residentMiB();
 
   int completed = 0;
+  QStringList outcomes;
   for (const auto& t : window.trialSession().trials()) {
     completed += t.outcome == trials::TrialOutcome::Completed;
+    if (t.outcome != trials::TrialOutcome::Completed) {
+      outcomes << QString("trial %1 %2").arg(t.trial).arg(trials::name(t.outcome));
+    }
   }
   std::printf(
       "simulated session, subject %s, fast mode %gx (virtual clock), platform %s, gaze screen %s, "
@@ -151,6 +177,8 @@ int main(int argc, char** argv) {
       "bedside time: %.0f s (set-up %.0f s + %d trials %.0f s, %d completed); wall time %.1f s "
       "(set-up %.1f s)\n",
       setup_s + trials_s, setup_s, finished, trials_s, completed, wall_s, setupWall_s);
+  std::printf("not completed: %s; therapist resets: %d\n",
+              outcomes.isEmpty() ? "none" : qPrintable(outcomes.join(", ")), resets);
   std::printf(
       "resident memory: start %.1f MiB, after set-up %.1f MiB, after trial 1 %.1f MiB, end %.1f MiB "
       "(end - after trial 1: %+.1f MiB over %d trials)\n",

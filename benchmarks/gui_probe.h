@@ -115,8 +115,8 @@ inline double residentMiB() {
   if (!file.open(QIODevice::ReadOnly)) {
     return -1.0;
   }
-  while (!file.atEnd()) {
-    const QByteArray line = file.readLine();
+  // readAll(): a /proc file has no size, so atEnd() is true before the first read.
+  for (const QByteArray& line : file.readAll().split('\n')) {
     if (line.startsWith("VmRSS:")) {
       return line.mid(6).trimmed().split(' ').front().toDouble() / 1024.0;
     }

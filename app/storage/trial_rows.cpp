@@ -102,7 +102,7 @@ Result<Event> readEvent(const QSqlQuery& query) {
   const QByteArray detail = query.value(2).toString().toUtf8();
   std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(detail.size()), e.detail.size() - 1);
   // A long text is cut at a character boundary: half a UTF-8 sequence would be invalid text in the exports
-  // (found by fuzz_db_rows).
+  // (fuzz_db_rows' UTF-8 property on the corpus input long_detail).
   while (n > 0 && n < static_cast<std::size_t>(detail.size()) &&
          (static_cast<unsigned char>(detail[static_cast<qsizetype>(n)]) & 0xC0) == 0x80) {
     --n;
