@@ -27,7 +27,6 @@
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QMetaEnum>
 #include <QPushButton>
 #include <QSettings>
 #include <QTemporaryDir>
@@ -174,14 +173,6 @@ int main(int argc, char** argv) {
       finished, trial_s, trials.empty() ? "none" : trials::name(trials.front().outcome),
       trials.empty() ? std::size_t(0) : trials.front().movements.size(),
       static_cast<unsigned long long>(window.trialSession().activity()->telemetryDropped()));
-  std::printf("probe every %d ms: %zu probes; lateness median %.2f ms, p99 %.2f ms, p99.9 %.2f ms\n",
-              probe_ms, probe.probes(), probe.percentileMs(0.5), probe.percentileMs(0.99),
-              probe.percentileMs(0.999));
-  std::printf("longest event-loop stall: %.1f ms; stalls over 40 ms (one tick): %ld, over 100 ms: %ld\n",
-              probe.longestMs(), probe.countOver(40.0), probe.countOver(100.0));
-  const char* type = QMetaEnum::fromType<QEvent::Type>().valueToKey(app.longestType());
-  std::printf("longest single event dispatch: %.1f ms (%s, %s)\n", app.longestMs(), app.longestReceiver(),
-              type ? type : "user event");
-  std::printf("load average at the end: %s\n", qPrintable(bench::loadAverage()));
+  bench::printEventLoopReport(probe, app, probe_ms);
   return 0;
 }

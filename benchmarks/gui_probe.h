@@ -8,11 +8,13 @@
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QMetaEnum>
 #include <QObject>
 #include <QTimer>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace reachstim::bench {
@@ -122,6 +124,19 @@ inline double residentMiB() {
     }
   }
   return -1.0;
+}
+
+// The event loop's figures as both GUI benchmarks print them, with the load at the end.
+inline void printEventLoopReport(const StallProbe& probe, const TimedApplication& app, int probe_ms) {
+  std::printf("probe every %d ms: %zu probes; lateness median %.2f ms, p99 %.2f ms, p99.9 %.2f ms\n",
+              probe_ms, probe.probes(), probe.percentileMs(0.5), probe.percentileMs(0.99),
+              probe.percentileMs(0.999));
+  std::printf("longest event-loop stall: %.1f ms; stalls over 40 ms (one tick): %ld, over 100 ms: %ld\n",
+              probe.longestMs(), probe.countOver(40.0), probe.countOver(100.0));
+  const char* type = QMetaEnum::fromType<QEvent::Type>().valueToKey(app.longestType());
+  std::printf("longest single event dispatch: %.1f ms (%s, %s)\n", app.longestMs(), app.longestReceiver(),
+              type ? type : "user event");
+  std::printf("load average at the end: %s\n", qPrintable(loadAverage()));
 }
 
 }  // namespace reachstim::bench
