@@ -92,6 +92,8 @@ class ArmSystem final : public TickHandler, private StepClient {
   // The running movement's ordinal (TaskStateMachine::movementName), kLinkMovement for a MoveHand, -1.
   int currentMovement() const { return movement_.load(std::memory_order_acquire); }
   static constexpr int kLinkMovement = -2;
+  // Tick thread only; real-time safe. Why the supervisor latched last ("" if it never did).
+  const char* faultReason() const noexcept { return step_.faultReason(); }
 
   // Consumer side of the queues (one consumer thread each).
   SpscQueue<TelemetryRecord, kTelemetryCapacity>& telemetry() { return telemetry_; }

@@ -19,3 +19,4 @@ add_dependencies(tst_device_lost reachstim)
 # The gaze screen fed by Pupil Core (the fake Pupil); the tracker lost mid-selection.
 reachstim_add_test(NAME tst_gaze_tracker SOURCES tst_gaze_tracker.cpp LIBRARIES reachstim_gui_lib reachstim_backends
                    msgpackc-cxx LABELS gui)
+reachstim_add_test(NAME tst_fault_drill_menu SOURCES tst_fault_drill_menu.cpp LIBRARIES reachstim_gui_lib reachstim_backends LABELS gui sim)
