@@ -315,6 +315,22 @@
         <source>with --link: the HMAC-SHA256 key (the file&apos;s bytes without a trailing newline)</source>
         <translation>mit --link: der HMAC-SHA256-Schlüssel (die Bytes der Datei ohne abschließenden Zeilenumbruch)</translation>
     </message>
+    <message>
+        <source>colour-marker positions (camera frame, m) of a recorded RGB-D sequence</source>
+        <translation>Positionen der Farbmarker (Kamerasystem, m) einer aufgezeichneten RGB-D-Sequenz</translation>
+    </message>
+    <message>
+        <source>the recorded folder: intrinsics.json, markers.json, frames.csv and its PNGs</source>
+        <translation>der aufgezeichnete Ordner: intrinsics.json, markers.json, frames.csv und seine PNGs</translation>
+    </message>
+    <message>
+        <source>the marker positions, one row per frame and marker</source>
+        <translation>die Markerpositionen, eine Zeile je Bild und Marker</translation>
+    </message>
+    <message>
+        <source>the camera that sees the hand and the objects during the trials (kinect1[:DIR] or replay:DIR; docs/CAMERA_TRACKER.md)</source>
+        <translation>die Kamera, die während der Durchgänge Hand und Gegenstände sieht (kinect1[:DIR] oder replay:DIR; docs/CAMERA_TRACKER.md)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -612,6 +628,10 @@
         <source>The link&apos;s HMAC-SHA256 key file (needed off loopback).</source>
         <translation>Die Schlüsseldatei (HMAC-SHA256) der Verbindung (nötig außerhalb von Loopback).</translation>
     </message>
+    <message>
+        <source>A camera in place of the backend&apos;s hand tracker: kinect1[:DIR] or replay:DIR.</source>
+        <translation>Eine Kamera anstelle des Handtrackers des Backends: kinect1[:DIR] oder replay:DIR.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -740,6 +760,14 @@ Der Therapeut startet das System neu.</translation>
         <source>The fast mode runs a simulated world faster than real time; %1 has none.</source>
         <translation>Der Schnellmodus lässt eine simulierte Welt schneller als in Echtzeit laufen; %1 hat keine.</translation>
     </message>
+    <message>
+        <source>Fault drills are for the virtual patient; %1 cannot break on request.</source>
+        <translation>Fehlerübungen gibt es nur am virtuellen Patienten; %1 kann nicht auf Wunsch ausfallen.</translation>
+    </message>
+    <message>
+        <source>Too many faults waiting to be armed; try again.</source>
+        <translation>Zu viele Fehler warten auf das Auslösen; bitte erneut versuchen.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::DeviceStatusPanel</name>
@@ -802,6 +830,129 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>%1 lost: %2</source>
         <translation>%1 getrennt: %2</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::FaultDrillDialog</name>
+    <message>
+        <source>Emergency stop pressed</source>
+        <translation>Not-Aus gedrückt</translation>
+    </message>
+    <message>
+        <source>Encoders freeze</source>
+        <translation>Encoder frieren ein</translation>
+    </message>
+    <message>
+        <source>An encoder reports no number</source>
+        <translation>Ein Encoder meldet keine Zahl</translation>
+    </message>
+    <message>
+        <source>An encoder jumps by 20°</source>
+        <translation>Ein Encoder springt um 20°</translation>
+    </message>
+    <message>
+        <source>Stimulator stops acknowledging</source>
+        <translation>Stimulator quittiert nicht mehr</translation>
+    </message>
+    <message>
+        <source>Stimulator unplugged</source>
+        <translation>Stimulator ausgesteckt</translation>
+    </message>
+    <message>
+        <source>A brake fails open</source>
+        <translation>Eine Bremse versagt (offen)</translation>
+    </message>
+    <message>
+        <source>Extra load on a joint</source>
+        <translation>Zusätzliche Last an einem Gelenk</translation>
+    </message>
+    <message>
+        <source>Tracker loses the hand</source>
+        <translation>Tracker verliert die Hand</translation>
+    </message>
+    <message>
+        <source>shoulder elevation</source>
+        <translation>Schulterelevation</translation>
+    </message>
+    <message>
+        <source>shoulder rotation</source>
+        <translation>Schulterrotation</translation>
+    </message>
+    <message>
+        <source>elbow</source>
+        <translation>Ellbogen</translation>
+    </message>
+    <message>
+        <source>Fault drill (virtual patient)</source>
+        <translation>Fehlerübung (virtueller Patient)</translation>
+    </message>
+    <message>
+        <source>Break the virtual patient on purpose and watch ReachStim stop safely: the header names the cause. Repair the devices, then reset the safe state.</source>
+        <translation>Den virtuellen Patienten absichtlich stören und zusehen, wie ReachStim sicher anhält: die Kopfzeile nennt die Ursache. Danach die Geräte reparieren und den sicheren Zustand zurücksetzen.</translation>
+    </message>
+    <message>
+        <source> Nm</source>
+        <translation> Nm</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>now</source>
+        <translation>sofort</translation>
+    </message>
+    <message>
+        <source>Fault:</source>
+        <translation>Fehler:</translation>
+    </message>
+    <message>
+        <source>Joint:</source>
+        <translation>Gelenk:</translation>
+    </message>
+    <message>
+        <source>Extra torque:</source>
+        <translation>Zusätzliches Moment:</translation>
+    </message>
+    <message>
+        <source>After:</source>
+        <translation>Nach:</translation>
+    </message>
+    <message>
+        <source>Arm fault</source>
+        <translation>Fehler scharf schalten</translation>
+    </message>
+    <message>
+        <source>Repair all devices</source>
+        <translation>Alle Geräte reparieren</translation>
+    </message>
+    <message>
+        <source>Devices repaired; faults not injected yet dropped. Reset the safe state to go on.</source>
+        <translation>Geräte repariert; noch nicht ausgelöste Fehler verworfen. Zum Weitermachen den sicheren Zustand zurücksetzen.</translation>
+    </message>
+    <message>
+        <source>Injected %1 faults, the last: %2.</source>
+        <translation>%1 Fehler ausgelöst, der letzte: %2.</translation>
+    </message>
+    <message>
+        <source>Injected: %1.</source>
+        <translation>Ausgelöst: %1.</translation>
+    </message>
+    <message>
+        <source>Not armed: %1</source>
+        <translation>Nicht scharf geschaltet: %1</translation>
+    </message>
+    <message>
+        <source>Armed: %1, in %2 s.</source>
+        <translation>Scharf geschaltet: %1, in %2 s.</translation>
+    </message>
+    <message>
+        <source>Armed: %1, now.</source>
+        <translation>Scharf geschaltet: %1, sofort.</translation>
+    </message>
+    <message>
+        <source>Fault drill: %1</source>
+        <translation>Fehlerübung: %1</translation>
     </message>
 </context>
 <context>
@@ -977,6 +1128,22 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>%1 lost (%2): stimulation off, brakes locked. Reconnect it and restart ReachStim.</source>
         <translation>%1 getrennt (%2): Stimulation aus, Bremsen fest. Neu verbinden und ReachStim neu starten.</translation>
+    </message>
+    <message>
+        <source>&amp;Training</source>
+        <translation>&amp;Training</translation>
+    </message>
+    <message>
+        <source>&amp;Fault drill…</source>
+        <translation>&amp;Fehlerübung…</translation>
+    </message>
+    <message>
+        <source>Break the virtual patient on purpose, to rehearse the safe stop.</source>
+        <translation>Den virtuellen Patienten absichtlich stören, um den sicheren Halt zu üben.</translation>
+    </message>
+    <message>
+        <source>Fault drills need the virtual patient; real devices cannot break on request.</source>
+        <translation>Fehlerübungen brauchen den virtuellen Patienten; echte Geräte können nicht auf Wunsch ausfallen.</translation>
     </message>
 </context>
 <context>

@@ -315,6 +315,22 @@
         <source>with --link: the HMAC-SHA256 key (the file&apos;s bytes without a trailing newline)</source>
         <translation>con --link: la chiave HMAC-SHA256 (i byte del file senza il ritorno a capo finale)</translation>
     </message>
+    <message>
+        <source>colour-marker positions (camera frame, m) of a recorded RGB-D sequence</source>
+        <translation>posizioni dei marcatori colorati (sistema della telecamera, m) di una sequenza RGB-D registrata</translation>
+    </message>
+    <message>
+        <source>the recorded folder: intrinsics.json, markers.json, frames.csv and its PNGs</source>
+        <translation>la cartella registrata: intrinsics.json, markers.json, frames.csv e i suoi PNG</translation>
+    </message>
+    <message>
+        <source>the marker positions, one row per frame and marker</source>
+        <translation>le posizioni dei marcatori, una riga per fotogramma e marcatore</translation>
+    </message>
+    <message>
+        <source>the camera that sees the hand and the objects during the trials (kinect1[:DIR] or replay:DIR; docs/CAMERA_TRACKER.md)</source>
+        <translation>la telecamera che vede la mano e gli oggetti durante le prove (kinect1[:DIR] o replay:DIR; docs/CAMERA_TRACKER.md)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -612,6 +628,10 @@
         <source>The link&apos;s HMAC-SHA256 key file (needed off loopback).</source>
         <translation>Il file della chiave HMAC-SHA256 del collegamento (necessario fuori dal loopback).</translation>
     </message>
+    <message>
+        <source>A camera in place of the backend&apos;s hand tracker: kinect1[:DIR] or replay:DIR.</source>
+        <translation>Una telecamera al posto del tracker della mano del backend: kinect1[:DIR] o replay:DIR.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::ArmView</name>
@@ -740,6 +760,14 @@ Il terapista riavvia il sistema.</translation>
         <source>The fast mode runs a simulated world faster than real time; %1 has none.</source>
         <translation>La modalità veloce fa scorrere un mondo simulato più veloce del tempo reale; %1 non ne ha.</translation>
     </message>
+    <message>
+        <source>Fault drills are for the virtual patient; %1 cannot break on request.</source>
+        <translation>Le esercitazioni di guasto sono per il paziente virtuale; %1 non può guastarsi a richiesta.</translation>
+    </message>
+    <message>
+        <source>Too many faults waiting to be armed; try again.</source>
+        <translation>Troppi guasti in attesa di essere attivati; riprovare.</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::gui::DeviceStatusPanel</name>
@@ -802,6 +830,129 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>%1 lost: %2</source>
         <translation>%1 perso: %2</translation>
+    </message>
+</context>
+<context>
+    <name>reachstim::gui::FaultDrillDialog</name>
+    <message>
+        <source>Emergency stop pressed</source>
+        <translation>Arresto di emergenza premuto</translation>
+    </message>
+    <message>
+        <source>Encoders freeze</source>
+        <translation>Gli encoder si bloccano</translation>
+    </message>
+    <message>
+        <source>An encoder reports no number</source>
+        <translation>Un encoder non riporta un numero</translation>
+    </message>
+    <message>
+        <source>An encoder jumps by 20°</source>
+        <translation>Un encoder salta di 20°</translation>
+    </message>
+    <message>
+        <source>Stimulator stops acknowledging</source>
+        <translation>Lo stimolatore smette di confermare</translation>
+    </message>
+    <message>
+        <source>Stimulator unplugged</source>
+        <translation>Stimolatore scollegato</translation>
+    </message>
+    <message>
+        <source>A brake fails open</source>
+        <translation>Un freno cede (aperto)</translation>
+    </message>
+    <message>
+        <source>Extra load on a joint</source>
+        <translation>Carico aggiuntivo su un&apos;articolazione</translation>
+    </message>
+    <message>
+        <source>Tracker loses the hand</source>
+        <translation>Il tracker perde la mano</translation>
+    </message>
+    <message>
+        <source>shoulder elevation</source>
+        <translation>elevazione della spalla</translation>
+    </message>
+    <message>
+        <source>shoulder rotation</source>
+        <translation>rotazione della spalla</translation>
+    </message>
+    <message>
+        <source>elbow</source>
+        <translation>gomito</translation>
+    </message>
+    <message>
+        <source>Fault drill (virtual patient)</source>
+        <translation>Esercitazione di guasto (paziente virtuale)</translation>
+    </message>
+    <message>
+        <source>Break the virtual patient on purpose and watch ReachStim stop safely: the header names the cause. Repair the devices, then reset the safe state.</source>
+        <translation>Guastare di proposito il paziente virtuale e osservare ReachStim fermarsi in sicurezza: l&apos;intestazione indica la causa. Poi riparare i dispositivi e azzerare lo stato sicuro.</translation>
+    </message>
+    <message>
+        <source> Nm</source>
+        <translation> Nm</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>now</source>
+        <translation>subito</translation>
+    </message>
+    <message>
+        <source>Fault:</source>
+        <translation>Guasto:</translation>
+    </message>
+    <message>
+        <source>Joint:</source>
+        <translation>Articolazione:</translation>
+    </message>
+    <message>
+        <source>Extra torque:</source>
+        <translation>Coppia aggiuntiva:</translation>
+    </message>
+    <message>
+        <source>After:</source>
+        <translation>Dopo:</translation>
+    </message>
+    <message>
+        <source>Arm fault</source>
+        <translation>Attiva il guasto</translation>
+    </message>
+    <message>
+        <source>Repair all devices</source>
+        <translation>Ripara tutti i dispositivi</translation>
+    </message>
+    <message>
+        <source>Devices repaired; faults not injected yet dropped. Reset the safe state to go on.</source>
+        <translation>Dispositivi riparati; i guasti non ancora iniettati sono stati scartati. Azzerare lo stato sicuro per continuare.</translation>
+    </message>
+    <message>
+        <source>Injected %1 faults, the last: %2.</source>
+        <translation>%1 guasti iniettati, l&apos;ultimo: %2.</translation>
+    </message>
+    <message>
+        <source>Injected: %1.</source>
+        <translation>Iniettato: %1.</translation>
+    </message>
+    <message>
+        <source>Not armed: %1</source>
+        <translation>Non attivato: %1</translation>
+    </message>
+    <message>
+        <source>Armed: %1, in %2 s.</source>
+        <translation>Attivato: %1, tra %2 s.</translation>
+    </message>
+    <message>
+        <source>Armed: %1, now.</source>
+        <translation>Attivato: %1, subito.</translation>
+    </message>
+    <message>
+        <source>Fault drill: %1</source>
+        <translation>Esercitazione di guasto: %1</translation>
     </message>
 </context>
 <context>
@@ -977,6 +1128,22 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>%1 lost (%2): stimulation off, brakes locked. Reconnect it and restart ReachStim.</source>
         <translation>%1 perso (%2): stimolazione spenta, freni bloccati. Ricollegarlo e riavviare ReachStim.</translation>
+    </message>
+    <message>
+        <source>&amp;Training</source>
+        <translation>&amp;Addestramento</translation>
+    </message>
+    <message>
+        <source>&amp;Fault drill…</source>
+        <translation>&amp;Esercitazione di guasto…</translation>
+    </message>
+    <message>
+        <source>Break the virtual patient on purpose, to rehearse the safe stop.</source>
+        <translation>Guastare di proposito il paziente virtuale, per esercitarsi nell&apos;arresto sicuro.</translation>
+    </message>
+    <message>
+        <source>Fault drills need the virtual patient; real devices cannot break on request.</source>
+        <translation>Le esercitazioni di guasto richiedono il paziente virtuale; i dispositivi reali non possono guastarsi a richiesta.</translation>
     </message>
 </context>
 <context>
