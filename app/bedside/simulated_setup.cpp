@@ -94,7 +94,7 @@ Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const Sim
         continue;
       }
       const Eigen::Vector3d& s = procedure.suggested(i);
-      bedside.hands().guideTo({s[0], s[1], s[2]}, options.guide_speed_rad_s);
+      bedside.hands().guideTo({s[0], s[1], s[2]}, options.pose_guide_speed_rad_s);
       ActuatorCommand free = ActuatorCommand::safe();
       free.brakes_lock = {false, false, false};
       bool running = true;

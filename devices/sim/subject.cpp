@@ -41,20 +41,24 @@ struct CohortRow {
 // arm at 60 deg elevation (S5 shoulder 0.75 -> 0.8), since the draft's torques leave out the 1.3 kg
 // exoskeleton; S2 and S4 delays 60 / 70 -> 120 ms: their light arms move faster, so with the draft's delays
 // the identified ARX delay came out at 4 samples (paper: 6; we require 5-7 for every subject, from any set-up
-// pose); the electromechanical delay is what sets it, so that is what we lengthened.
+// pose); the electromechanical delay is what sets it, so that is what we lengthened. Then S1, S3, S5
+// shoulder / elbow 0.85 / 0.6, 0.80 / 0.6, 0.80 / 0.7 -> 0.90 / 0.8, 0.90 / 0.8, 0.92 / 0.85 (with the
+// shoulder tissue halved, subject.h): paper 2.2's brakes "hold the arm in any posture when the stimulation
+// is switched off" under a "slight under-compensation", so the arm's load must stay below what a brake
+// stops a moving arm with (kinetic, 0.75 of static), not only at its static limit (docs/SAFETY.md).
 // clang-format off
 constexpr CohortRow kCohort[] = {
 //  name  sex           kg  m     comp sh/el  Tmax DM DA  DP   BIC  Qth  Qsat Td   tau1 tau2 kx     mu_min Tfat Trec B_sh wear
 //  phi_f sag     elbow_sag twist  rise   droop  cam yaw tilt roll x     y     z
-  {"S1", Sex::Male,   80, 1.82, 0.85, 0.6, 9,  5,   4,   7,   2.0, 9,   80,  60,  60,  +0.25, 0.30,  90, 150, 1.0, 1.0,
+  {"S1", Sex::Male,   80, 1.82, 0.90, 0.8, 9,  5,   4,   7,   2.0, 9,   80,  60,  60,  +0.25, 0.30,  90, 150, 1.0, 1.0,
    20,   0.0006, 0.00078, 0.005, 0.003, 0.15,  -6,  18,  0,  1.10, 0.10, 0.35},
   {"S2", Sex::Female, 60, 1.65, 0.95, 0.8, 5,  3,   2.5, 4,   1.2, 6,   120, 50,  50,  -0.15, 0.40, 150, 120, 0.6, 1.0,
    25,   0.0015, 0.00195, 0.010, 0.008, 0.45,   4,  22,  2,  1.00, 0.25, 0.30},
-  {"S3", Sex::Male,   70, 1.75, 0.80, 0.6, 8,  4,   4,   6,   2.5, 10,  100, 70,  60,  +0.40, 0.25,  60, 200, 1.2, 0.9,
+  {"S3", Sex::Male,   70, 1.75, 0.90, 0.8, 8,  4,   4,   6,   2.5, 10,  100, 70,  60,  +0.40, 0.25,  60, 200, 1.2, 0.9,
    15,   0.0020, 0.00260, 0.010, 0.010, 0.45,  -3,  15, -1,  1.20, 0.05, 0.40},
   {"S4", Sex::Female, 68, 1.70, 0.90, 0.7, 6,  3.5, 3,   5,   1.6, 7,   120, 60,  50,  -0.30, 0.35, 120, 150, 0.8, 1.1,
    30,   0.0012, 0.00156, 0.010, 0.006, 0.40,   8,  20,  1,  1.05, 0.20, 0.32},
-  {"S5", Sex::Male,   90, 1.86, 0.80, 0.7, 12, 6,   5,   10,  3.0, 12,  90,  80,  70,  +0.10, 0.20,  45, 240, 1.5, 0.85,
+  {"S5", Sex::Male,   90, 1.86, 0.92, 0.85, 12, 6,   5,   10,  3.0, 12,  90,  80,  70,  +0.10, 0.20,  45, 240, 1.5, 0.85,
    18,   0.0015, 0.00195, 0.010, 0.008, 0.48,  -8,  25, -2,  1.15, 0.00, 0.45},
 };
 // clang-format on

@@ -186,10 +186,15 @@ void SequentialMover::finishJoint(int joint, const JointArray& measured) {
 
 void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& tick) {
   if (!lockAnglesKnown_) {
-    return;  // nothing has been locked by the mover yet
+    // Every brake is locked until the first activation: a joint that slides before it is a slip too.
+    lockAngles_ = measured;
+    lockAnglesKnown_ = true;
+    return;
   }
   for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
-    if (j == activeJoint_ && activations_[j].busy()) {
+    // The active joint is watched while its ramp-up still holds the brake (paper 2.5.2: the charge builds
+    // up against the locked joint), not once the brake is released.
+    if (j == activeJoint_ && activations_[j].busy() && activations_[j].phase() != JointPhase::RampUp) {
       continue;
     }
     const bool drifted = std::abs(measured[j] - lockAngles_[j]) > setup_.config.slip_threshold_rad;

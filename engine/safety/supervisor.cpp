@@ -39,6 +39,16 @@ void SafetySupervisor::updateCounters(const SensorFrame& frame, const TickContex
     lastFreshAt_s_ = context.now_s;
   }
   consecutiveOverruns_ = context.overrun ? consecutiveOverruns_ + 1 : 0;
+  for (Joint j : kAllJoints) {
+    const std::size_t i = index(j);
+    if (!commandedLock_[i]) {
+      heldKnown_[i] = false;
+    } else if (!heldKnown_[i] && frame.angles_valid && std::isfinite(frame.angles[i]) &&
+               frame.time_s - lockedSince_s_[i] >= kSlipAnchorAfter_s - 1e-9) {
+      heldAt_[i] = frame.angles[i];
+      heldKnown_[i] = true;
+    }
+  }
 }
 
 bool SafetySupervisor::findFault(const SensorFrame& frame, const ActuatorCommand& proposed,
@@ -97,6 +107,15 @@ bool SafetySupervisor::findFault(const SensorFrame& frame, const ActuatorCommand
         lockedFor >= limits_.brake_response_s - 1e-9) {
       *event = Event::make(t, EventKind::SafetyFault, "%s brake does not hold (told to lock %.3f s ago)",
                            name(j).data(), lockedFor);
+      return true;
+    }
+  }
+  for (Joint j : kAllJoints) {
+    const double slid = std::abs(frame.angles[index(j)] - heldAt_[index(j)]);
+    if (frame.angles_valid && heldKnown_[index(j)] && !atMost(slid, limits_.max_locked_slip_rad)) {
+      *event = Event::make(t, EventKind::SafetyFault,
+                           "brake slip on %s: %.1f deg through the locked brake (allowed %.1f deg)",
+                           name(j).data(), slid * 180.0 / M_PI, limits_.max_locked_slip_rad * 180.0 / M_PI);
       return true;
     }
   }
@@ -186,6 +205,9 @@ std::vector<std::string> SafetySupervisor::preflight(const SafetyLimits& limits)
   }
   if (!(limits.brake_response_s >= 0.0 && std::isfinite(limits.brake_response_s))) {
     problems.push_back("brake response allowance " + fmt(limits.brake_response_s) + " s is not >= 0");
+  }
+  if (!(limits.max_locked_slip_rad > 0.0)) {
+    problems.push_back("allowed brake slip " + fmt(limits.max_locked_slip_rad) + " rad is not positive");
   }
   if (limits.max_missed_acks < 0) {
     problems.push_back("max missed acks " + std::to_string(limits.max_missed_acks) + " is negative");

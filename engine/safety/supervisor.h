@@ -22,7 +22,10 @@
 //     jumps: no arm in the exoskeleton moves that fast);
 //  7. every brake this supervisor commanded locked at least brake_response_s ago reads locked (a brake
 //     that failed open; skipped while angles_valid is false);
-//  8. charge per muscle finite, >= 0, <= its calibrated maximum and <= the device limit.
+//  8. charge per muscle finite, >= 0, <= its calibrated maximum and <= the device limit;
+//  9. no joint held by its brake slides more than max_locked_slip_rad through it: the angle a joint has
+//     kSlipAnchorAfter_s after its brake was commanded locked (engaged, the joint stopped) is where it is
+//     held; a load the brake cannot hold (an extra weight, a push, a worn brake) ends in the safe state.
 // Every comparison is written so that NaN, in the data or in the limits, counts as a violation.
 
 #include "engine/common/arm.h"
@@ -33,6 +36,7 @@
 
 #include <array>
 #include <atomic>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -51,7 +55,15 @@ struct SafetyLimits {
   int max_consecutive_overruns = 2;    // consecutive; one more is a fault
   double max_joint_speed_rad_s = 6.0;  // ~340 deg/s; a falling forearm stays well below
   double brake_response_s = 0.2;       // a brake commanded locked reads locked within this time
+  // The slip a locked joint may make before it is a fault: well above the 1.5 deg the mover reports and
+  // corrects as a brake slip (MotionConfig::slip_threshold_rad) and the up to ~6 deg a threshold ramp's
+  // decaying contraction pushes its locked joint (docs/SAFETY.md).
+  double max_locked_slip_rad = 10.0 * M_PI / 180.0;
 };
+
+// How long after a lock command the joint's angle becomes where the brake holds it (check 9): the coil has
+// engaged (30 ms) and the joint has stopped against it.
+inline constexpr double kSlipAnchorAfter_s = 0.5;
 
 // Any thread; real-time safe. True when supervise() wrote an event (all its events have a detail).
 inline bool hasEvent(const Event& event) {
@@ -109,6 +121,8 @@ class SafetySupervisor {
   JointArray jointSpeed_rad_s_{};  // between the last two fresh valid frames
   BrakeArray commandedLock_{};     // what the last supervise() returned (check 7)
   JointArray lockedSince_s_{};     // tick time at which commandedLock_ became true
+  JointArray heldAt_{};            // check 9: where each locked joint is held
+  BrakeArray heldKnown_{};         // heldAt_ is set (the lock is older than kSlipAnchorAfter_s)
 };
 
 }  // namespace reachstim

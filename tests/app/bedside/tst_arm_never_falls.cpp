@@ -100,14 +100,6 @@ class TstArmNeverFalls : public QObject {
     const QString where = worstOver(
         subject, 2, [](const std::string& n) { return n.rfind("thresholds", 0) != 0; }, &worst);
     QVERIFY2(worst > 0.0, qPrintable("no stop measured: " + where));
-    if (subject != "S2" && subject != "S4") {
-      QEXPECT_FAIL(
-          "",
-          "KNOWN (docs/SAFETY.md): at poses above ~80-95 deg elevation (12-pose calibration, the step "
-          "response) and for a forearm moving at the stop, spring/band residual plus tissue exceed the "
-          "brake's holding or kinetic torque (S1, S3, S5)",
-          Continue);
-    }
     QVERIFY2(worst <= kAllowed_rad, qPrintable(where));
   }
 

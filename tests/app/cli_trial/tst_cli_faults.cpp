@@ -81,6 +81,7 @@ class TstCliFaults : public QObject {
   Q_OBJECT
   QTemporaryDir dir_;
   double ramp_s_ = 0, middle_s_ = 0, hold_s_ = 0;  // the three moments, from a trial without faults
+  double elbowRamp_s_ = 0;                         // early in the elbow's ramp-up (brake still locked)
   QString outcome_;                                // that trial's outcome
 
   CliRun trial(const QStringList& faults, const QString& out) {
@@ -124,6 +125,12 @@ class TstCliFaults : public QObject {
                             .arg(last)
                             .arg(holdFrom)
                             .arg(holdTo)));
+    for (std::size_t i = first; i <= last && elbowRamp_s_ == 0; ++i) {
+      if (ts.at(i, "phase") == "ramp_up:theta_f" && ts.at(i + 5, "phase") == "ramp_up:theta_f") {
+        elbowRamp_s_ = ts.number(i + 2, "time_s");
+      }
+    }
+    QVERIFY2(elbowRamp_s_ > 0, "no elbow ramp-up in the movement to the object");
     ramp_s_ = ts.number(first + 3, "time_s");
     middle_s_ = ts.number((first + last) / 2, "time_s");
     hold_s_ = ts.number((holdFrom + holdTo) / 2, "time_s");
@@ -256,6 +263,52 @@ class TstCliFaults : public QObject {
         slips + faults > 0,
         qPrintable(QString("%1 with %2 slips and %3 faults reported").arg(outcome).arg(slips).arg(faults)));
     QVERIFY2(safeRow(ts, ts.rows.size() - 1), qPrintable(rowText(ts, ts.rows.size() - 1)));
+  }
+
+  // A load the locked brake cannot hold, on every joint, where no controller fights it: before the first
+  // movement (every brake locked) and for the elbow during its ramp-up (the charge builds up against its
+  // locked brake). The joint's slide is a recorded brake slip, and beyond the allowed slip a safe stop.
+  void extraLoadSlidingThroughALockedBrakeIsASlipAndASafeStop_data() {
+    QTest::addColumn<QString>("fault");
+    QTest::addColumn<QString>("joint");
+    QTest::addColumn<bool>("inElbowRamp");
+    QTest::newRow("the forearm pushed down, all locked") << "extra_load:theta_f:-2"
+                                                         << "theta_f" << false;
+    QTest::newRow("the forearm pushed down, elbow ramp") << "extra_load:theta_f:-2"
+                                                         << "theta_f" << true;
+    QTest::newRow("a push sideways, all locked") << "extra_load:phi_u:3"
+                                                 << "phi_u" << false;
+    QTest::newRow("the arm pushed down, all locked") << "extra_load:theta_u:-7"
+                                                     << "theta_u" << false;
+  }
+  void extraLoadSlidingThroughALockedBrakeIsASlipAndASafeStop() {
+    QFETCH(QString, fault);
+    QFETCH(QString, joint);
+    QFETCH(bool, inElbowRamp);
+    const double at_s = inElbowRamp ? elbowRamp_s_ : 0.5;
+    const QString out = dir_.filePath(QString("slide %1").arg(QTest::currentDataTag()));
+    const CliRun run = trial({QString("%1@%2").arg(fault).arg(at_s, 0, 'f', 3)}, out);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    const Table ts = readCsv(out + "/timeseries.csv");
+    const Table events = readCsv(out + "/events.csv");
+    double slip_s = -1, stop_s = -1;
+    for (const auto& e : events.rows) {
+      const QString k = e[events.column("kind")], detail = e[events.column("detail")];
+      const double t = e[events.column("time_s")].toDouble();
+      if (t >= at_s && slip_s < 0 && k == "brake_slip" && detail.contains(joint)) {
+        slip_s = t;
+      }
+      if (t >= at_s && stop_s < 0 && k == "safety_fault" && detail.contains("brake slip on " + joint)) {
+        stop_s = t;
+      }
+    }
+    QVERIFY2(slip_s >= 0, qPrintable("no brake slip on " + joint + " recorded"));
+    QVERIFY2(stop_s >= slip_s, qPrintable("no safe stop for the slip on " + joint));
+    const std::size_t stopRow = firstRowAtOrAfter(ts, stop_s);
+    QVERIFY(stopRow < ts.rows.size());
+    for (std::size_t i = stopRow; i < ts.rows.size(); ++i) {
+      QVERIFY2(safeRow(ts, i), qPrintable(rowText(ts, i)));
+    }
   }
 
   void refusesWhatItCannotRead_data() {

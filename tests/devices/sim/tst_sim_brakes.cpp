@@ -5,6 +5,8 @@
 
 #include <QtTest>
 
+#include <algorithm>
+
 #include <tuple>
 
 using namespace reachstim;
@@ -80,8 +82,13 @@ class TstSimBrakes : public QObject {
     auto vp = makePatient(s);
     QVERIFY(vp);
     vp->setPose({60 * kDeg, 0.0, 30 * kDeg});
-    runTicks(*vp, only(Muscle::DeltoidMedial, v_max), 3.0);
-    const double crosstalk = s.crosstalk_kx * vp->muscleTorque(Muscle::DeltoidMedial);
+    // The largest crosstalk while the contraction lasts: the arm also rises through its elevation brake,
+    // and the torque-angle factor lowers the torque as it does.
+    double crosstalk = 0.0;
+    for (int k = 0; k < 75; ++k) {
+      runTicks(*vp, only(Muscle::DeltoidMedial, v_max), kSamplePeriod);
+      crosstalk = std::max(crosstalk, s.crosstalk_kx * vp->muscleTorque(Muscle::DeltoidMedial));
+    }
     const double phi = vp->trueAngles()[index(Joint::ShoulderRotation)];
     qInfo("S3 at v_max: crosstalk %.2f Nm, phi_u slipped %.1f deg", crosstalk, phi / kDeg);
     QVERIFY(crosstalk > s.brake_holding_Nm[1] + s.bearing_friction_Nm[1]);

@@ -63,12 +63,15 @@ class TstElbowLawOnPatient : public QObject {
     for (const JointTick& t : run.ticks) {
       QVERIFY(t.signal >= 0.0 && t.signal <= stim(s, Muscle::Biceps).max_uC + 1e-9);
     }
-    QEXPECT_FAIL(
-        "",
-        "BUG elbow law: with c_e = 0.067 uC/sample the forearm passes the 1 deg band at 50-100 deg/s "
-        "(after dropping when the brake opens), and slides 10-20 deg through the 1.5 Nm brake (the 40 ms "
-        "lead of bbdca08 does not help)",
-        Continue);
+    // S3's forearm, on its elbow band of 0.8 (docs/VIRTUAL_PATIENT.md section 4), now holds from 60 to 80.
+    if (QByteArray(QTest::currentDataTag()) != "S3 flex 60->80") {
+      QEXPECT_FAIL(
+          "",
+          "BUG elbow law: with c_e = 0.067 uC/sample the forearm passes the 1 deg band at 50-100 deg/s "
+          "(after dropping when the brake opens), and slides 10-20 deg through the 1.5 Nm brake (the 40 ms "
+          "lead of bbdca08 does not help)",
+          Continue);
+    }
     QVERIFY2(std::abs(deg(run.trueAfterHold) - toDeg) < 1.5,
              qPrintable(QString("%1 deg 1 s after locking").arg(deg(run.trueAfterHold))));
   }
@@ -93,12 +96,6 @@ class TstElbowLawOnPatient : public QObject {
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
     QVERIFY(run.end != JointEnd::None);
     const double lowest = deg(*std::min_element(run.truth.begin(), run.truth.end()));
-    QEXPECT_FAIL(
-        "",
-        "BUG first elbow activation: the ramp goes to half of the stand-in intensity, about the biceps "
-        "onset (2.2-2.7 uC), so when the brake opens the forearm falls from 60 to 45-47 deg before "
-        "0.067 uC/sample can hold it",
-        Continue);
     QVERIFY2(lowest > 55.0, qPrintable(QString("the forearm fell to %1 deg").arg(lowest)));
   }
 

@@ -139,6 +139,77 @@ class TstSupervisor : public QObject {
     QCOMPARE(e.kind, EventKind::SafetyFault);
     QVERIFY2(QByteArray(e.detail.data()).contains("theta_u brake does not hold"), e.detail.data());
   }
+  // Check 9: a joint held by its brake (phi_u in proposed()) that slides through it further than the
+  // allowed slip trips, naming the joint; a released joint (theta_f) moving as far does not.
+  void lockedJointSlidingBeyondTheAllowedSlipTrips() {
+    SafetyLimits limits = testLimits();
+    limits.max_locked_slip_rad = 0.1;
+    EmergencyStop estop;
+    SafetySupervisor s(limits, estop);
+    Event e;
+    const auto anchorTicks = static_cast<std::uint64_t>(std::ceil(kSlipAnchorAfter_s / 0.04)) + 1;
+    SensorFrame f = cleanFrame(0);
+    for (std::uint64_t i = 0; i < anchorTicks; ++i) {
+      f = cleanFrame(at(i).now_s);
+      QVERIFY(same(s.supervise(f, proposed(), at(i), &e), proposed()));
+    }
+    // Held at 0.1 rad; it slides 0.02 rad per tick (0.5 rad/s, no encoder jump), the released elbow too.
+    std::uint64_t i = anchorTicks;
+    for (; i < anchorTicks + 5; ++i) {  // up to the allowed 0.1 rad: still fine
+      f = cleanFrame(at(i).now_s);
+      f.angles[1] = 0.1 - 0.02 * double(i - anchorTicks + 1) + 1e-9;
+      f.angles[2] = 1.0 - 0.02 * double(i - anchorTicks + 1);
+      QVERIFY2(same(s.supervise(f, proposed(), at(i), &e), proposed()), e.detail.data());
+    }
+    f = cleanFrame(at(i).now_s);
+    f.angles[1] = 0.1 - 0.12;
+    f.angles[2] = 1.0 - 0.12;
+    QVERIFY(isSafe(s.supervise(f, proposed(), at(i), &e)));
+    QCOMPARE(e.kind, EventKind::SafetyFault);
+    QVERIFY2(QByteArray(e.detail.data()).contains("brake slip on phi_u: 6.9 deg through the locked brake"),
+             e.detail.data());
+  }
+  // Where a joint is held is taken only once its lock is kSlipAnchorAfter_s old: a joint still stopping
+  // against a brake that just locked is not slipping, and a joint released and locked again is held anew.
+  void slipIsMeasuredFromWhereTheSettledLockHolds() {
+    SafetyLimits limits = testLimits();
+    limits.max_locked_slip_rad = 0.1;
+    EmergencyStop estop;
+    SafetySupervisor s(limits, estop);
+    Event e;
+    ActuatorCommand free = proposed();
+    free.brakes_lock = {false, false, false};
+    std::uint64_t i = 0;
+    double angle = 0.1;
+    const auto tick = [&](const ActuatorCommand& c) {
+      SensorFrame f = cleanFrame(at(i).now_s);
+      f.angles[1] = angle;
+      const ActuatorCommand out = s.supervise(f, c, at(i), &e);
+      ++i;
+      return out;
+    };
+    for (int k = 0; k < 20; ++k, angle -= 0.02) {  // released: moves 0.4 rad
+      QVERIFY2(same(tick(free), free), e.detail.data());
+    }
+    for (int k = 0; k < 10; ++k, angle -= 0.02) {  // locked, still stopping within the first 0.4 s
+      QVERIFY2(same(tick(proposed()), proposed()), e.detail.data());
+    }
+    for (int k = 0; k < 20; ++k) {  // held where it came to rest
+      QVERIFY2(same(tick(proposed()), proposed()), e.detail.data());
+    }
+    angle -= 0.15;
+    QVERIFY(isSafe(tick(proposed())));
+    QVERIFY2(QByteArray(e.detail.data()).contains("brake slip on phi_u"), e.detail.data());
+  }
+  void allowedSlipMustBePositive() {
+    SafetyLimits limits = testLimits();
+    limits.max_locked_slip_rad = kNaN;
+    bool named = false;
+    for (const std::string& p : SafetySupervisor::preflight(limits)) {
+      named = named || p.find("allowed brake slip") != std::string::npos;
+    }
+    QVERIFY(named);
+  }
   void cleanFramesPassTheCommandUnchanged() {
     EmergencyStop estop;
     SafetySupervisor s(testLimits(), estop);
