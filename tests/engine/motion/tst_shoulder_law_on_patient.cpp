@@ -66,9 +66,17 @@ double meanOfLastActive(const ActivationRun& run, int n) {
   return count > 0 ? sum / count : std::nan("");
 }
 
-void configureShoulder(ShoulderLaw& law, const CalibratedSubject& s, const MotionConfig& config) {
+// A charge limit below the calibrated maximum: on the supported arm (docs/VIRTUAL_PATIENT.md section 4)
+// the calibrated maximum lifts S1 and S3 to the top of the range, where no target lies beyond it.
+double loweredLimit(const CalibratedSubject& s) {
+  const auto& dm = stim(s, Muscle::DeltoidMedial);
+  return dm.threshold_uC + 0.6 * (dm.max_uC - dm.threshold_uC);
+}
+
+void configureShoulder(ShoulderLaw& law, const CalibratedSubject& s, const MotionConfig& config,
+                       double max_uC = 0.0) {
   law.configure(s.calibration.shoulder.design, stim(s, Muscle::DeltoidMedial).threshold_uC,
-                stim(s, Muscle::DeltoidMedial).max_uC, config);
+                max_uC > 0.0 ? max_uC : stim(s, Muscle::DeltoidMedial).max_uC, config);
   law.setStoredIntensity(stim(s, Muscle::DeltoidMedial).threshold_uC);  // as the first trial starts
 }
 
@@ -112,7 +120,9 @@ class TstShoulderLawOnPatient : public QObject {
     QVERIFY2(std::abs(deg(run.measuredAtEnd) - toDeg) < 1.0,
              qPrintable(QString::number(deg(run.measuredAtEnd))));
     // The reference reaches the target after N1 + N = 100 samples (4 s); the error rule cannot fire before.
-    QVERIFY(run.activeTicks > config.reference_hold_samples + config.reference_transition_samples);
+    // (the rule may fire on the very sample the reference arrives: S3 tracks it to within 1 deg)
+    QVERIFY2(run.activeTicks >= config.reference_hold_samples + config.reference_transition_samples,
+             qPrintable(QString("ended after %1 active ticks").arg(run.activeTicks)));
     QVERIFY(run.activeTicks < 200);
     // Locked with the holding charge: the arm stays where it was placed.
     QVERIFY2(std::abs(deg(run.trueAfterHold) - toDeg) < 1.5,
@@ -231,13 +241,14 @@ class TstShoulderLawOnPatient : public QObject {
     auto& p = *patient;
     MotionConfig config;
     ShoulderLaw law;
-    configureShoulder(law, s, config);
+    const double limit = loweredLimit(s);
+    configureShoulder(law, s, config, limit);
     JointActivation activation(law, config);
-    // 115 deg is inside the joint range (0..120) but above what the calibrated maximum can lift.
+    // 115 deg is inside the joint range (0..120) but above what the charge limit can lift.
     placeAt(p, {90 * kDeg, 0.2, 1.0});
     const ActivationRun run = runActivation(p, activation, Joint::ShoulderElevation, 115 * kDeg);
     QCOMPARE(run.end, JointEnd::Saturated);
-    QCOMPARE(run.lastSignal, stim(s, Muscle::DeltoidMedial).max_uC);
+    QCOMPARE(run.lastSignal, limit);
     QVERIFY(deg(run.measuredAtEnd) < 110.0);
     // At least the last 2 s were at the maximum.
     int atMax = 0;
@@ -245,7 +256,7 @@ class TstShoulderLawOnPatient : public QObject {
       if (it->phase != JointPhase::Active) {
         continue;
       }
-      if (it->signal < stim(s, Muscle::DeltoidMedial).max_uC) {
+      if (it->signal < limit) {
         break;
       }
       ++atMax;
@@ -304,8 +315,8 @@ class TstShoulderLawOnPatient : public QObject {
     QFETCH(QByteArray, name);
     auto& s = subjects_[name];
     const double uMin = stim(s, Muscle::DeltoidMedial).threshold_uC;
-    const double uMax = stim(s, Muscle::DeltoidMedial).max_uC;
-    // Where the maximum charge holds the arm, measured on the patient with a plain constant charge.
+    const double uMax = loweredLimit(s);
+    // Where the charge limit holds the arm, measured on the patient with a plain constant charge.
     double ceiling = 0.0;
     {
       const auto patient = motion_test::freshPatient(s);

@@ -22,6 +22,13 @@ SafetyLimits testLimits() {
   return l;
 }
 
+// Check 9 with an allowed slip of 0.1 rad.
+SafetyLimits slipTestLimits() {
+  SafetyLimits l = testLimits();
+  l.max_locked_slip_rad = 0.1;
+  return l;
+}
+
 // A frame that passes every check at tick time t.
 SensorFrame cleanFrame(double t) {
   SensorFrame f;
@@ -142,10 +149,8 @@ class TstSupervisor : public QObject {
   // Check 9: a joint held by its brake (phi_u in proposed()) that slides through it further than the
   // allowed slip trips, naming the joint; a released joint (theta_f) moving as far does not.
   void lockedJointSlidingBeyondTheAllowedSlipTrips() {
-    SafetyLimits limits = testLimits();
-    limits.max_locked_slip_rad = 0.1;
     EmergencyStop estop;
-    SafetySupervisor s(limits, estop);
+    SafetySupervisor s(slipTestLimits(), estop);
     Event e;
     const auto anchorTicks = static_cast<std::uint64_t>(std::ceil(kSlipAnchorAfter_s / 0.04)) + 1;
     SensorFrame f = cleanFrame(0);
@@ -172,10 +177,8 @@ class TstSupervisor : public QObject {
   // Where a joint is held is taken only once its lock is kSlipAnchorAfter_s old: a joint still stopping
   // against a brake that just locked is not slipping, and a joint released and locked again is held anew.
   void slipIsMeasuredFromWhereTheSettledLockHolds() {
-    SafetyLimits limits = testLimits();
-    limits.max_locked_slip_rad = 0.1;
     EmergencyStop estop;
-    SafetySupervisor s(limits, estop);
+    SafetySupervisor s(slipTestLimits(), estop);
     Event e;
     ActuatorCommand free = proposed();
     free.brakes_lock = {false, false, false};
