@@ -43,9 +43,9 @@ struct CohortRow {
 // the identified ARX delay came out at 4 samples (paper: 6; we require 5-7 for every subject, from any set-up
 // pose); the electromechanical delay is what sets it, so that is what we lengthened. Then S1, S3, S5
 // shoulder / elbow 0.85 / 0.6, 0.80 / 0.6, 0.80 / 0.7 -> 0.90 / 0.8, 0.90 / 0.8, 0.92 / 0.85 (with the
-// shoulder tissue halved, subject.h): paper 2.2's brakes "hold the arm in any posture when the stimulation
-// is switched off" under a "slight under-compensation", so the arm's load must stay below what a brake
-// stops a moving arm with (kinetic, 0.75 of static), not only at its static limit (docs/SAFETY.md).
+// shoulder tissue 2.0 -> 1.5 Nm/rad, subject.h): paper 2.2's brakes "hold the arm in any posture when the
+// stimulation is switched off" under a "slight under-compensation", so the arm's load must stay below what
+// a brake stops a moving arm with (kinetic, 0.75 of static), not only at its static limit (docs/SAFETY.md).
 // clang-format off
 constexpr CohortRow kCohort[] = {
 //  name  sex           kg  m     comp sh/el  Tmax DM DA  DP   BIC  Qth  Qsat Td   tau1 tau2 kx     mu_min Tfat Trec B_sh wear

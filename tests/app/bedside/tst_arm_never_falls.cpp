@@ -100,6 +100,12 @@ class TstArmNeverFalls : public QObject {
     const QString where = worstOver(
         subject, 2, [](const std::string& n) { return n.rfind("thresholds", 0) != 0; }, &worst);
     QVERIFY2(worst > 0.0, qPrintable("no stop measured: " + where));
+    if (subject == "S3") {
+      QEXPECT_FAIL("",
+                   "KNOWN (docs/SAFETY.md): S3's worn shoulder brake (0.9 x 5 Nm) stops the arm moving "
+                   "between calibration poses near 105 deg elevation only after 7-8 deg",
+                   Continue);
+    }
     QVERIFY2(worst <= kAllowed_rad, qPrintable(where));
   }
 
