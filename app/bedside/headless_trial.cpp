@@ -76,13 +76,14 @@ tasks::TaskContext taskContextFor(const ObjectLocator* objects, const SetupResul
   return context;
 }
 
-ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection) {
+ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection, motion::Controller controller) {
   ArmSystemSetup s;
   s.kinematics = setup.kinematics.params;
   s.mover.arm = setup.kinematics.params.arm;
   s.mover.stimulation = setup.stimulation;
   s.mover.shoulder = setup.shoulder.design;
-  s.mover.config.slip_correction = slipCorrection;
+  s.mover.config = motion::motionConfigFor(controller);
+  s.mover.config.slip_correction = s.mover.config.slip_correction && slipCorrection;
   const double degree = M_PI / 180.0;
   for (std::size_t j = 0; j < kJointCount; ++j) {
     s.safety.angle_min[j] = s.mover.limits.lower[static_cast<Eigen::Index>(j)] - 10 * degree;
@@ -103,7 +104,7 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
                                              const tasks::TaskDefinition& task,
                                              const HeadlessTrialOptions& options,
                                              std::array<double, 2>& intensities) {
-  ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction);
+  ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction, options.controller);
   systemSetup.recording = options.observer != nullptr;
   if (intensities[0] > 0.0) {
     systemSetup.shoulder_intensity_uC = intensities[0];

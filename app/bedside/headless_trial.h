@@ -9,6 +9,7 @@
 #include "app/bedside/backends.h"
 #include "app/bedside/fault_schedule.h"
 #include "app/bedside/setup_result.h"
+#include "engine/motion/motion_config.h"
 #include "engine/tasks/task_definition.h"
 #include "engine/trials/trial_record.h"
 
@@ -31,6 +32,7 @@ struct HeadlessTrialOptions {
   std::string subject = "S1";
   int trial = 1;
   bool slip_correction = true;
+  motion::Controller controller = motion::Controller::ReachStim;  // --controller paper|reachstim
   double answer_dwell_s = 1.0;  // gaze dwell + confirmation
   double hand_action_s = 1.5;   // the user opens or closes the hand
   double max_trial_s = 600.0;   // a trial that has not ended by then is aborted
@@ -57,7 +59,10 @@ tasks::TaskContext taskContextFor(const ObjectLocator* objects, const SetupResul
                                   const tasks::TaskDefinition& task, std::uint64_t seed,
                                   const std::map<std::string, Eigen::Vector3d>& known = {});
 
-ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection);
+// The mover runs `controller`'s constants (engine/motion/motion_config.h); slipCorrection = false turns
+// the slip correction off whichever controller runs (the paper's has none).
+ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection,
+                              motion::Controller controller = motion::Controller::ReachStim);
 
 // Runs the task once; `intensities` carries the controllers' stored intensities into the next trial.
 Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const SetupResult& setup,

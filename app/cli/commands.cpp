@@ -34,12 +34,12 @@ constexpr Command kCommands[] = {
     {"calibrate", "calibrate --poses POSES.csv",
      QT_TRANSLATE_NOOP("Cli", "9-parameter kinematic calibration"), runCalibrateCommand},
     {"trial",
-     "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
+     "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--controller paper|reachstim] [--no-slip-correction] [--realtime] "
      "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] "
      "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] --out DIR",
      QT_TRANSLATE_NOOP("Cli", "headless trials on a virtual patient, with their report files"),
      runTrialCommand},
-    {"study", "study [--no-slip-correction] [--repeat 5] [--seed N] --out DIR",
+    {"study", "study [--controller paper|reachstim] [--no-slip-correction] [--repeat 5] [--seed N] --out DIR",
      QT_TRANSLATE_NOOP("Cli", "S1-S5 x 5 trials, Tables 2-4"), runStudyCommand},
     {"export", "export --db FILE (--trial last|ID | --session ID) --out DIR",
      QT_TRANSLATE_NOOP("Cli", "stored trial(s) as report files"), runExportCommand},

@@ -1,4 +1,4 @@
-// reachstim-cli study [--cohort random [--count N]] [--no-slip-correction] [--repeat 5] [--seed N] --out DIR
+// reachstim-cli study [--cohort random [--count N]] [--controller paper|reachstim] [--no-slip-correction] [--repeat 5] [--seed N] --out DIR
 // The paper's validation (section 2.6) on the virtual patient: subjects S1-S5, or with --cohort random N
 // subjects sampled inside the cohort ranges (docs/VIRTUAL_PATIENT.md section 4) from --seed, five drinking
 // trials each. Each subject's trial files go into DIR/S1 ... DIR/S5 (DIR/R01 ... for a random cohort);
@@ -24,6 +24,7 @@ int runStudyCommand(CommandOptions& args) {
   const QString& command = args.command();
   args.addFlag("no-slip-correction", QCoreApplication::translate(
                                          "Cli", "the paper's controller, without the brake-slip correction"));
+  addControllerOption(args);
   args.addOption("repeat", "N",
                  QCoreApplication::translate("Cli", "trials per subject, 1 to 100 (default 5)"));
   args.addOption("seed", "N",
@@ -76,6 +77,11 @@ int runStudyCommand(CommandOptions& args) {
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
+  const auto controller = controllerOption(args);
+  if (!controller) {
+    return fail(command, controller.error());
+  }
+  options.controller = *controller;
 
   const auto cohort =
       args.has("cohort") ? sim::randomCohort(options.seed, static_cast<int>(*count)) : sim::cohortS1toS5();

@@ -48,7 +48,7 @@ Result<StudyResult> runStudy(const std::vector<sim::SubjectParams>& cohort, cons
     result.subjects.append(*summary);
   }
   QString error;
-  if (!reports::writeStudyTables(dir, study, options.slip_correction, &error)) {
+  if (!reports::writeStudyTables(dir, study, options.slip_correction, options.controller, &error)) {
     return Error{error.toStdString()};
   }
   return result;

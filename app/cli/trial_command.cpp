@@ -1,4 +1,4 @@
-// reachstim-cli trial --subject S1|random:SEED --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
+// reachstim-cli trial --subject S1|random:SEED --task drinking [--repeat 5] [--seed N] [--controller paper|reachstim] [--no-slip-correction]
 // [--realtime] [--fault KIND@T ...]
 //                    [--calibration calibration.json] [--db FILE [--patient CODE [--date YYYY-MM-DD]]]
 //                    --out DIR
@@ -39,6 +39,7 @@ int runTrialCommand(CommandOptions& args) {
                      "Cli", "seed of the virtual patient, a non-negative whole number (default 1)"));
   args.addFlag("no-slip-correction", QCoreApplication::translate(
                                          "Cli", "the paper's controller, without the brake-slip correction"));
+  addControllerOption(args);
   args.addFlag("realtime", QCoreApplication::translate(
                                "Cli", "run the trials at 25 Hz wall clock through the real-time runner"));
   args.addOption("calibration", "FILE",
@@ -96,6 +97,11 @@ int runTrialCommand(CommandOptions& args) {
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
+  const auto controller = controllerOption(args);
+  if (!controller) {
+    return fail(command, controller.error());
+  }
+  options.controller = *controller;
   options.realtime = args.has("realtime");
   options.database = args.value("db");
   options.patient = args.value("patient").trimmed();

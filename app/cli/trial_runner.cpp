@@ -12,6 +12,7 @@
 #include "app/reports/trial_summary.h"
 #include "devices/sim/session_variation.h"
 
+#include <QCoreApplication>
 #include <QDir>
 #include <QFile>
 #include <QJsonDocument>
@@ -69,6 +70,22 @@ Result<bool> writeStepResponse(const QString& path, const bedside::SetupResult& 
 }
 
 }  // namespace
+
+void addControllerOption(CommandOptions& args) {
+  args.addOption("controller", "paper|reachstim",
+                 QCoreApplication::translate(
+                     "Cli",
+                     "reachstim (default): ours; paper: the paper's controllers with its printed constants, "
+                     "no slip correction, lock anticipation or settle watch"));
+}
+
+Result<motion::Controller> controllerOption(const CommandOptions& args) {
+  const QString name = args.value("controller", "reachstim");
+  if (const auto controller = motion::controllerByName(name.toStdString())) {
+    return *controller;
+  }
+  return Error{"--controller must be 'paper' or 'reachstim', not '" + name.toStdString() + "'"};
+}
 
 Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
                               const TrialRunOptions& options) {
@@ -147,6 +164,7 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
     trialOptions.faults = options.faults;
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
+    trialOptions.controller = options.controller;
     trialOptions.realtime = options.realtime;
     trialOptions.observer = recording ? &*recording : nullptr;
     trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);

@@ -5,7 +5,9 @@
 
 #include "app/bedside/backends.h"
 #include "app/bedside/setup_result.h"
+#include "app/cli/command_options.h"
 #include "devices/sim/subject.h"
+#include "engine/motion/motion_config.h"
 #include "engine/tasks/task_definition.h"
 #include "engine/trials/trial_record.h"
 
@@ -24,6 +26,7 @@ struct TrialRunOptions {
   int repeat = 1;
   std::uint64_t seed = 1;
   bool slip_correction = true;
+  motion::Controller controller = motion::Controller::ReachStim;
   double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
   bool realtime = false;  // trials at 25 Hz wall clock (the set-up still runs on the virtual clock)
   std::optional<bedside::SetupResult> calibration;  // start from an earlier set-up instead of a new one
@@ -39,6 +42,10 @@ struct SubjectRun {
   bedside::SetupResult setup;
   std::vector<trials::TrialRecord> trials;
 };
+
+// --controller paper|reachstim, shared by trial and study: declared, then read (an error names the choices).
+void addControllerOption(CommandOptions& args);
+Result<motion::Controller> controllerOption(const CommandOptions& args);
 
 Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
                               const TrialRunOptions& options);

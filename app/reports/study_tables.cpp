@@ -66,7 +66,7 @@ Row3 table3Row(const std::vector<trials::TrialRecord>& trials) {
 }  // namespace
 
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
-                      QString* error) {
+                      motion::Controller controller, QString* error) {
   std::vector<Row3> rows;
   std::vector<trials::DurationSummary> durations;
   for (const auto& s : subjects) {
@@ -98,7 +98,10 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
   }
   QTextStream out(&md);
   out << "# ReachStim study on the virtual patient vs. Klauer et al. 2014\n\n"
-      << "Slip correction: " << (slipCorrection ? "on" : "off (the paper's controller)") << ". "
+      << "Controller: " << motion::controllerName(controller)
+      << (controller == motion::Controller::Paper ? " (the paper's printed constants)" : "") << ". "
+      << "Slip correction: " << (slipCorrection && controller != motion::Controller::Paper ? "on" : "off")
+      << ". "
       << subjects.size() << " simulated subjects; their rows stand beside the paper's subjects A-E for "
       << "comparison only (they are not the same people).";
   if (failed > 0) {

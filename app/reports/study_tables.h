@@ -3,6 +3,7 @@
 // paper's Tables 2, 3 and 4 (Klauer et al. 2014), with the paper's values beside them. Our S1-S5 are
 // simulated subjects, not the paper's A-E; the rows stand side by side for comparison only.
 
+#include "engine/motion/motion_config.h"
 #include "engine/trials/trial_record.h"
 
 #include <QString>
@@ -22,6 +23,6 @@ struct SubjectStudy {
 // Both files into `dir`; false and *error on failure. A failed subject keeps its row in every table, saying
 // why; the means are over the others.
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
-                      QString* error);
+                      motion::Controller controller, QString* error);
 
 }  // namespace reachstim::reports

@@ -23,14 +23,21 @@ Eigen::Vector3d rigidHandPosition(const JointArray& q, double upper_m, double fo
 }
 
 Eigen::Vector3d deflectedHandPosition(const SubjectParams& s, const ArmInertia& inertia,
-                                      const JointArray& q) {
-  // The straps and shells give under the person's own arm weight (the encoders sit on the rigid
-  // exoskeleton and do not see it; paper section 4 on the rigid-body assumption).
-  const JointArray load = gravityTorque(inertia.upper_human, inertia.fore_human, s, q);
+                                      const JointArray& q, const JointArray& muscle_Nm, double weight_share) {
+  // The straps and shells give under the person's own arm weight and the muscles' pull (the encoders
+  // sit on the rigid exoskeleton and do not see it; paper section 4 on the rigid-body assumption).
+  JointArray load = gravityTorque(inertia.upper_human, inertia.fore_human, s, q);
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    load[j] = weight_share * load[j] + muscle_Nm[j];
+  }
   JointArray actual = q;
   actual[index(Joint::ShoulderElevation)] +=
       s.deflection.shoulder_sag_rad_per_Nm * load[index(Joint::ShoulderElevation)];
   actual[index(Joint::Elbow)] += s.deflection.elbow_sag_rad_per_Nm * load[index(Joint::Elbow)];
+  // The soft tissue's play: the load pushes the arm to its side of the shell (VIRTUAL_PATIENT.md 4.2).
+  for (std::size_t j = 0; j < kJointCount; ++j) {
+    actual[j] += s.deflection.play_rad[j] * std::tanh(load[j] / s.deflection.play_onset_Nm);
+  }
   // The forearm's weight twists the upper-arm shell about the humerus, turning the "fixed" humeral
   // rotation phi_f: torque = a . (c_f d x F_g), a the upper-arm direction, d the forearm direction.
   const Eigen::Matrix3d ru =
@@ -38,7 +45,7 @@ Eigen::Vector3d deflectedHandPosition(const SubjectParams& s, const ArmInertia& 
   const Eigen::Vector3d a = -ru.col(2);
   const Eigen::Vector3d d = -(ru * armRotation(actual[index(Joint::Elbow)], s.humeral_rotation_rad)).col(2);
   const Eigen::Vector3d weight(0.0, 0.0, -9.81 * inertia.fore.mass_kg);
-  const double twist_torque = a.dot((inertia.fore.com_m * d).cross(weight));
+  const double twist_torque = weight_share * a.dot((inertia.fore.com_m * d).cross(weight));
   const double phi_f = s.humeral_rotation_rad - s.deflection.humeral_twist_rad_per_Nm * twist_torque;
   // The anatomical shoulder centre rises as the arm elevates; the exoskeleton's linear guide lets it
   // (paper 2.2: misalignment of the anatomical and mechanical shoulder joint).

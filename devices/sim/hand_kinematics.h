@@ -17,9 +17,13 @@ Eigen::Matrix3d armRotation(double theta, double phi);
 // p = -(l_u R(tu, pu) + l_f R(tu, pu) R(tf, phi_f)) e_z. Any thread; real-time safe.
 Eigen::Vector3d rigidHandPosition(const JointArray& q, double upper_m, double fore_m, double phi_f);
 
-// Where the hand marker really is (global frame) for joint angles q: equation (1) plus the
-// deflection of DeflectionParams. Any thread; real-time safe.
+// Where the hand marker really is (global frame) for the exoskeleton's joint angles q: equation (1) plus
+// the deflection of DeflectionParams. `muscle_Nm` is the stimulated muscles' torque per joint, which
+// pushes the arm inside the shells as the weight does; `weight_share` the share of the arm's weight the
+// straps carry (1 in use; 1 - hands_carry_share while the therapist's hands hold the arm).
+// Any thread; real-time safe.
 Eigen::Vector3d deflectedHandPosition(const SubjectParams& subject, const ArmInertia& inertia,
-                                      const JointArray& q);
+                                      const JointArray& q, const JointArray& muscle_Nm = {},
+                                      double weight_share = 1.0);
 
 }  // namespace reachstim::sim

@@ -28,6 +28,9 @@ SubjectParams sessionSubject(const SubjectParams& base, std::int64_t day, int ea
     m.fatigue_time_s *= dayFatigue(rng) * trained;
     m.max_torque_Nm *= trained;
   }
+  // The camera is set up again each session, with its depth calibration off by a new small error.
+  std::uniform_real_distribution<double> depth(-kDepthScaleErrorMax, kDepthScaleErrorMax);
+  s.sensors.tracker_depth_scale_error = depth(rng);
   finalizeSubject(s);
   return s;
 }

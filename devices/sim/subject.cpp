@@ -134,6 +134,15 @@ SubjectParams fromRow(const CohortRow& r, std::uint64_t seed) {
   s.tracker_euler_rad = {(-90.0 + r.cam_yaw_deg) * kDeg, r.cam_roll_deg * kDeg,
                          (90.0 + r.cam_tilt_deg) * kDeg};
   s.tracker_translation_m = {r.cam_x, r.cam_y, r.cam_z};
+  // The play inside the shells and the camera's depth error: from a stream of their own, so the cohort
+  // table's draws (randomCohort) stay what they were.
+  std::mt19937_64 fit(seed ^ 0x5eedf17ULL);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto between = [&](double lo, double hi) { return lo + (hi - lo) * unit(fit); };
+  s.deflection.play_rad = {between(kPlayMinDeg, kPlayMaxDeg) * kDeg,
+                           between(kRotationPlayMinDeg, kRotationPlayMaxDeg) * kDeg,
+                           between(kPlayMinDeg, kPlayMaxDeg) * kDeg};
+  s.sensors.tracker_depth_scale_error = between(-kDepthScaleErrorMax, kDepthScaleErrorMax);
   s.seed = seed;
   finalizeSubject(s);
   return s;

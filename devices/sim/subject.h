@@ -19,6 +19,12 @@ namespace reachstim::sim {
 
 enum class Sex { Male, Female };
 
+// The ranges of the arm's play inside the shells and of the camera's depth calibration error
+// (VIRTUAL_PATIENT.md 4.2); every subject draws its values from its own seed, every session its depth error.
+inline constexpr double kPlayMinDeg = 1.0, kPlayMaxDeg = 2.5;  // theta_u and theta_f
+inline constexpr double kRotationPlayMinDeg = 0.5, kRotationPlayMaxDeg = 2.0;
+inline constexpr double kDepthScaleErrorMax = 0.02;  // +- this fraction of the depth
+
 // One stimulated muscle (VIRTUAL_PATIENT.md section 4, steps 2-5).
 struct MuscleParams {
   double recruitment_threshold_uC = 2.0;          // Q_th: first fibres recruited
@@ -42,6 +48,13 @@ struct DeflectionParams {
   double wrist_droop_rad = 0.2;             // the relaxed hand hangs at the wrist by this much
                                             // when the forearm is horizontal (scaled by sin)
   double marker_from_wrist_m = 0.075;       // where the hand marker sits beyond the wrist
+  // The arm moving inside the shells (VIRTUAL_PATIENT.md 4.2): the soft tissue between arm and shell has
+  // play; a joint's load pushes the arm to one side of it, by play x tanh(load / play_onset_Nm).
+  JointArray play_rad{0.0, 0.0, 0.0};  // per joint: theta_u, phi_u, theta_f
+  double play_onset_Nm = 0.5;          // the load that takes up most (76 %) of the play
+  // During the set-up the therapist's hands carry this share of the arm's weight (paper section 4: the
+  // calibration poses are placed by hand, with no loading of the exoskeleton by the arm's weight).
+  double hands_carry_share = 1.0;
 };
 
 struct SensorParams {
@@ -53,6 +66,9 @@ struct SensorParams {
   double tracker_noise_depth_m = 0.004;                       // along the optical axis
   double tracker_dropout_start = 0.01;                        // P(a dropout begins) per frame
   double tracker_dropout_continue = 0.7;                      // P(it continues) per frame
+  // The camera's own depth calibration is off by this fraction this session (VIRTUAL_PATIENT.md 4.2): the
+  // measured depth is (1 + e) times the true one, which no rigid transform of the 12-pose fit can undo.
+  double tracker_depth_scale_error = 0.0;
 };
 
 struct SubjectParams {

@@ -27,6 +27,7 @@ void TrackerModel::capture(double now_s, const Eigen::Vector3d& hand_global, boo
   frame.valid = visible && !in_dropout_;
   if (frame.valid) {
     Eigen::Vector3d p = rotation_.transpose() * (hand_global - translation_);
+    p.z() *= 1.0 + params_.tracker_depth_scale_error;  // the camera's own depth calibration
     // Camera z is the optical axis: depth noise is larger than lateral noise (Kinect v1).
     p += Eigen::Vector3d(params_.tracker_noise_lateral_m * normal_(rng_),
                          params_.tracker_noise_lateral_m * normal_(rng_),

@@ -164,7 +164,8 @@ bool VirtualPatient::guideSettled() const {
 }
 
 Eigen::Vector3d VirtualPatient::trueHandGlobal() const {
-  return deflectedHandPosition(subject_, arm_->inertia(), arm_->angles());
+  const double weight = guide_.active() ? 1.0 - subject_.deflection.hands_carry_share : 1.0;
+  return deflectedHandPosition(subject_, arm_->inertia(), arm_->angles(), muscle_Nm_, weight);
 }
 
 Eigen::Vector3d VirtualPatient::rigidHandGlobal() const {
@@ -215,6 +216,7 @@ void VirtualPatient::physicsStep() {
       applied[j] += muscle.params().coupling[j] * muscle.torque();
     }
   }
+  muscle_Nm_ = applied;  // what the muscles push into the shells (the marker sees it)
   const ArmInertia& inertia = arm_->inertia();
   const JointArray gravity = gravityTorque(inertia.upper, inertia.fore, subject_, q);
   const JointArray support = supportTorque(q, gravity);

@@ -150,6 +150,7 @@ class VirtualPatient final : public Stimulator,
   double target_time_s_ = 0.0;
   MuscleArray output_uC_{};
   JointArray friction_torque_{};
+  JointArray muscle_Nm_{};  // the muscles' torque per joint in the last step
   ExoskeletonReading last_reading_{};
   std::atomic<bool> stopRequested_{false};
   std::atomic<bool> lockRequested_{false};

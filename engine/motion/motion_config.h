@@ -4,6 +4,8 @@
 // constant says so.
 
 #include <cmath>
+#include <optional>
+#include <string_view>
 
 namespace reachstim::motion {
 
@@ -54,7 +56,53 @@ struct MotionConfig {
   int max_corrections_per_joint = 2;
   // The movement ends this long after its last joint locked, so a slide through a brake right after the
   // lock is seen (and corrected) within the movement that caused it.
-  double settle_s = 0.6;  // per movement; bounds the time a persistent slip can cost
+  double settle_s = 0.6;  // per movement; bounds the time a persistent slip can cost; 0 = no watch
+
+  // The shoulder stores, for the next activation's ramp, the mean charge of this many final samples
+  // (shoulder_law.h: one sample, the paper's "current value", carries the RST's charge noise over).
+  int shoulder_store_samples = 25;
 };
+
+// Which controller a trial runs: ours (the defaults above) or the paper's, with its printed constants.
+enum class Controller { ReachStim, Paper };
+
+// The paper's controllers (2.5.2-2.5.5) as printed: N1 = 69, c_r = 0.3 uC per sample, the last charge
+// stored, no velocity lead, no slip correction, no settle watch. Two printed values contradict the paper
+// itself, and the reading documented above (and in the README's "choices") is taken instead: N = 75, the
+// "3 s" the text gives (150 samples are 6 s), and c_e = 0.067 uC per sample, because the printed 6.7 nAs
+// (0.0067 uC) cannot move the elbow 20 deg within the paper's own 15 s time-out
+// (tst_elbow_law_on_patient elbowTooSlowTimesOut), while the paper's elbow movements took seconds.
+inline MotionConfig paperMotionConfig() {
+  MotionConfig c;
+  c.reference_hold_samples = 69;
+  c.reference_transition_samples = 75;
+  c.rotation_slope_uC = 0.3;
+  c.elbow_slope_uC = 0.067;
+  c.rotation_lead_s = 0.0;
+  c.elbow_lead_s = 0.0;
+  c.slip_correction = false;
+  c.settle_s = 0.0;
+  c.shoulder_store_samples = 1;
+  return c;
+}
+
+inline MotionConfig motionConfigFor(Controller controller) {
+  return controller == Controller::Paper ? paperMotionConfig() : MotionConfig{};
+}
+
+// "paper" or "reachstim" (the command line's --controller); nothing for any other name.
+inline std::optional<Controller> controllerByName(std::string_view name) {
+  if (name == "paper") {
+    return Controller::Paper;
+  }
+  if (name == "reachstim") {
+    return Controller::ReachStim;
+  }
+  return std::nullopt;
+}
+
+inline const char* controllerName(Controller controller) {
+  return controller == Controller::Paper ? "paper" : "reachstim";
+}
 
 }  // namespace reachstim::motion

@@ -156,7 +156,7 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
   }
   // Every joint is placed. Watch them a little longer: a joint that slides through its brake after the
   // lock shows here, is corrected (with slip correction) and counts against this movement.
-  if (anyActivated_ && !settled_ && settleTicks_ == 0) {
+  if (anyActivated_ && !settled_ && settleTicks_ == 0 && setup_.config.settle_s > 0.0) {
     settleTicks_ = std::max(1, static_cast<int>(std::lround(setup_.config.settle_s / kSamplePeriod)));
     return;
   }

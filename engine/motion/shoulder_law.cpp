@@ -10,6 +10,7 @@ void ShoulderLaw::configure(const control::RstDesign& design, double min_uC, dou
   max_ = max_uC;
   stored_ = std::clamp(stored_, min_, max_);
   rampSeconds_ = config.shoulder_ramp_s;
+  storeSamples_ = std::clamp(config.shoulder_store_samples, 1, kStoreWindow);
   trajectory_ = control::CosineReference(config.reference_hold_samples, config.reference_transition_samples);
   settledSample_ = config.reference_hold_samples + config.reference_transition_samples;
   controller_.configure(design, min_, max_);
@@ -33,14 +34,14 @@ double ShoulderLaw::step(double measured) {
 }
 
 void ShoulderLaw::finish(double lastSignal) {
-  const int n = std::min(sample_, kStoreWindow);
+  const int n = std::min(sample_, storeSamples_);
   if (n == 0) {
     stored_ = lastSignal;
     return;
   }
   double sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    sum += recent_[static_cast<std::size_t>(i)];
+  for (int i = 1; i <= n; ++i) {  // the n newest samples
+    sum += recent_[static_cast<std::size_t>((sample_ - i) % kStoreWindow)];
   }
   stored_ = std::clamp(sum / n, min_, max_);
 }

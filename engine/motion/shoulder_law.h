@@ -31,9 +31,9 @@ class ShoulderLaw final : public JointLaw {
   bool referenceSettled() const override { return sample_ >= settledSample_; }
   bool saturated() const override { return controller_.saturated(); }
   void applyCharges(double u, MuscleArray& charges) const override;
-  // Stores the mean charge of the last second, not the last sample: the RST turns the encoder noise into
-  // about 1 uC of charge noise, and a noisy stored value makes the next start sag
-  // (tst_shoulder_law_on_patient).
+  // Stores the mean charge of the last MotionConfig::shoulder_store_samples (ours: the last second, not
+  // the paper's last sample: the RST turns the encoder noise into about 1 uC of charge noise, and a noisy
+  // stored value makes the next start sag; tst_shoulder_law_on_patient).
   void finish(double lastSignal) override;
 
  private:
@@ -48,6 +48,7 @@ class ShoulderLaw final : public JointLaw {
   double reference_ = 0.0;
   int sample_ = 0;
   int settledSample_ = 0;
+  int storeSamples_ = 25;
   static constexpr int kStoreWindow = 25;  // 1 s at 25 Hz
   std::array<double, kStoreWindow> recent_{};
 };
