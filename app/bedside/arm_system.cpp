@@ -164,7 +164,6 @@ ActuatorCommand ArmSystem::decide(const SensorFrame& frame, const TickContext& c
   applyCommands(now);
   startMovementIfDue(now, frame);
 
-  wasBusy_ = mover_.busy();
   moved_ = mover_.step(frame.angles);
   if (moved_.slipped_joint >= 0) {
     publish(Event::make(now, EventKind::BrakeSlip, "brake slip on %s",
@@ -183,7 +182,9 @@ void ArmSystem::publish(const SupervisedOutput& output, TelemetryRecord& record,
     mover_.abort();
     task_.emergencyStop(now);  // in any state, so nothing offers START until the therapist resets
   }
-  const bool ended = wasBusy_ && !mover_.busy();
+  // A movement whose joints are all within tolerance at its start ends in start() itself: the mover was
+  // never busy, and the task must still hear that it ended (it waited for the trial's time limit before).
+  const bool ended = movementRunning_ && !mover_.busy();
   if (ended) {
     finishMovement(now, output.frame);
   }

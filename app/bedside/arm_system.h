@@ -138,7 +138,6 @@ class ArmSystem final : public TickHandler, private StepClient {
   std::vector<std::string> objectNames_;  // context.objects at load(), in slot order
   TrackerSample lastTracker_;
   motion::MoverTick moved_;  // this tick's mover output, from decide() to publish()
-  bool wasBusy_ = false;
   MovementReport current_;
   bool movementRunning_ = false;
   std::atomic<tasks::TaskState> taskState_{tasks::TaskState::Unloaded};

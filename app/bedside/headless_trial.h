@@ -33,12 +33,12 @@ struct HeadlessTrialOptions {
   int trial = 1;
   bool slip_correction = true;
   motion::Controller controller = motion::Controller::ReachStim;  // --controller paper|reachstim
-  double answer_dwell_s = 1.0;  // gaze dwell + confirmation
-  double hand_action_s = 1.5;   // the user opens or closes the hand
-  double max_trial_s = 600.0;   // a trial that has not ended by then is aborted
-  std::uint64_t seed = 1;       // where the objects stand on the table
-  bool realtime = false;        // 25 Hz wall clock through the RealtimeRunner instead of the virtual clock
-                                // (implied when the backends have no clock)
+  double answer_dwell_s = 1.0;                                    // gaze dwell + confirmation
+  double hand_action_s = 1.5;                                     // the user opens or closes the hand
+  double max_trial_s = 600.0;  // a trial that has not ended by then is aborted
+  std::uint64_t seed = 1;      // where the objects stand on the table
+  bool realtime = false;       // 25 Hz wall clock through the RealtimeRunner instead of the virtual clock
+                               // (implied when the backends have no clock)
   // Where objects stand (global frame, m), taken as given: for a backend without an ObjectLocator, and
   // over what the camera sees otherwise.
   std::map<std::string, Eigen::Vector3d> objects;

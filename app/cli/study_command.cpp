@@ -1,10 +1,10 @@
-// reachstim-cli study [--cohort random [--count N]] [--controller paper|reachstim] [--no-slip-correction] [--repeat 5] [--seed N] --out DIR
-// The paper's validation (section 2.6) on the virtual patient: subjects S1-S5, or with --cohort random N
-// subjects sampled inside the cohort ranges (docs/VIRTUAL_PATIENT.md section 4) from --seed, five drinking
-// trials each. Each subject's trial files go into DIR/S1 ... DIR/S5 (DIR/R01 ... for a random cohort);
-// DIR/tables.md and DIR/tables.csv hold our figures in the layout of Tables 2-4 beside the paper's.
-// A subject that cannot be set up is reported there and the others go on (study_runner.h); exit code 0
-// when at least one subject ran, 1 when none did. Progress on stderr.
+// reachstim-cli study [--cohort random [--count N]] [--controller paper|reachstim] [--no-slip-correction]
+// [--repeat 5] [--seed N] --out DIR The paper's validation (section 2.6) on the virtual patient: subjects
+// S1-S5, or with --cohort random N subjects sampled inside the cohort ranges (docs/VIRTUAL_PATIENT.md section
+// 4) from --seed, five drinking trials each. Each subject's trial files go into DIR/S1 ... DIR/S5 (DIR/R01
+// ... for a random cohort); DIR/tables.md and DIR/tables.csv hold our figures in the layout of Tables 2-4
+// beside the paper's. A subject that cannot be set up is reported there and the others go on
+// (study_runner.h); exit code 0 when at least one subject ran, 1 when none did. Progress on stderr.
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
 #include "app/cli/study_runner.h"

@@ -1,4 +1,5 @@
-// reachstim-cli trial --subject S1|random:SEED --task drinking [--repeat 5] [--seed N] [--controller paper|reachstim] [--no-slip-correction]
+// reachstim-cli trial --subject S1|random:SEED --task drinking [--repeat 5] [--seed N] [--controller
+// paper|reachstim] [--no-slip-correction]
 // [--realtime] [--fault KIND@T ...]
 //                    [--calibration calibration.json] [--db FILE [--patient CODE [--date YYYY-MM-DD]]]
 //                    --out DIR

@@ -101,8 +101,8 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
       << "Controller: " << motion::controllerName(controller)
       << (controller == motion::Controller::Paper ? " (the paper's printed constants)" : "") << ". "
       << "Slip correction: " << (slipCorrection && controller != motion::Controller::Paper ? "on" : "off")
-      << ". "
-      << subjects.size() << " simulated subjects; their rows stand beside the paper's subjects A-E for "
+      << ". " << subjects.size()
+      << " simulated subjects; their rows stand beside the paper's subjects A-E for "
       << "comparison only (they are not the same people).";
   if (failed > 0) {
     out << " " << failed << " of them could not be run (their rows say why); the means are over the other "

@@ -22,8 +22,8 @@ Eigen::Vector3d rigidHandPosition(const JointArray& q, double upper_m, double fo
   return -(upper_m * ru + fore_m * ru * rf) * Eigen::Vector3d::UnitZ();
 }
 
-Eigen::Vector3d deflectedHandPosition(const SubjectParams& s, const ArmInertia& inertia,
-                                      const JointArray& q, const JointArray& muscle_Nm, double weight_share) {
+Eigen::Vector3d deflectedHandPosition(const SubjectParams& s, const ArmInertia& inertia, const JointArray& q,
+                                      const JointArray& muscle_Nm, double weight_share) {
   // The straps and shells give under the person's own arm weight and the muscles' pull (the encoders
   // sit on the rigid exoskeleton and do not see it; paper section 4 on the rigid-body assumption).
   JointArray load = gravityTorque(inertia.upper_human, inertia.fore_human, s, q);

@@ -42,7 +42,12 @@ JointTick JointActivation::step(double measured) {
       return tick;
     case JointPhase::RampUp: {
       ++rampIndex_;
-      signal_ = law_.rampTarget() * static_cast<double>(rampIndex_) / rampSamples_;
+      // The last ramp sample is the stored value itself: x * n / n can round one ulp above x, and a
+      // stored charge at the calibrated maximum (the paper's controller stores its last, often saturated,
+      // charge) would then trip the supervisor's charge limit.
+      signal_ = rampIndex_ >= rampSamples_
+                    ? law_.rampTarget()
+                    : law_.rampTarget() * static_cast<double>(rampIndex_) / rampSamples_;
       tick.phase = JointPhase::RampUp;
       tick.signal = signal_;
       if (rampIndex_ >= rampSamples_) {

@@ -19,3 +19,7 @@ add_dependencies(tst_cli_faults reachstim-cli)
 # Sessions of one patient vary as a person does (electrodes, the day's fatigue, training).
 reachstim_add_test(NAME tst_cli_sessions SOURCES tst_cli_sessions.cpp LABELS sim TIMEOUT 300)
 add_dependencies(tst_cli_sessions reachstim-cli)
+
+# A short study (S1-S5, one trial, both --controller values) bounded by the README's results.
+reachstim_add_test(NAME tst_cli_study_short SOURCES tst_cli_study_short.cpp LABELS sim TIMEOUT 120)
+add_dependencies(tst_cli_study_short reachstim-cli)

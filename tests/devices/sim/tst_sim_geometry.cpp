@@ -127,12 +127,55 @@ class TstSimGeometry : public QObject {
     QVERIFY(vp);
     vp->setPose({90 * kDeg, 0, 0});  // arm horizontal: largest load
     const double horizontal = (vp->trueHandGlobal() - vp->rigidHandGlobal()).norm();
-    QVERIFY2(horizontal > 0.005 && horizontal < 0.06, qPrintable(QString::number(horizontal)));
+    // Sag, twist, play (VIRTUAL_PATIENT.md 4.2), droop and rise together: measured 7.6 cm for S5.
+    QVERIFY2(horizontal > 0.005 && horizontal < 0.09, qPrintable(QString::number(horizontal)));
     s.deflection = {0, 0, 0, 0, 0, 0.07};
     auto rigid = makePatient(s);
     QVERIFY(rigid);
     rigid->setPose({90 * kDeg, 0, 0});
     QVERIFY((rigid->trueHandGlobal() - rigid->rigidHandGlobal()).norm() < 1e-12);
+  }
+
+  // Paper section 4: the calibration poses are placed by hand, with no loading of the exoskeleton by the
+  // arm's weight. While the therapist's hands hold the arm the weight's sag, twist and play are gone; in
+  // use they are back (VIRTUAL_PATIENT.md 4.2).
+  void theHandsCarryTheArmsWeightDuringTheSetUp() {
+    const SubjectParams s = preset("S5");
+    auto vp = makePatient(s);
+    QVERIFY(vp);
+    const JointArray pose{90 * kDeg, 0, 0};
+    vp->setPose(pose);
+    const Eigen::Vector3d loaded = vp->trueHandGlobal();
+    vp->guideTo(pose, 0.5);
+    const Eigen::Vector3d held = vp->trueHandGlobal();
+    const ArmInertia inertia = armInertia(s);
+    QVERIFY((held - deflectedHandPosition(s, inertia, pose, {}, 0.0)).norm() < 1e-12);
+    QVERIFY((loaded - deflectedHandPosition(s, inertia, pose, {}, 1.0)).norm() < 1e-12);
+    // The weight pulls the hand down: by the play (1-2.5 deg) and the sag, 0.6 m from the shoulder.
+    qInfo("S5, arm horizontal: the weight lowers the hand by %.1f cm", (held.z() - loaded.z()) * 100);
+    QVERIFY(held.z() - loaded.z() > 0.01);
+    QVERIFY((held - loaded).norm() < 0.06);
+  }
+
+  // The soft tissue's play: a load pushes the arm to its side of the shell, by at most the play.
+  void theMusclesPushTheArmInsideTheShells() {
+    SubjectParams s = preset("S2");
+    s.deflection.shoulder_sag_rad_per_Nm = 0.0;  // the play alone
+    const ArmInertia inertia = armInertia(s);
+    const JointArray pose{60 * kDeg, 0.3, 80 * kDeg};
+    const auto hand = [&](double rotation_Nm) {
+      return deflectedHandPosition(s, inertia, pose, {0.0, rotation_Nm, 0.0}, 0.0);
+    };
+    const double play = s.deflection.play_rad[index(Joint::ShoulderRotation)];
+    QVERIFY(play >= kRotationPlayMinDeg * kDeg && play <= kRotationPlayMaxDeg * kDeg);
+    // Pushed one way and then the other the arm turns by twice the play about the vertical axis: a chord
+    // of 2 r sin(play), r the hand's distance from that axis.
+    const Eigen::Vector3d centre = hand(0.0);
+    const double radius = std::hypot(centre.x(), centre.y());
+    const double sideways = (hand(5.0) - hand(-5.0)).norm();
+    QVERIFY2(std::abs(sideways - 2.0 * radius * std::sin(play * std::tanh(10.0))) < 1e-3,
+             qPrintable(QString::number(sideways)));
+    QVERIFY((hand(0.01) - centre).norm() < 0.02 * sideways);  // a light touch takes up little of it
   }
 };
 

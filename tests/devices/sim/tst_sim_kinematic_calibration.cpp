@@ -104,6 +104,7 @@ class TstSimKinematicCalibration : public QObject {
   void aRigidExoskeletonLeavesOnlyTrackerNoise() {
     SubjectParams s = preset("S5");
     s.deflection = {0, 0, 0, 0, 0, s.deflection.marker_from_wrist_m};
+    s.sensors.tracker_depth_scale_error = 0.0;
     auto result = calibrateKinematics(collectPoses(s).poses);
     QVERIFY2(result.ok(), result.error().c_str());
     qInfo("S5 without deflection: RMS %.2f cm", result->rms_m * 100);
@@ -114,6 +115,24 @@ class TstSimKinematicCalibration : public QObject {
     const double camera_error = (result->params.tracker.t_k - s.tracker_translation_m).norm();
     qInfo("S5 without deflection: camera position off by %.2f cm", camera_error * 100);
     QVERIFY(camera_error < 0.003);
+  }
+
+  // The camera's depth calibration error (VIRTUAL_PATIENT.md 4.2) is no rigid transform: the 12-pose fit
+  // cannot take it out, so the residual and the camera's pose come out worse than with noise alone.
+  void theCamerasDepthErrorIsNotFittedAway() {
+    SubjectParams s = preset("S5");
+    s.deflection = {0, 0, 0, 0, 0, s.deflection.marker_from_wrist_m};
+    s.sensors.tracker_depth_scale_error = 0.0;
+    auto exact = calibrateKinematics(collectPoses(s).poses);
+    s.sensors.tracker_depth_scale_error = kDepthScaleErrorMax;
+    auto scaled = calibrateKinematics(collectPoses(s).poses);
+    QVERIFY(exact.ok() && scaled.ok());
+    const double exactCamera = (exact->params.tracker.t_k - s.tracker_translation_m).norm();
+    const double scaledCamera = (scaled->params.tracker.t_k - s.tracker_translation_m).norm();
+    qInfo("S5, rigid, depth 2 %% off: RMS %.2f cm (exact depth %.2f), camera off by %.1f cm (%.1f)",
+          scaled->rms_m * 100, exact->rms_m * 100, scaledCamera * 100, exactCamera * 100);
+    QVERIFY(scaled->rms_m > exact->rms_m);
+    QVERIFY(scaledCamera > exactCamera + 0.005);
   }
 };
 

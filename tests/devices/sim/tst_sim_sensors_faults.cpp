@@ -37,7 +37,8 @@ class TstSimSensorsFaults : public QObject {
     auto vp = makePatient(s);
     QVERIFY(vp);
     const Eigen::Matrix3d rk = trackerRotation(s.tracker_euler_rad);
-    const Eigen::Vector3d expected_k = rk.transpose() * (vp->trueHandGlobal() - s.tracker_translation_m);
+    Eigen::Vector3d expected_k = rk.transpose() * (vp->trueHandGlobal() - s.tracker_translation_m);
+    expected_k.z() *= 1.0 + s.sensors.tracker_depth_scale_error;  // the camera's own depth error (4.2)
     int frames = 0, invalid = 0;
     double last = -1.0;
     Eigen::Vector3d sq = Eigen::Vector3d::Zero();

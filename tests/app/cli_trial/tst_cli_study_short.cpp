@@ -1,0 +1,194 @@
+// A short study end to end, as CI runs it: every preset S1-S5, one drinking trial each, with
+// `--controller reachstim` and `--controller paper`. It bounds what the README's "Results on the virtual
+// patient" claims (Table 3's errors, the reached share, the task time) by the spread measured over seeds
+// 1-6 of this short study (the bounds below say what was measured), shows the two controllers apart, and
+// checks that `trial --controller paper` runs the same controller as the study.
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "tests/support/cli_process.h"
+
+#include <map>
+
+namespace {
+
+using reachstim::testing::CliRun;
+using reachstim::testing::runCli;
+
+const QStringList kPresets{"S1", "S2", "S3", "S4", "S5"};
+
+QByteArray bytes(const QString& path) {
+  QFile f(path);
+  return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// A CSV file as rows of named cells (the files have no quoted commas in the columns read here).
+std::vector<std::map<QString, QString>> readCsv(const QString& path) {
+  const QStringList lines = QString::fromUtf8(bytes(path)).split('\n', Qt::SkipEmptyParts);
+  std::vector<std::map<QString, QString>> rows;
+  if (lines.isEmpty()) {
+    return rows;
+  }
+  const QStringList header = lines.front().split(',');
+  for (qsizetype i = 1; i < lines.size(); ++i) {
+    const QStringList cells = lines[i].split(',');
+    std::map<QString, QString> row;
+    for (qsizetype c = 0; c < header.size() && c < cells.size(); ++c) {
+      row[header[c]] = cells[c];
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+struct StudyFigures {
+  double all_exo_cm = -1, all_tracker_cm = -1, object_exo_cm = -1, total_s = -1;
+  double reached_share = -1;
+  int movements = 0;
+};
+
+StudyFigures readStudy(const QString& dir) {
+  StudyFigures f;
+  for (const auto& row : readCsv(QDir(dir).filePath("tables.csv"))) {
+    if (row.at("subject") != "mean") {
+      continue;
+    }
+    const QString& figure = row.at("figure");
+    const double value = row.at("ours").toDouble();
+    if (figure == "all_exo_cm")
+      f.all_exo_cm = value;
+    if (figure == "all_tracker_cm")
+      f.all_tracker_cm = value;
+    if (figure == "object_exo_cm")
+      f.object_exo_cm = value;
+    if (figure == "total_s")
+      f.total_s = value;
+  }
+  int reached = 0;
+  for (const QString& subject : kPresets) {
+    for (const auto& row : readCsv(QDir(dir).filePath(subject + "/movements.csv"))) {
+      ++f.movements;
+      reached += row.at("outcome") == "reached" ? 1 : 0;
+    }
+  }
+  f.reached_share = f.movements > 0 ? static_cast<double>(reached) / f.movements : -1.0;
+  return f;
+}
+
+QString describe(const char* name, const StudyFigures& f) {
+  return QString("%1: all via exo %2 cm, via tracker %3 cm, object via exo %4 cm, task %5 s, reached %6")
+      .arg(name)
+      .arg(f.all_exo_cm, 0, 'f', 2)
+      .arg(f.all_tracker_cm, 0, 'f', 2)
+      .arg(f.object_exo_cm, 0, 'f', 2)
+      .arg(f.total_s, 0, 'f', 1)
+      .arg(f.reached_share, 0, 'f', 2);
+}
+
+// "lo <= value <= hi", with the figure named when it fails.
+#define VERIFY_WITHIN(value, lo, hi, what)     \
+  QVERIFY2((value) >= (lo) && (value) <= (hi), \
+           qPrintable(QString("%1 = %2, outside [%3, %4]").arg(what).arg(value).arg(lo).arg(hi)))
+
+}  // namespace
+
+class TstCliStudyShort : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+  StudyFigures ours_, paper_;
+
+  CliRun study(const QString& controller) {
+    return runCli({"study", "--repeat", "1", "--seed", "1", "--controller", controller, "--out",
+                   dir_.filePath(controller)},
+                  120000);
+  }
+
+ private slots:
+  void initTestCase() {
+    dir_.setAutoRemove(qEnvironmentVariableIsEmpty("REACHSTIM_KEEP_TEST_FILES"));
+    for (const char* controller : {"reachstim", "paper"}) {
+      const CliRun run = study(controller);
+      QVERIFY2(run.exitCode == 0, run.err.constData());
+    }
+    ours_ = readStudy(dir_.filePath("reachstim"));
+    paper_ = readStudy(dir_.filePath("paper"));
+    qInfo("%s", qPrintable(describe("reachstim", ours_)));
+    qInfo("%s", qPrintable(describe("paper", paper_)));
+    QCOMPARE(ours_.movements, 40);  // 5 subjects x 8 movements: every trial ran to its end
+    QCOMPARE(paper_.movements, 40);
+  }
+
+  // README: 0.5 cm via exoskeleton, 2.9 cm via tracker, object 1.4 cm, 62.2 s, 129 / 200 reached.
+  // Seeds 1-6 of this short study measured 0.48-0.66 / 2.77-3.05 / 1.36-2.98 cm, 63.1-66.0 s, 0.55-0.65.
+  void oursStaysWhereTheReadmeSays() {
+    VERIFY_WITHIN(ours_.all_exo_cm, 0.2, 0.9, "all positions via exoskeleton [cm]");
+    VERIFY_WITHIN(ours_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");
+    VERIFY_WITHIN(ours_.object_exo_cm, 0.5, 3.5, "object via exoskeleton [cm]");
+    VERIFY_WITHIN(ours_.total_s, 56.0, 72.0, "total task time [s]");
+    VERIFY_WITHIN(ours_.reached_share, 0.45, 0.8, "share of movements reached");
+  }
+
+  // README: 0.9 cm via exoskeleton, 2.7 cm via tracker, object 1.2 cm, 62.3 s, 57 / 200 reached.
+  // Seeds 1-6 measured 0.78-1.09 / 2.75-3.00 / 1.14-1.74 cm, 60.2-64.7 s, 0.25-0.33.
+  void paperControllerStaysWhereTheReadmeSays() {
+    VERIFY_WITHIN(paper_.all_exo_cm, 0.6, 1.4, "all positions via exoskeleton [cm]");
+    VERIFY_WITHIN(paper_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");
+    VERIFY_WITHIN(paper_.object_exo_cm, 0.5, 2.5, "object via exoskeleton [cm]");
+    VERIFY_WITHIN(paper_.total_s, 54.0, 72.0, "total task time [s]");
+    VERIFY_WITHIN(paper_.reached_share, 0.15, 0.45, "share of movements reached");
+  }
+
+  // The harder patient: the tracker sees the arm inside the shells and the camera's own error, so it is
+  // centimetres worse than the exoskeleton, as in the paper (2.3 cm); measured 1.7-2.6 cm over seeds 1-6.
+  void trackerIsWorseThanTheExoskeletonAsInThePaper() {
+    QVERIFY2(ours_.all_tracker_cm - ours_.all_exo_cm >= 1.2, qPrintable(describe("reachstim", ours_)));
+    QVERIFY2(paper_.all_tracker_cm - paper_.all_exo_cm >= 1.2, qPrintable(describe("paper", paper_)));
+  }
+
+  // The two controllers differ where the README says: ours reaches more movements and places the arm
+  // more accurately (every seed 1-6: reached 0.55-0.65 vs 0.25-0.33, via exoskeleton 0.48-0.66 vs
+  // 0.78-1.09 cm); the paper's has no slip correction.
+  void theControllersDiffer() {
+    QVERIFY(ours_.reached_share > paper_.reached_share + 0.1);
+    QVERIFY(ours_.all_exo_cm < paper_.all_exo_cm);
+    const QString md = QString::fromUtf8(bytes(dir_.filePath("paper/tables.md")));
+    QVERIFY(md.contains("Controller: paper (the paper's printed constants). Slip correction: off."));
+    QVERIFY(QString::fromUtf8(bytes(dir_.filePath("reachstim/tables.md")))
+                .contains("Controller: reachstim. Slip correction: on."));
+    for (const QString& subject : kPresets) {
+      for (const auto& row : readCsv(dir_.filePath("paper/" + subject + "/movements.csv"))) {
+        QCOMPARE(row.at("corrections"), QString("0"));
+      }
+    }
+  }
+
+  // trial --controller paper is the study's paper controller: S1's trial is the same, movement by movement.
+  void trialRunsTheSameController() {
+    const QString out = dir_.filePath("trial");
+    const CliRun run =
+        runCli({"trial", "--subject", "S1", "--seed", "1", "--controller", "paper", "--out", out});
+    QVERIFY2(run.exitCode == 0, run.err.constData());
+    QCOMPARE(bytes(QDir(out).filePath("movements.csv")), bytes(dir_.filePath("paper/S1/movements.csv")));
+  }
+
+  void refusesAnUnknownController_data() {
+    QTest::addColumn<QString>("command");
+    QTest::newRow("study") << "study";
+    QTest::newRow("trial") << "trial";
+  }
+  void refusesAnUnknownController() {
+    QFETCH(QString, command);
+    const CliRun run = runCli({command, "--controller", "mundus", "--out", dir_.filePath("refused")});
+    QCOMPARE(run.exitCode, 2);
+    QVERIFY(run.out.isEmpty());
+    QVERIFY2(run.err.contains("--controller must be 'paper' or 'reachstim', not 'mundus'"),
+             run.err.constData());
+    QCOMPARE(run.err.count('\n'), 1);
+    QVERIFY(!QDir(dir_.filePath("refused")).exists());
+  }
+};
+
+QTEST_GUILESS_MAIN(TstCliStudyShort)
+#include "tst_cli_study_short.moc"
