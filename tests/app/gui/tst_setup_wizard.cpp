@@ -131,7 +131,8 @@ class TstSetupWizard : public QObject {
     }
     QVERIFY(QTest::qWaitFor([&] { return poses->model().hasFit; }, kWaitMs));
     // The paper's 0.4-1.8 cm (Table 2); S1 measured 0.49-0.52 cm here, 0.53 cm in bench_wizard_time.
-    QVERIFY2(poses->model().rms_m >= 0.004 && poses->model().rms_m < 0.008,
+    // With the therapist carrying the arm during the poses (VIRTUAL_PATIENT.md 4.2): 0.396-0.40 cm here.
+    QVERIFY2(poses->model().rms_m >= 0.0035 && poses->model().rms_m < 0.008,
              qPrintable(QString::number(poses->model().rms_m)));
     QVERIFY(next(wizard, SetupWizard::kShoulder));
 
