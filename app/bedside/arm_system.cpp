@@ -17,10 +17,15 @@ ArmSystem::ArmSystem(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTrack
     : setup_(setup), step_(stimulator, exoskeleton, tracker, emergencyStop, setup.safety) {
   mover_.configure(setup_.mover);
   mover_.setStoredIntensities(setup_.shoulder_intensity_uC, setup_.elbow_intensity_uC);
+  mover_.setLearning(setup_.learning);
+  fatigue_.configure(setup_.mover.stimulation, setup_.shoulder_model, setup_.shoulder_baseline_rad,
+                     setup_.fatigue);
+  fatigue_.setBaseline(setup_.fatigue_baseline);
 }
 
 Result<tasks::Valid> ArmSystem::load(const tasks::TaskDefinition& task, const tasks::TaskContext& context) {
   auto loaded = task_.load(task, context);
+  mover_.learning().bindTask(task.name);  // what another task taught does not apply
   objectNames_.clear();
   for (const auto& [name, position] : context.objects) {
     objectNames_.push_back(name);
@@ -122,7 +127,7 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
   current_ = MovementReport{};
   current_.movement = task_.movementIndex();
   current_.start_s = now_s;
-  if (!frame.angles_valid || !mover_.start(*command, frame.angles)) {
+  if (!frame.angles_valid || !mover_.start(*command, frame.angles, current_.movement)) {
     publish(Event::make(now_s, EventKind::SafetyFault, "movement refused: %.70s",
                         frame.angles_valid ? mover_.failureReason() : "no valid joint angles"));
     task_.movementFinished(now_s, motion::MovementOutcome::Unreachable, handFromAngles(frame.angles),
@@ -148,8 +153,25 @@ void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
   current_.corrections = mover_.corrections();
   current_.outcome = mover_.outcome();
   movements_.tryPush(current_);
+  warnOfFatigue(now_s, fatigue_.endMovement(current_.movement));
   publish(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
   task_.movementFinished(now_s, mover_.outcome(), exo, frame.angles);
+}
+
+void ArmSystem::warnOfFatigue(double now_s, const motion::FatigueVerdict& verdict) {
+  for (Muscle m : kAllMuscles) {
+    if (verdict.low_headroom[index(m)]) {
+      publish(Event::make(now_s, EventKind::FatigueWarning,
+                          "%s headroom %.0f %% in movement %d, %.0f %% more charge than its first time",
+                          name(m).data(), 100.0 * verdict.headroom[index(m)], current_.movement,
+                          100.0 * verdict.growth[index(m)]));
+    }
+  }
+  if (verdict.model_drift) {
+    publish(Event::make(now_s, EventKind::FatigueWarning,
+                        "shoulder model error %.1fx its set-up value in movement %d (warn above %.1fx)",
+                        verdict.error_ratio, current_.movement, setup_.fatigue.max_error_ratio));
+  }
 }
 
 void ArmSystem::tick(const TickContext& context) noexcept {
@@ -166,6 +188,11 @@ ActuatorCommand ArmSystem::decide(const SensorFrame& frame, const TickContext& c
 
   wasBusy_ = mover_.busy();
   moved_ = mover_.step(frame.angles);
+  if (movementRunning_) {
+    fatigue_.sample(moved_.command.charge_uC, frame.angles[index(Joint::ShoulderElevation)],
+                    moved_.active_joint == static_cast<int>(index(Joint::ShoulderElevation)) &&
+                        moved_.phase == motion::JointPhase::Active);
+  }
   if (moved_.slipped_joint >= 0) {
     publish(Event::make(now, EventKind::BrakeSlip, "brake slip on %s",
                         name(static_cast<Joint>(moved_.slipped_joint)).data()));

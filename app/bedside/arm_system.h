@@ -13,6 +13,7 @@
 #include "devices/interfaces/hand_tracker.h"
 #include "devices/interfaces/stimulator.h"
 #include "engine/kinematics/kinematic_params.h"
+#include "engine/motion/fatigue_watch.h"
 #include "engine/motion/sequential_mover.h"
 #include "engine/runtime/command_mailbox.h"
 #include "engine/runtime/spsc_queue.h"
@@ -58,7 +59,15 @@ struct ArmSystemSetup {
   SafetyLimits safety;
   double shoulder_intensity_uC = 0.0;  // where the first activations start
   double elbow_intensity_uC = 0.0;
-  double tracker_stale_s = 0.2;  // a tracker sample older than this is not used for a position
+  // What earlier repetitions of the task taught the mover (movement_learning.h); empty for the first.
+  motion::MovementLearning learning;
+  // The fatigue watch (fatigue_watch.h): the identified shoulder model and its one-step error on the
+  // step response it was identified from.
+  identification::ArxModel shoulder_model;
+  double shoulder_baseline_rad = 0.0;
+  motion::FatigueWatchConfig fatigue;
+  motion::FatigueBaseline fatigue_baseline;  // what the session's first repetitions needed
+  double tracker_stale_s = 0.2;              // a tracker sample older than this is not used for a position
   // Also publish into the recorder's own queues (ARCHITECTURE.md: the GUI and the recorder each have a
   // ring, so a slow display can never cost a recorded sample).
   bool recording = false;
@@ -100,6 +109,8 @@ class ArmSystem final : public TickHandler, private StepClient {
   const tasks::TaskStateMachine& task() const { return task_; }
   // Outside the tick, after the runner stopped: intensities to carry into the next trial.
   const motion::SequentialMover& mover() const { return mover_; }
+  // Outside the tick, after the runner stopped: the fatigue watch's baseline to carry into the next trial.
+  const motion::FatigueWatch& fatigueWatch() const { return fatigue_; }
 
  private:
   // Tick thread; real-time safe. Into the display ring and, when recording, the recorder's.
@@ -121,6 +132,7 @@ class ArmSystem final : public TickHandler, private StepClient {
   void applyCommands(double now_s);
   void startMovementIfDue(double now_s, const SensorFrame& frame);
   void finishMovement(double now_s, const SensorFrame& frame);
+  void warnOfFatigue(double now_s, const motion::FatigueVerdict& verdict);
   Eigen::Vector3d handFromAngles(const JointArray& angles) const;
 
   ArmSystemSetup setup_;
@@ -133,6 +145,7 @@ class ArmSystem final : public TickHandler, private StepClient {
   EventForwarder forwarder_{*this};
   tasks::TaskStateMachine task_{forwarder_};
   motion::SequentialMover mover_;
+  motion::FatigueWatch fatigue_;
   CommandMailbox<64> mailbox_;
 
   std::vector<std::string> objectNames_;  // context.objects at load(), in slot order

@@ -83,6 +83,9 @@ ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection) {
   s.mover.stimulation = setup.stimulation;
   s.mover.shoulder = setup.shoulder.design;
   s.mover.config.slip_correction = slipCorrection;
+  s.shoulder_model = setup.shoulder.fit.model;
+  s.shoulder_baseline_rad = motion::predictionErrorRms(
+      setup.shoulder.fit.model, s.fatigue.prediction_horizon_samples, setup.step_charges, setup.step_angles);
   const double degree = M_PI / 180.0;
   for (std::size_t j = 0; j < kJointCount; ++j) {
     s.safety.angle_min[j] = s.mover.limits.lower[static_cast<Eigen::Index>(j)] - 10 * degree;
@@ -105,6 +108,13 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
                                              std::array<double, 2>& intensities) {
   ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction);
   systemSetup.recording = options.observer != nullptr;
+  systemSetup.mover.config.learning = options.learning && options.learned != nullptr;
+  if (systemSetup.mover.config.learning) {
+    systemSetup.learning = *options.learned;
+  }
+  if (options.fatigue_baseline) {
+    systemSetup.fatigue_baseline = *options.fatigue_baseline;
+  }
   if (intensities[0] > 0.0) {
     systemSetup.shoulder_intensity_uC = intensities[0];
     systemSetup.elbow_intensity_uC = intensities[1];
@@ -239,6 +249,12 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
   record.outcome =
       taskEnded(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;
   intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};
+  if (systemSetup.mover.config.learning) {
+    *options.learned = system->mover().learning();
+  }
+  if (options.fatigue_baseline) {
+    *options.fatigue_baseline = system->fatigueWatch().baseline();
+  }
   if (options.observer) {
     if (auto ok = options.observer->finished(record); !ok) {
       return Error{ok.error()};

@@ -44,6 +44,13 @@ struct HeadlessTrialOptions {
   // A drill: each fault injected at the first tick whose task time is >= its time_s, repaired when the
   // trial ends. Needs backends.faults (the virtual patient) unless every fault is an emergency stop.
   std::vector<FaultSpec> faults;
+  // Beyond the paper: trial-to-trial learning (engine/motion/movement_learning.h). The table the trial
+  // starts from, updated in place with what it taught; nullptr or `learning` false: no learning.
+  bool learning = true;
+  motion::MovementLearning* learned = nullptr;
+  // The fatigue watch's baseline (what the session's first repetitions needed), updated in place; nullptr:
+  // every trial is its own first time.
+  motion::FatigueBaseline* fatigue_baseline = nullptr;
 };
 
 // How long a trial that ended in the safe state keeps recording (brakes locked, no charge), so what the

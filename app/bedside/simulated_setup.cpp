@@ -134,6 +134,24 @@ Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const 
   return procedure;
 }
 
+// The step response recorded and identified into `result` (the set-up's step, and a re-identification
+// between trials).
+Result<bool> identifyShoulder(HeadlessBedside& bedside, SetupResult& result,
+                              const SimulatedSetupOptions& options) {
+  auto step = recordStep(bedside, muscle(result.stimulation, Muscle::DeltoidMedial), options);
+  if (!step) {
+    return Error{step.error()};
+  }
+  result.step_charges = step->charges();
+  result.step_angles = step->angles();
+  auto identified = step->identify();
+  if (!identified) {
+    return Error{"shoulder identification: " + identified.error()};
+  }
+  result.shoulder = *identified;
+  return true;
+}
+
 Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const JointArray& pose,
                          const SimulatedSetupOptions& options) {
   announce(options, std::string("teach ") + what, bedside);
@@ -198,17 +216,9 @@ Result<SetupResult> runSimulatedSetup(const Backends& backends, const SimulatedS
   }
   result.kinematics = *kinematics;
 
-  auto step = recordStep(bedside, muscle(result.stimulation, Muscle::DeltoidMedial), options);
-  if (!step) {
-    return Error{step.error()};
+  if (auto shoulder = identifyShoulder(bedside, result, options); !shoulder) {
+    return Error{shoulder.error()};
   }
-  result.step_charges = step->charges();
-  result.step_angles = step->angles();
-  auto identified = step->identify();
-  if (!identified) {
-    return Error{"shoulder identification: " + identified.error()};
-  }
-  result.shoulder = *identified;
 
   auto mouth = teach(bedside, "mouth", options.mouth, options);
   auto rest = teach(bedside, "rest", options.rest, options);
@@ -219,6 +229,25 @@ Result<SetupResult> runSimulatedSetup(const Backends& backends, const SimulatedS
   result.rest = *rest;
   result.duration_s = bedside.time();
   return result;
+}
+
+Result<bool> reidentifyShoulder(const Backends& backends, SetupResult& setup,
+                                const SimulatedSetupOptions& options) {
+  if (!HeadlessBedside::usable(backends)) {
+    return Error{"identifying the shoulder again needs a simulated patient (clock and hands); '" +
+                 backends.description + "' has none"};
+  }
+  SetupResult next = setup;
+  HeadlessBedside bedside(backends, setupSafetyLimits(setup.stimulation));
+  if (auto shoulder = identifyShoulder(bedside, next, options); !shoulder) {
+    return Error{shoulder.error()};
+  }
+  // The arm goes back to the taught rest pose, where the next trial expects it.
+  if (!bedside.placeArm(setup.rest, options.guide_speed_rad_s)) {
+    return Error{"the therapist could not place the arm at rest after the step response"};
+  }
+  setup = next;
+  return true;
 }
 
 }  // namespace reachstim::bedside

@@ -35,4 +35,10 @@ SafetyLimits setupSafetyLimits(const StimulationCalibration& stimulation);
 // Needs a backend with a clock, hands and cues (the virtual patient); an error says so otherwise.
 Result<SetupResult> runSimulatedSetup(const Backends& backends, const SimulatedSetupOptions& options = {});
 
+// Between trials (the fatigue watch warned): the set-up's step response recorded and identified again, the
+// same procedure the set-up runs; on success `setup`'s step data, model and controller are the new ones
+// (the rest of the set-up is kept) and the arm is back at rest. Needs a clock and hands.
+Result<bool> reidentifyShoulder(const Backends& backends, SetupResult& setup,
+                                const SimulatedSetupOptions& options = {});
+
 }  // namespace reachstim::bedside

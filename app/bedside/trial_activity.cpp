@@ -15,6 +15,9 @@ Result<std::unique_ptr<TrialActivity>> TrialActivity::create(const Backends& bac
                                                              const TrialActivityOptions& options) {
   ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction);
   systemSetup.recording = options.recording;
+  systemSetup.mover.config.learning = options.learning;
+  systemSetup.learning = options.learned;
+  systemSetup.fatigue_baseline = options.fatigue_baseline;
   if (options.intensities[0] > 0.0) {
     systemSetup.shoulder_intensity_uC = options.intensities[0];
     systemSetup.elbow_intensity_uC = options.intensities[1];

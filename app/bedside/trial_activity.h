@@ -18,6 +18,8 @@
 #include "app/bedside/setup_result.h"
 #include "app/bedside/simulated_user.h"
 #include "engine/common/result.h"
+#include "engine/motion/fatigue_watch.h"
+#include "engine/motion/movement_learning.h"
 #include "engine/tasks/task_definition.h"
 
 #include <memory>
@@ -30,6 +32,12 @@ struct TrialActivityOptions {
   bool simulated_user = true;               // the virtual patient's user answers by itself
   std::array<double, 2> intensities{0, 0};  // stored intensities of the previous trial (0 = from set-up)
   bool recording = false;                   // also fill the recorder's rings (ArmSystemSetup::recording)
+  // What earlier trials of the task taught the mover (engine/motion/movement_learning.h); after the trial
+  // has ended, system().mover().learning() holds the updated table (the tick writes it only as a movement
+  // ends).
+  bool learning = true;
+  motion::MovementLearning learned;
+  motion::FatigueBaseline fatigue_baseline;  // likewise system().fatigueWatch().baseline() afterwards
 };
 
 class TrialActivity final : public Activity {

@@ -34,7 +34,8 @@ constexpr Command kCommands[] = {
     {"calibrate", "calibrate --poses POSES.csv",
      QT_TRANSLATE_NOOP("Cli", "9-parameter kinematic calibration"), runCalibrateCommand},
     {"trial",
-     "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--realtime] "
+     "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--no-slip-correction] [--no-learning] "
+     "[--rest S] [--fatigue-factor X] [--reidentify off|auto] [--realtime] "
      "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] "
      "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] --out DIR",
      QT_TRANSLATE_NOOP("Cli", "headless trials on a virtual patient, with their report files"),

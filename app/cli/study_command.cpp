@@ -24,6 +24,8 @@ int runStudyCommand(CommandOptions& args) {
   const QString& command = args.command();
   args.addFlag("no-slip-correction", QCoreApplication::translate(
                                          "Cli", "the paper's controller, without the brake-slip correction"));
+  args.addFlag("no-learning", QCoreApplication::translate(
+                                  "Cli", "no trial-to-trial learning of the start charges (as trial)"));
   args.addOption("repeat", "N",
                  QCoreApplication::translate("Cli", "trials per subject, 1 to 100 (default 5)"));
   args.addOption("seed", "N",
@@ -76,6 +78,7 @@ int runStudyCommand(CommandOptions& args) {
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
+  options.learning = !args.has("no-learning");
 
   const auto cohort =
       args.has("cohort") ? sim::randomCohort(options.seed, static_cast<int>(*count)) : sim::cohortS1toS5();

@@ -1,4 +1,5 @@
 // reachstim-cli trial --subject S1|random:SEED --task drinking [--repeat 5] [--seed N] [--no-slip-correction]
+// [--no-learning] [--rest S] [--fatigue-factor X] [--reidentify off|auto]
 // [--realtime] [--fault KIND@T ...]
 //                    [--calibration calibration.json] [--db FILE [--patient CODE [--date YYYY-MM-DD]]]
 //                    --out DIR
@@ -39,6 +40,24 @@ int runTrialCommand(CommandOptions& args) {
                      "Cli", "seed of the virtual patient, a non-negative whole number (default 1)"));
   args.addFlag("no-slip-correction", QCoreApplication::translate(
                                          "Cli", "the paper's controller, without the brake-slip correction"));
+  args.addFlag("no-learning",
+               QCoreApplication::translate(
+                   "Cli",
+                   "each repetition starts the rotation and elbow from the paper's rule, not from what "
+                   "the earlier repetitions of the same movement needed"));
+  args.addOption(
+      "rest", "S",
+      QCoreApplication::translate(
+          "Cli", "rest between trials in seconds, 0 to 600 (default 60; shorter rests tire the muscles)"));
+  args.addOption("fatigue-factor", "X",
+                 QCoreApplication::translate("Cli",
+                                             "the virtual patient tires X times faster and recovers X times "
+                                             "slower, 1 to 20 (default 1)"));
+  args.addOption("reidentify", "off|auto",
+                 QCoreApplication::translate(
+                     "Cli",
+                     "auto: when the fatigue watch warns, identify the shoulder's step response again "
+                     "before the next trial (default off)"));
   args.addFlag("realtime", QCoreApplication::translate(
                                "Cli", "run the trials at 25 Hz wall clock through the real-time runner"));
   args.addOption("calibration", "FILE",
@@ -75,8 +94,20 @@ int runTrialCommand(CommandOptions& args) {
   auto out = args.required("out");
   auto repeat = args.number("repeat", 1);
   auto seed = args.number("seed", 1);
-  if (!out || !repeat || !seed) {
-    return fail(command, !out ? out.error() : !repeat ? repeat.error() : seed.error());
+  auto rest = args.number("rest", 60);
+  auto fatigueFactor = args.number("fatigue-factor", 1);
+  if (!out || !repeat || !seed || !rest || !fatigueFactor) {
+    return fail(command, !out      ? out.error()
+                         : !repeat ? repeat.error()
+                         : !seed   ? seed.error()
+                         : !rest   ? rest.error()
+                                   : fatigueFactor.error());
+  }
+  if (*fatigueFactor < 1 || *fatigueFactor > 20) {
+    return fail(command, "--fatigue-factor must be 1 to 20");
+  }
+  if (*rest < 0 || *rest > 600) {
+    return fail(command, "--rest must be 0 to 600 seconds");
   }
   if (*repeat < 1 || *repeat > 100 || *repeat != std::floor(*repeat)) {
     return fail(command, "--repeat must be a whole number from 1 to 100");
@@ -84,10 +115,17 @@ int runTrialCommand(CommandOptions& args) {
   if (*seed < 0 || *seed != std::floor(*seed)) {
     return fail(command, "--seed must be a non-negative whole number");
   }
-  auto subject = sim::subjectByName(args.value("subject", "S1").toStdString());
-  if (!subject) {
-    return fail(command, subject.error());
+  auto named = sim::subjectByName(args.value("subject", "S1").toStdString());
+  if (!named) {
+    return fail(command, named.error());
   }
+  sim::SubjectParams subjectParams = *named;
+  // A fatiguing subject for the fatigue watch (VIRTUAL_PATIENT.md 1.4): the muscles' time constants scaled.
+  for (auto& m : subjectParams.muscles) {
+    m.fatigue_time_s /= *fatigueFactor;
+    m.recovery_time_s *= *fatigueFactor;
+  }
+  const sim::SubjectParams* subject = &subjectParams;
   auto task = task_files::loadTaskResource(args.value("task", "drinking"));
   if (!task) {
     return fail(command, task.error());
@@ -96,6 +134,13 @@ int runTrialCommand(CommandOptions& args) {
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
+  options.learning = !args.has("no-learning");
+  options.rest_between_trials_s = *rest;
+  const QString reidentify = args.value("reidentify", "off");
+  if (reidentify != "off" && reidentify != "auto") {
+    return fail(command, "--reidentify must be off or auto, not '" + reidentify.toStdString() + "'");
+  }
+  options.reidentify_auto = reidentify == "auto";
   options.realtime = args.has("realtime");
   options.database = args.value("db");
   options.patient = args.value("patient").trimmed();

@@ -16,6 +16,7 @@
 #include <QFile>
 #include <QJsonDocument>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace reachstim::cli {
@@ -70,6 +71,11 @@ Result<bool> writeStepResponse(const QString& path, const bedside::SetupResult& 
 
 }  // namespace
 
+bool fatigueWarned(const trials::TrialRecord& trial) {
+  return std::any_of(trial.events.begin(), trial.events.end(),
+                     [](const Event& e) { return e.kind == EventKind::FatigueWarning; });
+}
+
 Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
                               const TrialRunOptions& options) {
   sim::SubjectParams s = subject;
@@ -121,6 +127,8 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
                .arg(run.setup.shoulder.fit.model.delay)
                .arg(run.setup.shoulder.fit.fit_percent, 0, 'f', 1));
   std::array<double, 2> intensities{0.0, 0.0};
+  motion::MovementLearning learned;  // carried across the repetitions of this run
+  motion::FatigueBaseline fatigueBaseline;
   std::optional<DatabaseRecording> recording;
   if (!options.database.isEmpty()) {
     std::int64_t sessionId = 0;
@@ -135,11 +143,27 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
     }
     recording.emplace(options.database, sessionId);
   }
+  bool reidentified = false;  // before the trial about to run
   for (int t = 1; t <= options.repeat; ++t) {
     if (t > 1) {
       // The user rests with every brake locked and nothing stimulated, through the supervised step.
       bedside::HeadlessBedside(backends, bedside::setupSafetyLimits(run.setup.stimulation))
           .wait(options.rest_between_trials_s);
+      reidentified = false;
+      if (options.reidentify_auto && fatigueWarned(run.trials.back())) {
+        if (auto again = bedside::reidentifyShoulder(backends, run.setup); !again) {
+          progress(QString("%1: the shoulder could not be identified again (%2); the old model stays")
+                       .arg(QString::fromStdString(subject), QString::fromStdString(again.error())));
+        } else {
+          reidentified = true;
+          ++run.reidentifications;
+          progress(QString("%1: shoulder identified again before trial %2 (delay %3, fit %4 %)")
+                       .arg(QString::fromStdString(subject))
+                       .arg(t)
+                       .arg(run.setup.shoulder.fit.model.delay)
+                       .arg(run.setup.shoulder.fit.fit_percent, 0, 'f', 1));
+        }
+      }
     }
     bedside::HeadlessTrialOptions trialOptions;
     trialOptions.subject = subject;
@@ -147,6 +171,9 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
     trialOptions.faults = options.faults;
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
+    trialOptions.learning = options.learning;
+    trialOptions.learned = &learned;
+    trialOptions.fatigue_baseline = &fatigueBaseline;
     trialOptions.realtime = options.realtime;
     trialOptions.observer = recording ? &*recording : nullptr;
     trialOptions.seed = options.seed * 1000 + static_cast<std::uint64_t>(t);
@@ -167,6 +194,15 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
                  .arg(total, 0, 'f', 1));
     // Why the safe state was entered, as the therapist would read it on the screen.
     for (const Event& e : trial->events) {
+      if (e.kind == EventKind::FatigueWarning) {
+        progress(QString("%1 trial %2: fatigue warning at %3 s: %4")
+                     .arg(QString::fromStdString(subject))
+                     .arg(t)
+                     .arg(e.time_s, 0, 'f', 2)
+                     .arg(QString::fromUtf8(e.detail.data())));
+      }
+    }
+    for (const Event& e : trial->events) {
       if (e.kind == EventKind::SafetyFault || e.kind == EventKind::EmergencyStop) {
         progress(QString("%1 trial %2: %3 at %4 s: %5")
                      .arg(QString::fromStdString(subject))
@@ -178,6 +214,12 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
       }
     }
     run.trials.push_back(std::move(*trial));
+    if (reidentified) {  // on record in events.csv, at the trial's start
+      auto& events = run.trials.back().events;
+      events.insert(events.begin(), Event::make(0.0, EventKind::Info,
+                                                "shoulder identified again before this trial (fit %.1f %%)",
+                                                run.setup.shoulder.fit.fit_percent));
+    }
   }
   return run;
 }
@@ -210,6 +252,7 @@ Result<QJsonObject> writeTrialDirectory(const QString& dir, const SubjectRun& ru
   summary["shoulder_delay"] = run.setup.shoulder.fit.model.delay;
   summary["shoulder_fit_percent"] = run.setup.shoulder.fit.fit_percent;
   summary["setup_duration_s"] = run.setup.duration_s;
+  summary["shoulder_reidentifications"] = run.reidentifications;
   if (auto written = writeJson(out.filePath("summary.json"), summary); !written) {
     return Error{written.error()};
   }

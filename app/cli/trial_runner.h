@@ -24,6 +24,10 @@ struct TrialRunOptions {
   int repeat = 1;
   std::uint64_t seed = 1;
   bool slip_correction = true;
+  bool learning = true;  // trial-to-trial learning of the start charges (--no-learning turns it off)
+  // --reidentify auto: after a trial whose fatigue watch warned, the shoulder's step response is recorded
+  // and identified again (the set-up's procedure) and the next trial uses the new controller.
+  bool reidentify_auto = false;
   double rest_between_trials_s = 60.0;  // the user rests (brakes locked, no stimulation)
   bool realtime = false;  // trials at 25 Hz wall clock (the set-up still runs on the virtual clock)
   std::optional<bedside::SetupResult> calibration;  // start from an earlier set-up instead of a new one
@@ -38,7 +42,11 @@ struct TrialRunOptions {
 struct SubjectRun {
   bedside::SetupResult setup;
   std::vector<trials::TrialRecord> trials;
+  int reidentifications = 0;  // --reidentify auto: how often the shoulder was identified again
 };
+
+// True when the trial's fatigue watch warned (an event `fatigue_warning`). Any thread.
+bool fatigueWarned(const trials::TrialRecord& trial);
 
 Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::TaskDefinition& task,
                               const TrialRunOptions& options);

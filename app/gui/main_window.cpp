@@ -23,6 +23,7 @@
 #include <QCloseEvent>
 #include <QDateTime>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QPushButton>
 #include <QShortcut>
 #include <QSplitter>
@@ -168,6 +169,13 @@ QWidget* MainWindow::buildHeader() {
   info->addWidget(devices_);
   recordingPanel_ = new gui::RecordingPanel(*recording_, header);
   info->addWidget(recordingPanel_);
+  // The fatigue watch's warning (engine/motion/fatigue_watch.h), until the shoulder is identified again.
+  fatigueBanner_ = new QLabel(header);
+  fatigueBanner_->setObjectName("fatigueBanner");
+  fatigueBanner_->setWordWrap(true);
+  fatigueBanner_->setStyleSheet("QLabel { background: #fff0c0; border: 1px solid #e0a000; padding: 4px; }");
+  fatigueBanner_->hide();
+  info->addWidget(fatigueBanner_);
   row->addLayout(info, 1);
   auto* stopColumn = new QVBoxLayout;
   emergencyStop_ = new EmergencyStopButton(header);
@@ -216,10 +224,22 @@ void MainWindow::onTelemetry(int first, int count) {
 void MainWindow::onEvents(int first, int count) {
   const auto& log = controller_->current()->log();
   monitor_->appendEvents(log.events.data() + first, static_cast<std::size_t>(count));
+  for (int i = first; i < first + count; ++i) {
+    const Event& e = log.events[static_cast<std::size_t>(i)];
+    if (e.kind == EventKind::FatigueWarning) {
+      fatigueBanner_->setText(tr("<b>Fatigue:</b> %1. Let the patient rest, or identify the shoulder again "
+                                 "between trials (Set-up: shoulder step response).")
+                                  .arg(QString::fromUtf8(e.detail.data())));
+      fatigueBanner_->show();
+    }
+  }
 }
 
 void MainWindow::onActivityStarted() {
   monitor_->clear();  // every activity has its own clock, starting at 0
+  if (controller_->current() && controller_->current()->kind() == bedside::ActivityKind::StepResponse) {
+    fatigueBanner_->hide();  // the shoulder is being identified again
+  }
   StimulationCalibration ranges{};
   if (trials_->hasSetup()) {
     ranges = trials_->setup().stimulation;

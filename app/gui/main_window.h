@@ -15,6 +15,7 @@
 #include <array>
 #include <memory>
 
+class QLabel;
 class QPushButton;
 class QTabWidget;
 
@@ -103,6 +104,7 @@ class MainWindow : public QMainWindow {
   QPushButton* reset_ = nullptr;
   gui::DeviceStatusPanel* devices_ = nullptr;
   ElidedLabel* session_ = nullptr;
+  QLabel* fatigueBanner_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   gui::SetupTab* setupTab_ = nullptr;
   gui::TrialPanel* trialPanel_ = nullptr;

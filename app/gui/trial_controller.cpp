@@ -18,6 +18,8 @@ TrialController::TrialController(BedsideController& controller, QObject* parent)
 void TrialController::setSetup(const bedside::SetupResult& setup) {
   setup_ = setup;
   intensities_ = {0, 0};  // a new set-up starts from its own intensities
+  learned_.clear();       // and learns afresh
+  fatigueBaseline_ = {};
 }
 
 Result<bool> TrialController::loadCalibration(const QString& path) {
@@ -56,6 +58,8 @@ Result<bool> TrialController::run(const QString& taskName, bool simulatedUser, s
   options.seed = seed;
   options.simulated_user = simulatedUser;
   options.intensities = intensities_;
+  options.learned = learned_;
+  options.fatigue_baseline = fatigueBaseline_;
   options.recording = recording_;
   auto created = bedside::TrialActivity::create(controller_.backends(), controller_.emergencyStopFlag(),
                                                 *setup_, *task, options);
@@ -169,6 +173,8 @@ void TrialController::onDrained() {
   record.movements = movements_;
   record.outcome = bedside::outcomeOf(s.task);
   intensities_ = s.intensities;
+  learned_ = activity_->system().mover().learning();  // the trial has ended: no movement writes it now
+  fatigueBaseline_ = activity_->system().fatigueWatch().baseline();
   trials_.push_back(record);
   emit trialFinished(trials_.back());
 }

@@ -86,6 +86,8 @@ class TrialController : public QObject {
   bool finished_ = false;
   bool recording_ = false;
   std::array<double, 2> intensities_{0, 0};
+  motion::MovementLearning learned_;  // carried from trial to trial of one set-up
+  motion::FatigueBaseline fatigueBaseline_;
 };
 
 }  // namespace reachstim::gui

@@ -171,8 +171,9 @@ std::optional<motion::MovementOutcome> movementOutcomeFromText(const QString& te
 }
 
 std::optional<EventKind> eventKindFromText(const QString& text) {
-  for (EventKind k : {EventKind::Info, EventKind::PhaseChange, EventKind::Confirmation, EventKind::BrakeSlip,
-                      EventKind::SafetyFault, EventKind::EmergencyStop, EventKind::Overrun}) {
+  for (EventKind k :
+       {EventKind::Info, EventKind::PhaseChange, EventKind::Confirmation, EventKind::BrakeSlip,
+        EventKind::SafetyFault, EventKind::EmergencyStop, EventKind::Overrun, EventKind::FatigueWarning}) {
     if (text == QLatin1String(name(k))) {
       return k;
     }

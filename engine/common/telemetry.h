@@ -28,12 +28,13 @@ struct TelemetryRecord {
 
 enum class EventKind : std::uint8_t {
   Info,
-  PhaseChange,    // a joint controller started / stopped, a movement began / ended
-  Confirmation,   // the user answered GO/STOP, confirm/cancel
-  BrakeSlip,      // a locked joint drifted
-  SafetyFault,    // the supervisor stopped stimulation
-  EmergencyStop,  // an explicit emergency-stop request
-  Overrun,        // the real-time loop missed a deadline
+  PhaseChange,     // a joint controller started / stopped, a movement began / ended
+  Confirmation,    // the user answered GO/STOP, confirm/cancel
+  BrakeSlip,       // a locked joint drifted
+  SafetyFault,     // the supervisor stopped stimulation
+  EmergencyStop,   // an explicit emergency-stop request
+  Overrun,         // the real-time loop missed a deadline
+  FatigueWarning,  // a muscle's headroom ran low or the shoulder model drifted (motion/fatigue_watch.h)
 };
 
 const char* name(EventKind kind);
@@ -74,6 +75,8 @@ inline const char* name(EventKind kind) {
       return "emergency_stop";
     case EventKind::Overrun:
       return "overrun";
+    case EventKind::FatigueWarning:
+      return "fatigue_warning";
   }
   return "unknown";
 }

@@ -5,4 +5,6 @@ reachstim_engine_library(motion
     rotation_law.cpp
     elbow_law.cpp
     sequential_mover.cpp
-  DEPENDS reachstim::kinematics reachstim::control)
+    movement_learning.cpp
+    fatigue_watch.cpp
+  DEPENDS reachstim::kinematics reachstim::control reachstim::identification)

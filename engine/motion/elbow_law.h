@@ -8,6 +8,9 @@
 #include "engine/motion/joint_law.h"
 #include "engine/motion/motion_config.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace reachstim::motion {
 
 class ElbowLaw final : public JointLaw {
@@ -16,7 +19,7 @@ class ElbowLaw final : public JointLaw {
   void setLastIntensity(double uC) { last_ = uC; }
   double lastIntensity() const { return last_; }
 
-  double rampTarget() const override { return rampFraction_ * last_; }
+  double rampTarget() const override { return std::isfinite(learned_) ? learned_ : ownStart(); }
   double rampDuration() const override { return rampTarget() > 0.0 ? rampSeconds_ : 0.0; }
   void activate(double y0, double target) override;
   double step(double measured) override;
@@ -24,7 +27,17 @@ class ElbowLaw final : public JointLaw {
   bool referenceSettled() const override { return true; }
   bool saturated() const override { return law_.saturated(); }
   void applyCharges(double u, MuscleArray& charges) const override;
-  void finish(double lastSignal) override { last_ = lastSignal; }
+  void finish(double lastSignal) override {
+    last_ = lastSignal;
+    learned_ = std::nan("");
+  }
+  bool learnable() const override { return true; }
+  double ownStart() const override { return rampFraction_ * last_; }
+  double lowerBound() const override { return law_.lower(); }
+  double upperBound() const override { return law_.upper(); }
+  void setLearnedStart(double uC) override {
+    learned_ = std::isfinite(uC) ? std::clamp(uC, law_.lower(), law_.upper()) : std::nan("");
+  }
 
  private:
   control::SignIntegralLaw law_{0.067, 0.0, 0.0};
@@ -32,6 +45,7 @@ class ElbowLaw final : public JointLaw {
   double rampFraction_ = 0.5;
   double rampSeconds_ = 1.0;
   double target_ = 0.0;
+  double learned_ = std::nan("");
 };
 
 }  // namespace reachstim::motion

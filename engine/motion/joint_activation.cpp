@@ -1,5 +1,6 @@
 #include "engine/motion/joint_activation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace reachstim::motion {
@@ -12,6 +13,9 @@ void JointActivation::begin(double target, double measured) {
   rampIndex_ = 0;
   rampSamples_ = static_cast<int>(std::lround(law_.rampDuration() / kSamplePeriod));
   signal_ = 0.0;
+  startAngle_ = measured;
+  onsetSignal_ = std::nan("");
+  signalCount_ = 0;
   if (rampSamples_ > 0) {
     phase_ = JointPhase::RampUp;
   } else {
@@ -30,6 +34,20 @@ void JointActivation::abort() {
   }
   phase_ = JointPhase::Done;
   signal_ = 0.0;
+}
+
+void JointActivation::noteOnset(double measured) {
+  signals_[static_cast<std::size_t>(signalCount_ % kMaxOnsetLag)] = signal_;
+  ++signalCount_;
+  const double toward = target_ >= startAngle_ ? measured - startAngle_ : startAngle_ - measured;
+  if (!std::isnan(onsetSignal_) || toward < config_.onset_rad) {
+    return;
+  }
+  // The muscle answers a delay late: the charge that started the motion was applied that much earlier
+  // (or, if the joint moved at once, the charge it was released with).
+  const int lag = std::clamp(config_.onset_lag_samples, 0, kMaxOnsetLag - 1);
+  const int back = std::min(lag, signalCount_ - 1);
+  onsetSignal_ = signals_[static_cast<std::size_t>((signalCount_ - 1 - back) % kMaxOnsetLag)];
 }
 
 JointTick JointActivation::step(double measured) {
@@ -59,6 +77,7 @@ JointTick JointActivation::step(double measured) {
       tick.phase = JointPhase::Active;
       tick.signal = signal_;
       tick.reference = law_.reference();
+      noteOnset(measured);
       // Beyond the paper: with a lead time the error rule also locks a joint that will reach the band
       // within the muscle's delay, so a joint moving fast does not overshoot while its brake engages.
       history_[activeSamples_ % kHistory] = measured;

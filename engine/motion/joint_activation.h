@@ -8,6 +8,7 @@
 #include "engine/motion/motion_config.h"
 
 #include <array>
+#include <cmath>
 
 namespace reachstim::motion {
 
@@ -43,8 +44,14 @@ class JointActivation {
   double target() const { return target_; }
   double activeSeconds() const { return activeSamples_ * kSamplePeriod; }
   const JointLaw& law() const { return law_; }
+  // Beyond the paper (movement_learning.h): the signal one muscle delay (MotionConfig::onset_lag_samples)
+  // before the joint had first moved MotionConfig::onset_rad from its start toward the target in this
+  // activation; NaN while it has not.
+  double onsetSignal() const { return onsetSignal_; }
 
  private:
+  void noteOnset(double measured);
+
   JointLaw& law_;
   const MotionConfig& config_;
   JointPhase phase_ = JointPhase::Idle;
@@ -58,6 +65,11 @@ class JointActivation {
   static constexpr int kHistory = 4;  // velocity over the last 3 samples (120 ms): noise below 2.5 deg/s
   std::array<double, kHistory> history_{};
   double lead_s_ = 0.0;
+  double startAngle_ = 0.0;
+  double onsetSignal_ = 0.0;
+  static constexpr int kMaxOnsetLag = 16;
+  std::array<double, kMaxOnsetLag> signals_{};  // the last signals, from the ramp's end on
+  int signalCount_ = 0;
 };
 
 }  // namespace reachstim::motion

@@ -30,6 +30,16 @@ class JointLaw {
   virtual void applyCharges(double u, MuscleArray& charges) const = 0;
   // The activation ended: remember what the next activation starts from.
   virtual void finish(double lastSignal) = 0;
+
+  // Beyond the paper (movement_learning.h): whether the law's start can be learned, the start its own
+  // rule gives, and the range its signal is kept in (the calibrated limits).
+  virtual bool learnable() const { return false; }
+  virtual double ownStart() const { return rampTarget(); }
+  virtual double lowerBound() const { return 0.0; }
+  virtual double upperBound() const { return 0.0; }
+  // The next activation ramps to `uC` (clamped into the bounds) with the brake locked and starts its law
+  // there, instead of its own rule; NaN restores the rule. Used for one activation: finish() clears it.
+  virtual void setLearnedStart(double) {}
 };
 
 }  // namespace reachstim::motion

@@ -55,6 +55,18 @@ struct MotionConfig {
   // The movement ends this long after its last joint locked, so a slide through a brake right after the
   // lock is seen (and corrected) within the movement that caused it.
   double settle_s = 0.6;  // per movement; bounds the time a persistent slip can cost
+
+  // Beyond the paper: trial-to-trial learning of the rotation's and elbow's start charges per task movement
+  // (movement_learning.h). The onset is where the joint has moved 1 deg toward its target (5 x the encoder
+  // noise); the charge is taken 10 samples (400 ms) before it, at least the time a joint takes from the
+  // muscle's delay to 1 deg of motion: with 5 samples (200 ms) the learned start crept up from repetition to
+  // repetition until the joint overshot (tst_movement_learning). The gain 0.7 gets most of the way in one
+  // repetition and still averages the onset's noise over a few.
+  bool learning = true;
+  double learning_gain = 0.7;
+  double onset_rad = 1.0 * kDeg;
+  int onset_lag_samples = 10;
+  double rotation_learned_ramp_s = 0.5;  // the rotation's ramp to a learned start, brake locked
 };
 
 }  // namespace reachstim::motion

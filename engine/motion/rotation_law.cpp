@@ -2,13 +2,15 @@
 
 namespace reachstim::motion {
 
-void RotationLaw::configure(double slope_uC, double maxAnterior_uC, double maxPosterior_uC) {
+void RotationLaw::configure(double slope_uC, double maxAnterior_uC, double maxPosterior_uC,
+                            double learnedRamp_s) {
   law_ = control::SignIntegralLaw(slope_uC, -maxPosterior_uC, maxAnterior_uC);
+  learnedRamp_s_ = learnedRamp_s;
 }
 
 void RotationLaw::activate(double, double target) {
   target_ = target;
-  law_.reset(0.0);
+  law_.reset(rampTarget());
 }
 
 double RotationLaw::step(double measured) {

@@ -17,7 +17,8 @@ constexpr int kElbow = static_cast<int>(index(Joint::Elbow));
 
 SequentialMover::SequentialMover()
     : activations_{JointActivation(shoulderLaw_, setup_.config), JointActivation(rotationLaw_, setup_.config),
-                   JointActivation(elbowLaw_, setup_.config)} {}
+                   JointActivation(elbowLaw_, setup_.config)},
+      laws_{&shoulderLaw_, &rotationLaw_, &elbowLaw_} {}
 
 void SequentialMover::configure(const MoverSetup& setup) {
   setup_ = setup;
@@ -25,7 +26,8 @@ void SequentialMover::configure(const MoverSetup& setup) {
   shoulderLaw_.configure(setup_.shoulder, muscle(stim, Muscle::DeltoidMedial).threshold_uC,
                          muscle(stim, Muscle::DeltoidMedial).max_uC, setup_.config);
   rotationLaw_.configure(setup_.config.rotation_slope_uC, muscle(stim, Muscle::DeltoidAnterior).max_uC,
-                         muscle(stim, Muscle::DeltoidPosterior).max_uC);
+                         muscle(stim, Muscle::DeltoidPosterior).max_uC,
+                         setup_.config.rotation_learned_ramp_s);
   elbowLaw_.configure(muscle(stim, Muscle::Biceps).max_uC, setup_.config);
   activations_[kRotation].setLeadTime(setup_.config.rotation_lead_s);
   activations_[kElbow].setLeadTime(setup_.config.elbow_lead_s);
@@ -86,8 +88,10 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
   return true;
 }
 
-bool SequentialMover::start(const MovementCommand& command, const JointArray& measured) {
+bool SequentialMover::start(const MovementCommand& command, const JointArray& measured, int learningKey) {
   failure_[0] = '\0';
+  learningKey_ = setup_.config.learning ? learningKey : -1;
+  pendingOnset_.fill(std::nan(""));
   slips_ = 0;
   corrections_ = 0;
   activeSeconds_ = 0.0;
@@ -135,10 +139,7 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
     ++correctionCount_[j];
     ++corrections_;
     slipped_[j] = false;
-    activeJoint_ = j;
-    settled_ = false;
-    anyActivated_ = true;
-    activations_[j].begin(targets_[j], measured[j]);
+    beginActivation(j, measured, true);
     return;
   }
   while (nextInSequence_ < static_cast<int>(kJointCount)) {
@@ -148,10 +149,7 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
     if (std::abs(targets_[j] - measured[j]) < setup_.config.tolerance_rad) {
       continue;  // already there: the brake stays locked
     }
-    activeJoint_ = j;
-    settled_ = false;
-    anyActivated_ = true;
-    activations_[j].begin(targets_[j], measured[j]);
+    beginActivation(j, measured, false);
     return;
   }
   // Every joint is placed. Watch them a little longer: a joint that slides through its brake after the
@@ -161,6 +159,7 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
     return;
   }
   busy_ = false;
+  commitLearning(measured);
   if (outcome_ == MovementOutcome::Reached) {
     for (std::size_t j = 0; j < kJointCount; ++j) {
       if (std::abs(measured[j] - targets_[j]) > setup_.config.slip_threshold_rad) {
@@ -170,8 +169,49 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
   }
 }
 
+void SequentialMover::beginActivation(int joint, const JointArray& measured, bool correction) {
+  activeJoint_ = joint;
+  settled_ = false;
+  anyActivated_ = true;
+  correcting_[static_cast<std::size_t>(joint)] = correction;
+  JointLaw& law = *laws_[static_cast<std::size_t>(joint)];
+  law.setLearnedStart(std::nan(""));  // nothing left over from an activation that was aborted in its ramp
+  const bool learns = !correction && learningKey_ >= 0 && law.learnable();
+  if (learns) {
+    pendingDefault_[static_cast<std::size_t>(joint)] = law.ownStart();
+    if (const LearnedStart* learned = learning_.find(learningKey_, joint)) {
+      law.setLearnedStart(learned->start_uC);
+    }
+  }
+  activations_[joint].begin(targets_[joint], measured[joint]);
+}
+
+// A placed joint that ended within the slip threshold teaches its onset; one that did not pulls the learned
+// start back toward the law's own rule.
+void SequentialMover::commitLearning(const JointArray& measured) {
+  for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
+    const double onset = pendingOnset_[static_cast<std::size_t>(j)];
+    if (std::isnan(onset)) {
+      continue;
+    }
+    const JointLaw& law = *laws_[static_cast<std::size_t>(j)];
+    if (std::abs(measured[j] - targets_[j]) > setup_.config.slip_threshold_rad) {
+      learning_.backOff(learningKey_, j, pendingDefault_[static_cast<std::size_t>(j)]);
+    } else {
+      learning_.learn(learningKey_, j, onset, setup_.config.learning_gain, law.lowerBound(),
+                      law.upperBound());
+    }
+  }
+  pendingOnset_.fill(std::nan(""));
+}
+
 void SequentialMover::finishJoint(int joint, const JointArray& measured) {
   const auto& activation = activations_[joint];
+  if (!correcting_[static_cast<std::size_t>(joint)] && learningKey_ >= 0 && activation.law().learnable()) {
+    // Only an activation that ended by the error rule says what the movement needed.
+    pendingOnset_[static_cast<std::size_t>(joint)] =
+        activation.end() == JointEnd::Reached ? activation.onsetSignal() : std::nan("");
+  }
   activeSeconds_ += activation.activeSeconds();
   lockAngles_[joint] = measured[joint];
   quietTicks_[joint] = -1;

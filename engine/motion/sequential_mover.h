@@ -19,6 +19,7 @@
 #include "engine/motion/elbow_law.h"
 #include "engine/motion/joint_activation.h"
 #include "engine/motion/movement_command.h"
+#include "engine/motion/movement_learning.h"
 #include "engine/motion/rotation_law.h"
 #include "engine/motion/shoulder_law.h"
 
@@ -56,8 +57,14 @@ class SequentialMover {
   // The intensities the controllers start from (carried from one activation to the next).
   void setStoredIntensities(double shoulder_uC, double elbow_uC);
 
-  // Begins a movement; false (and failureReason()) when the target cannot be reached.
-  bool start(const MovementCommand& command, const JointArray& measured);
+  // Beyond the paper: the learned start charges (movement_learning.h) the next movements use and update.
+  void setLearning(const MovementLearning& learning) { learning_ = learning; }
+  const MovementLearning& learning() const { return learning_; }
+  MovementLearning& learning() { return learning_; }
+
+  // Begins a movement; false (and failureReason()) when the target cannot be reached. `learningKey` names
+  // the movement across repetitions (its ordinal in the task); -1 = neither use nor update the learning.
+  bool start(const MovementCommand& command, const JointArray& measured, int learningKey = -1);
   MoverTick step(const JointArray& measured);
   void abort();
 
@@ -78,12 +85,15 @@ class SequentialMover {
   void finishJoint(int joint, const JointArray& measured);
   void watchLockedJoints(const JointArray& measured, MoverTick& tick);
   void setFailure(const char* text);
+  void beginActivation(int joint, const JointArray& measured, bool correction);
+  void commitLearning(const JointArray& measured);
 
   MoverSetup setup_;
   ShoulderLaw shoulderLaw_;
   RotationLaw rotationLaw_;
   ElbowLaw elbowLaw_;
   std::array<JointActivation, kJointCount> activations_;
+  std::array<JointLaw*, kJointCount> laws_;
 
   JointArray targets_{};
   JointArray storedReferences_{};
@@ -106,6 +116,12 @@ class SequentialMover {
   int corrections_ = 0;
   double activeSeconds_ = 0.0;
   char failure_[160] = {};
+
+  MovementLearning learning_;
+  int learningKey_ = -1;
+  std::array<bool, kJointCount> correcting_{};        // the joint's running activation is a slip correction
+  std::array<double, kJointCount> pendingOnset_{};    // NaN: nothing to learn from this movement
+  std::array<double, kJointCount> pendingDefault_{};  // the law's own start for this movement
 };
 
 }  // namespace reachstim::motion

@@ -9,6 +9,7 @@ namespace {
 QColor colour(EventKind kind) {
   switch (kind) {
     case EventKind::BrakeSlip:
+    case EventKind::FatigueWarning:
       return QColor(230, 120, 0);
     case EventKind::SafetyFault:
     case EventKind::EmergencyStop:
@@ -43,6 +44,8 @@ QString EventMarkers::label(EventKind kind) {
       return tr("E-STOP");
     case EventKind::Overrun:
       return tr("overrun");
+    case EventKind::FatigueWarning:
+      return tr("fatigue");
   }
   return {};
 }

@@ -30,6 +30,8 @@ struct Calibration {
   StimulationCalibration stimulation{};
   ArmGeometry arm;
   setup::ShoulderIdentification shoulder;
+  std::vector<double> step_charges;  // the step response the shoulder was identified from
+  std::vector<double> step_angles;
 };
 
 struct CalibratedSubject {
@@ -66,7 +68,8 @@ inline void placeAt(sim::VirtualPatient& patient, const JointArray& pose) {
 // The shoulder's step response (paper 2.5.2) recorded on the patient from the rest pose with the hand on
 // the table, and its identification and controller design.
 inline Result<setup::ShoulderIdentification> identifyShoulder(sim::VirtualPatient& patient,
-                                                              const MuscleCalibration& medialDeltoid) {
+                                                              const MuscleCalibration& medialDeltoid,
+                                                              Calibration* recorded = nullptr) {
   placeAt(patient, {0.26, 0.0, 1.2});
   setup::StepResponseProcedure procedure;
   procedure.start(medialDeltoid);
@@ -84,6 +87,10 @@ inline Result<setup::ShoulderIdentification> identifyShoulder(sim::VirtualPatien
     patient.advance(kSamplePeriod);
   }
   holdLocked(patient, 1.0);
+  if (recorded) {
+    recorded->step_charges = procedure.charges();
+    recorded->step_angles = procedure.angles();
+  }
   return procedure.identify();
 }
 
@@ -108,7 +115,8 @@ inline CalibratedSubject calibrate(const char* name) {
                                          subject->max_tolerated_uC[index(m)]};
   }
   calibration.arm = {subject->upper_arm_length_m, subject->forearm_length_m, subject->humeral_rotation_rad};
-  auto shoulder = identifyShoulder(*created.value(), muscle(calibration.stimulation, Muscle::DeltoidMedial));
+  auto shoulder = identifyShoulder(*created.value(), muscle(calibration.stimulation, Muscle::DeltoidMedial),
+                                   &calibration);
   if (!shoulder.ok()) {
     return out;
   }
@@ -190,9 +198,10 @@ struct MoverRun {
 // One movement of `mover` on the patient; `during(i)` may change the patient before tick i.
 template <typename During>
 MoverRun runMovement(sim::VirtualPatient& patient, motion::SequentialMover& mover,
-                     const motion::MovementCommand& command, During&& during, int maxTicks = 6000) {
+                     const motion::MovementCommand& command, During&& during, int maxTicks = 6000,
+                     int learningKey = -1) {
   MoverRun run;
-  run.started = mover.start(command, patient.read().angles);
+  run.started = mover.start(command, patient.read().angles, learningKey);
   for (int i = 0; i < maxTicks && mover.busy(); ++i) {
     during(i);
     const ExoskeletonReading reading = patient.read();

@@ -3,6 +3,7 @@
 // elbow, the others braked; joints already within 1 deg stay braked; ShoulderBy/ElbowBy move one joint;
 // an unreachable hand target is refused before anything moves; and the slip watch (beyond the paper)
 // notices a locked joint pushed through its brake and, with slip correction, drives it back.
+#include "engine/control/sign_integral.h"
 #include "tests/engine/motion/patient_bench.h"
 
 #include <QtTest>
@@ -303,7 +304,9 @@ class TstSequentialMover : public QObject {
     // what is tested is the mover's correction, not the law's own overshoot.
     QTest::newRow("correction, settling rotation law") << true << 0.02;
     QTest::newRow("no correction, settling rotation law") << false << 0.02;
-    QTest::newRow("correction, paper slope 0.3") << true << 0.3;
+    QTest::newRow("correction, shipped slope") << true << MotionConfig{}.rotation_slope_uC;
+    QTest::newRow("correction, the paper's printed slope 0.3 misses")
+        << true << control::kPaperRotationSlope_uC;
   }
   void slipOnALockedJointIsWatchedAndCorrected() {
     QFETCH(bool, correction);
@@ -369,22 +372,18 @@ class TstSequentialMover : public QObject {
     QVERIFY(lastRotationActive > firstRotationSlip);
     const double lockedOff =
         deg(std::abs(run.measured[static_cast<std::size_t>(lastRotationActive)][1] - target[1]));
-    if (rotationSlope > 0.1) {
-      QEXPECT_FAIL("",
-                   "KNOWN with the printed c_r = 0.3 the rotation reaches the band too fast: the 80 ms lead "
-                   "locks it up to 2 deg early (why motion_config.h uses 0.1)",
-                   Continue);
+    qInfo("slope %.2f: locked %.2f deg off, %.2f deg off at the end, order %s", rotationSlope, lockedOff,
+          rotationOff, qPrintable(orderText(order)));
+    if (rotationSlope == control::kPaperRotationSlope_uC) {
+      // The paper's printed c_r = 0.3 uC/sample, shown for what it does: its corrective activations lock up
+      // to 2 deg early (the 80 ms lead) and each slides past the target after the lock, so two corrections
+      // leave the rotation far off (measured: 11.3 deg). This is why motion_config.h ships 0.1.
+      QVERIFY2(rotationOff > 5.0, qPrintable(QString("%1 deg off with c_r = 0.3").arg(rotationOff)));
+      return;
     }
     QVERIFY2(lockedOff < 1.5, qPrintable(QString::number(lockedOff)));
     // ...and it is still there when the movement ends (1 deg band plus the law's own settling after the
     // lock, up to 1 deg for the 0.02 uC/sample law; 1.9 deg is typical here).
-    if (rotationSlope > 0.1) {
-      QEXPECT_FAIL(
-          "",
-          "BUG with the printed c_r = 0.3 each corrective rotation activation itself slides 10-15 deg "
-          "past the target after locking, so two corrections never bring it back",
-          Continue);
-    }
     QVERIFY2(rotationOff < 2.5,
              qPrintable(QString("%1 deg off, order %2").arg(rotationOff).arg(orderText(order))));
   }
