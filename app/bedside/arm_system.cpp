@@ -25,7 +25,9 @@ ArmSystem::ArmSystem(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTrack
 
 Result<tasks::Valid> ArmSystem::load(const tasks::TaskDefinition& task, const tasks::TaskContext& context) {
   auto loaded = task_.load(task, context);
-  mover_.learning().bindTask(task.name);  // what another task taught does not apply
+  if (mover_.learning().bindTask(task.name)) {
+    fatigue_.setBaseline({});  // what another task taught, and needed, does not apply
+  }
   objectNames_.clear();
   for (const auto& [name, position] : context.objects) {
     objectNames_.push_back(name);

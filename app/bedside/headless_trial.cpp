@@ -109,8 +109,8 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
   ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction);
   systemSetup.recording = options.observer != nullptr;
   systemSetup.mover.config.learning = options.learning && options.learned != nullptr;
-  if (systemSetup.mover.config.learning) {
-    systemSetup.learning = *options.learned;
+  if (options.learned) {
+    systemSetup.learning = *options.learned;  // also names the task the fatigue baseline belongs to
   }
   if (options.fatigue_baseline) {
     systemSetup.fatigue_baseline = *options.fatigue_baseline;
@@ -249,7 +249,7 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
   record.outcome =
       taskEnded(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;
   intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};
-  if (systemSetup.mover.config.learning) {
+  if (options.learned) {
     *options.learned = system->mover().learning();
   }
   if (options.fatigue_baseline) {

@@ -45,7 +45,8 @@ struct HeadlessTrialOptions {
   // trial ends. Needs backends.faults (the virtual patient) unless every fault is an emergency stop.
   std::vector<FaultSpec> faults;
   // Beyond the paper: trial-to-trial learning (engine/motion/movement_learning.h). The table the trial
-  // starts from, updated in place with what it taught; nullptr or `learning` false: no learning.
+  // starts from, updated in place with what it taught (and the task it belongs to, also with `learning`
+  // false); nullptr: no learning.
   bool learning = true;
   motion::MovementLearning* learned = nullptr;
   // The fatigue watch's baseline (what the session's first repetitions needed), updated in place; nullptr:

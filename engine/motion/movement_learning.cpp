@@ -6,14 +6,15 @@
 
 namespace reachstim::motion {
 
-void MovementLearning::bindTask(std::string_view taskName) {
+bool MovementLearning::bindTask(std::string_view taskName) {
   const std::size_t n = std::min(taskName.size(), task_.size() - 1);
   if (std::strncmp(task_.data(), taskName.data(), n) == 0 && task_[n] == '\0') {
-    return;
+    return false;
   }
   clear();
   std::memcpy(task_.data(), taskName.data(), n);
   task_[n] = '\0';
+  return true;
 }
 
 void MovementLearning::clear() {

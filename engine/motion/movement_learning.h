@@ -36,8 +36,9 @@ class MovementLearning {
  public:
   static constexpr int kMaxMovements = 32;
 
-  // Binds the table to a task; a different task clears it. Any owner thread; real-time safe.
-  void bindTask(std::string_view taskName);
+  // Binds the table to a task; a different task clears it (and returns true). Any owner thread; real-time
+  // safe.
+  bool bindTask(std::string_view taskName);
   void clear();
 
   // The learned start of a movement's joint, or nullptr when nothing is known yet.

@@ -7,9 +7,11 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 
 #include "tests/support/cli_process.h"
 
@@ -310,6 +312,26 @@ class TstCliTrial : public QObject {
     }
   }
 
+  // On a subject that tires (S5 twice as fast), the fatigue watch warns in the fifth trial; with
+  // --reidentify auto the shoulder is identified again before the sixth, on record in events.csv.
+  void reidentifiesTheShoulderWhenTheFatigueWatchWarns() {
+    const QString out = dir_.filePath("tired");
+    const Run run = runCli({"trial", "--subject", "S5", "--repeat", "6", "--fatigue-factor", "2",
+                            "--reidentify", "auto", "--out", out},
+                           240000);
+    QCOMPARE(run.exitCode, 0);
+    const QStringList events = lines(QDir(out).filePath("events.csv"));
+    const auto warnings = std::count_if(events.begin(), events.end(),
+                                        [](const QString& e) { return e.contains(",fatigue_warning,"); });
+    QVERIFY2(warnings >= 1, qPrintable(run.err));
+    const QJsonObject summary = jsonFile(QDir(out).filePath("summary.json"));
+    QVERIFY2(summary["shoulder_reidentifications"].toInt() >= 1, qPrintable(run.err));
+    QVERIFY(std::any_of(events.begin(), events.end(), [](const QString& e) {
+      return e.contains("shoulder identified again before this trial");
+    }));
+    QVERIFY(run.err.contains("fatigue warning"));
+  }
+
   void refusesBadInput() {
     for (const QStringList& args :
          {QStringList{"trial", "--subject", "S9", "--out", dir_.filePath("x")},
@@ -317,6 +339,9 @@ class TstCliTrial : public QObject {
           QStringList{"trial", "--subject", "S1", "--task", "juggling", "--out", "y"},
           QStringList{"trial", "--repeat", "0", "--out", "y"},
           QStringList{"trial", "--speed", "2", "--out", "y"},
+          QStringList{"trial", "--reidentify", "sometimes", "--out", "y"},
+          QStringList{"trial", "--fatigue-factor", "0.5", "--out", "y"},
+          QStringList{"trial", "--rest", "-1", "--out", "y"},
           QStringList{"study", "--repeat", "-1", "--out", "y"}}) {
       const Run run = runCli(args);
       QCOMPARE(run.exitCode, 2);
