@@ -84,6 +84,9 @@ ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection, mot
   s.mover.shoulder = setup.shoulder.design;
   s.mover.config = motion::motionConfigFor(controller);
   s.mover.config.slip_correction = s.mover.config.slip_correction && slipCorrection;
+  s.shoulder_model = setup.shoulder.fit.model;
+  s.shoulder_baseline_rad = motion::predictionErrorRms(
+      setup.shoulder.fit.model, s.fatigue.prediction_horizon_samples, setup.step_charges, setup.step_angles);
   const double degree = M_PI / 180.0;
   for (std::size_t j = 0; j < kJointCount; ++j) {
     s.safety.angle_min[j] = s.mover.limits.lower[static_cast<Eigen::Index>(j)] - 10 * degree;
@@ -106,6 +109,15 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
                                              std::array<double, 2>& intensities) {
   ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction, options.controller);
   systemSetup.recording = options.observer != nullptr;
+  // The paper's controller never learns (motion_config.h); ours does unless --no-learning.
+  systemSetup.mover.config.learning =
+      systemSetup.mover.config.learning && options.learning && options.learned != nullptr;
+  if (options.learned) {
+    systemSetup.learning = *options.learned;  // also names the task the fatigue baseline belongs to
+  }
+  if (options.fatigue_baseline) {
+    systemSetup.fatigue_baseline = *options.fatigue_baseline;
+  }
   if (intensities[0] > 0.0) {
     systemSetup.shoulder_intensity_uC = intensities[0];
     systemSetup.elbow_intensity_uC = intensities[1];
@@ -254,6 +266,12 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
   record.outcome =
       taskEnded(system->taskState()) ? outcomeOf(system->taskState()) : trials::TrialOutcome::Aborted;
   intensities = {system->mover().storedShoulderIntensity(), system->mover().storedElbowIntensity()};
+  if (options.learned) {
+    *options.learned = system->mover().learning();
+  }
+  if (options.fatigue_baseline) {
+    *options.fatigue_baseline = system->fatigueWatch().baseline();
+  }
   if (options.observer) {
     if (auto ok = options.observer->finished(record); !ok) {
       return Error{ok.error()};

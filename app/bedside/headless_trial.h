@@ -50,6 +50,14 @@ struct HeadlessTrialOptions {
   // Commands from outside while the task runs (the module link). It lives on the wall clock, so a
   // trial with a commander runs through the real-time runner, as `realtime` does.
   TrialCommander* commander = nullptr;
+  // Beyond the paper: trial-to-trial learning (engine/motion/movement_learning.h). The table the trial
+  // starts from, updated in place with what it taught (and the task it belongs to, also with `learning`
+  // false); nullptr: no learning.
+  bool learning = true;
+  motion::MovementLearning* learned = nullptr;
+  // The fatigue watch's baseline (what the session's first repetitions needed), updated in place; nullptr:
+  // every trial is its own first time.
+  motion::FatigueBaseline* fatigue_baseline = nullptr;
 };
 
 // How long a trial that ended in the safe state keeps recording (brakes locked, no charge), so what the

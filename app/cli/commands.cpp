@@ -37,7 +37,7 @@ constexpr Command kCommands[] = {
      QT_TRANSLATE_NOOP("Cli", "9-parameter kinematic calibration"), runCalibrateCommand},
     {"trial",
      "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--controller paper|reachstim] "
-     "[--no-slip-correction] [--realtime] "
+     "[--no-slip-correction] [--no-learning] [--rest S] [--fatigue-factor X] [--reidentify off|auto] [--realtime] "
      "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] "
      "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] [--tracker SPEC] "
      "--out DIR",

@@ -25,6 +25,8 @@ int runStudyCommand(CommandOptions& args) {
   args.addFlag("no-slip-correction", QCoreApplication::translate(
                                          "Cli", "the paper's controller, without the brake-slip correction"));
   addControllerOption(args);
+  args.addFlag("no-learning", QCoreApplication::translate(
+                                  "Cli", "no trial-to-trial learning of the start charges (as trial)"));
   args.addOption("repeat", "N",
                  QCoreApplication::translate("Cli", "trials per subject, 1 to 100 (default 5)"));
   args.addOption("seed", "N",
@@ -82,6 +84,7 @@ int runStudyCommand(CommandOptions& args) {
     return fail(command, controller.error());
   }
   options.controller = *controller;
+  options.learning = !args.has("no-learning");
 
   const auto cohort =
       args.has("cohort") ? sim::randomCohort(options.seed, static_cast<int>(*count)) : sim::cohortS1toS5();

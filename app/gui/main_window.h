@@ -16,6 +16,7 @@
 #include <memory>
 
 class QAction;
+class QLabel;
 class QPushButton;
 class QTabWidget;
 
@@ -122,6 +123,7 @@ class MainWindow : public QMainWindow {
   QPushButton* reset_ = nullptr;
   gui::DeviceStatusPanel* devices_ = nullptr;
   ElidedLabel* session_ = nullptr;
+  QLabel* fatigueBanner_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   gui::SetupTab* setupTab_ = nullptr;
   gui::TrialPanel* trialPanel_ = nullptr;

@@ -92,6 +92,8 @@ class TrialController : public QObject {
   bool recording_ = false;
   bedside::TrialCommander* commander_ = nullptr;
   std::array<double, 2> intensities_{0, 0};
+  motion::MovementLearning learned_;  // carried from trial to trial of one set-up
+  motion::FatigueBaseline fatigueBaseline_;
 };
 
 }  // namespace reachstim::gui

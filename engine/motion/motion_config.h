@@ -61,6 +61,18 @@ struct MotionConfig {
   // The shoulder stores, for the next activation's ramp, the mean charge of this many final samples
   // (shoulder_law.h: one sample, the paper's "current value", carries the RST's charge noise over).
   int shoulder_store_samples = 25;
+
+  // Beyond the paper: trial-to-trial learning of the rotation's and elbow's start charges per task movement
+  // (movement_learning.h). The onset is where the joint has moved 1 deg toward its target (5 x the encoder
+  // noise); the charge is taken 10 samples (400 ms) before it, at least the time a joint takes from the
+  // muscle's delay to 1 deg of motion: with 5 samples (200 ms) the learned start crept up from repetition to
+  // repetition until the joint overshot (tst_movement_learning). The gain 0.7 gets most of the way in one
+  // repetition and still averages the onset's noise over a few.
+  bool learning = true;
+  double learning_gain = 0.7;
+  double onset_rad = 1.0 * kDeg;
+  int onset_lag_samples = 10;
+  double rotation_learned_ramp_s = 0.5;  // the rotation's ramp to a learned start, brake locked
 };
 
 // Which controller a trial runs: ours (the defaults above) or the paper's, with its printed constants.
@@ -83,6 +95,7 @@ inline MotionConfig paperMotionConfig() {
   c.slip_correction = false;
   c.settle_s = 0.0;
   c.shoulder_store_samples = 1;
+  c.learning = false;  // trial-to-trial learning is ours, beyond the paper
   return c;
 }
 
