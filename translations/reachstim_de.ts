@@ -331,6 +331,30 @@
         <source>the camera that sees the hand and the objects during the trials (kinect1[:DIR] or replay:DIR; docs/CAMERA_TRACKER.md)</source>
         <translation>die Kamera, die während der Durchgänge Hand und Gegenstände sieht (kinect1[:DIR] oder replay:DIR; docs/CAMERA_TRACKER.md)</translation>
     </message>
+    <message>
+        <source>no trial-to-trial learning of the start charges (as trial)</source>
+        <translation>kein Lernen der Startladungen von Durchgang zu Durchgang (wie bei trial)</translation>
+    </message>
+    <message>
+        <source>each repetition starts the rotation and elbow from the paper&apos;s rule, not from what the earlier repetitions of the same movement needed</source>
+        <translation>jede Wiederholung beginnt Rotation und Ellbogen nach der Regel der Veröffentlichung, nicht mit dem, was frühere Wiederholungen derselben Bewegung brauchten</translation>
+    </message>
+    <message>
+        <source>rest between trials in seconds, 0 to 600 (default 60; shorter rests tire the muscles)</source>
+        <translation>Pause zwischen den Durchgängen in Sekunden, 0 bis 600 (Standard 60; kürzere Pausen ermüden die Muskeln)</translation>
+    </message>
+    <message>
+        <source>the virtual patient tires X times faster and recovers X times slower, 1 to 20 (default 1)</source>
+        <translation>der virtuelle Patient ermüdet X-mal schneller und erholt sich X-mal langsamer, 1 bis 20 (Standard 1)</translation>
+    </message>
+    <message>
+        <source>auto: when the fatigue watch warns, identify the shoulder&apos;s step response again before the next trial (default off)</source>
+        <translation>auto: wenn die Ermüdungsüberwachung warnt, die Sprungantwort der Schulter vor dem nächsten Durchgang erneut identifizieren (Standard off)</translation>
+    </message>
+    <message>
+        <source>reachstim (default): ours; paper: the paper&apos;s controllers with its printed constants, no slip correction, lock anticipation or settle watch</source>
+        <translation>reachstim (Standard): unsere; paper: die Regler der Veröffentlichung mit ihren gedruckten Konstanten, ohne Schlupfkorrektur, Sperrvorgriff oder Beruhigungsüberwachung</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -361,6 +385,10 @@
     <message>
         <source>overrun</source>
         <translation>Zeitüberschreitung</translation>
+    </message>
+    <message>
+        <source>fatigue</source>
+        <translation>Ermüdung</translation>
     </message>
 </context>
 <context>
@@ -1144,6 +1172,10 @@ Der Therapeut startet das System neu.</translation>
     <message>
         <source>Fault drills need the virtual patient; real devices cannot break on request.</source>
         <translation>Fehlerübungen brauchen den virtuellen Patienten; echte Geräte können nicht auf Wunsch ausfallen.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Fatigue:&lt;/b&gt; %1. Let the patient rest, or identify the shoulder again between trials (Set-up: shoulder step response).</source>
+        <translation>&lt;b&gt;Ermüdung:&lt;/b&gt; %1. Den Patienten ausruhen lassen oder die Schulter zwischen den Durchgängen erneut identifizieren (Einrichtung: Sprungantwort der Schulter).</translation>
     </message>
 </context>
 <context>

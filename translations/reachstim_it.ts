@@ -331,6 +331,30 @@
         <source>the camera that sees the hand and the objects during the trials (kinect1[:DIR] or replay:DIR; docs/CAMERA_TRACKER.md)</source>
         <translation>la telecamera che vede la mano e gli oggetti durante le prove (kinect1[:DIR] o replay:DIR; docs/CAMERA_TRACKER.md)</translation>
     </message>
+    <message>
+        <source>no trial-to-trial learning of the start charges (as trial)</source>
+        <translation>nessun apprendimento delle cariche iniziali da una prova all&apos;altra (come trial)</translation>
+    </message>
+    <message>
+        <source>each repetition starts the rotation and elbow from the paper&apos;s rule, not from what the earlier repetitions of the same movement needed</source>
+        <translation>ogni ripetizione avvia rotazione e gomito con la regola dell&apos;articolo, non con ciò che servì alle ripetizioni precedenti dello stesso movimento</translation>
+    </message>
+    <message>
+        <source>rest between trials in seconds, 0 to 600 (default 60; shorter rests tire the muscles)</source>
+        <translation>pausa tra le prove in secondi, da 0 a 600 (predefinito 60; pause più brevi affaticano i muscoli)</translation>
+    </message>
+    <message>
+        <source>the virtual patient tires X times faster and recovers X times slower, 1 to 20 (default 1)</source>
+        <translation>il paziente virtuale si affatica X volte più in fretta e recupera X volte più lentamente, da 1 a 20 (predefinito 1)</translation>
+    </message>
+    <message>
+        <source>auto: when the fatigue watch warns, identify the shoulder&apos;s step response again before the next trial (default off)</source>
+        <translation>auto: quando il controllo della fatica avvisa, identificare di nuovo la risposta al gradino della spalla prima della prova successiva (predefinito off)</translation>
+    </message>
+    <message>
+        <source>reachstim (default): ours; paper: the paper&apos;s controllers with its printed constants, no slip correction, lock anticipation or settle watch</source>
+        <translation>reachstim (predefinito): i nostri; paper: i controllori dell&apos;articolo con le costanti stampate, senza correzione dello slittamento, anticipo del blocco o controllo di assestamento</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -361,6 +385,10 @@
     <message>
         <source>overrun</source>
         <translation>ritardo ciclo</translation>
+    </message>
+    <message>
+        <source>fatigue</source>
+        <translation>fatica</translation>
     </message>
 </context>
 <context>
@@ -1144,6 +1172,10 @@ Il terapista riavvia il sistema.</translation>
     <message>
         <source>Fault drills need the virtual patient; real devices cannot break on request.</source>
         <translation>Le esercitazioni di guasto richiedono il paziente virtuale; i dispositivi reali non possono guastarsi a richiesta.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Fatigue:&lt;/b&gt; %1. Let the patient rest, or identify the shoulder again between trials (Set-up: shoulder step response).</source>
+        <translation>&lt;b&gt;Fatica:&lt;/b&gt; %1. Far riposare il paziente, o identificare di nuovo la spalla tra le prove (Configurazione: risposta al gradino della spalla).</translation>
     </message>
 </context>
 <context>
