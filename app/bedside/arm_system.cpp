@@ -227,9 +227,10 @@ ActuatorCommand ArmSystem::decide(const SensorFrame& frame, const TickContext& c
                     moved_.active_joint == static_cast<int>(index(Joint::ShoulderElevation)) &&
                         moved_.phase == motion::JointPhase::Active);
   }
-  if (moved_.slipped_joint >= 0) {
-    publish(Event::make(now, EventKind::BrakeSlip, "brake slip on %s",
-                        name(static_cast<Joint>(moved_.slipped_joint)).data()));
+  for (Joint j : kAllJoints) {
+    if (moved_.slipped[index(j)]) {
+      publish(Event::make(now, EventKind::BrakeSlip, "brake slip on %s", name(j).data()));
+    }
   }
   return moved_.command;
 }

@@ -184,6 +184,7 @@ void SequentialMover::beginActivation(int joint, const JointArray& measured, boo
     }
   }
   activations_[joint].begin(targets_[joint], measured[joint]);
+  quietTicks_[joint] = -1;  // an episode before this activation must not swallow a slip after it
 }
 
 // A placed joint that ended within the slip threshold teaches its onset; one that did not pulls the learned
@@ -242,7 +243,7 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
       // One episode is counted once, however far the joint slides; the watch follows it.
       if (quietTicks_[j] < 0) {
         ++slips_;
-        tick.slipped_joint = j;
+        tick.slipped[static_cast<std::size_t>(j)] = true;
       }
       slipped_[j] = true;
       lockAngles_[j] = measured[j];
@@ -255,6 +256,7 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
 
 MoverTick SequentialMover::step(const JointArray& measured) {
   MoverTick tick;
+  lastMeasured_ = measured;
   watchLockedJoints(measured, tick);
   if (!busy_) {
     return tick;
@@ -283,6 +285,12 @@ MoverTick SequentialMover::step(const JointArray& measured) {
 void SequentialMover::abort() {
   for (auto& activation : activations_) {
     activation.abort();
+  }
+  if (activeJoint_ >= 0 && lockAnglesKnown_) {
+    // The stop locks the active joint where it is now: from here on it is watched like any locked joint,
+    // so a forearm that goes on sliding after the stop is a slip of its own (a reported one).
+    lockAngles_[activeJoint_] = lastMeasured_[activeJoint_];
+    quietTicks_[activeJoint_] = -1;
   }
   if (busy_) {
     outcome_ = MovementOutcome::Aborted;

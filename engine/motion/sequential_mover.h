@@ -40,7 +40,7 @@ struct MoverTick {
   JointArray reference{kNoReference, kNoReference, kNoReference};  // NaN for joints not controlled
   int active_joint = -1;
   JointPhase phase = JointPhase::Idle;
-  int slipped_joint = -1;  // a slip was detected on this joint in this tick
+  std::array<bool, kJointCount> slipped{};  // a slip episode began on these joints in this tick (any number)
 };
 
 class SequentialMover {
@@ -99,6 +99,7 @@ class SequentialMover {
   JointArray storedReferences_{};
   JointArray lockAngles_{};
   bool lockAnglesKnown_ = false;
+  JointArray lastMeasured_{};  // the angles of the last step(), where abort() leaves the joints locked
   // Per joint: ticks without drift since the last slip detection, -1 when no slip episode is open.
   static constexpr int kSlipEpisodeEndTicks = 25;
   std::array<int, kJointCount> quietTicks_{-1, -1, -1};

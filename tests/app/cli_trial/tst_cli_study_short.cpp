@@ -120,18 +120,19 @@ class TstCliStudyShort : public QObject {
     QCOMPARE(paper_.movements, 40);
   }
 
-  // README: 0.5 cm via exoskeleton, 2.9 cm via tracker, object 1.4 cm, 62.2 s, 129 / 200 reached.
-  // Seeds 1-6 of this short study measured 0.48-0.66 / 2.77-3.05 / 1.36-2.98 cm, 63.1-66.0 s, 0.55-0.65.
+  // README (5 trials, learning on): 0.5 cm via exoskeleton, 2.7 cm via tracker, object 1.2 cm, 45.3 s,
+  // 151 / 200 reached. One trial per subject cannot learn: seeds 1-6 of this short study measured
+  // 0.55-0.66 / 2.48-2.70 / 1.04-1.50 cm, 50.7-55.5 s, 0.68-0.75.
   void oursStaysWhereTheReadmeSays() {
     VERIFY_WITHIN(ours_.all_exo_cm, 0.2, 0.9, "all positions via exoskeleton [cm]");
     VERIFY_WITHIN(ours_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");
     VERIFY_WITHIN(ours_.object_exo_cm, 0.5, 3.5, "object via exoskeleton [cm]");
-    VERIFY_WITHIN(ours_.total_s, 56.0, 72.0, "total task time [s]");
+    VERIFY_WITHIN(ours_.total_s, 46.0, 62.0, "total task time [s]");
     VERIFY_WITHIN(ours_.reached_share, 0.45, 0.8, "share of movements reached");
   }
 
-  // README: 0.9 cm via exoskeleton, 2.7 cm via tracker, object 1.2 cm, 62.3 s, 57 / 200 reached.
-  // Seeds 1-6 measured 0.78-1.09 / 2.75-3.00 / 1.14-1.74 cm, 60.2-64.7 s, 0.25-0.33.
+  // README: 0.6 cm via exoskeleton, 2.5 cm via tracker, object 1.0 cm, 61.2 s, 63 / 200 reached.
+  // Seeds 1-6 measured 0.78-1.01 / 2.41-2.80 / 0.86-1.24 cm, 57.8-61.3 s, 0.25-0.30.
   void paperControllerStaysWhereTheReadmeSays() {
     VERIFY_WITHIN(paper_.all_exo_cm, 0.6, 1.4, "all positions via exoskeleton [cm]");
     VERIFY_WITHIN(paper_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");

@@ -108,12 +108,13 @@ class TstFatigueWatch : public QObject {
     QVERIFY(patient);
     FatigueBaseline baseline;
     QVERIFY(!watchedMovement(*patient, baseline).warning());
-    // Two minutes at each muscle's comfort limit with the brakes locked tire every muscle.
+    // Four minutes at each muscle's comfort limit with the brakes locked tire every muscle (two were enough
+    // before the spring and band carried more of the arm: the deltoid then needs less of its range).
     MuscleArray tiring{};
     for (Muscle m : kAllMuscles) {
       tiring[index(m)] = muscle(s1_.calibration.stimulation, m).max_uC;
     }
-    for (int i = 0; i < 3000; ++i) {
+    for (int i = 0; i < 6000; ++i) {
       patient->send(tiring);
       patient->setBrakes({true, true, true});
       patient->advance(kSamplePeriod);
