@@ -156,7 +156,9 @@ Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const Joint
                          const SimulatedSetupOptions& options) {
   announce(options, std::string("teach ") + what, bedside);
   if (!bedside.placeArm(pose, options.guide_speed_rad_s)) {
-    return Error{"the therapist could not place the arm for teach-in"};
+    const std::string reason = bedside.faultReason();
+    return Error{std::string("the therapist could not place the arm for teach-in (") + what + ": " +
+                 (reason.empty() ? "the arm did not settle at the pose" : "safety stop: " + reason) + ")"};
   }
   setup::PoseAverager averager;
   while (!averager.complete()) {
