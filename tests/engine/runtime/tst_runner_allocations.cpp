@@ -78,11 +78,16 @@ class PublishingTick : public TickHandler {
     frame.angles = {0.1, 0.2, 0.3};
     frame.angles_valid = true;
     frame.stimulator_ack = true;
+    // Brakes that hold what the last tick told them (this stand-in has no device to lag): without it the
+    // supervisor's brake check fires once 0.2 s of wall time has passed, which a loaded machine reaches
+    // before the test's emergency stop.
+    frame.brakes_locked = lastBrakes_;
     ActuatorCommand proposed;
     proposed.charge_uC = {5, 0, 0, 12};
     proposed.brakes_lock = {false, true, true};
     Event event;
     const ActuatorCommand applied = supervisor.supervise(frame, proposed, context, &event);
+    lastBrakes_ = applied.brakes_lock;
     TelemetryRecord record;
     record.time_s = context.now_s;
     record.angles = frame.angles;
@@ -113,6 +118,7 @@ class PublishingTick : public TickHandler {
 
  private:
   CommandMailbox<16>& mailbox_;
+  BrakeArray lastBrakes_{true, true, true};  // every brake locked before the first tick
 };
 
 }  // namespace
