@@ -11,13 +11,17 @@
 #include <QtTest>
 
 #include "tests/support/cli_process.h"
+#include "tests/support/trial_table.h"
 
 #include <algorithm>
+#include <string>
 
 namespace {
 
 using reachstim::testing::CliRun;
+using reachstim::testing::readCsv;
 using reachstim::testing::runCli;
+using reachstim::testing::Table;
 
 constexpr int kTrials = 4;
 const QString kColumns =
@@ -131,16 +135,14 @@ class TstCliSoak : public QObject {
       QVERIFY2(calibrationFile.open(QIODevice::ReadOnly), qPrintable(trial));
       const QJsonObject stimulation =
           QJsonDocument::fromJson(calibrationFile.readAll()).object()["stimulation"].toObject();
-      const QStringList ts = lines(trial + "/timeseries.csv");
-      QVERIFY(ts.size() > 100);
-      const QStringList header = ts.front().split(',');
+      const Table ts = readCsv(trial + "/timeseries.csv");
+      QVERIFY(ts.rows.size() > 99);
       double ratio = 0;
-      for (qsizetype r = 1; r < ts.size(); ++r) {
-        const QStringList row = ts[r].split(',');
+      for (std::size_t r = 0; r < ts.rows.size(); ++r) {
         for (const char* m : {"biceps", "deltoid_ant", "deltoid_med", "deltoid_post"}) {
           const double max = stimulation[m].toObject()["max_uC"].toDouble();
           QVERIFY(max > 0);
-          ratio = std::max(ratio, row[header.indexOf(QString("q_") + m)].toDouble() / max);
+          ratio = std::max(ratio, ts.number(r, (std::string("q_") + m).c_str()) / max);
         }
       }
       QVERIFY2(std::abs(ratio - cell(i, "max_charge_ratio").toDouble()) < 1e-3,

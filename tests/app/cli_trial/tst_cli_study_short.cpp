@@ -9,13 +9,14 @@
 #include <QtTest>
 
 #include "tests/support/cli_process.h"
-
-#include <map>
+#include "tests/support/trial_table.h"
 
 namespace {
 
 using reachstim::testing::CliRun;
+using reachstim::testing::readCsv;
 using reachstim::testing::runCli;
+using reachstim::testing::Table;
 
 const QStringList kPresets{"S1", "S2", "S3", "S4", "S5"};
 
@@ -25,24 +26,6 @@ QByteArray bytes(const QString& path) {
 }
 
 // A CSV file as rows of named cells (the files have no quoted commas in the columns read here).
-std::vector<std::map<QString, QString>> readCsv(const QString& path) {
-  const QStringList lines = QString::fromUtf8(bytes(path)).split('\n', Qt::SkipEmptyParts);
-  std::vector<std::map<QString, QString>> rows;
-  if (lines.isEmpty()) {
-    return rows;
-  }
-  const QStringList header = lines.front().split(',');
-  for (qsizetype i = 1; i < lines.size(); ++i) {
-    const QStringList cells = lines[i].split(',');
-    std::map<QString, QString> row;
-    for (qsizetype c = 0; c < header.size() && c < cells.size(); ++c) {
-      row[header[c]] = cells[c];
-    }
-    rows.push_back(row);
-  }
-  return rows;
-}
-
 struct StudyFigures {
   double all_exo_cm = -1, all_tracker_cm = -1, object_exo_cm = -1, total_s = -1;
   double reached_share = -1;
@@ -51,12 +34,13 @@ struct StudyFigures {
 
 StudyFigures readStudy(const QString& dir) {
   StudyFigures f;
-  for (const auto& row : readCsv(QDir(dir).filePath("tables.csv"))) {
-    if (row.at("subject") != "mean") {
+  const Table tables = readCsv(QDir(dir).filePath("tables.csv"));
+  for (std::size_t r = 0; r < tables.rows.size(); ++r) {
+    if (tables.at(r, "subject") != "mean") {
       continue;
     }
-    const QString& figure = row.at("figure");
-    const double value = row.at("ours").toDouble();
+    const QString figure = tables.at(r, "figure");
+    const double value = tables.number(r, "ours");
     if (figure == "all_exo_cm")
       f.all_exo_cm = value;
     if (figure == "all_tracker_cm")
@@ -68,9 +52,10 @@ StudyFigures readStudy(const QString& dir) {
   }
   int reached = 0;
   for (const QString& subject : kPresets) {
-    for (const auto& row : readCsv(QDir(dir).filePath(subject + "/movements.csv"))) {
+    const Table movements = readCsv(QDir(dir).filePath(subject + "/movements.csv"));
+    for (std::size_t r = 0; r < movements.rows.size(); ++r) {
       ++f.movements;
-      reached += row.at("outcome") == "reached" ? 1 : 0;
+      reached += movements.at(r, "outcome") == "reached" ? 1 : 0;
     }
   }
   f.reached_share = f.movements > 0 ? static_cast<double>(reached) / f.movements : -1.0;
@@ -159,8 +144,10 @@ class TstCliStudyShort : public QObject {
     QVERIFY(QString::fromUtf8(bytes(dir_.filePath("reachstim/tables.md")))
                 .contains("Controller: reachstim. Slip correction: on."));
     for (const QString& subject : kPresets) {
-      for (const auto& row : readCsv(dir_.filePath("paper/" + subject + "/movements.csv"))) {
-        QCOMPARE(row.at("corrections"), QString("0"));
+      const Table movements = readCsv(dir_.filePath("paper/" + subject + "/movements.csv"));
+      QVERIFY(!movements.rows.empty());
+      for (std::size_t r = 0; r < movements.rows.size(); ++r) {
+        QCOMPARE(movements.at(r, "corrections"), QString("0"));
       }
     }
   }
