@@ -1,5 +1,6 @@
 #include "app/backends/exoskeleton_spec.h"
 
+#include "app/backends/adopt_device.h"
 #include "devices/exo_board/exoboard_host.h"
 
 #include <charconv>
@@ -56,14 +57,8 @@ Result<bedside::Backends> withExoskeleton(Result<bedside::Backends> bundle, cons
   if (!opened) {
     return Error{opened.error()};
   }
-  // One owner for both: the board host is destroyed first (it locks the brakes), then the rest.
-  struct Owners {
-    std::shared_ptr<void> rest;
-    std::unique_ptr<exoboard::ExoBoardHost> exoskeleton;
-  };
-  auto owners = std::make_shared<Owners>(Owners{bundle->owner, std::move(opened.value())});
   bedside::Backends replaced = bundle.value();
-  exoboard::ExoBoardHost* host = owners->exoskeleton.get();
+  exoboard::ExoBoardHost* host = adoptDevice(replaced, std::move(opened.value()));
   replaced.exoskeleton = host;
   // The simulated hands would move the virtual arm, which these encoders do not read: the therapist's own
   // hands place the real one (the wizard's "release brakes for placement").
@@ -72,8 +67,7 @@ Result<bedside::Backends> withExoskeleton(Result<bedside::Backends> bundle, cons
                                                                                     port = options->port] {
     return bedside::DeviceReport{"exoskeleton board", port, host->connected(), host->description()};
   };
-  replaced.description += "; exoskeleton: " + owners->exoskeleton->description();
-  replaced.owner = owners;
+  replaced.description += "; exoskeleton: " + host->description();
   return replaced;
 }
 

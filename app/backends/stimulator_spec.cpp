@@ -1,5 +1,6 @@
 #include "app/backends/stimulator_spec.h"
 
+#include "app/backends/adopt_device.h"
 #include "devices/sciencemode1/rehastim1_stimulator.h"
 #include "devices/sciencemode2/rehastim2_stimulator.h"
 #include "devices/sciencemode4/rehamove3_stimulator.h"
@@ -87,19 +88,15 @@ Result<bedside::Backends> withStimulator(bedside::Backends backends, const std::
   if (!opened) {
     return Error{opened.error()};
   }
-  std::shared_ptr<Stimulator> stimulator = std::move(opened.value());
-  // The stimulator goes first when the bundle goes (it sends Stop); then the rest of the devices.
-  auto owner = std::make_shared<std::pair<std::shared_ptr<void>, std::shared_ptr<Stimulator>>>(
-      std::move(backends.owner), stimulator);
-  backends.stimulator = stimulator.get();
+  Stimulator* stimulator = adoptDevice(backends, std::move(opened.value()));
+  backends.stimulator = stimulator;
   backends.cues = nullptr;
-  const Stimulator* device = stimulator.get();
+  const Stimulator* device = stimulator;
   backends.reporters[static_cast<std::size_t>(bedside::DeviceRole::Stimulator)] =
       [device, name = deviceName(parsed->kind), port = parsed->port] {
         return bedside::DeviceReport{name, port, device->connected(), device->description()};
       };
   backends.description += ", " + stimulator->description();
-  backends.owner = std::move(owner);
   return backends;
 }
 

@@ -1,5 +1,6 @@
 #include "app/backends/tracker_spec.h"
 
+#include "app/backends/adopt_device.h"
 #include "devices/camera/camera_files.h"
 #include "devices/camera/camera_tracker.h"
 #include "devices/camera/kinect1_source.h"
@@ -113,14 +114,8 @@ Result<bedside::Backends> withTracker(Result<bedside::Backends> bundle, const st
                  (status.running ? "no camera frame within " + std::to_string(kFirstFrameMs / 1000) + " s"
                                  : status.failure)};
   }
-  // One owner for both: the camera's thread stops first, then the rest.
-  struct Owners {
-    std::shared_ptr<void> rest;
-    std::unique_ptr<camera::CameraTracker> camera;
-  };
-  auto owners = std::make_shared<Owners>(Owners{bundle->owner, std::move(opened.value())});
   bedside::Backends replaced = bundle.value();
-  camera::CameraTracker* tracker = owners->camera.get();
+  camera::CameraTracker* tracker = adoptDevice(replaced, std::move(opened.value()));
   replaced.tracker = tracker;
   replaced.objects = tracker;
   replaced.camera = tracker;
@@ -130,7 +125,6 @@ Result<bedside::Backends> withTracker(Result<bedside::Backends> bundle, const st
                                  status.running ? tracker->description() : status.failure};
   };
   replaced.description += "; tracker: " + tracker->description();
-  replaced.owner = owners;
   return replaced;
 }
 
