@@ -171,6 +171,7 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
 
 void SequentialMover::beginActivation(int joint, const JointArray& measured, bool correction) {
   activeJoint_ = joint;
+  activeBrakeHeld_ = true;  // an activation starts by ramping up against the locked brake
   settled_ = false;
   anyActivated_ = true;
   correcting_[static_cast<std::size_t>(joint)] = correction;
@@ -233,6 +234,11 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
     return;
   }
   for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
+    if (j == anchorAtNextStep_) {
+      lockAngles_[j] = measured[j];
+      anchorAtNextStep_ = -1;
+      continue;
+    }
     // The active joint is watched while its ramp-up still holds the brake (paper 2.5.2: the charge builds
     // up against the locked joint), not once the brake is released.
     if (j == activeJoint_ && activations_[j].busy() && activations_[j].phase() != JointPhase::RampUp) {
@@ -274,6 +280,7 @@ MoverTick SequentialMover::step(const JointArray& measured) {
   tick.phase = jt.phase;
   activation.law().applyCharges(jt.signal, tick.command.charge_uC);
   tick.command.brakes_lock[activeJoint_] = jt.brake_locked;
+  activeBrakeHeld_ = jt.brake_locked;
   tick.reference[activeJoint_] = jt.reference;
   if (activation.phase() == JointPhase::Done) {
     finishJoint(activeJoint_, measured);
@@ -287,9 +294,15 @@ void SequentialMover::abort() {
     activation.abort();
   }
   if (activeJoint_ >= 0 && lockAnglesKnown_) {
-    // The stop locks the active joint where it is now: from here on it is watched like any locked joint,
-    // so a forearm that goes on sliding after the stop is a slip of its own (a reported one).
-    lockAngles_[activeJoint_] = lastMeasured_[activeJoint_];
+    // The stop locks the active joint: from then on it is watched like any locked joint, so a forearm
+    // that goes on sliding after the stop is a slip of its own (a reported one). It is measured from where
+    // the brake holds it, as the soak's check measures it: where it is now if its brake already held it
+    // (a ramp-up), else where the brake catches it one tick later.
+    if (activeBrakeHeld_) {
+      lockAngles_[activeJoint_] = lastMeasured_[activeJoint_];
+    } else {
+      anchorAtNextStep_ = activeJoint_;
+    }
     quietTicks_[activeJoint_] = -1;
   }
   if (busy_) {

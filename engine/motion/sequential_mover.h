@@ -99,7 +99,13 @@ class SequentialMover {
   JointArray storedReferences_{};
   JointArray lockAngles_{};
   bool lockAnglesKnown_ = false;
-  JointArray lastMeasured_{};  // the angles of the last step(), where abort() leaves the joints locked
+  JointArray lastMeasured_{};  // the angles of the last step()
+  bool activeBrakeHeld_ =
+      false;  // the active joint's brake was told to hold in the last step() (ramp-up, lock)
+  // The joint abort() locked while its brake was released: the brake engages within a tick, so the next
+  // step() anchors its slip watch where the engaged brake holds it (still coasting in the stop's tick is
+  // not a slip yet).
+  int anchorAtNextStep_ = -1;
   // Per joint: ticks without drift since the last slip detection, -1 when no slip episode is open.
   static constexpr int kSlipEpisodeEndTicks = 25;
   std::array<int, kJointCount> quietTicks_{-1, -1, -1};

@@ -339,6 +339,38 @@ class TstSequentialMover : public QObject {
     QCOMPARE(mover.slips(), before + 1);
   }
 
+  // Where a stopped joint's slip is measured from (the soak's trial 304: the shoulder coasted up 0.9 deg
+  // after the stop, then slid 1.8 deg down through its engaged brake, unreported): a joint stopped with its
+  // brake released is caught one tick later, where it then is; one stopped in its ramp-up was already held.
+  void aStoppedJointIsWatchedFromWhereItsBrakeHoldsIt() {
+    for (const bool stoppedInRampUp : {false, true}) {
+      SequentialMover mover;
+      prepare(mover, setupFor(true));
+      JointArray q{45 * kDeg, 15 * kDeg, 60 * kDeg};
+      mover.step(q);
+      QVERIFY(mover.start(MovementCommand::toAngles({65 * kDeg, 15 * kDeg, 60 * kDeg}), q));
+      int ticks = 0;
+      MoverTick tick;
+      const JointPhase stopIn = stoppedInRampUp ? JointPhase::RampUp : JointPhase::Active;
+      while (((tick = mover.step(q)).active_joint != 0 || tick.phase != stopIn) && ++ticks < 400) {
+      }
+      QCOMPARE(tick.phase, stopIn);
+      for (int i = 0; i < 3 && !stoppedInRampUp; ++i) {
+        q[0] += 0.5 * kDeg;  // the shoulder moves under control
+        mover.step(q);
+      }
+      mover.abort();
+      const int before = mover.slips();
+      q[0] += 1.0 * kDeg;  // coasting in the tick the brake engages (a held joint: slid 1 deg through it)
+      QVERIFY(!mover.step(q).slipped[0]);
+      q[0] -= 1.6 * kDeg;  // back down: 1.6 deg from where the brake caught it, 0.6 from the stop's angle
+      QCOMPARE(mover.step(q).slipped[0], !stoppedInRampUp);
+      q[0] += 2.2 * kDeg;  // 1.6 deg above the stop's angle
+      mover.step(q);
+      QCOMPARE(mover.slips(), before + 1);
+    }
+  }
+
   void slipOnALockedJointIsWatchedAndCorrected_data() {
     QTest::addColumn<bool>("correction");
     QTest::addColumn<double>("rotationSlope");
