@@ -94,7 +94,7 @@ void GuiRecording::onTrialFinished(const trials::TrialRecord& record) {
     return;
   }
   const std::uint64_t lost = recording_->samplesDropped() + recording_->eventsDropped();
-  auto finished = recording_->finish(record.outcome, record.movements);
+  auto finished = recording_->finish(record.outcome, record.movements, trials_.lastCommanderEvents());
   if (finished) {
     lastStored_ = tr("Trial %1 stored (%2, %3 samples, %4 records lost).")
                       .arg(recording_->trialId())

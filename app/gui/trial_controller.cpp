@@ -187,10 +187,10 @@ void TrialController::onDrained() {
       record.events.push_back(e);
     }
   }
+  commanderEvents_.clear();
   if (commander_) {
-    for (const Event& e : commander_->detach()) {
-      record.events.push_back(e);
-    }
+    commanderEvents_ = commander_->detach();
+    record.events.insert(record.events.end(), commanderEvents_.begin(), commanderEvents_.end());
     std::stable_sort(record.events.begin(), record.events.end(),
                      [](const Event& a, const Event& b) { return a.time_s < b.time_s; });
   }

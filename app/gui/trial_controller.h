@@ -69,6 +69,9 @@ class TrialController : public QObject {
   QString askedText() const;
   // GUI thread. The movements reported so far by the current trial.
   const std::vector<trials::MovementResult>& movements() const { return movements_; }
+  // GUI thread. The events the commander (the module link) recorded in the last ended trial: in its record
+  // with the tick's own, but never through the tick's queue, so the recording adds them (GuiRecording).
+  const std::vector<Event>& lastCommanderEvents() const { return commanderEvents_; }
   // GUI thread. Every trial of this session that has ended, oldest first.
   const std::vector<trials::TrialRecord>& trials() const { return trials_; }
   // GUI thread. movements.csv, timeseries.csv and events.csv of every ended trial into `dir`.
@@ -91,6 +94,7 @@ class TrialController : public QObject {
   bool finished_ = false;
   bool recording_ = false;
   bedside::TrialCommander* commander_ = nullptr;
+  std::vector<Event> commanderEvents_;
   std::array<double, 2> intensities_{0, 0};
   motion::MovementLearning learned_;  // carried from trial to trial of one set-up
   motion::FatigueBaseline fatigueBaseline_;

@@ -68,8 +68,9 @@ Result<std::int64_t> TrialRecording::begin(const storage::TrialStart& start) {
 }
 
 storage::Status TrialRecording::finish(trials::TrialOutcome outcome,
-                                       const std::vector<trials::MovementResult>& movements) {
-  auto status = recorder_->finishTrial(outcome, movements);
+                                       const std::vector<trials::MovementResult>& movements,
+                                       std::vector<Event> outsideEvents) {
+  auto status = recorder_->finishTrial(outcome, movements, std::move(outsideEvents));
   activity_->detachRecorder();
   return status;
 }

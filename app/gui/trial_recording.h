@@ -35,8 +35,10 @@ class TrialRecording : public QObject {
 
   // GUI thread; not RT-safe. The trial row exists, marked running, when this returns an id.
   Result<std::int64_t> begin(const storage::TrialStart& start);
-  // GUI thread; not RT-safe. Writes what is left and closes the trial.
-  storage::Status finish(trials::TrialOutcome outcome, const std::vector<trials::MovementResult>& movements);
+  // GUI thread; not RT-safe. Writes what is left, then `outsideEvents` (recorded beside the tick, the module
+  // link's), and closes the trial.
+  storage::Status finish(trials::TrialOutcome outcome, const std::vector<trials::MovementResult>& movements,
+                         std::vector<Event> outsideEvents = {});
 
   // Any thread.
   bool recording() const { return recorder_->recording(); }

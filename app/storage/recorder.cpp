@@ -71,7 +71,8 @@ Result<std::int64_t> Recorder::beginTrial(const TrialStart& start) {
 }
 
 Status Recorder::finishTrial(trials::TrialOutcome outcome,
-                             const std::vector<trials::MovementResult>& movements) {
+                             const std::vector<trials::MovementResult>& movements,
+                             std::vector<Event> outsideEvents) {
   if (!thread_.joinable()) {
     return Error{"the recorder has no trial open"};
   }
@@ -82,6 +83,7 @@ Status Recorder::finishTrial(trials::TrialOutcome outcome,
     end_ = TrialEnd{};
     end_.outcome = outcome;
     end_.movements = movements;
+    outsideEvents_ = std::move(outsideEvents);
   }
   wake_.notify_one();
   Status status = finished.get();
@@ -135,6 +137,12 @@ void Recorder::run(TrialStart start, std::promise<Result<std::int64_t>> begun) {
       finishing = finishRequested_;
     }
     more = drain();
+    if (finishing && !more) {
+      // The queue is empty for good: the events recorded beside the tick go after its last ones.
+      std::lock_guard lock(mutex_);
+      pendingEvents_.insert(pendingEvents_.end(), outsideEvents_.begin(), outsideEvents_.end());
+      outsideEvents_.clear();
+    }
     writePending(*store);
     if (!pendingSamples_.empty() || !pendingEvents_.empty()) {
       more = false;  // the write failed: retry after a period instead of spinning

@@ -78,7 +78,10 @@ class Recorder {
   Result<std::int64_t> beginTrial(const TrialStart& start);
   // Control thread, after the producer stopped pushing; not RT-safe; blocks until everything queued is
   // written and the trial closed. An error leaves the trial running in the file (read as interrupted).
-  Status finishTrial(trials::TrialOutcome outcome, const std::vector<trials::MovementResult>& movements);
+  // `outsideEvents` were recorded beside the tick, never through its queue (the module link's, stamped on
+  // the task clock): they are written after the queue's last ones, and read back in time order.
+  Status finishTrial(trials::TrialOutcome outcome, const std::vector<trials::MovementResult>& movements,
+                     std::vector<Event> outsideEvents = {});
 
   // Any thread; real-time safe.
   bool recording() const { return recording_.load(std::memory_order_acquire); }
@@ -113,6 +116,7 @@ class Recorder {
   std::condition_variable wake_;
   bool finishRequested_ = false;
   TrialEnd end_;
+  std::vector<Event> outsideEvents_;
   std::promise<Status> finished_;
   std::string lastError_;
 

@@ -20,7 +20,7 @@ const char* const kSelectSamplesSql =
 const char* const kInsertEventSql =
     "INSERT INTO events (trial_id, seq, time_s, kind, detail) VALUES (?, ?, ?, ?, ?)";
 const char* const kSelectEventsSql =
-    "SELECT time_s, kind, detail FROM events WHERE trial_id = ? ORDER BY seq";
+    "SELECT time_s, kind, detail FROM events WHERE trial_id = ? ORDER BY time_s, seq";
 const char* const kInsertMovementSql =
     "INSERT INTO movements (trial_id, ordinal, name, start_s, end_s, active_s, target_x, target_y, "
     "target_z, exo_x, exo_y, exo_z, tracker_x, tracker_y, tracker_z, tracker_valid, slips, corrections, "

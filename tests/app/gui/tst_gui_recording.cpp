@@ -108,6 +108,17 @@ class FailingStore final : public storage::TrialStore {
 
 }  // namespace
 
+// The module link as the trial sees it (app/link): its events come from its own thread, stamped on the
+// task clock, and are handed over when the trial ends; one of them lands between the tick's own events.
+class RecordingCommander final : public bedside::TrialCommander {
+ public:
+  void attach(bedside::ArmSystem&, EmergencyStop&, std::function<double()>) override {}
+  std::vector<Event> detach() override {
+    return {Event::make(0.5, EventKind::Info, "link status seq 1"),
+            Event::make(3.02, EventKind::Info, "link status seq 2")};
+  }
+};
+
 class TstGuiRecording : public QObject {
   Q_OBJECT
   QTemporaryDir dir_;
@@ -194,6 +205,8 @@ class TstGuiRecording : public QObject {
     QVERIFY(startSession(window, "P-0042"));
     QVERIFY(window.recordingPanel()->patientLabel()->text().contains("P-0042"));
     QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
+    RecordingCommander link;
+    window.trialSession().setCommander(&link);
     QSignalSpy finished(&window.trialSession(), &gui::TrialController::trialFinished);
     QVERIFY(runDrinking(window));
     QVERIFY(window.recording().current() && window.recording().current()->recording());
@@ -225,6 +238,11 @@ class TstGuiRecording : public QObject {
       const QByteArray gui = contents(guiDir + "/" + file);
       QVERIFY2(!gui.isEmpty() && gui == contents(dbDir + "/" + file), file);
     }
+    // The link's events are stored with the trial's, in time order (before, only the CSV export had them).
+    const QByteArray events = contents(dbDir + "/events.csv");
+    QVERIFY(events.contains("link status seq 1") && events.contains("link status seq 2"));
+    QVERIFY(events.indexOf("0.500,info,link status seq 1") < events.indexOf("confirmation"));
+    window.trialSession().setCommander(nullptr);
     QVERIFY(window.recordingPanel()->trialLabel()->text().contains("stored (completed"));
     const qint64 size = QFileInfo(db).size() + QFileInfo(db + "-wal").size();
     qInfo("database after one GUI drinking trial: %lld bytes (file + WAL), %lld samples, %lld events",
