@@ -14,6 +14,7 @@
 #include <algorithm>
 
 #include "tests/support/cli_process.h"
+#include "tests/support/trial_table.h"
 
 #include <cmath>
 #include <functional>
@@ -119,18 +120,16 @@ class TstCliTrial : public QObject {
     }
 
     // summary.json's object figure equals the norm of the mean error vector over the `object` rows.
-    const QStringList header = movements[0].split(',');
-    const int name = header.indexOf("movement");
+    const reachstim::testing::Table movementRows = reachstim::testing::readCsv(d.filePath("movements.csv"));
     double sum[3] = {0, 0, 0};
     int n = 0;
-    for (int i = 1; i < movements.size(); ++i) {
-      const QStringList c = movements[i].split(',');
-      if (c[name] != "object") {
+    for (std::size_t i = 0; i < movementRows.rows.size(); ++i) {
+      if (movementRows.at(i, "movement") != "object") {
         continue;
       }
       for (int k = 0; k < 3; ++k) {
-        sum[k] += c[header.indexOf(QString("exo_") + "xyz"[k])].toDouble() -
-                  c[header.indexOf(QString("target_") + "xyz"[k])].toDouble();
+        sum[k] += movementRows.number(i, QByteArray("exo_").append("xyz"[k]).constData()) -
+                  movementRows.number(i, QByteArray("target_").append("xyz"[k]).constData());
       }
       ++n;
     }
@@ -152,10 +151,9 @@ class TstCliTrial : public QObject {
     const QJsonArray r = k["R_k"].toArray(), t = k["t_k"].toArray();
     QCOMPARE(r.size(), 9);
     QCOMPARE(t.size(), 3);
-    const QStringList poses = lines(d.filePath("poses.csv"));
+    const reachstim::testing::Table poses = reachstim::testing::readCsv(d.filePath("poses.csv"));
     double squared = 0.0;
-    for (int i = 1; i < poses.size(); ++i) {
-      const QStringList c = poses[i].split(',');
+    for (const QStringList& c : poses.rows) {
       const Run fk = runCli({"fk", "--params", kin.fileName(), "--angles", c.mid(0, 3).join(',')});
       QVERIFY2(fk.exitCode == 0, fk.err.constData());
       const QJsonArray position = fk.json()["position"].toArray();
@@ -169,7 +167,7 @@ class TstCliTrial : public QObject {
         squared += e * e;
       }
     }
-    const double rms = std::sqrt(squared / (poses.size() - 1));
+    const double rms = std::sqrt(squared / static_cast<double>(poses.rows.size()));
     QVERIFY2(
         std::abs(rms - k["rms_m"].toDouble()) < 1e-6,  // poses.csv keeps 8 decimals
         qPrintable(
