@@ -30,6 +30,7 @@
 #include "tests/support/simulated_bedside.h"
 #include "tools/scripted_therapist/scripted_therapist.h"
 
+#include <QApplication>
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
@@ -130,6 +131,8 @@ class TstGuiRecording : public QObject {
         dir_.filePath(QString("gui%1.ini").arg(++windows_)), QSettings::IniFormat));
   }
 
+ public:
+  // Also the child process's (recordUntilKilled).
   static gui::BedsideOptions options(const QString& db, double factor) {
     gui::BedsideOptions o;
     o.subject = "S1";
@@ -484,33 +487,16 @@ class TstGuiRecording : public QObject {
     QVERIFY(QTest::qWaitFor([&] { return !window.trialSession().trials().empty(); }, 20000));
   }
 
-  // The child of killedDuringATrial...: records a drinking trial until the parent kills it.
-  void childRecordsUntilKilled() {
-    const QString db = qEnvironmentVariable("REACHSTIM_TEST_CHILD_DB");
-    if (db.isEmpty()) {
-      QSKIP("run by killedDuringATrialIsFoundInterruptedAtTheNextStart only");
-    }
-    auto s = settings();
-    MainWindow window(*s, options(db, 1.0), support::simulatedFor(options(db, 1.0)));
-    window.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&window));
-    QVERIFY(window.setupTab()->loadCalibration(calibration_).ok());
-    QVERIFY(runDrinking(window));
-    QVERIFY(QTest::qWaitFor([&] { return window.recording().current()->samplesWritten() > 0; }, 10000));
-    std::printf("RECORDING %llu\n",
-                static_cast<unsigned long long>(window.recording().current()->samplesWritten()));
-    std::fflush(stdout);
-    QTest::qWait(60000);  // killed long before
-  }
-
   void killedDuringATrialIsFoundInterruptedAtTheNextStart() {
     const QString db = dir_.filePath("killed.sqlite");
     QProcess child;
     QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
     env.insert("REACHSTIM_TEST_CHILD_DB", db);
+    env.insert("REACHSTIM_TEST_CHILD_CALIBRATION", calibration_);
+    env.insert("REACHSTIM_TEST_CHILD_SETTINGS", dir_.filePath("child.ini"));
     env.insert("QT_QPA_PLATFORM", "offscreen");
     child.setProcessEnvironment(env);
-    child.start(QCoreApplication::applicationFilePath(), {"childRecordsUntilKilled"});
+    child.start(QCoreApplication::applicationFilePath(), {});
     QVERIFY(child.waitForStarted());
     QByteArray out;
     QVERIFY(QTest::qWaitFor(
@@ -658,5 +644,35 @@ class TstGuiRecording : public QObject {
   }
 };
 
-QTEST_MAIN(TstGuiRecording)
+// The child process of killedDuringATrialIsFoundInterruptedAtTheNextStart (the environment names its
+// database): records a drinking trial until the parent kills it. Exit 1 if it cannot get that far.
+int recordUntilKilled(const QString& db) {
+  settings::AppSettings s(std::make_unique<QSettings>(qEnvironmentVariable("REACHSTIM_TEST_CHILD_SETTINGS"),
+                                                      QSettings::IniFormat));
+  const gui::BedsideOptions o = TstGuiRecording::options(db, 1.0);
+  MainWindow window(s, o, support::simulatedFor(o));
+  window.show();
+  if (!QTest::qWaitForWindowExposed(&window) ||
+      !window.setupTab()->loadCalibration(qEnvironmentVariable("REACHSTIM_TEST_CHILD_CALIBRATION")).ok() ||
+      !TstGuiRecording::runDrinking(window) ||
+      !QTest::qWaitFor([&] { return window.recording().current()->samplesWritten() > 0; }, 10000)) {
+    return 1;
+  }
+  std::printf("RECORDING %llu\n",
+              static_cast<unsigned long long>(window.recording().current()->samplesWritten()));
+  std::fflush(stdout);
+  QTest::qWait(60000);  // killed long before
+  return 1;
+}
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  if (const QString db = qEnvironmentVariable("REACHSTIM_TEST_CHILD_DB"); !db.isEmpty()) {
+    return recordUntilKilled(db);
+  }
+  TstGuiRecording test;
+  QTEST_SET_MAIN_SOURCE_PATH
+  return QTest::qExec(&test, argc, argv);
+}
+
 #include "tst_gui_recording.moc"
