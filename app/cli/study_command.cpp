@@ -93,6 +93,7 @@ int runStudyCommand(CommandOptions& args) {
     return fail(command, study.error());
   }
   printJson(QJsonObject{{"subjects", study->subjects},
+                        {"task_success_fraction", study->task_success_fraction},
                         {"tables_md", QDir(*out).filePath("tables.md")},
                         {"tables_csv", QDir(*out).filePath("tables.csv")}});
   return study->failed < static_cast<int>(cohort.size()) ? kExitOk : 1;  // 1: nobody could be measured

@@ -1,6 +1,7 @@
 #include "app/cli/study_runner.h"
 
 #include "app/reports/study_tables.h"
+#include "engine/trials/trial_success.h"
 
 #include <QDir>
 #include <QFile>
@@ -47,6 +48,13 @@ Result<StudyResult> runStudy(const std::vector<sim::SubjectParams>& cohort, cons
     }
     result.subjects.append(*summary);
   }
+  int trialCount = 0;
+  int succeeded = 0;
+  for (const auto& s : study) {
+    trialCount += static_cast<int>(s.trials.size());
+    succeeded += trials::countTaskSuccesses(s.trials);
+  }
+  result.task_success_fraction = trialCount > 0 ? static_cast<double>(succeeded) / trialCount : 0.0;
   QString error;
   if (!reports::writeStudyTables(dir, study, options.slip_correction, options.controller, &error)) {
     return Error{error.toStdString()};

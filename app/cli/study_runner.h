@@ -11,8 +11,9 @@
 namespace reachstim::cli {
 
 struct StudyResult {
-  QJsonArray subjects;  // per subject in cohort order: its summary.json
-  int failed = 0;       // subjects that could not be set up or run
+  QJsonArray subjects;                 // per subject in cohort order: its summary.json
+  int failed = 0;                      // subjects that could not be set up or run
+  double task_success_fraction = 0.0;  // over every trial of the subjects that ran (trial_success.h)
 };
 
 // An error only when a file cannot be written; a failed subject is a result. Progress on stderr.

@@ -9,6 +9,7 @@
 #include "app/cli/database_recording.h"
 #include "app/cli/database_session.h"
 #include "app/reports/csv_writer.h"
+#include "app/reports/task_success_text.h"
 #include "app/reports/trial_files.h"
 #include "app/reports/trial_summary.h"
 #include "devices/sim/session_variation.h"
@@ -210,13 +211,14 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
     for (const auto& m : trial->movements) {
       total += m.active_s;
     }
-    progress(QString("%1 trial %2/%3: %4, %5 movements, %6 s active")
+    progress(QString("%1 trial %2/%3: %4, %5 movements, %6 s active, task success: %7")
                  .arg(QString::fromStdString(subject))
                  .arg(t)
                  .arg(options.repeat)
                  .arg(trials::name(trial->outcome))
                  .arg(trial->movements.size())
-                 .arg(total, 0, 'f', 1));
+                 .arg(total, 0, 'f', 1)
+                 .arg(reports::taskSuccessText(*trial)));
     // Why the safe state was entered, as the therapist would read it on the screen.
     for (const Event& e : trial->events) {
       if (e.kind == EventKind::FatigueWarning) {

@@ -7,7 +7,9 @@ add_library(reachstim_reports STATIC
   progress_report.cpp
   session_export.cpp
   session_report.cpp
+  study_outcome_tables.cpp
   study_tables.cpp
+  task_success_text.cpp
   trial_export.cpp
   trial_files.cpp
   trial_summary.cpp

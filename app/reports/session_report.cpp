@@ -2,6 +2,7 @@
 
 #include "app/bedside/files/calibration_json.h"
 #include "app/reports/report_text.h"
+#include "app/reports/task_success_text.h"
 
 #include <QJsonArray>
 
@@ -233,6 +234,7 @@ std::vector<ReportSection> sessionReportSections(const SessionReport& report) {
                                      m.tracker_valid ? cm((m.tracker_g - m.target_g).norm()) : QString("-"),
                                      QString::number(m.slips), trials::name(m.outcome)});
     }
+    movements.lines << ReportText::tr("Task success: %1").arg(taskSuccessText(r));
     if (r.movements.empty()) {
       movements.lines << ReportText::tr("No movement finished.");
     }

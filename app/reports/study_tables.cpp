@@ -1,6 +1,7 @@
 #include "app/reports/study_tables.h"
 
 #include "app/reports/csv_writer.h"
+#include "app/reports/study_outcome_tables.h"
 #include "app/reports/trial_summary.h"
 
 #include <QDir>
@@ -199,6 +200,7 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
   out << " | " << paperTotals.join(" / ") << " | **" << s1(kPaperTotalMean) << "** |\n\n"
       << "Mean total task time, ours: **" << s1(totalMean) << " s** (paper " << s1(kPaperTotalMean) << " s; "
       << s1(kPaperTotalMean - totalMean) << " s below it).\n";
+  writeOutcomeTablesMarkdown(out, subjects);
   out.flush();
   md.close();
 
@@ -240,6 +242,7 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
   }
   csv.writeRow(
       {"4", "mean", "total_s", CsvWriter::number(totalMean, 2), CsvWriter::number(kPaperTotalMean, 1)});
+  writeOutcomeTablesCsv(csv, subjects);
   if (!csv.finish()) {
     *error = csv.error();
     return false;

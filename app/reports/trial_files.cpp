@@ -1,6 +1,7 @@
 #include "app/reports/trial_files.h"
 
 #include "app/reports/csv_writer.h"
+#include "engine/trials/lock_metrics.h"
 
 #include <cmath>
 
@@ -12,6 +13,7 @@ constexpr int kTimeDecimals = 3;
 constexpr int kAngleDecimals = 6;     // rad; 1e-6 rad is far below the encoder's 0.1 deg
 constexpr int kPositionDecimals = 5;  // m; 10 um
 constexpr int kChargeDecimals = 4;    // uC
+constexpr int kLockDecimals = 3;      // deg/s and deg; the encoder resolves 0.1 deg
 
 QStringList header(const char* text) {
   return QString(text).split(',');
@@ -66,6 +68,10 @@ bool writeMovementsCsv(const QString& path, const std::vector<trials::TrialRecor
           << (m.tracker_valid ? CsvWriter::number((m.tracker_g - m.target_g).norm(), kPositionDecimals)
                               : QString())
           << trials::name(m.outcome) << QString::number(m.corrections);
+      for (const trials::JointLock& lock : trials::movementLocks(trial, m)) {
+        row << (lock.locked ? CsvWriter::number(lock.speed_deg_s, kLockDecimals) : QString())
+            << (lock.locked ? CsvWriter::number(lock.slide_deg, kLockDecimals) : QString());
+      }
       csv.writeRow(row);
     }
   }

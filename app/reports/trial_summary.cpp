@@ -1,6 +1,11 @@
 #include "app/reports/trial_summary.h"
 
+#include "app/reports/task_success_text.h"
+#include "engine/trials/lock_metrics.h"
+
 #include <QJsonArray>
+
+#include <cmath>
 
 namespace reachstim::reports {
 
@@ -21,6 +26,25 @@ QJsonObject errorJson(const trials::ErrorSummary& e) {
 QJsonObject figuresJson(const PositionFigures& f) {
   return QJsonObject{
       {"all", errorJson(f.all)}, {"mouth", errorJson(f.mouth)}, {"object", errorJson(f.object)}};
+}
+
+QJsonValue finiteOrNull(double v) {
+  return std::isfinite(v) ? QJsonValue(v) : QJsonValue(QJsonValue::Null);
+}
+
+QJsonObject locksJson(const std::vector<trials::TrialRecord>& trials) {
+  QJsonObject locks;
+  const auto summary = trials::summarizeLocks(trials);
+  for (Joint j : kAllJoints) {
+    const trials::LockSummary& l = summary[index(j)];
+    locks[QString::fromUtf8(name(j).data())] =
+        QJsonObject{{"count", l.count},
+                    {"speed_at_lock_median_deg_s", finiteOrNull(l.speed_median_deg_s)},
+                    {"speed_at_lock_p95_deg_s", finiteOrNull(l.speed_p95_deg_s)},
+                    {"slide_after_lock_median_deg", finiteOrNull(l.slide_median_deg)},
+                    {"slide_after_lock_p95_deg", finiteOrNull(l.slide_p95_deg)}};
+  }
+  return locks;
 }
 
 }  // namespace
@@ -67,6 +91,19 @@ QJsonObject summaryJson(const std::vector<trials::TrialRecord>& trials) {
       QJsonObject{{"movements", movements}, {"total_mean_s", d.total_mean_s}, {"total_sd_s", d.total_sd_s}};
   summary["slips"] = slips;
   summary["slip_corrections"] = corrections;
+  // Task success (engine/trials/trial_success.h): `task_success` is true when every trial of the run
+  // succeeded (for a one-trial run: that trial's success); the fraction and each trial's verdict beside it.
+  QJsonArray verdicts;
+  bool allSucceeded = !trials.empty();
+  for (const auto& t : trials) {
+    const QJsonObject verdict = taskSuccessJson(t);
+    allSucceeded = allSucceeded && verdict["task_success"].toBool();
+    verdicts.append(verdict);
+  }
+  summary["task_success"] = allSucceeded;
+  summary["task_success_fraction"] = trials::taskSuccessFraction(trials);
+  summary["task_success_trials"] = verdicts;
+  summary["locks"] = locksJson(trials);
   return summary;
 }
 

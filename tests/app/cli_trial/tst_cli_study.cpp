@@ -66,7 +66,7 @@ class TstCliStudy : public QObject {
     const QString csv = QString::fromUtf8(bytes(out.filePath("tables.csv")));
     QVERIFY(md.contains("3 simulated subjects"));
     for (const QString& subject : {"R01", "R02", "R03"}) {
-      QCOMPARE(md.count("\n| " + subject + " | "), 2);  // Tables 3 and 2
+      QCOMPARE(md.count("\n| " + subject + " | "), 4);  // Tables 3 and 2, task success, joints at lock
       QVERIFY(csv.contains("\n4," + subject + ",total_s,"));
     }
   }

@@ -65,7 +65,9 @@ class TstStudyRunner : public QObject {
     QVERIFY(md.contains("2 simulated subjects"));
     QVERIFY(md.contains("1 of them could not be run"));
     QVERIFY2(table3Cells(md, "R02").startsWith(" not run: " + why), qPrintable(md));
-    QVERIFY(md.contains("| R02 | not run | - | - | -"));  // Table 2
+    QVERIFY(md.contains("| R02 | not run | - | - | -"));        // Table 2
+    QVERIFY(md.contains("| R02 | not run | - | - |\n"));        // task success
+    QVERIFY(md.contains("| R02 | - | - | - | - | - | - |\n"));  // joints at lock
     // The mean row is the measured subject's alone.
     const QString r01 = table3Cells(md, "R01");
     QVERIFY(!r01.isEmpty() && r01.contains('.'));
@@ -75,6 +77,7 @@ class TstStudyRunner : public QObject {
     const QString quoted = why.contains(',') ? '"' + QString(why).replace('"', "\"\"") + '"' : why;
     QVERIFY2(csv.contains("\nfailed,R02," + quoted + ",,\n"), qPrintable(csv.left(400)));
     QVERIFY(csv.contains("R01") && csv.contains("total_s"));
+    QVERIFY(!csv.contains("success,R02,") && csv.contains("\nsuccess,all,trials,1,\n"));
   }
 };
 
