@@ -23,3 +23,8 @@ add_dependencies(tst_cli_sessions reachstim-cli)
 # A short study (S1-S5, one trial, both --controller values) bounded by the README's results.
 reachstim_add_test(NAME tst_cli_study_short SOURCES tst_cli_study_short.cpp LABELS sim TIMEOUT 120)
 add_dependencies(tst_cli_study_short reachstim-cli)
+
+# The task success and the joints at their brakes (issue 14), recomputed from the study's files.
+reachstim_add_test(NAME tst_cli_study_outcomes SOURCES tst_cli_study_outcomes.cpp LIBRARIES reachstim::trials
+                   LABELS sim TIMEOUT 120)
+add_dependencies(tst_cli_study_outcomes reachstim-cli)
