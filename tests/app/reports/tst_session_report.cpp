@@ -113,6 +113,9 @@ class TstSessionReport : public QObject {
     QCOMPARE(movements[0][2], QString("3.3"));  // |(0.01, -0.01, 0.03)| m = 3.3 cm
     QCOMPARE(movements[1][3], QString("-"));    // tracker invalid for the second movement
     QCOMPARE(movements[2][5], QString("aborted"));
+    // The trial's task success and why not, under its heading (the trial ended in an emergency stop).
+    QVERIFY2(sections[3].lines.contains("Task success: no: the trial did not complete (emergency_stop)"),
+             qPrintable(sections[3].lines.join('\n')));
     QCOMPARE(sessionReportTitle(report), QString("ReachStim session 2026-03-09, patient P-0042"));
   }
 

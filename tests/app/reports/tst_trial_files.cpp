@@ -78,6 +78,27 @@ class TstTrialFiles : public QObject {
     QCOMPARE(cells[12], QString());  // tracker missing
     QCOMPARE(cells[15], QString("1"));
     QCOMPARE(cells[16].toDouble(), 0.03);  // |exo - target|
+    // The columns added at the end: no brake locked again in this movement, so all six are empty.
+    QVERIFY(
+        lines[0].endsWith(",outcome,corrections,speed_at_lock_theta_u_deg_s,slide_after_lock_theta_u_deg,"
+                          "speed_at_lock_phi_u_deg_s,slide_after_lock_phi_u_deg,speed_at_lock_theta_f_deg_s,"
+                          "slide_after_lock_theta_f_deg"));
+    QCOMPARE(cells.size(), 26);
+    QCOMPARE(cells.mid(20), QStringList(6, QString()));
+
+    // The shoulder locks 0.04 s later, 0.01 rad further on: 0.25 rad/s = 14.324 deg/s, '.' decimals.
+    trials::TrialRecord locked = sampleTrial();
+    locked.movements[0].start_s = 0.0;  // both samples inside the movement
+    TelemetryRecord s = locked.samples[0];
+    s.time_s = 0.08;
+    s.angles[0] += 0.01;
+    s.brakes_locked = {true, true, true};
+    locked.samples.push_back(s);
+    QVERIFY(reports::writeMovementsCsv(path, {locked}, &error));
+    const QStringList lockedCells = readLines(path)[1].split(',');
+    QCOMPARE(lockedCells[20], QString("14.324"));
+    QCOMPARE(lockedCells[21], QString("0.000"));
+    QCOMPARE(lockedCells[22], QString());  // phi_u never released: not moved
   }
 
   void timeseriesAndEventsFiles() {
