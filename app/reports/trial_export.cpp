@@ -1,5 +1,6 @@
 #include "app/reports/trial_export.h"
 
+#include "app/reports/task_success_text.h"
 #include "app/reports/trial_files.h"
 
 #include <QDir>
@@ -58,6 +59,9 @@ Result<QJsonObject> exportTrial(storage::TrialStore& store, std::int64_t trialId
     return Error{error.toStdString()};
   }
   QJsonObject json = trialJson(*info);
+  const QJsonObject verdict = taskSuccessJson(*record);  // judged from the stored movements
+  json["task_success"] = verdict["task_success"];
+  json["task_success_detail"] = verdict;
   QFile file(out.filePath("trial.json"));
   if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) ||
       file.write(QJsonDocument(json).toJson(QJsonDocument::Indented)) < 0 || !file.flush()) {

@@ -59,6 +59,8 @@ class TstTrialExport : public QObject {
     QCOMPARE(written["events"].toInt(), 4);
     QCOMPARE(written["movements"].toInt(), 3);
     QVERIFY(written["session_id"].isNull());
+    QCOMPARE(written["task_success"].toBool(), false);  // not completed
+    QCOMPARE(written["task_success_detail"].toObject()["failure"].toString(), QString("not_completed"));
     QCOMPARE((*json)["outcome"], written["outcome"]);
     QCOMPARE((*json)["files"].toArray().size(), 4);
   }
