@@ -2014,6 +2014,26 @@ oben = fest</translation>
         <source>Appendix: calibration values</source>
         <translation>Anhang: Kalibrierwerte</translation>
     </message>
+    <message>
+        <source>Task success: %1</source>
+        <translation>Aufgabe erfolgreich: %1</translation>
+    </message>
+    <message>
+        <source>no: the trial did not complete (%1)</source>
+        <translation>nein: der Durchgang wurde nicht abgeschlossen (%1)</translation>
+    </message>
+    <message>
+        <source>no: no movement finished</source>
+        <translation>nein: keine Bewegung wurde beendet</translation>
+    </message>
+    <message>
+        <source>no: movement %1 (%2) ended without a valid tracker reading</source>
+        <translation>nein: Bewegung %1 (%2) endete ohne gültige Tracker-Messung</translation>
+    </message>
+    <message>
+        <source>no: movement %1 (%2) ended %3 cm from its target via the tracker (%4 of %5 movements beyond 3 cm)</source>
+        <translation>nein: Bewegung %1 (%2) endete laut Tracker %3 cm vom Ziel entfernt (%4 von %5 Bewegungen über 3 cm)</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::wizard::PlacementControl</name>

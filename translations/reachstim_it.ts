@@ -2014,6 +2014,26 @@ su = attivi</translation>
         <source>Appendix: calibration values</source>
         <translation>Appendice: valori di calibrazione</translation>
     </message>
+    <message>
+        <source>Task success: %1</source>
+        <translation>Compito riuscito: %1</translation>
+    </message>
+    <message>
+        <source>no: the trial did not complete (%1)</source>
+        <translation>no: la prova non è stata completata (%1)</translation>
+    </message>
+    <message>
+        <source>no: no movement finished</source>
+        <translation>no: nessun movimento è stato completato</translation>
+    </message>
+    <message>
+        <source>no: movement %1 (%2) ended without a valid tracker reading</source>
+        <translation>no: il movimento %1 (%2) è terminato senza una misura valida del tracker</translation>
+    </message>
+    <message>
+        <source>no: movement %1 (%2) ended %3 cm from its target via the tracker (%4 of %5 movements beyond 3 cm)</source>
+        <translation>no: il movimento %1 (%2) è terminato a %3 cm dal bersaglio secondo il tracker (%4 di %5 movimenti oltre 3 cm)</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::wizard::PlacementControl</name>
