@@ -6,6 +6,7 @@ void ElbowLaw::configure(double max_uC, const MotionConfig& config) {
   law_ = control::SignIntegralLaw(config.elbow_slope_uC, 0.0, max_uC);
   rampFraction_ = config.elbow_ramp_fraction;
   rampSeconds_ = config.elbow_ramp_s;
+  speedBound_ = approachSpeedBound(config.elbow_speed_limit_rad_s, config);
 }
 
 void ElbowLaw::activate(double, double target) {
@@ -13,8 +14,8 @@ void ElbowLaw::activate(double, double target) {
   law_.reset(rampTarget());
 }
 
-double ElbowLaw::step(double measured) {
-  return law_.step(target_ - measured);
+double ElbowLaw::step(double measured, double velocity) {
+  return law_.step(speedBound_.drive(target_ - measured, velocity));
 }
 
 void ElbowLaw::applyCharges(double u, MuscleArray& charges) const {

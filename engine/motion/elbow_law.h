@@ -5,6 +5,7 @@
 // Tick thread only; RT-safe.
 
 #include "engine/control/sign_integral.h"
+#include "engine/motion/approach_speed.h"
 #include "engine/motion/joint_law.h"
 #include "engine/motion/motion_config.h"
 
@@ -22,7 +23,7 @@ class ElbowLaw final : public JointLaw {
   double rampTarget() const override { return std::isfinite(learned_) ? learned_ : ownStart(); }
   double rampDuration() const override { return rampTarget() > 0.0 ? rampSeconds_ : 0.0; }
   void activate(double y0, double target) override;
-  double step(double measured) override;
+  double step(double measured, double velocity) override;
   double reference() const override { return target_; }
   bool referenceSettled() const override { return true; }
   bool saturated() const override { return law_.saturated(); }
@@ -44,6 +45,7 @@ class ElbowLaw final : public JointLaw {
   double last_ = 0.0;
   double rampFraction_ = 0.5;
   double rampSeconds_ = 1.0;
+  ApproachSpeedBound speedBound_;
   double target_ = 0.0;
   double learned_ = std::nan("");
 };

@@ -76,8 +76,13 @@ JointTick JointActivation::step(double measured) {
       return tick;
     }
     case JointPhase::Active: {
-      signal_ = law_.step(measured);
       ++activeSamples_;
+      history_[activeSamples_ % kHistory] = measured;
+      const double velocity =
+          activeSamples_ > kHistory
+              ? (measured - history_[(activeSamples_ + 1) % kHistory]) / ((kHistory - 1) * kSamplePeriod)
+              : 0.0;
+      signal_ = law_.step(measured, velocity);
       saturatedSamples_ = law_.saturated() ? saturatedSamples_ + 1 : 0;
       tick.phase = JointPhase::Active;
       tick.signal = signal_;
@@ -85,17 +90,12 @@ JointTick JointActivation::step(double measured) {
       noteOnset(measured);
       // Beyond the paper: with a lead time the error rule also locks a joint that will reach the band
       // within the muscle's delay, so a joint moving fast does not overshoot while its brake engages.
-      history_[activeSamples_ % kHistory] = measured;
-      double predicted = measured;
-      if (lead_s_ > 0.0 && activeSamples_ > kHistory) {
-        const double velocity =
-            (measured - history_[(activeSamples_ + 1) % kHistory]) / ((kHistory - 1) * kSamplePeriod);
-        predicted = measured + velocity * lead_s_;
-      }
+      const double predicted = measured + velocity * lead_s_;
       const double error = target_ - measured;
       const double predictedError = target_ - predicted;
-      const bool inBand = std::abs(error) < config_.tolerance_rad;
-      const bool arriving = std::abs(predictedError) < config_.tolerance_rad ||
+      const bool inBand = std::abs(error) < (lockBand_ > 0.0 ? lockBand_ : config_.tolerance_rad);
+      const double band = lockBand_ > 0.0 ? lockBand_ : config_.tolerance_rad;
+      const bool arriving = std::abs(predictedError) < band ||
                             (error > 0) != (predictedError > 0);  // crosses the target within the lead
       const bool reached = law_.referenceSettled() && (inBand || arriving);
       if (reached) {

@@ -26,8 +26,10 @@ class JointActivation {
  public:
   JointActivation(JointLaw& law, const MotionConfig& config) : law_(law), config_(config) {}
 
-  // Lead time of the error rule (0 = the paper's rule on the measured angle).
+  // Lead time of the error rule (0 = the paper's rule on the measured angle) and the band the predicted
+  // angle must be in (the paper's tolerance when not set).
   void setLeadTime(double seconds) { lead_s_ = seconds; }
+  void setLockBand(double rad) { lockBand_ = rad; }
 
   // Starts a new activation toward `target` from the measured angle.
   void begin(double target, double measured);
@@ -65,6 +67,7 @@ class JointActivation {
   static constexpr int kHistory = 4;  // velocity over the last 3 samples (120 ms): noise below 2.5 deg/s
   std::array<double, kHistory> history_{};
   double lead_s_ = 0.0;
+  double lockBand_ = 0.0;  // 0 = config tolerance
   double startAngle_ = 0.0;
   double onsetSignal_ = 0.0;
   static constexpr int kMaxOnsetLag = 16;

@@ -18,8 +18,9 @@ class JointLaw {
   virtual double rampDuration() const = 0;
   // The brake is being released now: measured angle y0, target angle r.
   virtual void activate(double y0, double target) = 0;
-  // One active sample with the measured angle; returns the control signal.
-  virtual double step(double measured) = 0;
+  // One active sample with the measured angle and its velocity (rad/s, over the last 120 ms; 0 for the
+  // first samples); returns the control signal.
+  virtual double step(double measured, double velocity) = 0;
   // The reference the law is tracking at the current sample (for telemetry and the error rule).
   virtual double reference() const = 0;
   // True once the reference equals the target (the error rule applies from then on).

@@ -44,9 +44,35 @@ struct MotionConfig {
   // Beyond the paper: the error rule of the sign-integral joints judges the angle predicted this far
   // ahead (measured + velocity x lead), because their muscles keep pulling for the ~0.2 s of delay and
   // activation after the lock and the weak brakes (2.5 / 1.5 Nm) cannot stop a joint that still moves.
-  // 0 = the paper's rule on the measured angle.
-  double rotation_lead_s = 0.08;
-  double elbow_lead_s = 0.08;
+  // 0 = the paper's rule on the measured angle. With the speed bound below the joints arrive slower and
+  // slide less (elbow flexion 0.1 deg median after the lock), and 0.08 s locked them 1.3-1.5 deg short
+  // (median) on S1-S5; 0.04 s locks them within 0.2 deg of the target (median).
+  double rotation_lead_s = 0.04;
+  double elbow_lead_s = 0.04;
+  // Beyond the paper: the band the sign-integral joints lock in (measured or predicted angle). The paper's
+  // 1 deg locks anywhere up to 1 deg short, and a joint that then settles 0.5 deg further back misses the
+  // 1.5 deg a movement is `reached` by (on S1-S5 the band edge was where most misses locked). 0.5 deg is
+  // 2.5 x the encoder noise, so the joint is not kept hunting for noise; the shoulder keeps the paper's
+  // 1 deg (its RST tracks the cosine reference and arrives slowly already). 0 = tolerance_rad.
+  double rotation_lock_band_rad = 0.5 * kDeg;
+  double elbow_lock_band_rad = 0.5 * kDeg;
+
+  // Beyond the paper: the approach speed bound of the sign-integral joints (approach_speed.h); 0 = none,
+  // the paper's law. While the joint moves toward its target faster than |error| / approach_s, within
+  // [approach_min, limit], its law eases off instead of pulling on. Chosen on S1-S5 and the random cohort
+  // (seed 1): the elbow limit of 25 deg/s keeps the flexions at 22 deg/s at the lock (was 45) with 0.1 deg
+  // slide; 20 deg/s cost 3.5 s per task for no more reached movements, 30 deg/s missed more. The rotation
+  // tolerates 40 deg/s (its 50 deg swing to the mouth would take 1.5 s longer at 25) because no gravity
+  // acts along it and its brake is stronger. approach_s 0.4 s: the speed falls to the minimum in the last
+  // 2.4 deg; 0.35 s missed more, 0.5 s cost 3 s per task. The 6 deg/s minimum is above the velocity
+  // estimate's noise (2.5 deg/s), so a joint near its target is never held still by noise.
+  // The elbow's extensions are not bounded this way: below the biceps' holding charge the forearm falls
+  // under gravity faster than a muscle with 0.1-0.3 s of delay can catch it (41 deg/s at the lock with or
+  // without the bound); the settle watch and the slip correction put them right.
+  double rotation_speed_limit_rad_s = 40.0 * kDeg;
+  double elbow_speed_limit_rad_s = 25.0 * kDeg;
+  double approach_s = 0.4;
+  double approach_min_rad_s = 6.0 * kDeg;
 
   // Beyond the paper: a locked joint that drifts more than this from where it was locked has slipped
   // (the paper's largest error source, section 4); with slip_correction it is driven back before the
@@ -54,6 +80,10 @@ struct MotionConfig {
   bool slip_correction = true;
   double slip_threshold_rad = 1.5 * kDeg;
   int max_corrections_per_joint = 2;
+  // A slip correction of the elbow ramps to the charge the forearm was locked with, not to 50 % of it
+  // (2.5.5): the forearm stood still on it, and half of it let the forearm fall 35 deg on release before
+  // the law caught it (S1, object). Fewer misses on S1-S5 (185 vs 181, seed 2: 179 vs 172) and 3 s faster.
+  bool elbow_correction_from_last_charge = true;
   // The movement ends this long after its last joint locked, so a slide through a brake right after the
   // lock is seen (and corrected) within the movement that caused it.
   double settle_s = 0.6;  // per movement; bounds the time a persistent slip can cost; 0 = no watch
@@ -79,10 +109,10 @@ struct MotionConfig {
 enum class Controller { ReachStim, Paper };
 
 // The paper's controllers (2.5.2-2.5.5) as printed: N1 = 69, c_r = 0.3 uC per sample, the last charge
-// stored, no velocity lead, no slip correction, no settle watch. Two printed values contradict the paper
-// itself, and the reading documented above (and in the README's "choices") is taken instead: N = 75, the
-// "3 s" the text gives (150 samples are 6 s), and c_e = 0.067 uC per sample, because the printed 6.7 nAs
-// (0.0067 uC) cannot move the elbow 20 deg within the paper's own 15 s time-out
+// stored, no velocity lead, the 1 deg band, no speed bound, no slip correction, no settle watch. Two printed
+// values contradict the paper itself, and the reading documented above (and in the README's "choices") is
+// taken instead: N = 75, the "3 s" the text gives (150 samples are 6 s), and c_e = 0.067 uC per sample,
+// because the printed 6.7 nAs (0.0067 uC) cannot move the elbow 20 deg within the paper's own 15 s time-out
 // (tst_elbow_law_on_patient elbowTooSlowTimesOut), while the paper's elbow movements took seconds.
 inline MotionConfig paperMotionConfig() {
   MotionConfig c;
@@ -92,6 +122,11 @@ inline MotionConfig paperMotionConfig() {
   c.elbow_slope_uC = 0.067;
   c.rotation_lead_s = 0.0;
   c.elbow_lead_s = 0.0;
+  c.rotation_lock_band_rad = 0.0;
+  c.elbow_lock_band_rad = 0.0;
+  c.rotation_speed_limit_rad_s = 0.0;
+  c.elbow_speed_limit_rad_s = 0.0;
+  c.elbow_correction_from_last_charge = false;
   c.slip_correction = false;
   c.settle_s = 0.0;
   c.shoulder_store_samples = 1;

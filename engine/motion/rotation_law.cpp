@@ -3,9 +3,10 @@
 namespace reachstim::motion {
 
 void RotationLaw::configure(double slope_uC, double maxAnterior_uC, double maxPosterior_uC,
-                            double learnedRamp_s) {
+                            double learnedRamp_s, const ApproachSpeedBound& speedBound) {
   law_ = control::SignIntegralLaw(slope_uC, -maxPosterior_uC, maxAnterior_uC);
   learnedRamp_s_ = learnedRamp_s;
+  speedBound_ = speedBound;
 }
 
 void RotationLaw::activate(double, double target) {
@@ -13,8 +14,8 @@ void RotationLaw::activate(double, double target) {
   law_.reset(rampTarget());
 }
 
-double RotationLaw::step(double measured) {
-  return law_.step(target_ - measured);
+double RotationLaw::step(double measured, double velocity) {
+  return law_.step(speedBound_.drive(target_ - measured, velocity));
 }
 
 void RotationLaw::applyCharges(double u, MuscleArray& charges) const {

@@ -6,6 +6,7 @@
 // Tick thread only; RT-safe.
 
 #include "engine/control/sign_integral.h"
+#include "engine/motion/approach_speed.h"
 #include "engine/motion/joint_law.h"
 
 #include <algorithm>
@@ -15,13 +16,15 @@ namespace reachstim::motion {
 
 class RotationLaw final : public JointLaw {
  public:
-  // learnedRamp_s: how long the ramp to a learned start takes (the paper's law has no ramp).
-  void configure(double slope_uC, double maxAnterior_uC, double maxPosterior_uC, double learnedRamp_s = 0.5);
+  // learnedRamp_s: how long the ramp to a learned start takes (the paper's law has no ramp); speedBound:
+  // beyond the paper, none by default.
+  void configure(double slope_uC, double maxAnterior_uC, double maxPosterior_uC, double learnedRamp_s = 0.5,
+                 const ApproachSpeedBound& speedBound = {});
 
   double rampTarget() const override { return std::isfinite(learned_) ? learned_ : 0.0; }
   double rampDuration() const override { return rampTarget() != 0.0 ? learnedRamp_s_ : 0.0; }
   void activate(double y0, double target) override;
-  double step(double measured) override;
+  double step(double measured, double velocity) override;
   double reference() const override { return target_; }
   bool referenceSettled() const override { return true; }
   bool saturated() const override { return law_.saturated(); }
@@ -37,6 +40,7 @@ class RotationLaw final : public JointLaw {
 
  private:
   control::SignIntegralLaw law_{0.3, 0.0, 0.0};
+  ApproachSpeedBound speedBound_;
   double target_ = 0.0;
   double learned_ = std::nan("");
   double learnedRamp_s_ = 0.5;

@@ -26,11 +26,13 @@ void SequentialMover::configure(const MoverSetup& setup) {
   shoulderLaw_.configure(setup_.shoulder, muscle(stim, Muscle::DeltoidMedial).threshold_uC,
                          muscle(stim, Muscle::DeltoidMedial).max_uC, setup_.config);
   rotationLaw_.configure(setup_.config.rotation_slope_uC, muscle(stim, Muscle::DeltoidAnterior).max_uC,
-                         muscle(stim, Muscle::DeltoidPosterior).max_uC,
-                         setup_.config.rotation_learned_ramp_s);
+                         muscle(stim, Muscle::DeltoidPosterior).max_uC, setup_.config.rotation_learned_ramp_s,
+                         approachSpeedBound(setup_.config.rotation_speed_limit_rad_s, setup_.config));
   elbowLaw_.configure(muscle(stim, Muscle::Biceps).max_uC, setup_.config);
   activations_[kRotation].setLeadTime(setup_.config.rotation_lead_s);
   activations_[kElbow].setLeadTime(setup_.config.elbow_lead_s);
+  activations_[kRotation].setLockBand(setup_.config.rotation_lock_band_rad);
+  activations_[kElbow].setLockBand(setup_.config.elbow_lock_band_rad);
 }
 
 void SequentialMover::setStoredIntensities(double shoulder_uC, double elbow_uC) {
@@ -176,6 +178,10 @@ void SequentialMover::beginActivation(int joint, const JointArray& measured, boo
   correcting_[static_cast<std::size_t>(joint)] = correction;
   JointLaw& law = *laws_[static_cast<std::size_t>(joint)];
   law.setLearnedStart(std::nan(""));  // nothing left over from an activation that was aborted in its ramp
+  if (correction && joint == kElbow && setup_.config.elbow_correction_from_last_charge) {
+    // The forearm stood still on the charge it was locked with: 50 % of it (2.5.5) drops it first.
+    law.setLearnedStart(elbowLaw_.lastIntensity());
+  }
   const bool learns = !correction && learningKey_ >= 0 && law.learnable();
   if (learns) {
     pendingDefault_[static_cast<std::size_t>(joint)] = law.ownStart();

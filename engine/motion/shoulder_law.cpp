@@ -25,7 +25,7 @@ void ShoulderLaw::activate(double y0, double target) {
   controller_.reset(std::clamp(stored_, min_, max_), 0.0, 0.0);
 }
 
-double ShoulderLaw::step(double measured) {
+double ShoulderLaw::step(double measured, double) {
   reference_ = trajectory_.at(sample_, y0_, target_);
   const double u = controller_.step(reference_ - y0_, measured - y0_);
   recent_[sample_ % kStoreWindow] = u;

@@ -26,7 +26,7 @@ class ShoulderLaw final : public JointLaw {
   double rampTarget() const override { return stored_; }
   double rampDuration() const override { return rampSeconds_; }
   void activate(double y0, double target) override;
-  double step(double measured) override;
+  double step(double measured, double velocity) override;
   double reference() const override { return reference_; }
   bool referenceSettled() const override { return sample_ >= settledSample_; }
   bool saturated() const override { return controller_.saturated(); }

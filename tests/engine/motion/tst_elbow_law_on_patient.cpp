@@ -24,12 +24,11 @@ using reachstim::motion_test::runActivation;
 using reachstim::motion_test::stim;
 
 namespace {
-// The shipped elbow law (c_e = 0.04 uC/sample, 80 ms lead) on its own misses the 1.5 deg accuracy rule: the
-// forearm still moves when the brake locks and slides on through the 1.5 Nm brake. Measured on these four
-// rows: 7.85 / 5.28 deg (S1 60->80 / 90->110) and 8.19 / 4.33 deg (S3) 1 s after the lock. The sequential
-// mover's settle watch and slip correction bring it back (tst_sequential_mover); this bound fails if the
-// law itself gets worse.
-constexpr double kElbowAfterLockBound_deg = 8.5;
+// The shipped elbow law (c_e = 0.04 uC/sample, 40 ms lead, 0.5 deg lock band, the approach speed bound) on
+// its own meets the 1.5 deg accuracy rule on these flexions: measured 0.44 / 0.18 deg (S1 60->80 / 90->110)
+// and 1.05 / 0.25 deg (S3) 1 s after the lock. Without the speed bound (80 ms lead, 1 deg band) the forearm
+// still moved when the brake locked and slid on through the 1.5 Nm brake: 7.85 / 5.28 and 8.19 / 4.33 deg.
+constexpr double kElbowAfterLockBound_deg = 1.5;
 }  // namespace
 
 class TstElbowLawOnPatient : public QObject {
@@ -63,11 +62,12 @@ class TstElbowLawOnPatient : public QObject {
     ElbowLaw law;
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
+    activation.setLockBand(config.elbow_lock_band_rad);
     placeAt(p, {30 * kDeg, 0.2, fromDeg * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, toDeg * kDeg);
     QCOMPARE(run.end, JointEnd::Reached);
-    QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.elbow_lead_s, config.tolerance_rad),
+    QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.elbow_lead_s, config.elbow_lock_band_rad),
              qPrintable(QString::number(deg(run.measuredAtEnd))));
     for (const JointTick& t : run.ticks) {
       QVERIFY(t.signal >= 0.0 && t.signal <= stim(s, Muscle::Biceps).max_uC + 1e-9);
@@ -114,7 +114,8 @@ class TstElbowLawOnPatient : public QObject {
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     law.setLastIntensity(4.0);
     JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
+    activation.setLockBand(config.elbow_lock_band_rad);
     placeAt(p, {30 * kDeg, 0.2, 100 * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 120 * kDeg);
     QVERIFY(run.end != JointEnd::None && run.end != JointEnd::Aborted);
@@ -147,7 +148,8 @@ class TstElbowLawOnPatient : public QObject {
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     law.setLastIntensity(stim(s, Muscle::Biceps).max_uC);
     JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
+    activation.setLockBand(config.elbow_lock_band_rad);
     // The exoskeleton's elbow stops at 152 deg; 160 deg cannot be reached however hard the biceps pulls.
     placeAt(p, {30 * kDeg, 0.2, 140 * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 160 * kDeg);
@@ -169,7 +171,8 @@ class TstElbowLawOnPatient : public QObject {
     ElbowLaw law;
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets it
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
+    activation.setLockBand(config.elbow_lock_band_rad);
     placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
     QCOMPARE(run.end, JointEnd::TimedOut);

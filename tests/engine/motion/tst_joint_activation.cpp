@@ -43,7 +43,7 @@ class ScriptedLaw final : public JointLaw {
     activated_target = target;
     k_ = -1;
   }
-  double step(double) override {
+  double step(double, double) override {
     ++steps;
     ++k_;
     return signal(k_);

@@ -24,16 +24,19 @@ using reachstim::motion_test::stim;
 
 namespace {
 
-// The shipped rotation law (c_r = 0.1 uC/sample, 80 ms lead) on its own misses the 1.5 deg accuracy rule:
-// the deltoid's delayed torque slides the joint on through the 2.5 Nm brake after the lock. Measured on these
-// four rows: 3.70 / 3.26 deg (S1 inward / outward) and 2.96 / 3.41 deg (S3) 1 s after the lock. The
-// sequential mover's settle watch and slip correction bring it back (tst_sequential_mover); this bound fails
-// if the law itself gets worse.
+// The shipped rotation law (c_r = 0.1 uC/sample, 40 ms lead, 0.5 deg lock band, the approach speed bound)
+// on its own misses the 1.5 deg accuracy rule from a standing start at zero charge: the deltoid's delayed
+// torque slides the joint on through the 2.5 Nm brake after the lock. Measured on these four rows: 3.58 /
+// 3.28 deg (S1 inward / outward) and 3.36 / 3.55 deg (S3) 1 s after the lock (before the speed bound, 80 ms
+// lead: 3.70 / 3.26 and 2.96 / 3.41). In the drinking task (learned starts) the slide is 0.2 deg median,
+// 1.1 deg p95. The sequential mover's settle watch and slip correction bring it back (tst_sequential_mover);
+// this bound fails if the law itself gets worse.
 constexpr double kRotationAfterLockBound_deg = 4.0;
 
 void configureRotation(RotationLaw& law, const CalibratedSubject& s, const MotionConfig& config) {
   law.configure(config.rotation_slope_uC, stim(s, Muscle::DeltoidAnterior).max_uC,
-                stim(s, Muscle::DeltoidPosterior).max_uC);
+                stim(s, Muscle::DeltoidPosterior).max_uC, config.rotation_learned_ramp_s,
+                approachSpeedBound(config.rotation_speed_limit_rad_s, config));
 }
 
 }  // namespace
@@ -69,11 +72,12 @@ class TstRotationLawOnPatient : public QObject {
     RotationLaw law;
     configureRotation(law, s, config);
     JointActivation activation(law, config);
-    activation.setLeadTime(config.rotation_lead_s);  // as SequentialMover::configure sets it
+    activation.setLeadTime(config.rotation_lead_s);  // as SequentialMover::configure sets them
+    activation.setLockBand(config.rotation_lock_band_rad);
     placeAt(p, {45 * kDeg, fromDeg * kDeg, 1.0});
     const ActivationRun run = runActivation(p, activation, Joint::ShoulderRotation, toDeg * kDeg);
     QCOMPARE(run.end, JointEnd::Reached);
-    QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.rotation_lead_s, config.tolerance_rad),
+    QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.rotation_lead_s, config.rotation_lock_band_rad),
              qPrintable(QString::number(deg(run.measuredAtEnd))));
     // u_r(0) = 0 and no ramp: the brake is released on the first tick, the charge moves c_r per sample.
     QCOMPARE(run.ticks[0].phase, JointPhase::Active);
@@ -101,7 +105,8 @@ class TstRotationLawOnPatient : public QObject {
     RotationLaw law;
     configureRotation(law, s, config);
     JointActivation activation(law, config);
-    activation.setLeadTime(config.rotation_lead_s);  // as SequentialMover::configure sets it
+    activation.setLeadTime(config.rotation_lead_s);  // as SequentialMover::configure sets them
+    activation.setLockBand(config.rotation_lock_band_rad);
     // 100 deg inward is beyond the exoskeleton's 95 deg stop and what the anterior deltoid can hold.
     placeAt(p, {45 * kDeg, 80 * kDeg, 1.0});
     const ActivationRun run = runActivation(p, activation, Joint::ShoulderRotation, 100 * kDeg);

@@ -423,9 +423,9 @@ class TstSequentialMover : public QObject {
       QVERIFY2(rotationOff > 5.0, qPrintable(QString("%1 deg off with c_r = 0.3").arg(rotationOff)));
       return;
     }
-    // KNOWN (issue 14): on the better-supported arm (the spring and band of the arm-drop fix) the corrective
-    // activation locks 2.6 deg off, outside the 1 deg band it aims for; bounded at what was measured.
-    QVERIFY2(lockedOff < 3.0, qPrintable(QString::number(lockedOff)));
+    // With the approach speed bound and the 0.5 deg lock band (motion_config.h) the corrective activation
+    // locks inside the 1 deg band (measured 0.1 deg; 2.6 deg before the bound, issue 14).
+    QVERIFY2(lockedOff < 1.0, qPrintable(QString::number(lockedOff)));
     // ...and it is still there when the movement ends (1 deg band plus the law's own settling after the
     // lock, up to 1 deg for the 0.02 uC/sample law; 1.9 deg is typical here).
     QVERIFY2(rotationOff < 2.5,
