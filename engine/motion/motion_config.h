@@ -84,6 +84,11 @@ struct MotionConfig {
   // (2.5.5): the forearm stood still on it, and half of it let the forearm fall 35 deg on release before
   // the law caught it (S1, object). Fewer misses on S1-S5 (185 vs 181, seed 2: 179 vs 172) and 3 s faster.
   bool elbow_correction_from_last_charge = true;
+  // With slip correction, a joint that ends the settle watch off target (more than slip_threshold_rad) after
+  // its law locked it on target is corrected too, not only one that slipped that far from the lock: on the
+  // random cohort (seed 1) 17 of 39 `off_target` movements were elbows that locked up to 1 deg past the
+  // target and slid on by less than 1.5 deg.
+  bool correct_settled_off = true;
   // The movement ends this long after its last joint locked, so a slide through a brake right after the
   // lock is seen (and corrected) within the movement that caused it.
   double settle_s = 0.6;  // per movement; bounds the time a persistent slip can cost; 0 = no watch

@@ -127,7 +127,12 @@ int SequentialMover::nextCorrection(const JointArray& measured) const {
   }
   for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
     const bool off = std::abs(measured[j] - targets_[j]) > setup_.config.slip_threshold_rad;
-    if (handled_[j] && slipped_[j] && off && correctionCount_[j] < setup_.config.max_corrections_per_joint) {
+    // A joint whose law locked it on target but that settled off it without slipping 1.5 deg from the
+    // lock (locked 1 deg past, slid 1 deg on) is as far off as one that slipped.
+    const bool settledOff =
+        setup_.config.correct_settled_off && settled_ && activations_[j].end() == JointEnd::Reached;
+    if (handled_[j] && (slipped_[j] || settledOff) && off &&
+        correctionCount_[j] < setup_.config.max_corrections_per_joint) {
       return j;
     }
   }

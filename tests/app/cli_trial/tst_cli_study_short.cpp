@@ -105,15 +105,16 @@ class TstCliStudyShort : public QObject {
     QCOMPARE(paper_.movements, 40);
   }
 
-  // README (5 trials, learning on): 0.4 cm via exoskeleton, 2.9 cm via tracker, object 0.8 cm, 49.6 s,
-  // 185 / 200 reached. One trial per subject cannot learn: seeds 1-6 of this short study measured
-  // 0.4-0.5 / 2.8-3.0 / 0.8-1.0 cm, 55.6-60.5 s, 0.83-0.95 (issue 14's speed bound; before it 0.68-0.75).
+  // README (5 trials, learning on): 0.4 cm via exoskeleton, 2.9 cm via tracker, object 0.8 cm, 51.3 s,
+  // 194 / 200 reached. One trial per subject cannot learn: seeds 1-6 of this short study measured
+  // 0.4 / 2.7-2.9 / 0.8-0.9 cm, 56.5-62.1 s, 0.95-0.98 (issue 14's speed bound and settled-off correction;
+  // before them 0.55-0.66 / 2.48-2.70 / 1.04-1.50 cm, 50.7-55.5 s, 0.68-0.75).
   void oursStaysWhereTheReadmeSays() {
     VERIFY_WITHIN(ours_.all_exo_cm, 0.2, 0.9, "all positions via exoskeleton [cm]");
     VERIFY_WITHIN(ours_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");
     VERIFY_WITHIN(ours_.object_exo_cm, 0.5, 3.5, "object via exoskeleton [cm]");
-    VERIFY_WITHIN(ours_.total_s, 46.0, 62.0, "total task time [s]");
-    VERIFY_WITHIN(ours_.reached_share, 0.75, 1.0, "share of movements reached");
+    VERIFY_WITHIN(ours_.total_s, 46.0, 64.0, "total task time [s]");
+    VERIFY_WITHIN(ours_.reached_share, 0.85, 1.0, "share of movements reached");
   }
 
   // README: 0.6 cm via exoskeleton, 2.5 cm via tracker, object 1.0 cm, 61.2 s, 63 / 200 reached.
@@ -134,7 +135,7 @@ class TstCliStudyShort : public QObject {
   }
 
   // The two controllers differ where the README says: ours reaches more movements and places the arm
-  // more accurately (every seed 1-6: reached 0.83-0.95 vs 0.25-0.33, via exoskeleton 0.4-0.5 vs
+  // more accurately (every seed 1-6: reached 0.95-0.98 vs 0.25-0.33, via exoskeleton 0.4 vs
   // 0.78-1.09 cm); the paper's has no slip correction and no speed bound.
   void theControllersDiffer() {
     QVERIFY(ours_.reached_share > paper_.reached_share + 0.1);
