@@ -93,8 +93,8 @@ JointTick JointActivation::step(double measured) {
       const double predicted = measured + velocity * lead_s_;
       const double error = target_ - measured;
       const double predictedError = target_ - predicted;
-      const bool inBand = std::abs(error) < (lockBand_ > 0.0 ? lockBand_ : config_.tolerance_rad);
       const double band = lockBand_ > 0.0 ? lockBand_ : config_.tolerance_rad;
+      const bool inBand = std::abs(error) < band;
       const bool arriving = std::abs(predictedError) < band ||
                             (error > 0) != (predictedError > 0);  // crosses the target within the lead
       const bool reached = law_.referenceSettled() && (inBand || arriving);

@@ -132,6 +132,7 @@ inline MotionConfig paperMotionConfig() {
   c.rotation_speed_limit_rad_s = 0.0;
   c.elbow_speed_limit_rad_s = 0.0;
   c.elbow_correction_from_last_charge = false;
+  c.correct_settled_off = false;
   c.slip_correction = false;
   c.settle_s = 0.0;
   c.shoulder_store_samples = 1;

@@ -1,6 +1,7 @@
 // The phase machine every joint shares (paper Figure 6 and 2.5.2): ramp-up with the brake locked, brake
 // release and closed-loop control, the three deactivation rules, one Locking tick, abort. Driven with a
 // scripted JointLaw, so every expected number below is the script's, not the machine's.
+#include "engine/motion/approach_speed.h"
 #include "engine/motion/elbow_law.h"
 #include "engine/motion/joint_activation.h"
 #include "engine/motion/shoulder_law.h"
@@ -33,7 +34,8 @@ class ScriptedLaw final : public JointLaw {
   double activated_y0 = std::nan("");
   double activated_target = std::nan("");
   int steps = 0;
-  std::vector<double> finished;  // every finish(lastSignal)
+  std::vector<double> finished;    // every finish(lastSignal)
+  std::vector<double> velocities;  // the velocity every step() was given
 
   double rampTarget() const override { return ramp_target; }
   double rampDuration() const override { return ramp_s; }
@@ -43,8 +45,9 @@ class ScriptedLaw final : public JointLaw {
     activated_target = target;
     k_ = -1;
   }
-  double step(double, double) override {
+  double step(double, double velocity) override {
     ++steps;
+    velocities.push_back(velocity);
     ++k_;
     return signal(k_);
   }
@@ -479,6 +482,80 @@ class TstJointActivation : public QObject {
     elbowActivation.step(0.3);  // 1 of 25 ramp samples toward 6 uC
     elbowActivation.abort();
     QCOMPARE(elbow.lastIntensity(), 12.0);
+  }
+
+  // The law is given the joint's velocity over the last three samples (120 ms), 0 until there are four.
+  void lawIsGivenTheVelocityOverTheLastThreeSamples() {
+    ScriptedLaw law;
+    law.ramp_s = 0.0;
+    MotionConfig config;
+    JointActivation activation(law, config);
+    activation.begin(kTarget, kTarget - 30 * kDegree);
+    run(
+        activation, [](int i) { return kTarget - 30 * kDegree + 2 * kDegree * i; }, 6);
+    QCOMPARE(law.velocities.size(), std::size_t{6});
+    for (std::size_t k = 0; k < 4; ++k) {
+      QCOMPARE(law.velocities[k], 0.0);
+    }
+    for (std::size_t k = 4; k < 6; ++k) {
+      QVERIFY(std::abs(law.velocities[k] - 2 * kDegree / kSamplePeriod) < 1e-9);  // 50 deg/s
+    }
+  }
+
+  // Beyond the paper (motion_config.h *_lock_band_rad): the band the error rule locks in can be narrower
+  // than the paper's 1 deg.
+  void lockBandNarrowsTheErrorRule_data() {
+    QTest::addColumn<double>("bandDeg");
+    QTest::addColumn<double>("errorDeg");
+    QTest::addColumn<bool>("reached");
+    QTest::newRow("paper band, 0.8 deg") << 0.0 << 0.8 << true;
+    QTest::newRow("0.5 deg band, 0.8 deg") << 0.5 << 0.8 << false;
+    QTest::newRow("0.5 deg band, 0.4 deg") << 0.5 << 0.4 << true;
+    QTest::newRow("0.5 deg band, 0.4 deg past") << 0.5 << -0.4 << true;
+  }
+  void lockBandNarrowsTheErrorRule() {
+    QFETCH(double, bandDeg);
+    QFETCH(double, errorDeg);
+    QFETCH(bool, reached);
+    ScriptedLaw law;
+    law.ramp_s = 0.0;
+    MotionConfig config;
+    JointActivation activation(law, config);
+    activation.setLockBand(bandDeg * kDegree);
+    activation.begin(kTarget, kTarget - 10 * kDegree);
+    const JointTick t = activation.step(kTarget - errorDeg * kDegree);  // no lead: a still joint
+    QCOMPARE(t.brake_locked, reached);
+  }
+
+  // Beyond the paper (approach_speed.h): the sign integral follows the error while the joint moves toward
+  // the target no faster than |error| / approach_s within [min, max], and eases off (the negated error)
+  // while it moves faster; no bound (max 0) is the paper's law.
+  void approachSpeedBoundEasesOffOnlyWhenTooFast_data() {
+    QTest::addColumn<double>("errorDeg");
+    QTest::addColumn<double>("velocityDegS");
+    QTest::addColumn<bool>("easesOff");
+    // max 25 deg/s, approach 0.4 s, min 6 deg/s: 20 deg away the allowed speed is 25 deg/s (50 clamped),
+    // 4 deg away 10 deg/s, 1 deg away 6 deg/s (2.5 clamped).
+    QTest::newRow("far, slow") << 20.0 << 24.0 << false;
+    QTest::newRow("far, too fast") << 20.0 << 26.0 << true;
+    QTest::newRow("4 deg, 9 deg/s") << 4.0 << 9.0 << false;
+    QTest::newRow("4 deg, 11 deg/s") << 4.0 << 11.0 << true;
+    QTest::newRow("1 deg, 5 deg/s") << 1.0 << 5.0 << false;
+    QTest::newRow("1 deg, 7 deg/s") << 1.0 << 7.0 << true;
+    QTest::newRow("negative error, too fast toward") << -4.0 << -11.0 << true;
+    QTest::newRow("negative error, moving away fast") << -4.0 << 40.0 << false;
+    QTest::newRow("moving away fast") << 4.0 << -40.0 << false;
+  }
+  void approachSpeedBoundEasesOffOnlyWhenTooFast() {
+    QFETCH(double, errorDeg);
+    QFETCH(double, velocityDegS);
+    QFETCH(bool, easesOff);
+    const ApproachSpeedBound bound{25 * kDegree, 0.4, 6 * kDegree};
+    const double e = errorDeg * kDegree;
+    QCOMPARE(bound.drive(e, velocityDegS * kDegree), easesOff ? -e : e);
+    const ApproachSpeedBound none{};
+    QCOMPARE(none.drive(e, velocityDegS * kDegree), e);
+    QCOMPARE(bound.drive(e, std::nan("")), e);  // no velocity: the paper's law
   }
 };
 
