@@ -26,11 +26,13 @@ void SequentialMover::configure(const MoverSetup& setup) {
   shoulderLaw_.configure(setup_.shoulder, muscle(stim, Muscle::DeltoidMedial).threshold_uC,
                          muscle(stim, Muscle::DeltoidMedial).max_uC, setup_.config);
   rotationLaw_.configure(setup_.config.rotation_slope_uC, muscle(stim, Muscle::DeltoidAnterior).max_uC,
-                         muscle(stim, Muscle::DeltoidPosterior).max_uC,
-                         setup_.config.rotation_learned_ramp_s);
+                         muscle(stim, Muscle::DeltoidPosterior).max_uC, setup_.config.rotation_learned_ramp_s,
+                         approachSpeedBound(setup_.config.rotation_speed_limit_rad_s, setup_.config));
   elbowLaw_.configure(muscle(stim, Muscle::Biceps).max_uC, setup_.config);
   activations_[kRotation].setLeadTime(setup_.config.rotation_lead_s);
   activations_[kElbow].setLeadTime(setup_.config.elbow_lead_s);
+  activations_[kRotation].setLockBand(setup_.config.rotation_lock_band_rad);
+  activations_[kElbow].setLockBand(setup_.config.elbow_lock_band_rad);
 }
 
 void SequentialMover::setStoredIntensities(double shoulder_uC, double elbow_uC) {
@@ -125,7 +127,12 @@ int SequentialMover::nextCorrection(const JointArray& measured) const {
   }
   for (int j = 0; j < static_cast<int>(kJointCount); ++j) {
     const bool off = std::abs(measured[j] - targets_[j]) > setup_.config.slip_threshold_rad;
-    if (handled_[j] && slipped_[j] && off && correctionCount_[j] < setup_.config.max_corrections_per_joint) {
+    // A joint whose law locked it on target but that settled off it without slipping 1.5 deg from the
+    // lock (locked 1 deg past, slid 1 deg on) is as far off as one that slipped.
+    const bool settledOff =
+        setup_.config.correct_settled_off && settled_ && activations_[j].end() == JointEnd::Reached;
+    if (handled_[j] && (slipped_[j] || settledOff) && off &&
+        correctionCount_[j] < setup_.config.max_corrections_per_joint) {
       return j;
     }
   }
@@ -177,6 +184,10 @@ void SequentialMover::beginActivation(int joint, const JointArray& measured, boo
   correcting_[static_cast<std::size_t>(joint)] = correction;
   JointLaw& law = *laws_[static_cast<std::size_t>(joint)];
   law.setLearnedStart(std::nan(""));  // nothing left over from an activation that was aborted in its ramp
+  if (correction && joint == kElbow && setup_.config.elbow_correction_from_last_charge) {
+    // The forearm stood still on the charge it was locked with: 50 % of it (2.5.5) drops it first.
+    law.setLearnedStart(elbowLaw_.lastIntensity());
+  }
   const bool learns = !correction && learningKey_ >= 0 && law.learnable();
   if (learns) {
     pendingDefault_[static_cast<std::size_t>(joint)] = law.ownStart();
