@@ -137,7 +137,15 @@ class TstRehastim2Stimulator : public QObject {
     auto stim = openOn(peer);
     QVERIFY(stim);
     for (int i = 0; i < 3; ++i) {
-      QVERIFY(stim->send(kCharges));
+      const bool sent = stim->send(kCharges);
+      const auto c = stim->counts();
+      QVERIFY2(sent, qPrintable(QString("update %1: sent %2 acked %3 nacked %4 missing %5; %6")
+                                    .arg(i)
+                                    .arg(c.sent)
+                                    .arg(c.acked)
+                                    .arg(c.nacked)
+                                    .arg(c.missing)
+                                    .arg(QString::fromStdString(stim->description()))));
       QTRY_VERIFY(support::settled(stim->counts()) && peer.count(kUpdate) == i + 1);
     }
     QCOMPARE(stim->counts().nacked, std::uint64_t{1});
