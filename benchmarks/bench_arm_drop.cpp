@@ -2,8 +2,9 @@
 // headless set-up and one drinking trial are run again and again, each time stopped (zero charge, every
 // brake locked in the same tick) at another moment, and the largest movement of any joint within the 2 s
 // after the stop is printed per phase. No brake is failed here, so every joint counts.
-//   bench_arm_drop [--subjects S1,S2,S3,S4,S5] [--step 0.5] [--min-per-phase 6]
+//   bench_arm_drop [--subjects S1,S2,S3,S4,S5] [--step 0.5] [--min-per-phase 6] [--phases poses,step]
 // --step: seconds between stop moments within a phase; every phase gets at least --min-per-phase moments.
+// --phases: only the phases whose name contains one of these words (all phases without it).
 #include "app/task_files/task_library.h"
 #include "tools/arm_drop/arm_drop_probe.h"
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> subjects{"S1", "S2", "S3", "S4", "S5"};
   double step_s = 0.5;
   int minPerPhase = 6;
+  std::vector<std::string> phaseWords;
   for (int i = 1; i < argc; ++i) {
     const bool hasValue = i + 1 < argc;
     if (!std::strcmp(argv[i], "--subjects") && hasValue) {
@@ -48,8 +50,12 @@ int main(int argc, char** argv) {
       step_s = std::atof(argv[++i]);
     } else if (!std::strcmp(argv[i], "--min-per-phase") && hasValue) {
       minPerPhase = std::atoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--phases") && hasValue) {
+      phaseWords = split(argv[++i]);
     } else {
-      std::fprintf(stderr, "usage: bench_arm_drop [--subjects S1,...] [--step S] [--min-per-phase N]\n");
+      std::fprintf(
+          stderr,
+          "usage: bench_arm_drop [--subjects S1,...] [--step S] [--min-per-phase N] [--phases W,...]\n");
       return 2;
     }
   }
@@ -77,7 +83,11 @@ int main(int argc, char** argv) {
     }
     for (const armdrop::PhaseSpan& phase : *phases) {
       const double length = phase.end_s - phase.start_s;
-      if (length <= 0.0) {
+      const bool wanted =
+          phaseWords.empty() || std::any_of(phaseWords.begin(), phaseWords.end(), [&](const std::string& w) {
+            return phase.name.find(w) != std::string::npos;
+          });
+      if (length <= 0.0 || !wanted) {
         continue;
       }
       const int count = std::max(minPerPhase, static_cast<int>(length / step_s));

@@ -160,9 +160,7 @@ StepActivity::StepActivity(const Backends& backends, EmergencyStop& emergencySto
       medialDeltoid_(medialDeltoid) {}
 
 void StepActivity::handle(const Command& command, const SensorFrame&, double now_s) noexcept {
-  using S = setup::StepResponseProcedure::State;
-  const S state = procedure_.state();
-  const bool running = state == S::RampingIn || state == S::Holding || state == S::Stepping;
+  const bool running = procedure_.running();
   switch (static_cast<SetupCommand>(command.kind)) {
     case SetupCommand::PlaceArm:
       if (!running) {
@@ -187,14 +185,13 @@ ActuatorCommand StepActivity::propose(const SensorFrame& frame, double) noexcept
 }
 
 bool StepActivity::busy() const noexcept {
-  using S = setup::StepResponseProcedure::State;
-  const S state = procedure_.state();
-  return state == S::RampingIn || state == S::Holding || state == S::Stepping;
+  return procedure_.running();
 }
 
 int StepActivity::activeJoint() const noexcept {
   using S = setup::StepResponseProcedure::State;
-  return procedure_.state() == S::Holding || procedure_.state() == S::Stepping
+  return procedure_.state() == S::Holding || procedure_.state() == S::Stepping ||
+                 procedure_.state() == S::Lowering
              ? static_cast<int>(index(Joint::ShoulderElevation))
              : -1;
 }

@@ -130,7 +130,11 @@ Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const 
       return Error{std::string("safety stop during the step response: ") + bedside.faultReason()};
     }
   }
-  bedside.wait(1.0);
+  for (double t = 0.0; t < 1.0; t += kSamplePeriod) {
+    if (!bedside.tick([](const SensorFrame&) { return ActuatorCommand::safe(); })) {
+      return Error{std::string("safety stop after the step response: ") + bedside.faultReason()};
+    }
+  }
   return procedure;
 }
 

@@ -11,7 +11,9 @@ std::vector<Eigen::Vector3d> suggestedCalibrationPoses() {
   // elbow, forearm and hand stay 2 cm clear of a box model of the seated user (torso, head, and a table
   // 0.30 m below the shoulder, 0.20 m in front) with the hand in front of the chest: an exchange search
   // maximised det(J^T J) of the calibration Jacobian (l_u 0.30, l_f 0.35, camera 1.3 m in front facing
-  // the user) traded against the smallest distance between two hand positions.
+  // the user) traded against the smallest distance between two hand positions. The two top poses were at
+  // 105 deg elevation; they are at kCalibrationMaxElevation_deg now (same rotation and elbow), what the
+  // brakes hold when a stop comes while the therapist moves the arm.
   constexpr std::array<std::array<double, 3>, 12> kDegrees{{{15, -45, 15},
                                                             {15, -45, 115},
                                                             {15, 30, 135},
@@ -20,8 +22,8 @@ std::vector<Eigen::Vector3d> suggestedCalibrationPoses() {
                                                             {60, -15, 55},
                                                             {60, -45, 15},
                                                             {90, -45, 95},
-                                                            {105, -45, 15},
-                                                            {105, -15, 35},
+                                                            {90, -45, 15},
+                                                            {90, -15, 35},
                                                             {90, 30, 75},
                                                             {90, 30, 15}}};
   std::vector<Eigen::Vector3d> poses;

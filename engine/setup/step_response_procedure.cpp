@@ -31,8 +31,13 @@ void StepResponseProcedure::stop() {
   state_ = State::Stopped;
 }
 
+bool StepResponseProcedure::running() const {
+  return state_ == State::RampingIn || state_ == State::Holding || state_ == State::Stepping ||
+         state_ == State::Lowering;
+}
+
 double StepResponseProcedure::progress() const {
-  const int total = samplesFor(config_.ramp_in_s + config_.hold_s + config_.step_s);
+  const int total = samplesFor(config_.ramp_in_s + config_.hold_s + config_.step_s + config_.lower_s);
   if (state_ == State::Recorded) {
     return 1.0;
   }
@@ -93,9 +98,19 @@ ActuatorCommand StepResponseProcedure::step(const SensorFrame& frame) {
       }
       if ((tick_ - phaseStart_) * kSamplePeriod >= config_.step_s ||
           (usable && angle > config_.angle_guard_rad)) {
-        state_ = State::Recorded;
+        state_ = State::Lowering;
+        phaseStart_ = tick_;
+      }
+      break;
+    }
+    case State::Lowering: {
+      const int lowerTicks = std::max(samplesFor(config_.lower_s), 1);
+      const int left = lowerTicks - (tick_ - phaseStart_);
+      if (left <= 0) {
+        state_ = State::Recorded;  // back at the hold's level: the brakes hold the lowered arm
         return ActuatorCommand::safe();
       }
+      charge = low_ + (high_ - low_) * left / lowerTicks;
       break;
     }
     default:

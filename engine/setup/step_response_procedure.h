@@ -1,11 +1,14 @@
 #pragma once
 // Shoulder identification (paper section 2.5.2): with the elevation brake released and the other two
 // locked, the medial-deltoid charge ramps to v_low + 0.2 (v_high - v_low), holds until the arm settles,
-// then steps to v_low + 0.8 (v_high - v_low); the recorded charge and theta_u samples identify the ARX
-// model of equation (7), from which the pole-placement controller is designed.
+// then steps to v_low + 0.7 (v_high - v_low) (the paper's 0.8, lowered: see high_fraction); the recorded
+// charge and theta_u samples identify the ARX model of equation (7), from which the pole-placement
+// controller is designed. After the step the charge ramps back to v_low with the brake still released, so
+// the muscle lowers the arm to where its brake holds it instead of the brake catching it at the step's top.
 //
-// States: Idle -> RampingIn -> Holding (until still) -> Stepping -> Recorded (or Stopped; the angle guard
-// stops the step early, keeping what was recorded). step() and stop() are tick-thread, real-time safe (the
+// States: Idle -> RampingIn -> Holding (until still) -> Stepping -> Lowering -> Recorded (or Stopped; the
+// angle guard ends the step early, keeping what was recorded; the samples are complete once Lowering
+// begins). step() and stop() are tick-thread, real-time safe (the
 // sample buffers are reserved by the constructor); identify() allocates and runs outside the tick.
 
 #include "engine/common/result.h"
@@ -19,9 +22,14 @@
 namespace reachstim::setup {
 
 struct StepResponseConfig {
-  double low_fraction = 0.2;   // paper 2.5.2
-  double high_fraction = 0.8;  // paper 2.5.2
-  double ramp_in_s = 1.0;      // brake still locked while the charge reaches the low level
+  double low_fraction = 0.2;  // paper 2.5.2
+  // Paper 2.5.2 steps to 0.8. At 0.8 the shoulder rose so fast that a stop in the step (zero charge,
+  // brake locked) let the muscle's decaying torque (0.1-0.3 s, docs/VIRTUAL_PATIENT.md 1.2) carry it
+  // 5.5 / 6.8 deg on S1 / S5 through the locking brake; at 0.7 at most 4.2 deg (bench_arm_drop,
+  // docs/SAFETY.md "The arm never falls"), and the identification keeps eq. (7) with a delay of 5 samples on
+  // S1, S3-S5 as at 0.8 (S2 4, was 5; README "Shoulder model delay"). 0.6 gave 4 samples on three subjects.
+  double high_fraction = 0.7;
+  double ramp_in_s = 1.0;  // brake still locked while the charge reaches the low level
   // The arm settles at the low level for at least hold_s and until it is still (its angle within
   // still_band_rad over still_window_s), at most max_hold_s; the last recorded_hold_s are recorded, so
   // the identification starts from a settled arm.
@@ -32,6 +40,13 @@ struct StepResponseConfig {
   double recorded_hold_s = 1.0;
   double step_s = 6.0;           // 150 samples after the step
   double angle_guard_rad = 1.9;  // stop the step early above ~110 deg
+  // After the step the charge ramps from v_high back to v_low over lower_s, the elevation brake released:
+  // the muscle lowers the arm towards where it settled before the step, a pose its brake holds, and the
+  // brake locks there. Locked at the step's top instead (up to 100 deg, the muscle still contracting), the
+  // arm of some random subjects slid 10-11 deg through the brake and the supervisor stopped the set-up;
+  // ramped down to zero, a heavy arm sank below the exoskeleton's range (docs/SAFETY.md "The arm never
+  // falls"). 3 s: slower than the arm follows, so it is still moving slowly when the brake locks.
+  double lower_s = 3.0;
   // identify() picks the delay with the best simulation fit in [min, max] around the paper's six samples
   // ("typically observed", 2.5.2): each subject's own delay, not an assumed one.
   int delay_min = 4;
@@ -46,7 +61,7 @@ struct ShoulderIdentification {
 
 class StepResponseProcedure {
  public:
-  enum class State { Idle, RampingIn, Holding, Stepping, Recorded, Stopped };
+  enum class State { Idle, RampingIn, Holding, Stepping, Lowering, Recorded, Stopped };
 
   StepResponseProcedure(const StepResponseConfig& config = {});
 
@@ -56,6 +71,8 @@ class StepResponseProcedure {
   ActuatorCommand step(const SensorFrame& frame);
 
   State state() const { return state_; }
+  // Stimulating or moving the arm (RampingIn .. Lowering).
+  bool running() const;
   double lowCharge() const { return low_; }
   double highCharge() const { return high_; }
   const std::vector<double>& charges() const { return charges_; }

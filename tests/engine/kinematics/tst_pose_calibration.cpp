@@ -203,6 +203,7 @@ class TstPoseCalibration : public QObject {
     Eigen::Vector3d low = poses[0], high = poses[0];
     for (size_t i = 0; i < poses.size(); ++i) {
       QVERIFY(limits.contains(poses[i], 0.0));
+      QVERIFY(poses[i][0] <= kCalibrationMaxElevation_deg * kDegree + 1e-12);
       low = low.cwiseMin(poses[i]);
       high = high.cwiseMax(poses[i]);
       for (size_t j = 0; j < i; ++j) {
@@ -211,8 +212,8 @@ class TstPoseCalibration : public QObject {
       }
     }
     QVERIFY2(closest > 0.14, qPrintable(QString("closest hands %1 m").arg(closest)));
-    // Each joint sweeps most of a useful range.
-    QVERIFY((high - low)[0] >= 80 * kDegree);
+    // Each joint sweeps most of a useful range (the elevation 15 deg up to the holding limit).
+    QVERIFY((high - low)[0] >= 75 * kDegree);
     QVERIFY((high - low)[1] >= 60 * kDegree);
     QVERIFY((high - low)[2] >= 100 * kDegree);
   }

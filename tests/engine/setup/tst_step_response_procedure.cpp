@@ -1,7 +1,7 @@
 // The shoulder step response of paper section 2.5.2 on a known ARX arm: ramp-in with the brake locked,
-// a hold at v_low + 0.2 (v_high - v_low) until the arm is still, the step to v_low + 0.8 (v_high - v_low)
-// with only the elevation brake released, the angle guard, stop, and the identification (best delay)
-// and controller design from what was recorded.
+// a hold at v_low + 0.2 (v_high - v_low) until the arm is still, the step to v_low + 0.7 (v_high - v_low)
+// with only the elevation brake released, the lowering ramp after it, the angle guard, stop, and the
+// identification (best delay) and controller design from what was recorded.
 #include "engine/setup/step_response_procedure.h"
 
 #include <QtTest>
@@ -23,10 +23,10 @@ using State = StepResponseProcedure::State;
 
 constexpr std::size_t kElevation = index(Joint::ShoulderElevation);
 constexpr std::size_t kDm = index(Muscle::DeltoidMedial);
-// Onset 8 uC, maximum 12 uC: the step goes from 8.8 uC to 11.2 uC.
+// Onset 8 uC, maximum 12 uC: the step goes from 8.8 uC to 10.8 uC.
 constexpr MuscleCalibration kMedialDeltoid{8.0, 12.0};
 
-// Poles 0.9 +- 0.05 i, static gain 0.004 / 0.0125 = 0.32 rad/uC: the 2.4 uC step lifts the arm 0.77 rad.
+// Poles 0.9 +- 0.05 i, static gain 0.004 / 0.0125 = 0.32 rad/uC: the 2.0 uC step lifts the arm 0.64 rad.
 constexpr ArxModel kShoulder{0.004, -1.8, 0.8125, 6};
 
 // Eq. (7) as an arm: y(k) = rest + x(k), x(k) = -a1 x(k-1) - a2 x(k-2) + b0 (u(k-d) - u_rest). While the
@@ -82,9 +82,7 @@ struct Run {
 // Ticks the procedure on the arm until it is no longer busy (or maxTicks).
 Run runOn(StepResponseProcedure& p, ArxArm& arm, int maxTicks = 1000) {
   Run run;
-  for (int k = 0; k < maxTicks && (p.state() == State::RampingIn || p.state() == State::Holding ||
-                                   p.state() == State::Stepping);
-       ++k) {
+  for (int k = 0; k < maxTicks && p.running(); ++k) {
     const SensorFrame f = arm.read();
     const ActuatorCommand c = p.step(f);
     arm.apply(c);
@@ -123,16 +121,16 @@ class TstStepResponseProcedure : public QObject {
     QVERIFY2(r.error().find("not been recorded") != std::string::npos, r.error().c_str());
   }
 
-  void stepLevelsAreTwentyAndEightyPercentOfTheRange() {
+  void stepLevelsAreTwentyAndSeventyPercentOfTheRange() {
     StepResponseProcedure p;
     p.start(kMedialDeltoid);
     QCOMPARE(p.state(), State::RampingIn);
     QVERIFY(std::abs(p.lowCharge() - 8.8) < 1e-12);
-    QVERIFY(std::abs(p.highCharge() - 11.2) < 1e-12);
+    QVERIFY(std::abs(p.highCharge() - 10.8) < 1e-12);
   }
 
   void phasesFollowThePaper() {
-    StepResponseProcedure p;  // 1 s ramp-in, >= 2 s hold, 6 s step
+    StepResponseProcedure p;  // 1 s ramp-in, >= 2 s hold, 6 s step, 3 s lowering
     ArxArm arm(kShoulder, 0.3, 8.8);
     p.start(kMedialDeltoid);
     const Run run = runOn(p, arm);
@@ -150,23 +148,31 @@ class TstStepResponseProcedure : public QObject {
         QVERIFY2(c.charge_uC[index(m)] == 0.0, name(m).data());
       }
     }
-    // The still arm holds exactly hold_s (50 ticks) at v_low, then steps to v_high for step_s (150 ticks);
-    // only the elevation brake is released.
+    // The still arm holds exactly hold_s (50 ticks) at v_low, then steps to v_high for step_s (150 ticks),
+    // then the charge falls steadily from v_high back to v_low over lower_s (75 ticks); only the elevation
+    // brake is released throughout.
     int holding = 0;
     int stepping = 0;
+    int lowering = 0;
+    double previous = 10.8;
     for (std::size_t k = 25; k + 1 < run.commands.size(); ++k) {
       const ActuatorCommand& c = run.commands[k];
       QCOMPARE(c.brakes_lock, (BrakeArray{false, true, true}));
-      if (std::abs(c.charge_uC[kDm] - 8.8) < 1e-12) {
-        QCOMPARE(stepping, 0);
+      const double q = c.charge_uC[kDm];
+      if (std::abs(q - 8.8) < 1e-12 && stepping == 0) {
         ++holding;
-      } else {
-        QVERIFY(std::abs(c.charge_uC[kDm] - 11.2) < 1e-12);
+      } else if (std::abs(q - 10.8) < 1e-12 && lowering == 0) {
         ++stepping;
+      } else {
+        QVERIFY2(q < previous && q > 8.8, qPrintable(QString("tick %1: %2 uC").arg(k).arg(q)));
+        ++lowering;
+        previous = q;
       }
     }
     QVERIFY2(std::abs(holding - 50) <= 1, qPrintable(QString::number(holding)));
-    QVERIFY2(std::abs(stepping + 1 - 150) <= 1, qPrintable(QString::number(stepping)));
+    QVERIFY2(std::abs(stepping - 150) <= 1, qPrintable(QString::number(stepping)));
+    QVERIFY2(std::abs(lowering + 1 - 75) <= 1, qPrintable(QString::number(lowering)));
+    QVERIFY(previous < 8.8 + 2.0 / 75 + 1e-9);  // the last stimulated tick is one step above v_low
     // The last tick ends it: zero charge, brakes locked, and so is every tick after.
     QVERIFY(isSafe(run.commands.back()));
     QVERIFY(isSafe(p.step(arm.read())));
@@ -179,10 +185,12 @@ class TstStepResponseProcedure : public QObject {
     for (std::size_t k = 0; k < u.size(); ++k) {
       QCOMPARE(u[k], k < 25 ? p.lowCharge() : p.highCharge());
     }
-    // The angles are the frames' readings, the settled rest first, then the rise (0.32 rad/uC x 2.4 uC).
+    // The angles are the frames' readings, the settled rest first, then the rise (0.32 rad/uC x 2.0 uC);
+    // the lowering is not recorded, and it brought the arm back down.
     QCOMPARE(y.front(), 0.3);
-    QCOMPARE(y.back(), run.readAngles.back());
-    QVERIFY(std::abs(y.back() - (0.3 + 0.32 * 2.4)) < 0.02);
+    QCOMPARE(y.back(), run.readAngles[25 + 50 + 149]);
+    QVERIFY(std::abs(y.back() - (0.3 + 0.32 * 2.0)) < 0.02);
+    QVERIFY2(run.readAngles.back() < y.back() - 0.3, qPrintable(QString::number(run.readAngles.back())));
   }
 
   void progressRisesToOne() {
@@ -262,7 +270,7 @@ class TstStepResponseProcedure : public QObject {
 
   void theAngleGuardEndsTheStepEarly() {
     ArxModel strong = kShoulder;
-    strong.b0 = 0.01;  // 0.8 rad/uC: the step would lift the arm 1.9 rad above 0.3
+    strong.b0 = 0.0125;  // 1.0 rad/uC: the step would lift the arm 2.0 rad above 0.3
     StepResponseProcedure p;
     ArxArm arm(strong, 0.3, 8.8);
     p.start(kMedialDeltoid);
@@ -277,7 +285,7 @@ class TstStepResponseProcedure : public QObject {
     // What was recorded still identifies the arm.
     const auto r = p.identify();
     QVERIFY2(r.ok(), r.error().c_str());
-    QVERIFY(std::abs(identification::staticGain(r->fit.model) - 0.8) < 0.05);
+    QVERIFY(std::abs(identification::staticGain(r->fit.model) - 1.0) < 0.05);
   }
 
   void stopEndsAtOnceAndKeepsNothingIdentifiable() {
