@@ -59,6 +59,10 @@ struct TeachStatus {
   int teaching = -1;  // kTeachRest / kTeachMouth while averaging
   std::array<bool, 2> taught{};
   std::array<JointArray, 2> angles{};
+  // The last teaching of that pose found it cannot be held (setup::HoldingCheck): which joint slid how far.
+  std::array<bool, 2> cannot_hold{};
+  std::array<Joint, 2> slid_joint{};
+  std::array<double, 2> slid_rad{};
 };
 
 struct TrialStatus {

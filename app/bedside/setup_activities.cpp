@@ -215,6 +215,7 @@ void TeachActivity::handle(const Command& command, const SensorFrame&, double no
     case SetupCommand::Teach:
       if (!handsBusy(hands_.state()) && (command.argument == kTeachRest || command.argument == kTeachMouth)) {
         averager_.restart();
+        holding_.start();
         taught_.teaching = command.argument;
       }
       break;
@@ -223,14 +224,23 @@ void TeachActivity::handle(const Command& command, const SensorFrame&, double no
   }
 }
 
-ActuatorCommand TeachActivity::propose(const SensorFrame& frame, double) noexcept {
+ActuatorCommand TeachActivity::propose(const SensorFrame& frame, double now_s) noexcept {
   if (taught_.teaching >= 0) {
+    const auto which = static_cast<std::size_t>(taught_.teaching);
     averager_.add(frame);
-    if (averager_.complete()) {
+    const auto held = holding_.step(frame);
+    if (held == setup::HoldingCheck::State::Slid) {
+      taught_.cannot_hold[which] = true;
+      taught_.taught[which] = false;  // the pose asked for is not where the arm stays
+      taught_.slid_joint[which] = holding_.slidJoint();
+      taught_.slid_rad[which] = holding_.slid_rad();
+      taught_.teaching = -1;
+      hands_.place(frame.angles, false, now_s);  // the therapist takes the arm before it slides on
+    } else if (averager_.complete() && held == setup::HoldingCheck::State::Held) {
       const Eigen::Vector3d mean = averager_.meanAngles();
-      const auto which = static_cast<std::size_t>(taught_.teaching);
       taught_.angles[which] = {mean.x(), mean.y(), mean.z()};
       taught_.taught[which] = true;
+      taught_.cannot_hold[which] = false;
       taught_.teaching = -1;
     }
   }

@@ -9,6 +9,7 @@
 
 #include "app/bedside/supervised_activity.h"
 #include "app/bedside/threshold_poses.h"
+#include "engine/setup/holding_check.h"
 #include "engine/setup/pose_averager.h"
 #include "engine/setup/pose_calibration_procedure.h"
 #include "engine/setup/step_response_procedure.h"
@@ -81,7 +82,9 @@ class StepActivity final : public SupervisedActivity {
   MuscleCalibration medialDeltoid_;
 };
 
-// Teach-in of the rest and mouth poses: place the arm, lock, average one second of encoder readings.
+// Teach-in of the rest and mouth poses: place the arm, lock, average one second of encoder readings. That
+// second is also the holding check (setup::HoldingCheck): a pose whose locked joint slides is not taught,
+// the status says which joint slid how far, and the simulated hands take the arm where it is and hold it.
 class TeachActivity final : public SupervisedActivity {
  public:
   // GUI thread.
@@ -95,6 +98,7 @@ class TeachActivity final : public SupervisedActivity {
   bool busy() const noexcept override { return taught_.teaching >= 0; }
 
   setup::PoseAverager averager_;
+  setup::HoldingCheck holding_;
   TeachStatus taught_;
 };
 

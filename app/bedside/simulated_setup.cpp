@@ -4,6 +4,7 @@
 #include "app/bedside/threshold_poses.h"
 #include "engine/kinematics/calibration_poses.h"
 #include "engine/kinematics/joint_limits.h"
+#include "engine/setup/holding_check.h"
 #include "engine/setup/pose_averager.h"
 #include "engine/setup/pose_calibration_procedure.h"
 #include "engine/setup/threshold_procedure.h"
@@ -156,6 +157,20 @@ Result<bool> identifyShoulder(HeadlessBedside& bedside, SetupResult& result,
   return true;
 }
 
+// The pose slid through its locked brake: the therapist takes the arm again and carries it to the rest
+// pose, holding it there (the set-up ends; the hands stay on, as a therapist's would).
+void catchArm(HeadlessBedside& bedside, const SimulatedSetupOptions& options) {
+  ActuatorCommand released = ActuatorCommand::safe();
+  released.brakes_lock = {false, false, false};
+  bedside.hands().guideTo(options.rest, options.guide_speed_rad_s);
+  for (double t = 0.0; t < 20.0 && !bedside.hands().guideSettled(); t += kSamplePeriod) {
+    if (!bedside.tick([&](const SensorFrame&) { return released; })) {
+      return;  // a stop: the brakes hold the arm where the hands have it
+    }
+  }
+  bedside.wait(0.2);  // the brakes lock under the hands
+}
+
 Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const JointArray& pose,
                          const SimulatedSetupOptions& options) {
   announce(options, std::string("teach ") + what, bedside);
@@ -164,14 +179,23 @@ Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const Joint
     return Error{std::string("the therapist could not place the arm for teach-in (") + what + ": " +
                  (reason.empty() ? "the arm did not settle at the pose" : "safety stop: " + reason) + ")"};
   }
+  // The second averaged with the brakes locked and the hands off is also the holding check: a pose whose
+  // locked joint slides is not taught, and the arm is not left to slide on.
   setup::PoseAverager averager;
-  while (!averager.complete()) {
+  setup::HoldingCheck holding;
+  holding.start();
+  while (!averager.complete() || holding.state() == setup::HoldingCheck::State::Watching) {
     const bool running = bedside.tick([&](const SensorFrame& frame) {
       averager.add(frame);
+      holding.step(frame);
       return ActuatorCommand::safe();
     });
     if (!running) {
       return safetyStop(bedside, "during teach-in");
+    }
+    if (holding.state() == setup::HoldingCheck::State::Slid) {
+      catchArm(bedside, options);
+      return Error{"teach-in: " + setup::cannotHoldMessage(what, holding.slidJoint(), holding.slid_rad())};
     }
   }
   const Eigen::Vector3d mean = averager.meanAngles();

@@ -3,6 +3,7 @@
 #include "engine/identification/arx_model.h"
 #include "engine/kinematics/arm_geometry.h"
 #include "engine/kinematics/pose_calibration.h"
+#include "engine/setup/holding_check.h"
 #include "engine/setup/pose_calibration_procedure.h"
 #include "engine/setup/threshold_procedure.h"
 
@@ -63,6 +64,14 @@ wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status) {
     }
   }
   model.teaching = status.teach.teaching;
+  for (int pose : {bedside::kTeachRest, bedside::kTeachMouth}) {
+    const auto i = static_cast<std::size_t>(pose);
+    if (status.teach.cannot_hold[i]) {
+      model.cannotHold[i] = QString::fromStdString(
+          setup::cannotHoldMessage(pose == bedside::kTeachMouth ? "mouth" : "rest",
+                                   status.teach.slid_joint[i], status.teach.slid_rad[i]));
+    }
+  }
   model.hands = toHands(status.hands);
   model.placement = placementModel(status);
   model.latched = status.latched;

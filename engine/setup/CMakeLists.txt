@@ -1,6 +1,7 @@
 reachstim_engine_library(setup
   SOURCES
     pose_averager.cpp
+    holding_check.cpp
     threshold_procedure.cpp
     step_response_procedure.cpp
     pose_calibration_procedure.cpp

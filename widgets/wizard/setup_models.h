@@ -90,6 +90,8 @@ struct TeachInModel {
   std::array<bool, 2> taught{};  // [rest, mouth]
   std::array<std::array<double, 3>, 2> angles_deg{};
   int teaching = -1;  // 0 rest, 1 mouth while averaging
+  // Why the last teaching of that pose failed: the brakes cannot hold it (empty otherwise).
+  std::array<QString, 2> cannotHold{};
   Hands hands = Hands::Off;
   PlacementModel placement;
   bool latched = false;

@@ -26,6 +26,7 @@ TeachInPage::TeachInPage(QWidget* parent) : SetupPage(parent) {
     teach_[pose]->setObjectName(QString("teach_%1").arg(ids[pose]));
     state_[pose] = new QLabel(this);
     state_[pose]->setObjectName(QString("state_%1").arg(ids[pose]));
+    state_[pose]->setWordWrap(true);  // the holding check's message is a sentence
     for (QPushButton* b : {guide_[pose], teach_[pose]}) {
       b->setAutoDefault(false);
     }
@@ -68,12 +69,14 @@ void TeachInPage::refresh() {
     guide_[pose]->setEnabled(idle);
     teach_[pose]->setEnabled(idle);
     const auto& a = model_.angles_deg[static_cast<std::size_t>(pose)];
+    const QString& cannotHold = model_.cannotHold[static_cast<std::size_t>(pose)];
     state_[pose]->setText(model_.teaching == pose ? tr("recording…")
                           : model_.taught[pose]   ? tr("θu %1°, φu %2°, θf %3°")
                                                       .arg(screenNumber(a[0], 1))
                                                       .arg(screenNumber(a[1], 1))
                                                       .arg(screenNumber(a[2], 1))
-                                                : tr("not taught"));
+                          : !cannotHold.isEmpty() ? tr("Not taught: %1").arg(cannotHold)
+                                                  : tr("not taught"));
   }
 }
 

@@ -22,9 +22,18 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kAllowed_rad = 5.0 * kDeg;
+// A shoulder brake too worn for the mouth pose (S1's is 5 Nm): STAND-IN
+constexpr double kWornShoulderBrake_Nm = 3.0;
+constexpr JointArray kTooHigh{100 * kDeg, 30 * kDeg, 90 * kDeg};
 
 double largest(const JointArray& moved) {
   return *std::max_element(moved.begin(), moved.end());
+}
+
+sim::SubjectParams wornShoulderBrake() {
+  sim::SubjectParams s = *sim::subjectPreset("S1");
+  s.brake_holding_Nm[index(Joint::ShoulderElevation)] = kWornShoulderBrake_Nm;
+  return s;
 }
 
 }  // namespace
@@ -92,7 +101,8 @@ class TstArmNeverFalls : public QObject {
     QVERIFY2(worst <= kAllowed_rad, qPrintable(where));
   }
 
-  // The rest of the set-up and the trial: two moments per phase.
+  // The rest of the set-up and the trial: two moments per phase (S3's worn shoulder brake included, since
+  // the calibration poses stay below kCalibrationMaxElevation_deg).
   void otherPhasesHoldTheArm_data() { subjects(); }
   void otherPhasesHoldTheArm() {
     QFETCH(QByteArray, subject);
@@ -100,13 +110,83 @@ class TstArmNeverFalls : public QObject {
     const QString where = worstOver(
         subject, 2, [](const std::string& n) { return n.rfind("thresholds", 0) != 0; }, &worst);
     QVERIFY2(worst > 0.0, qPrintable("no stop measured: " + where));
-    if (subject == "S3") {
-      QEXPECT_FAIL("",
-                   "KNOWN (docs/SAFETY.md): S3's worn shoulder brake (0.9 x 5 Nm) stops the arm moving "
-                   "between calibration poses near 105 deg elevation only after 7-8 deg",
-                   Continue);
-    }
     QVERIFY2(worst <= kAllowed_rad, qPrintable(where));
+  }
+
+  // A teach-in pose the brakes cannot hold (S1 with a worn shoulder brake) is reported in the headless
+  // set-up's error, and the arm is taken back, not dropped: the supervisor never had to stop a 10 deg slide,
+  // and the arm ends at rest in the hands.
+  void headlessTeachInSaysAPoseCannotBeHeld() {
+    auto created = sim::VirtualPatient::create(wornShoulderBrake());
+    QVERIFY(created);
+    sim::VirtualPatient& patient = **created;
+    bedside::SimulatedSetupOptions options;
+    options.mouth = kTooHigh;
+    auto setup = bedside::runSimulatedSetup(backends::simulatedBackends(patient), options);
+    QVERIFY(!setup);
+    const std::string& error = setup.error();
+    QVERIFY2(error.find("teach-in: the brakes cannot hold the arm at the mouth pose: the shoulder "
+                        "elevation slid") != std::string::npos,
+             error.c_str());
+    QVERIFY2(error.find("safety stop") == std::string::npos, error.c_str());
+    const JointArray q = patient.trueAngles();
+    const JointArray rest = options.rest;
+    for (std::size_t j = 0; j < kJointCount; ++j) {
+      QVERIFY2(std::abs(q[j] - rest[j]) < 3 * kDeg,
+               qPrintable(QString("joint %1 at %2 rad").arg(j).arg(q[j])));
+    }
+  }
+
+  // The wizard's teach-in page, the same check: the pose is not taught, the status says which joint slid how
+  // far, the simulated hands take the arm where it was caught and keep it there (still guiding or holding),
+  // and it moves less than a stop may.
+  void wizardTeachInSaysAPoseCannotBeHeld() {
+    auto created = sim::VirtualPatient::create(wornShoulderBrake());
+    QVERIFY(created);
+    sim::VirtualPatient& patient = **created;
+    EmergencyStop stop;
+    bedside::TeachActivity activity(backends::simulatedBackends(patient), stop,
+                                    bedside::setupSafetyLimits(40.0));
+    bedside::ActivityLoop loop(&patient, true);
+    QVERIFY(loop.submit(&activity));
+    std::uint64_t tickIndex = 0;
+    bedside::ActivityStatus status;
+    const auto tick = [&] {
+      TickContext c;
+      c.index = tickIndex++;
+      c.now_s = c.scheduled_s = static_cast<double>(c.index) * kSamplePeriod;
+      loop.tick(c);
+      TelemetryRecord records[4];
+      activity.drainTelemetry(records, 4);
+      activity.takeStatus(&status);
+    };
+    QVERIFY(activity.post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 1, kTooHigh)));
+    tick();
+    for (int i = 0; i < 1000 && status.hands != bedside::HandsState::Off; ++i) {
+      tick();
+    }
+    QCOMPARE(status.hands, bedside::HandsState::Off);
+    const double letGo = patient.trueAngles()[index(Joint::ShoulderElevation)];
+    QVERIFY(activity.post(bedside::makeCommand(bedside::SetupCommand::Teach, bedside::kTeachMouth)));
+    tick();
+    for (int i = 0; i < 100 && status.teach.teaching >= 0; ++i) {
+      tick();
+    }
+    const auto mouthIndex = static_cast<std::size_t>(bedside::kTeachMouth);
+    QCOMPARE(status.teach.teaching, -1);
+    QVERIFY(status.teach.cannot_hold[mouthIndex]);
+    QVERIFY(!status.teach.taught[mouthIndex]);
+    QCOMPARE(status.teach.slid_joint[mouthIndex], Joint::ShoulderElevation);
+    QVERIFY2(status.teach.slid_rad[mouthIndex] > 2 * kDeg && status.teach.slid_rad[mouthIndex] < 3 * kDeg,
+             qPrintable(QString::number(status.teach.slid_rad[mouthIndex] / kDeg)));
+    double moved = 0.0;
+    for (int i = 0; i < 50; ++i) {  // 2 s
+      tick();
+      moved = std::max(moved, std::abs(patient.trueAngles()[index(Joint::ShoulderElevation)] - letGo));
+    }
+    QVERIFY(status.hands == bedside::HandsState::Guiding || status.hands == bedside::HandsState::Holding);
+    QVERIFY(!status.latched);
+    QVERIFY2(moved <= kAllowed_rad, qPrintable(QString("moved %1 deg").arg(moved / kDeg)));
   }
 
   // The wizard's threshold page: the medial deltoid's ramp lifts the free shoulder; once the brake holds

@@ -5,3 +5,4 @@ reachstim_add_test(NAME tst_step_response_procedure SOURCES tst_step_response_pr
                    LIBRARIES reachstim::setup LABELS unit)
 reachstim_add_test(NAME tst_pose_calibration_procedure SOURCES tst_pose_calibration_procedure.cpp
                    LIBRARIES reachstim::setup LABELS unit)
+reachstim_add_test(NAME tst_holding_check SOURCES tst_holding_check.cpp LIBRARIES reachstim::setup LABELS unit)
