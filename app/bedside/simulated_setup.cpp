@@ -117,6 +117,16 @@ Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const Sim
   return procedure.fit();
 }
 
+// The supervisor stopped the step response; when a locked joint had already slid through its brake
+// (the step's holding watch), that is what the therapist reads first.
+Error stepStopped(HeadlessBedside& bedside, const setup::StepResponseProcedure& procedure, const char* when) {
+  std::string reason = std::string("safety stop ") + when + " the step response: " + bedside.faultReason();
+  if (procedure.lockedJointSlid()) {
+    reason = "step response: " + procedure.identify().error() + " (" + reason + ")";
+  }
+  return Error{reason};
+}
+
 Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const MuscleCalibration& dm,
                                                 const SimulatedSetupOptions& options) {
   announce(options, "step response", bedside);
@@ -128,12 +138,12 @@ Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const 
   while (procedure.state() != setup::StepResponseProcedure::State::Recorded &&
          procedure.state() != setup::StepResponseProcedure::State::Stopped) {
     if (!bedside.tick([&](const SensorFrame& frame) { return procedure.step(frame); })) {
-      return Error{std::string("safety stop during the step response: ") + bedside.faultReason()};
+      return stepStopped(bedside, procedure, "during");
     }
   }
   for (double t = 0.0; t < 1.0; t += kSamplePeriod) {
     if (!bedside.tick([](const SensorFrame&) { return ActuatorCommand::safe(); })) {
-      return Error{std::string("safety stop after the step response: ") + bedside.faultReason()};
+      return stepStopped(bedside, procedure, "after");
     }
   }
   return procedure;
@@ -195,7 +205,8 @@ Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const Joint
     }
     if (holding.state() == setup::HoldingCheck::State::Slid) {
       catchArm(bedside, options);
-      return Error{"teach-in: " + setup::cannotHoldMessage(what, holding.slidJoint(), holding.slid_rad())};
+      return Error{"teach-in: " +
+                   setup::teachCannotHoldMessage(what, holding.slidJoint(), holding.slid_rad())};
     }
   }
   const Eigen::Vector3d mean = averager.meanAngles();

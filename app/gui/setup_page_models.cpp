@@ -68,7 +68,7 @@ wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status) {
     const auto i = static_cast<std::size_t>(pose);
     if (status.teach.cannot_hold[i]) {
       model.cannotHold[i] = QString::fromStdString(
-          setup::cannotHoldMessage(pose == bedside::kTeachMouth ? "mouth" : "rest",
+          setup::teachCannotHoldMessage(pose == bedside::kTeachMouth ? "mouth" : "rest",
                                    status.teach.slid_joint[i], status.teach.slid_rad[i]));
     }
   }

@@ -5,7 +5,8 @@
 
 namespace reachstim::setup {
 
-void HoldingCheck::start() {
+void HoldingCheck::start(const BrakeArray& watched) {
+  watched_ = watched;
   state_ = State::Watching;
   anchored_ = false;
   heldTicks_ = 0;
@@ -29,6 +30,9 @@ HoldingCheck::State HoldingCheck::step(const SensorFrame& frame) {
     anchored_ = true;
   }
   for (Joint j : kAllJoints) {
+    if (!watched_[index(j)]) {
+      continue;
+    }
     const double moved = std::abs(frame.angles[index(j)] - letGo_[index(j)]);
     if (moved > slid_rad_) {
       slid_rad_ = moved;
@@ -44,15 +48,20 @@ HoldingCheck::State HoldingCheck::step(const SensorFrame& frame) {
   return state_;
 }
 
-std::string cannotHoldMessage(const std::string& pose, Joint joint, double slid_rad) {
+std::string cannotHoldMessage(const std::string& where, Joint joint, double slid_rad) {
   constexpr const char* kJointWords[] = {"shoulder elevation", "shoulder rotation", "elbow"};
-  char text[320];
+  char text[200];
   std::snprintf(text, sizeof text,
-                "the brakes cannot hold the arm at the %s pose: the %s slid %.1f deg through its locked "
-                "brake once the arm was let go. The arm was taken back; choose a lower pose or adjust the "
-                "exoskeleton's weight support, then teach it again",
-                pose.c_str(), kJointWords[index(joint)], slid_rad * 180.0 / M_PI);
+                "the brakes cannot hold the arm %s: the %s slid %.1f deg through its locked brake",
+                where.c_str(), kJointWords[index(joint)], slid_rad * 180.0 / M_PI);
   return text;
+}
+
+std::string teachCannotHoldMessage(const std::string& pose, Joint joint, double slid_rad) {
+  return cannotHoldMessage("at the " + pose + " pose", joint, slid_rad) +
+         " once it was let go. The arm was taken back; choose a lower pose or adjust the exoskeleton's "
+         "weight "
+         "support, then teach it again";
 }
 
 }  // namespace reachstim::setup

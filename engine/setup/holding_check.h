@@ -5,7 +5,8 @@
 // encoders for watch_s. A joint that moves more than slide_limit_rad from where it was let go is sliding
 // through its brake: the pose cannot be held, and the set-up must take the arm back and say so, before the
 // slide becomes a drop (the supervisor stops only at 10 deg, SafetyLimits::max_locked_slip_rad). The
-// teach-in of the wizard (TeachActivity) and of the headless set-up run it over the second they average.
+// teach-in of the wizard (TeachActivity) and of the headless set-up run it over the second they average;
+// the step response (StepResponseProcedure) watches its two locked joints with it while the shoulder moves.
 //
 // States: Idle -> Watching -> Held | Slid. start() and step() are tick-thread, real-time safe;
 // cannotHoldMessage() allocates.
@@ -30,8 +31,9 @@ class HoldingCheck {
 
   explicit HoldingCheck(const HoldingCheckConfig& config = {}) : config_(config) {}
 
-  // The hands have just let go: the next valid reading is where the arm was left.
-  void start();
+  // The hands have just let go: the next valid reading is where the arm was left. Only the `watched` joints
+  // count (those whose brake is locked).
+  void start(const BrakeArray& watched = {true, true, true});
   // One tick with every brake locked; invalid readings are skipped (they do not count as time held).
   State step(const SensorFrame& frame);
 
@@ -44,14 +46,18 @@ class HoldingCheck {
   HoldingCheckConfig config_;
   State state_ = State::Idle;
   bool anchored_ = false;
+  BrakeArray watched_{true, true, true};
   JointArray letGo_{};
   int heldTicks_ = 0;
   Joint slidJoint_ = Joint::ShoulderElevation;
   double slid_rad_ = 0.0;
 };
 
-// What the therapist reads (the wizard's teach-in page, the headless set-up's error) when `pose` cannot be
-// held: which joint slid how far, and what to do. Any thread; allocates.
-std::string cannotHoldMessage(const std::string& pose, Joint joint, double slid_rad);
+// What the therapist reads when the brakes cannot hold the arm `where` ("at the mouth pose", "while the
+// shoulder steps"): which joint slid how far through its locked brake. Any thread; allocates.
+std::string cannotHoldMessage(const std::string& where, Joint joint, double slid_rad);
+// The teach-in's: cannotHoldMessage() at the `pose` ("mouth", "rest") and what to do (the wizard's page and
+// the headless set-up's error). Any thread; allocates.
+std::string teachCannotHoldMessage(const std::string& pose, Joint joint, double slid_rad);
 
 }  // namespace reachstim::setup

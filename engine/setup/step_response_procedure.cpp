@@ -11,7 +11,8 @@ int samplesFor(double seconds) {
 }
 }  // namespace
 
-StepResponseProcedure::StepResponseProcedure(const StepResponseConfig& config) : config_(config) {
+StepResponseProcedure::StepResponseProcedure(const StepResponseConfig& config)
+    : config_(config), lockedJoints_(config.locked_joints) {
   const auto capacity = static_cast<size_t>(samplesFor(config_.recorded_hold_s + config_.step_s) + 1);
   charges_.reserve(capacity);
   angles_.reserve(capacity);
@@ -24,6 +25,7 @@ void StepResponseProcedure::start(const MuscleCalibration& dm) {
   charges_.clear();
   angles_.clear();
   tick_ = 0;
+  lockedJoints_ = HoldingCheck(config_.locked_joints);
   state_ = State::RampingIn;
 }
 
@@ -42,6 +44,12 @@ double StepResponseProcedure::progress() const {
     return 1.0;
   }
   return std::min(1.0, static_cast<double>(tick_) / total);
+}
+
+void StepResponseProcedure::beginLowering(double charge) {
+  state_ = State::Lowering;
+  phaseStart_ = tick_;
+  lowerFrom_ = charge;
 }
 
 bool StepResponseProcedure::armStill() const {
@@ -69,6 +77,7 @@ ActuatorCommand StepResponseProcedure::step(const SensorFrame& frame) {
       if (tick_ >= rampTicks) {
         state_ = State::Holding;
         phaseStart_ = tick_;
+        lockedJoints_.start({false, true, true});  // the elevation brake is released from here on
       }
       break;
     }
@@ -88,6 +97,9 @@ ActuatorCommand StepResponseProcedure::step(const SensorFrame& frame) {
         state_ = State::Stepping;
         phaseStart_ = tick_;
       }
+      if (lockedJoints_.step(frame) == HoldingCheck::State::Slid) {
+        beginLowering(low_);
+      }
       break;
     }
     case State::Stepping: {
@@ -97,9 +109,9 @@ ActuatorCommand StepResponseProcedure::step(const SensorFrame& frame) {
         angles_.push_back(angle);
       }
       if ((tick_ - phaseStart_) * kSamplePeriod >= config_.step_s ||
-          (usable && angle > config_.angle_guard_rad)) {
-        state_ = State::Lowering;
-        phaseStart_ = tick_;
+          (usable && angle > config_.angle_guard_rad) ||
+          lockedJoints_.step(frame) == HoldingCheck::State::Slid) {
+        beginLowering(high_);
       }
       break;
     }
@@ -110,7 +122,7 @@ ActuatorCommand StepResponseProcedure::step(const SensorFrame& frame) {
         state_ = State::Recorded;  // back at the hold's level: the brakes hold the lowered arm
         return ActuatorCommand::safe();
       }
-      charge = low_ + (high_ - low_) * left / lowerTicks;
+      charge = low_ + (lowerFrom_ - low_) * left / lowerTicks;
       break;
     }
     default:
@@ -124,6 +136,12 @@ ActuatorCommand StepResponseProcedure::step(const SensorFrame& frame) {
 }
 
 Result<ShoulderIdentification> StepResponseProcedure::identify() const {
+  if (lockedJointSlid()) {
+    return Error{
+        cannotHoldMessage("while the shoulder steps", lockedJoints_.slidJoint(), lockedJoints_.slid_rad()) +
+        "; the step was ended and the arm lowered. Check the brakes and the exoskeleton's weight "
+        "support before recording the step again"};
+  }
   if (state_ != State::Recorded) {
     return Error{"the step response has not been recorded yet"};
   }

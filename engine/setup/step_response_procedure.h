@@ -8,14 +8,18 @@
 //
 // States: Idle -> RampingIn -> Holding (until still) -> Stepping -> Lowering -> Recorded (or Stopped; the
 // angle guard ends the step early, keeping what was recorded; the samples are complete once Lowering
-// begins). step() and stop() are tick-thread, real-time safe (the
-// sample buffers are reserved by the constructor); identify() allocates and runs outside the tick.
+// begins; a locked joint sliding through its brake starts Lowering at once, and nothing is identified).
+// step() and stop() are tick-thread, real-time safe (the sample buffers are reserved by the constructor);
+// identify() allocates and runs outside the tick.
 
 #include "engine/common/result.h"
 #include "engine/common/stimulation_calibration.h"
 #include "engine/common/tick_io.h"
 #include "engine/control/pole_placement.h"
 #include "engine/identification/arx_identification.h"
+#include "engine/setup/holding_check.h"
+
+#include <limits>
 
 #include <vector>
 
@@ -47,6 +51,11 @@ struct StepResponseConfig {
   // ramped down to zero, a heavy arm sank below the exoskeleton's range (docs/SAFETY.md "The arm never
   // falls"). 3 s: slower than the arm follows, so it is still moving slowly when the brake locks.
   double lower_s = 3.0;
+  // The two locked joints (rotation, elbow) are watched from the hold on: one sliding through its brake
+  // while the shoulder moves (the forearm's load grows as the upper arm rises) ends the step at once with
+  // the lowering ramp, and identify() says the brakes cannot hold the arm, before the supervisor would stop
+  // a 10 deg slide (4 of the 1000 random subjects of `soak --seed 1`, docs/SAFETY.md).
+  HoldingCheckConfig locked_joints{std::numeric_limits<double>::infinity()};
   // identify() picks the delay with the best simulation fit in [min, max] around the paper's six samples
   // ("typically observed", 2.5.2): each subject's own delay, not an assumed one.
   int delay_min = 4;
@@ -80,7 +89,11 @@ class StepResponseProcedure {
   // Progress 0..1 of the recording, for the wizard.
   double progress() const;
 
-  // Identification (best delay in [delay_min, delay_max]) and controller design. Allocates.
+  // A locked joint slid through its brake during the step (the step was cut short; identify() refuses).
+  bool lockedJointSlid() const { return lockedJoints_.state() == HoldingCheck::State::Slid; }
+
+  // Identification (best delay in [delay_min, delay_max]) and controller design; refused, saying which joint
+  // slid how far, after lockedJointSlid() (in any state). Allocates.
   Result<ShoulderIdentification> identify() const;
 
  private:
@@ -88,7 +101,10 @@ class StepResponseProcedure {
   State state_ = State::Idle;
   double low_ = 0.0;
   double high_ = 0.0;
+  double lowerFrom_ = 0.0;  // the charge the lowering ramp starts from
+  HoldingCheck lockedJoints_;
   bool armStill() const;
+  void beginLowering(double charge);
 
   int tick_ = 0;
   int phaseStart_ = 0;

@@ -70,6 +70,16 @@ class TstHoldingCheck : public QObject {
     QCOMPARE(check.slid_rad(), 0.0);
   }
 
+  void onlyTheWatchedJointsCount() {
+    HoldingCheck check;
+    check.start({false, true, true});  // the shoulder's brake is released: it moves by design
+    for (int k = 0; k < 25; ++k) {
+      check.step(at(0.3 + k * 1.0 * kDeg, 0.87, 2.2));
+    }
+    QCOMPARE(check.state(), HoldingCheck::State::Held);
+    QCOMPARE(check.slid_rad(), 0.0);
+  }
+
   void invalidReadingsNeitherAnchorNorCount() {
     HoldingCheck check;
     check.start();
@@ -88,11 +98,14 @@ class TstHoldingCheck : public QObject {
   }
 
   void theMessageSaysWhatCannotBeHeldAndWhatToDo() {
-    const std::string m = setup::cannotHoldMessage("mouth", Joint::ShoulderElevation, 2.34 * kDeg);
+    const std::string m = setup::teachCannotHoldMessage("mouth", Joint::ShoulderElevation, 2.34 * kDeg);
     QVERIFY2(m.find("cannot hold the arm at the mouth pose") != std::string::npos, m.c_str());
     QVERIFY2(m.find("shoulder elevation slid 2.3 deg") != std::string::npos, m.c_str());
     QVERIFY2(m.find("teach it again") != std::string::npos, m.c_str());
-    QVERIFY(setup::cannotHoldMessage("rest", Joint::Elbow, 0.1).find("elbow") != std::string::npos);
+    const std::string step = setup::cannotHoldMessage("while the shoulder steps", Joint::Elbow, 0.1);
+    QVERIFY2(step.find("cannot hold the arm while the shoulder steps: the elbow slid 5.7 deg") !=
+                 std::string::npos,
+             step.c_str());
   }
 };
 

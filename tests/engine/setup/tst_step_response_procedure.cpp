@@ -338,6 +338,39 @@ class TstStepResponseProcedure : public QObject {
     QVERIFY2(std::abs(good - 50) <= 1, qPrintable(QString::number(good)));
   }
 
+  void anElbowSlidingThroughItsBrakeEndsTheStepAndIsReported() {
+    StepResponseProcedure p;
+    ArxArm arm(kShoulder, 0.3, 8.8);
+    p.start(kMedialDeltoid);
+    Run run;
+    int stepTicks = 0;
+    for (int k = 0; k < 1000 && p.running(); ++k) {
+      SensorFrame f = arm.read();
+      // The forearm's load grows with the rising shoulder: the locked elbow sinks 0.1 deg per tick once
+      // the step has run 1 s.
+      if (p.state() == State::Stepping && ++stepTicks > 25) {
+        f.angles[index(Joint::Elbow)] -= (stepTicks - 25) * 0.1 * M_PI / 180.0;
+      }
+      const ActuatorCommand c = p.step(f);
+      arm.apply(c);
+      run.commands.push_back(c);
+      run.states.push_back(p.state());
+    }
+    QCOMPARE(p.state(), State::Recorded);
+    QVERIFY(p.lockedJointSlid());
+    // Past 2 deg after 21 more ticks, far short of the 150-tick step; then the full lowering ramp.
+    QVERIFY2(std::abs(run.ticksIn(State::Stepping) - 46) <= 1,
+             qPrintable(QString::number(run.ticksIn(State::Stepping))));
+    QVERIFY2(std::abs(run.ticksIn(State::Lowering) - 75) <= 1,
+             qPrintable(QString::number(run.ticksIn(State::Lowering))));
+    QVERIFY(isSafe(run.commands.back()));
+    const auto r = p.identify();
+    QVERIFY(!r.ok());
+    QVERIFY2(r.error().find("cannot hold the arm while the shoulder steps: the elbow slid 2.") !=
+                 std::string::npos,
+             r.error().c_str());
+  }
+
   void anArmThatDoesNotRespondCannotBeIdentified() {
     ArxModel none = kShoulder;
     none.b0 = 0.0;
