@@ -16,9 +16,10 @@ namespace reachstim::bedside {
 
 struct SimulatedSetupOptions {
   double guide_speed_rad_s = 0.6;  // a therapist moves the arm at roughly this pace
-  // Between the 12 calibration poses the free arm swings horizontally at up to 105 deg elevation; at 0.6
-  // rad/s a stop there (brakes locked, hands off) let it coast 8-11 deg through the 2.5 Nm brake (S1-S5),
-  // so the therapist moves it between poses at half the pace (docs/SAFETY.md).
+  // Between the 12 calibration poses the free arm swings horizontally (measured with the top poses at 105
+  // deg elevation, now at most 90, kCalibrationMaxElevation_deg); at 0.6 rad/s a stop there (brakes locked,
+  // hands off) let it coast 8-11 deg through the 2.5 Nm brake (S1-S5), so the therapist moves it between
+  // poses at half the pace (docs/SAFETY.md).
   double pose_guide_speed_rad_s = 0.3;
   double visible_motion_rad = 0.035;  // 2 deg in the muscle's direction counts as "motion visible"
   double visible_activation = 0.03;   // 3 % of the fibres contracting is visible under the skin

@@ -1,6 +1,7 @@
 #pragma once
 // Identification of the eq. (7) ARX model from a recorded step response (Klauer et al. 2014, section
-// 2.5.2: the medial deltoid charge steps from v_low + 0.2 (v_high - v_low) to v_low + 0.8 (v_high - v_low)).
+// 2.5.2: the medial deltoid charge steps from v_low + 0.2 (v_high - v_low) to v_low + 0.8 (v_high - v_low);
+// the set-up steps to 0.7, engine/setup/step_response_procedure.h).
 //
 // Offsets: the recording sits at an operating point (charge ~ 20 % level, arm at some angle), so the
 // regression includes a constant term, y(k) = -a1 y(k-1) - a2 y(k-2) + b0 u(k-d) + c. This makes a1, a2,

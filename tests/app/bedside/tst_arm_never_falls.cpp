@@ -30,6 +30,19 @@ double largest(const JointArray& moved) {
   return *std::max_element(moved.begin(), moved.end());
 }
 
+// One tick of the wizard's `activity` under `loop` on the virtual clock, as the GUI's tick thread runs it;
+// `status` gets what it published.
+void wizardTick(bedside::ActivityLoop& loop, bedside::Activity& activity, std::uint64_t& tickIndex,
+                bedside::ActivityStatus& status) {
+  TickContext c;
+  c.index = tickIndex++;
+  c.now_s = c.scheduled_s = static_cast<double>(c.index) * kSamplePeriod;
+  loop.tick(c);
+  TelemetryRecord records[4];
+  activity.drainTelemetry(records, 4);
+  activity.takeStatus(&status);
+}
+
 sim::SubjectParams wornShoulderBrake() {
   sim::SubjectParams s = *sim::subjectPreset("S1");
   s.brake_holding_Nm[index(Joint::ShoulderElevation)] = kWornShoulderBrake_Nm;
@@ -151,15 +164,7 @@ class TstArmNeverFalls : public QObject {
     QVERIFY(loop.submit(&activity));
     std::uint64_t tickIndex = 0;
     bedside::ActivityStatus status;
-    const auto tick = [&] {
-      TickContext c;
-      c.index = tickIndex++;
-      c.now_s = c.scheduled_s = static_cast<double>(c.index) * kSamplePeriod;
-      loop.tick(c);
-      TelemetryRecord records[4];
-      activity.drainTelemetry(records, 4);
-      activity.takeStatus(&status);
-    };
+    const auto tick = [&] { wizardTick(loop, activity, tickIndex, status); };
     QVERIFY(activity.post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 1, kTooHigh)));
     tick();
     for (int i = 0; i < 1000 && status.hands != bedside::HandsState::Off; ++i) {
@@ -206,15 +211,7 @@ class TstArmNeverFalls : public QObject {
     QVERIFY(loop.submit(&activity));
     std::uint64_t tickIndex = 0;
     bedside::ActivityStatus status;
-    const auto tick = [&] {
-      TickContext c;
-      c.index = tickIndex++;
-      c.now_s = c.scheduled_s = static_cast<double>(c.index) * kSamplePeriod;
-      loop.tick(c);
-      TelemetryRecord records[4];
-      activity.drainTelemetry(records, 4);
-      activity.takeStatus(&status);
-    };
+    const auto tick = [&] { wizardTick(loop, activity, tickIndex, status); };
     const Muscle dm = Muscle::DeltoidMedial;
     QVERIFY(
         activity.post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 1, bedside::thresholdPose(dm))));
