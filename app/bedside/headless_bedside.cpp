@@ -14,7 +14,7 @@ TickContext HeadlessBedside::nextContext() const {
   return context;
 }
 
-bool HeadlessBedside::placeArm(const JointArray& pose, double speed_rad_s, double timeout_s) {
+bool HeadlessBedside::placeArm(const JointArray& pose, double speed_rad_s, double timeout_s, bool letGo) {
   if (backends_.hands == nullptr) {
     return false;  // nobody to place the arm
   }
@@ -33,7 +33,9 @@ bool HeadlessBedside::placeArm(const JointArray& pose, double speed_rad_s, doubl
     }
   }
   wait(0.2);  // brakes engage while the therapist still holds the arm
-  hands().releaseGuide();
+  if (letGo) {
+    hands().releaseGuide();
+  }
   return settled;
 }
 

@@ -30,8 +30,9 @@ class HeadlessBedside {
   void setLimits(const SafetyLimits& limits) { step_.setLimits(limits); }
 
   // The simulated therapist guides the arm to `pose` with the brakes released, then the brakes lock and
-  // the guidance is released. False when the arm did not get there within `timeout_s`.
-  bool placeArm(const JointArray& pose, double speed_rad_s, double timeout_s = 20.0);
+  // the guidance is released (with `letGo` false the hands stay on the arm). False when the arm did not get
+  // there within `timeout_s`.
+  bool placeArm(const JointArray& pose, double speed_rad_s, double timeout_s = 20.0, bool letGo = true);
   // Lets `seconds` pass with the given command (e.g. everything locked, nothing stimulated).
   void wait(double seconds, const ActuatorCommand& command = ActuatorCommand::safe());
 

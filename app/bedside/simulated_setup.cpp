@@ -167,20 +167,6 @@ Result<bool> identifyShoulder(HeadlessBedside& bedside, SetupResult& result,
   return true;
 }
 
-// The pose slid through its locked brake: the therapist takes the arm again and carries it to the rest
-// pose, holding it there (the set-up ends; the hands stay on, as a therapist's would).
-void catchArm(HeadlessBedside& bedside, const SimulatedSetupOptions& options) {
-  ActuatorCommand released = ActuatorCommand::safe();
-  released.brakes_lock = {false, false, false};
-  bedside.hands().guideTo(options.rest, options.guide_speed_rad_s);
-  for (double t = 0.0; t < 20.0 && !bedside.hands().guideSettled(); t += kSamplePeriod) {
-    if (!bedside.tick([&](const SensorFrame&) { return released; })) {
-      return;  // a stop: the brakes hold the arm where the hands have it
-    }
-  }
-  bedside.wait(0.2);  // the brakes lock under the hands
-}
-
 Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const JointArray& pose,
                          const SimulatedSetupOptions& options) {
   announce(options, std::string("teach ") + what, bedside);
@@ -204,7 +190,8 @@ Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const Joint
       return safetyStop(bedside, "during teach-in");
     }
     if (holding.state() == setup::HoldingCheck::State::Slid) {
-      catchArm(bedside, options);
+      // The therapist takes the arm again and carries it to rest, keeping hold of it: the set-up ends.
+      bedside.placeArm(options.rest, options.guide_speed_rad_s, 20.0, false);
       return Error{"teach-in: " +
                    setup::teachCannotHoldMessage(what, holding.slidJoint(), holding.slid_rad())};
     }
