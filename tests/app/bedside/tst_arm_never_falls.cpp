@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <optional>
 
 using namespace reachstim;
 
@@ -30,18 +32,38 @@ double largest(const JointArray& moved) {
   return *std::max_element(moved.begin(), moved.end());
 }
 
-// One tick of the wizard's `activity` under `loop` on the virtual clock, as the GUI's tick thread runs it;
-// `status` gets what it published.
-void wizardTick(bedside::ActivityLoop& loop, bedside::Activity& activity, std::uint64_t& tickIndex,
-                bedside::ActivityStatus& status) {
-  TickContext c;
-  c.index = tickIndex++;
-  c.now_s = c.scheduled_s = static_cast<double>(c.index) * kSamplePeriod;
-  loop.tick(c);
-  TelemetryRecord records[4];
-  activity.drainTelemetry(records, 4);
-  activity.takeStatus(&status);
-}
+// A wizard activity on its own virtual patient, ticked under the ActivityLoop on the virtual clock as the
+// GUI's tick thread runs it; `status` is what it published last.
+template <class WizardActivity>
+struct WizardRun {
+  std::unique_ptr<sim::VirtualPatient> patient;
+  EmergencyStop stop;
+  std::optional<WizardActivity> activity;
+  std::optional<bedside::ActivityLoop> loop;
+  bedside::ActivityStatus status;
+  std::uint64_t tickIndex = 0;
+
+  bool start(const sim::SubjectParams& subject) {
+    auto created = sim::VirtualPatient::create(subject);
+    if (!created) {
+      return false;
+    }
+    patient = std::move(created.value());
+    activity.emplace(backends::simulatedBackends(*patient), stop, bedside::setupSafetyLimits(40.0));
+    loop.emplace(patient.get(), true);
+    return loop->submit(&*activity);
+  }
+  bool post(const Command& command) { return activity->post(command); }
+  void tick() {
+    TickContext c;
+    c.index = tickIndex++;
+    c.now_s = c.scheduled_s = static_cast<double>(c.index) * kSamplePeriod;
+    loop->tick(c);
+    TelemetryRecord records[4];
+    activity->drainTelemetry(records, 4);
+    activity->takeStatus(&status);
+  }
+};
 
 sim::SubjectParams wornShoulderBrake() {
   sim::SubjectParams s = *sim::subjectPreset("S1");
@@ -154,25 +176,19 @@ class TstArmNeverFalls : public QObject {
   // far, the simulated hands take the arm where it was caught and keep it there (still guiding or holding),
   // and it moves less than a stop may.
   void wizardTeachInSaysAPoseCannotBeHeld() {
-    auto created = sim::VirtualPatient::create(wornShoulderBrake());
-    QVERIFY(created);
-    sim::VirtualPatient& patient = **created;
-    EmergencyStop stop;
-    bedside::TeachActivity activity(backends::simulatedBackends(patient), stop,
-                                    bedside::setupSafetyLimits(40.0));
-    bedside::ActivityLoop loop(&patient, true);
-    QVERIFY(loop.submit(&activity));
-    std::uint64_t tickIndex = 0;
-    bedside::ActivityStatus status;
-    const auto tick = [&] { wizardTick(loop, activity, tickIndex, status); };
-    QVERIFY(activity.post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 1, kTooHigh)));
+    WizardRun<bedside::TeachActivity> run;
+    QVERIFY(run.start(wornShoulderBrake()));
+    sim::VirtualPatient& patient = *run.patient;
+    bedside::ActivityStatus& status = run.status;
+    const auto tick = [&] { run.tick(); };
+    QVERIFY(run.post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 1, kTooHigh)));
     tick();
     for (int i = 0; i < 1000 && status.hands != bedside::HandsState::Off; ++i) {
       tick();
     }
     QCOMPARE(status.hands, bedside::HandsState::Off);
     const double letGo = patient.trueAngles()[index(Joint::ShoulderElevation)];
-    QVERIFY(activity.post(bedside::makeCommand(bedside::SetupCommand::Teach, bedside::kTeachMouth)));
+    QVERIFY(run.post(bedside::makeCommand(bedside::SetupCommand::Teach, bedside::kTeachMouth)));
     tick();
     for (int i = 0; i < 100 && status.teach.teaching >= 0; ++i) {
       tick();
@@ -201,27 +217,20 @@ class TstArmNeverFalls : public QObject {
     QFETCH(QByteArray, subject);
     auto preset = sim::subjectPreset(subject.toStdString());
     QVERIFY(preset);
-    auto created = sim::VirtualPatient::create(*preset);
-    QVERIFY(created);
-    sim::VirtualPatient& patient = **created;
-    EmergencyStop stop;
-    bedside::ThresholdActivity activity(backends::simulatedBackends(patient), stop,
-                                        bedside::setupSafetyLimits(40.0));
-    bedside::ActivityLoop loop(&patient, true);
-    QVERIFY(loop.submit(&activity));
-    std::uint64_t tickIndex = 0;
-    bedside::ActivityStatus status;
-    const auto tick = [&] { wizardTick(loop, activity, tickIndex, status); };
+    WizardRun<bedside::ThresholdActivity> run;
+    QVERIFY(run.start(*preset));
+    sim::VirtualPatient& patient = *run.patient;
+    bedside::ActivityStatus& status = run.status;
+    const auto tick = [&] { run.tick(); };
     const Muscle dm = Muscle::DeltoidMedial;
-    QVERIFY(
-        activity.post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 1, bedside::thresholdPose(dm))));
+    QVERIFY(run.post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 1, bedside::thresholdPose(dm))));
     tick();
     for (int i = 0; i < 500 && status.hands != bedside::HandsState::Off; ++i) {
       tick();
     }
     QCOMPARE(status.hands, bedside::HandsState::Off);
     const double start = patient.trueAngles()[index(Joint::ShoulderElevation)];
-    QVERIFY(activity.post(bedside::makeCommand(bedside::SetupCommand::StartMuscle, int(index(dm)))));
+    QVERIFY(run.post(bedside::makeCommand(bedside::SetupCommand::StartMuscle, int(index(dm)))));
     tick();
     QCOMPARE(status.thresholds.state, int(setup::ThresholdProcedure::State::Ramping));
     int heldFor = 0;
@@ -236,7 +245,7 @@ class TstArmNeverFalls : public QObject {
     const double before = patient.trueAngles()[index(Joint::ShoulderElevation)];
     // 15 deg to see the contraction, plus the stopping distance of the engaging brake and its slip limit.
     QVERIFY2(before - start < 22 * kDeg, qPrintable(QString("lifted %1 deg").arg((before - start) / kDeg)));
-    stop.raise(EStopSource::Button);
+    run.stop.raise(EStopSource::Button);
     double moved = 0.0;
     for (int i = 0; i < 50; ++i) {
       tick();
