@@ -24,7 +24,9 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kAllowed_rad = 5.0 * kDeg;
-// A shoulder brake too worn for the mouth pose (S1's is 5 Nm): STAND-IN
+// S1 with its shoulder brake worn to 3 Nm (5 Nm new) and a teach-in pose 100 deg high: there the still
+// arm's load is above that brake, so the locked shoulder slides (at 3.5 Nm, or at the real mouth pose even
+// with 1 Nm, it held).
 constexpr double kWornShoulderBrake_Nm = 3.0;
 constexpr JointArray kTooHigh{100 * kDeg, 30 * kDeg, 90 * kDeg};
 
