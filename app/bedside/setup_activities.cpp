@@ -160,9 +160,7 @@ StepActivity::StepActivity(const Backends& backends, EmergencyStop& emergencySto
       medialDeltoid_(medialDeltoid) {}
 
 void StepActivity::handle(const Command& command, const SensorFrame&, double now_s) noexcept {
-  using S = setup::StepResponseProcedure::State;
-  const S state = procedure_.state();
-  const bool running = state == S::RampingIn || state == S::Holding || state == S::Stepping;
+  const bool running = procedure_.running();
   switch (static_cast<SetupCommand>(command.kind)) {
     case SetupCommand::PlaceArm:
       if (!running) {
@@ -187,14 +185,13 @@ ActuatorCommand StepActivity::propose(const SensorFrame& frame, double) noexcept
 }
 
 bool StepActivity::busy() const noexcept {
-  using S = setup::StepResponseProcedure::State;
-  const S state = procedure_.state();
-  return state == S::RampingIn || state == S::Holding || state == S::Stepping;
+  return procedure_.running();
 }
 
 int StepActivity::activeJoint() const noexcept {
   using S = setup::StepResponseProcedure::State;
-  return procedure_.state() == S::Holding || procedure_.state() == S::Stepping
+  return procedure_.state() == S::Holding || procedure_.state() == S::Stepping ||
+                 procedure_.state() == S::Lowering
              ? static_cast<int>(index(Joint::ShoulderElevation))
              : -1;
 }
@@ -218,6 +215,7 @@ void TeachActivity::handle(const Command& command, const SensorFrame&, double no
     case SetupCommand::Teach:
       if (!handsBusy(hands_.state()) && (command.argument == kTeachRest || command.argument == kTeachMouth)) {
         averager_.restart();
+        holding_.start();
         taught_.teaching = command.argument;
       }
       break;
@@ -226,14 +224,23 @@ void TeachActivity::handle(const Command& command, const SensorFrame&, double no
   }
 }
 
-ActuatorCommand TeachActivity::propose(const SensorFrame& frame, double) noexcept {
+ActuatorCommand TeachActivity::propose(const SensorFrame& frame, double now_s) noexcept {
   if (taught_.teaching >= 0) {
+    const auto which = static_cast<std::size_t>(taught_.teaching);
     averager_.add(frame);
-    if (averager_.complete()) {
+    const auto held = holding_.step(frame);
+    if (held == setup::HoldingCheck::State::Slid) {
+      taught_.cannot_hold[which] = true;
+      taught_.taught[which] = false;  // the pose asked for is not where the arm stays
+      taught_.slid_joint[which] = holding_.slidJoint();
+      taught_.slid_rad[which] = holding_.slid_rad();
+      taught_.teaching = -1;
+      hands_.place(frame.angles, false, now_s);  // the therapist takes the arm before it slides on
+    } else if (averager_.complete() && held == setup::HoldingCheck::State::Held) {
       const Eigen::Vector3d mean = averager_.meanAngles();
-      const auto which = static_cast<std::size_t>(taught_.teaching);
       taught_.angles[which] = {mean.x(), mean.y(), mean.z()};
       taught_.taught[which] = true;
+      taught_.cannot_hold[which] = false;
       taught_.teaching = -1;
     }
   }

@@ -4,6 +4,7 @@
 #include "app/bedside/threshold_poses.h"
 #include "engine/kinematics/calibration_poses.h"
 #include "engine/kinematics/joint_limits.h"
+#include "engine/setup/holding_check.h"
 #include "engine/setup/pose_averager.h"
 #include "engine/setup/pose_calibration_procedure.h"
 #include "engine/setup/threshold_procedure.h"
@@ -116,6 +117,16 @@ Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const Sim
   return procedure.fit();
 }
 
+// The supervisor stopped the step response; when a locked joint had already slid through its brake
+// (the step's holding watch), that is what the therapist reads first.
+Error stepStopped(HeadlessBedside& bedside, const setup::StepResponseProcedure& procedure, const char* when) {
+  std::string reason = std::string("safety stop ") + when + " the step response: " + bedside.faultReason();
+  if (procedure.lockedJointSlid()) {
+    reason = "step response: " + procedure.identify().error() + " (" + reason + ")";
+  }
+  return Error{reason};
+}
+
 Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const MuscleCalibration& dm,
                                                 const SimulatedSetupOptions& options) {
   announce(options, "step response", bedside);
@@ -127,10 +138,14 @@ Result<setup::StepResponseProcedure> recordStep(HeadlessBedside& bedside, const 
   while (procedure.state() != setup::StepResponseProcedure::State::Recorded &&
          procedure.state() != setup::StepResponseProcedure::State::Stopped) {
     if (!bedside.tick([&](const SensorFrame& frame) { return procedure.step(frame); })) {
-      return Error{std::string("safety stop during the step response: ") + bedside.faultReason()};
+      return stepStopped(bedside, procedure, "during");
     }
   }
-  bedside.wait(1.0);
+  for (double t = 0.0; t < 1.0; t += kSamplePeriod) {
+    if (!bedside.tick([](const SensorFrame&) { return ActuatorCommand::safe(); })) {
+      return stepStopped(bedside, procedure, "after");
+    }
+  }
   return procedure;
 }
 
@@ -160,14 +175,25 @@ Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const Joint
     return Error{std::string("the therapist could not place the arm for teach-in (") + what + ": " +
                  (reason.empty() ? "the arm did not settle at the pose" : "safety stop: " + reason) + ")"};
   }
+  // The second averaged with the brakes locked and the hands off is also the holding check: a pose whose
+  // locked joint slides is not taught, and the arm is not left to slide on.
   setup::PoseAverager averager;
-  while (!averager.complete()) {
+  setup::HoldingCheck holding;
+  holding.start();
+  while (!averager.complete() || holding.state() == setup::HoldingCheck::State::Watching) {
     const bool running = bedside.tick([&](const SensorFrame& frame) {
       averager.add(frame);
+      holding.step(frame);
       return ActuatorCommand::safe();
     });
     if (!running) {
       return safetyStop(bedside, "during teach-in");
+    }
+    if (holding.state() == setup::HoldingCheck::State::Slid) {
+      // The therapist takes the arm again and carries it to rest, keeping hold of it: the set-up ends.
+      bedside.placeArm(options.rest, options.guide_speed_rad_s, 20.0, false);
+      return Error{"teach-in: " +
+                   setup::teachCannotHoldMessage(what, holding.slidJoint(), holding.slid_rad())};
     }
   }
   const Eigen::Vector3d mean = averager.meanAngles();
