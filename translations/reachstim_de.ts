@@ -2347,6 +2347,10 @@ oben = fest</translation>
         <source>Teach-in: not complete</source>
         <translation>Einlernen: nicht abgeschlossen</translation>
     </message>
+    <message>
+        <source>Not taught: %1</source>
+        <translation>Nicht eingelernt: %1</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::wizard::ThresholdPage</name>

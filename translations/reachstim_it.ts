@@ -2347,6 +2347,10 @@ su = attivi</translation>
         <source>Teach-in: not complete</source>
         <translation>Memorizzazione: non completata</translation>
     </message>
+    <message>
+        <source>Not taught: %1</source>
+        <translation>Non memorizzata: %1</translation>
+    </message>
 </context>
 <context>
     <name>reachstim::wizard::ThresholdPage</name>
