@@ -310,13 +310,13 @@ class TstCliTrial : public QObject {
     }
   }
 
-  // On a subject that tires (S5 three times as fast), the fatigue watch warns from the third trial on; with
-  // --reidentify auto the shoulder is identified again before the next, on record in events.csv. (Twice as
-  // fast warned in the fifth trial until the elbow's approach speed bound, issue 14: the bounded biceps no
-  // longer runs within 20 % of its maximum in six trials at that rate.)
+  // On a subject that tires (S5 four times as fast), the fatigue watch warns; with --reidentify auto the
+  // shoulder is identified again before the next trial, on record in events.csv. (Twice as fast warned in the
+  // fifth trial until the elbow's approach speed bound, issue 14; three times as fast until the set-up's
+  // gentler identification step, issue 13: the bounded biceps and the 0.7 step leave more headroom.)
   void reidentifiesTheShoulderWhenTheFatigueWatchWarns() {
     const QString out = dir_.filePath("tired");
-    const Run run = runCli({"trial", "--subject", "S5", "--repeat", "6", "--fatigue-factor", "3",
+    const Run run = runCli({"trial", "--subject", "S5", "--repeat", "6", "--fatigue-factor", "4",
                             "--reidentify", "auto", "--out", out},
                            240000);
     QCOMPARE(run.exitCode, 0);

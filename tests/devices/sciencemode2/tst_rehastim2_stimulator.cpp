@@ -132,20 +132,27 @@ class TstRehastim2Stimulator : public QObject {
   }
 
   void negativeAck() {
-    FakeRehastim2 peer(kFastInit);
+    // A long device watchdog: a host starved past the 1.2 s one on a loaded machine has the list reset and
+    // its next update refused for the wrong mode, a second refusal this test does not ask for.
+    FakeRehastim2 peer(kFastInit, std::chrono::seconds(10));
     peer.setScript([](std::uint8_t c, int n) { return c == kUpdate && n == 2 ? Reply::Nack : Reply::Ack; });
     auto stim = openOn(peer);
     QVERIFY(stim);
     for (int i = 0; i < 3; ++i) {
       const bool sent = stim->send(kCharges);
       const auto c = stim->counts();
-      QVERIFY2(sent, qPrintable(QString("update %1: sent %2 acked %3 nacked %4 missing %5; %6")
-                                    .arg(i)
-                                    .arg(c.sent)
-                                    .arg(c.acked)
-                                    .arg(c.nacked)
-                                    .arg(c.missing)
-                                    .arg(QString::fromStdString(stim->description()))));
+      QString received;
+      for (const ReceivedPacket& p : peer.packets()) {
+        received += QString(" %1").arg(int(p.command));
+      }
+      QVERIFY2(sent,
+               qPrintable(QString("update %1: sent %2 acked %3 nacked %4 missing %5; the device received%6")
+                              .arg(i)
+                              .arg(c.sent)
+                              .arg(c.acked)
+                              .arg(c.nacked)
+                              .arg(c.missing)
+                              .arg(received)));
       QTRY_VERIFY(support::settled(stim->counts()) && peer.count(kUpdate) == i + 1);
     }
     QCOMPARE(stim->counts().nacked, std::uint64_t{1});
