@@ -132,9 +132,7 @@ class TstRehastim2Stimulator : public QObject {
   }
 
   void negativeAck() {
-    // A long device watchdog: a host starved past the 1.2 s one on a loaded machine has the list reset and
-    // its next update refused for the wrong mode, a second refusal this test does not ask for.
-    FakeRehastim2 peer(kFastInit, std::chrono::seconds(10));
+    FakeRehastim2 peer(kFastInit);
     peer.setScript([](std::uint8_t c, int n) { return c == kUpdate && n == 2 ? Reply::Nack : Reply::Ack; });
     auto stim = openOn(peer);
     QVERIFY(stim);
