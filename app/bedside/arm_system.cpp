@@ -21,6 +21,8 @@ ArmSystem::ArmSystem(Stimulator& stimulator, Exoskeleton& exoskeleton, HandTrack
   fatigue_.configure(setup_.mover.stimulation, setup_.shoulder_model, setup_.shoulder_baseline_rad,
                      setup_.fatigue);
   fatigue_.setBaseline(setup_.fatigue_baseline);
+  correction_.configure(setup_.tracker_correction, setup_.kinematics.arm, setup_.mover.limits,
+                        setup_.kinematics.tracker, setup_.mover.config.tolerance_rad);
 }
 
 Result<tasks::Valid> ArmSystem::load(const tasks::TaskDefinition& task, const tasks::TaskContext& context) {
@@ -164,6 +166,10 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
     return;
   }
   current_.target_g = toArray(handFromAngles(mover_.targets()));
+  correction_.beginMovement(handFromAngles(mover_.targets()));
+  placedActive_s_ = 0.0;
+  placedSlips_ = 0;
+  placedCorrections_ = 0;
   movementRunning_ = true;
   publish(Event::make(now_s, EventKind::PhaseChange, "movement %d started", current_.movement));
 }
@@ -177,20 +183,69 @@ void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
     return;
   }
   current_.end_s = now_s;
-  current_.active_s = mover_.activeSeconds();
+  current_.active_s = placedActive_s_ + mover_.activeSeconds();
   const Eigen::Vector3d exo = handFromAngles(frame.angles);
   current_.exo_g = toArray(exo);
   current_.tracker_valid = lastTracker_.valid && now_s - lastTracker_.time_s <= setup_.tracker_stale_s;
   if (current_.tracker_valid) {
     current_.tracker_g = toArray(setup_.kinematics.tracker.toGlobal(lastTracker_.hand_k));
   }
-  current_.slips = mover_.slips();
-  current_.corrections = mover_.corrections();
+  current_.slips = placedSlips_ + mover_.slips();
+  current_.corrections = placedCorrections_ + mover_.corrections();
   current_.outcome = mover_.outcome();
   movements_.tryPush(current_);
   warnOfFatigue(now_s, fatigue_.endMovement(current_.movement));
   publish(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
   task_.movementFinished(now_s, mover_.outcome(), exo, frame.angles);
+}
+
+// The joints of a task movement are placed: true while the tracker check gathers samples or a correction
+// it asked for moves the joints again (tracker_correction.h), false once the movement may end.
+bool ArmSystem::closingByTracker(double now_s, const SensorFrame& frame) {
+  const motion::MovementOutcome placed = mover_.outcome();
+  if (linkMovement_ || !setup_.tracker_correction.enabled || step_.latched() ||
+      task_.state() != tasks::TaskState::WaitingForMover ||
+      (placed != motion::MovementOutcome::Reached && placed != motion::MovementOutcome::OffTarget)) {
+    checkingTracker_ = false;  // stopped, refused, or a joint that could not get there: no second try
+    return false;
+  }
+  if (!checkingTracker_) {
+    checkingTracker_ = true;
+    correction_.beginCheck(now_s);
+  }
+  const motion::TrackerCheck verdict = correction_.check(now_s, frame.tracker, frame.angles);
+  if (verdict == motion::TrackerCheck::Gathering) {
+    return true;
+  }
+  checkingTracker_ = false;
+  const double error_cm = 100.0 * correction_.errorMeters();
+  if (verdict == motion::TrackerCheck::Within) {
+    return false;
+  }
+  if (verdict != motion::TrackerCheck::Correct) {
+    publish(Event::make(now_s, EventKind::Info, "no tracker correction of movement %d (%.1f cm): %s",
+                        current_.movement, error_cm, motion::name(verdict)));
+    return false;
+  }
+  placedActive_s_ += mover_.activeSeconds();
+  placedSlips_ += mover_.slips();
+  placedCorrections_ += mover_.corrections();
+  // Not a learning key: a correction's small step says nothing about what the whole movement needs.
+  if (!mover_.start(motion::MovementCommand::toAngles(correction_.correctedAngles()), frame.angles)) {
+    publish(Event::make(now_s, EventKind::Info, "tracker correction of movement %d refused: %.70s",
+                        current_.movement, mover_.failureReason()));
+    return false;
+  }
+  const JointArray& to = correction_.correctedAngles();
+  const auto moves = [&](Joint j) {
+    return std::abs(to[index(j)] - frame.angles[index(j)]) >= setup_.mover.config.tolerance_rad
+               ? name(j).data()
+               : "";
+  };
+  publish(Event::make(now_s, EventKind::Info, "tracker correction of movement %d: %.1f cm, moving %s %s %s",
+                      current_.movement, error_cm, moves(Joint::ShoulderElevation),
+                      moves(Joint::ShoulderRotation), moves(Joint::Elbow)));
+  return true;
 }
 
 void ArmSystem::warnOfFatigue(double now_s, const motion::FatigueVerdict& verdict) {
@@ -247,7 +302,8 @@ void ArmSystem::publish(const SupervisedOutput& output, TelemetryRecord& record,
   }
   // A movement whose joints are all within tolerance at its start ends in start() itself: the mover was
   // never busy, and the task must still hear that it ended (it waited for the trial's time limit before).
-  const bool ended = movementRunning_ && !mover_.busy();
+  // With the tracker correction, the placed joints are checked against the tracker before the end.
+  const bool ended = movementRunning_ && !mover_.busy() && !closingByTracker(now, output.frame);
   const bool taskMovement = (movementRunning_ || ended) && !linkMovement_;
   if (ended) {
     finishMovement(now, output.frame);

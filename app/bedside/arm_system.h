@@ -15,6 +15,7 @@
 #include "engine/kinematics/kinematic_params.h"
 #include "engine/motion/fatigue_watch.h"
 #include "engine/motion/sequential_mover.h"
+#include "engine/motion/tracker_correction.h"
 #include "engine/runtime/command_mailbox.h"
 #include "engine/runtime/spsc_queue.h"
 #include "engine/runtime/tick_handler.h"
@@ -69,6 +70,9 @@ struct ArmSystemSetup {
   motion::FatigueWatchConfig fatigue;
   motion::FatigueBaseline fatigue_baseline;  // what the session's first repetitions needed
   double tracker_stale_s = 0.2;              // a tracker sample older than this is not used for a position
+  // Beyond the paper: after a task movement's joints are placed, the tracker may correct the final joint
+  // targets (tracker_correction.h); off for the paper's controller and with --no-tracker-correction.
+  motion::TrackerCorrectionConfig tracker_correction;
   // Also publish into the recorder's own queues (ARCHITECTURE.md: the GUI and the recorder each have a
   // ring, so a slow display can never cost a recorded sample).
   bool recording = false;
@@ -139,6 +143,7 @@ class ArmSystem final : public TickHandler, private StepClient {
   void startMovementIfDue(double now_s, const SensorFrame& frame);
   bool startHandMove(double now_s, const SensorFrame& frame);
   void finishMovement(double now_s, const SensorFrame& frame);
+  bool closingByTracker(double now_s, const SensorFrame& frame);
   void warnOfFatigue(double now_s, const motion::FatigueVerdict& verdict);
   Eigen::Vector3d handFromAngles(const JointArray& angles) const;
 
@@ -153,6 +158,7 @@ class ArmSystem final : public TickHandler, private StepClient {
   tasks::TaskStateMachine task_{forwarder_};
   motion::SequentialMover mover_;
   motion::FatigueWatch fatigue_;
+  motion::TrackerCorrection correction_;
   CommandMailbox<64> mailbox_;
 
   std::vector<std::string> objectNames_;  // context.objects at load(), in slot order
@@ -160,6 +166,12 @@ class ArmSystem final : public TickHandler, private StepClient {
   motion::MoverTick moved_;  // this tick's mover output, from decide() to publish()
   MovementReport current_;
   bool movementRunning_ = false;
+  bool checkingTracker_ = false;  // the joints are placed; the tracker check of correction_ is gathering
+  // What the movement's earlier placements (before a tracker correction) counted: the mover counts anew
+  // at each start, the report counts the whole movement.
+  double placedActive_s_ = 0.0;
+  int placedSlips_ = 0;
+  int placedCorrections_ = 0;
   bool handMovePending_ = false;  // a MoveHand waits for startMovementIfDue
   Eigen::Vector3d handTarget_g_{0, 0, 0};
   bool linkMovement_ = false;  // the running movement is a MoveHand, not a step of the task

@@ -84,6 +84,7 @@ ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection, mot
   s.mover.shoulder = setup.shoulder.design;
   s.mover.config = motion::motionConfigFor(controller);
   s.mover.config.slip_correction = s.mover.config.slip_correction && slipCorrection;
+  s.tracker_correction.enabled = controller == motion::Controller::ReachStim;  // the paper never did
   s.shoulder_model = setup.shoulder.fit.model;
   s.shoulder_baseline_rad = motion::predictionErrorRms(
       setup.shoulder.fit.model, s.fatigue.prediction_horizon_samples, setup.step_charges, setup.step_angles);
@@ -109,6 +110,8 @@ Result<trials::TrialRecord> runHeadlessTrial(const Backends& backends, const Set
                                              std::array<double, 2>& intensities) {
   ArmSystemSetup systemSetup = armSystemSetup(setup, options.slip_correction, options.controller);
   systemSetup.recording = options.observer != nullptr;
+  systemSetup.tracker_correction.enabled =
+      systemSetup.tracker_correction.enabled && options.tracker_correction;
   // The paper's controller never learns (motion_config.h); ours does unless --no-learning.
   systemSetup.mover.config.learning =
       systemSetup.mover.config.learning && options.learning && options.learned != nullptr;

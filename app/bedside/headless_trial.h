@@ -33,6 +33,9 @@ struct HeadlessTrialOptions {
   std::string subject = "S1";
   int trial = 1;
   bool slip_correction = true;
+  // Beyond the paper: the tracker may correct a movement's final joint targets (tracker_correction.h);
+  // only with our controller.
+  bool tracker_correction = true;
   motion::Controller controller = motion::Controller::ReachStim;  // --controller paper|reachstim
   double answer_dwell_s = 1.0;                                    // gaze dwell + confirmation
   double hand_action_s = 1.5;                                     // the user opens or closes the hand
@@ -72,7 +75,8 @@ tasks::TaskContext taskContextFor(const ObjectLocator* objects, const SetupResul
                                   const std::map<std::string, Eigen::Vector3d>& known = {});
 
 // The mover runs `controller`'s constants (engine/motion/motion_config.h); slipCorrection = false turns
-// the slip correction off whichever controller runs (the paper's has none).
+// the slip correction off whichever controller runs (the paper's has none). The tracker correction is on
+// for our controller only.
 ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection,
                               motion::Controller controller = motion::Controller::ReachStim);
 

@@ -1,4 +1,5 @@
 // reachstim-cli study [--cohort random [--count N]] [--controller paper|reachstim] [--no-slip-correction]
+// [--no-tracker-correction]
 // [--repeat 5] [--seed N] --out DIR The paper's validation (section 2.6) on the virtual patient: subjects
 // S1-S5, or with --cohort random N subjects sampled inside the cohort ranges (docs/VIRTUAL_PATIENT.md section
 // 4) from --seed, five drinking trials each. Each subject's trial files go into DIR/S1 ... DIR/S5 (DIR/R01
@@ -25,6 +26,7 @@ int runStudyCommand(CommandOptions& args) {
   args.addFlag("no-slip-correction", QCoreApplication::translate(
                                          "Cli", "the paper's controller, without the brake-slip correction"));
   addControllerOption(args);
+  addTrackerCorrectionFlag(args);
   args.addFlag("no-learning", QCoreApplication::translate(
                                   "Cli", "no trial-to-trial learning of the start charges (as trial)"));
   args.addOption("repeat", "N",
@@ -79,6 +81,7 @@ int runStudyCommand(CommandOptions& args) {
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
+  options.tracker_correction = !args.has("no-tracker-correction");
   const auto controller = controllerOption(args);
   if (!controller) {
     return fail(command, controller.error());

@@ -1,5 +1,6 @@
 // reachstim-cli trial --subject S1|random:SEED --task drinking [--repeat 5] [--seed N] [--controller
-// paper|reachstim] [--no-slip-correction] [--no-learning] [--rest S] [--fatigue-factor X] [--reidentify off|auto]
+// paper|reachstim] [--no-slip-correction] [--no-tracker-correction] [--no-learning] [--rest S]
+// [--fatigue-factor X] [--reidentify off|auto]
 // [--realtime] [--fault KIND@T ...]
 //                    [--calibration calibration.json] [--db FILE [--patient CODE [--date YYYY-MM-DD]]]
 //                    --out DIR
@@ -43,6 +44,7 @@ int runTrialCommand(CommandOptions& args) {
   args.addFlag("no-slip-correction", QCoreApplication::translate(
                                          "Cli", "the paper's controller, without the brake-slip correction"));
   addControllerOption(args);
+  addTrackerCorrectionFlag(args);
   args.addFlag("no-learning",
                QCoreApplication::translate(
                    "Cli",
@@ -151,6 +153,7 @@ int runTrialCommand(CommandOptions& args) {
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
   options.slip_correction = !args.has("no-slip-correction");
+  options.tracker_correction = !args.has("no-tracker-correction");
   const auto controller = controllerOption(args);
   if (!controller) {
     return fail(command, controller.error());

@@ -82,6 +82,13 @@ void addControllerOption(CommandOptions& args) {
                      "no slip correction, lock anticipation or settle watch"));
 }
 
+void addTrackerCorrectionFlag(CommandOptions& args) {
+  args.addFlag("no-tracker-correction",
+               QCoreApplication::translate("Cli",
+                                           "our controller without the tracker's final correction of "
+                                           "each movement (the paper's never has it)"));
+}
+
 Result<motion::Controller> controllerOption(const CommandOptions& args) {
   const QString name = args.value("controller", "reachstim");
   if (const auto controller = motion::controllerByName(name.toStdString())) {
@@ -195,6 +202,7 @@ Result<SubjectRun> runTrials(const bedside::Backends& backends, const std::strin
     trialOptions.faults = options.faults;
     trialOptions.trial = t;
     trialOptions.slip_correction = options.slip_correction;
+    trialOptions.tracker_correction = options.tracker_correction;
     trialOptions.controller = options.controller;
     trialOptions.learning = options.learning;
     trialOptions.learned = &learned;

@@ -5,8 +5,8 @@
 
 #include "app/bedside/backends.h"
 #include "app/bedside/setup_result.h"
-#include "app/link/link_listener.h"
 #include "app/cli/command_options.h"
+#include "app/link/link_listener.h"
 #include "devices/sim/subject.h"
 #include "engine/motion/motion_config.h"
 #include "engine/tasks/task_definition.h"
@@ -27,6 +27,7 @@ struct TrialRunOptions {
   int repeat = 1;
   std::uint64_t seed = 1;
   bool slip_correction = true;
+  bool tracker_correction = true;  // --no-tracker-correction turns it off (our controller only has it)
   motion::Controller controller = motion::Controller::ReachStim;
   bool learning = true;  // trial-to-trial learning of the start charges (--no-learning turns it off)
   // --reidentify auto: after a trial whose fatigue watch warned, the shoulder's step response is recorded
@@ -56,6 +57,8 @@ struct SubjectRun {
 
 // --controller paper|reachstim, shared by trial and study: declared, then read (an error names the choices).
 void addControllerOption(CommandOptions& args);
+// --no-tracker-correction (trial, study).
+void addTrackerCorrectionFlag(CommandOptions& args);
 Result<motion::Controller> controllerOption(const CommandOptions& args);
 // True when the trial's fatigue watch warned (an event `fatigue_warning`). Any thread.
 bool fatigueWarned(const trials::TrialRecord& trial);

@@ -67,7 +67,7 @@ Row3 table3Row(const std::vector<trials::TrialRecord>& trials) {
 }  // namespace
 
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
-                      motion::Controller controller, QString* error) {
+                      motion::Controller controller, bool trackerCorrection, QString* error) {
   std::vector<Row3> rows;
   std::vector<trials::DurationSummary> durations;
   for (const auto& s : subjects) {
@@ -102,8 +102,9 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
       << "Controller: " << motion::controllerName(controller)
       << (controller == motion::Controller::Paper ? " (the paper's printed constants)" : "") << ". "
       << "Slip correction: " << (slipCorrection && controller != motion::Controller::Paper ? "on" : "off")
-      << ". " << subjects.size()
-      << " simulated subjects; their rows stand beside the paper's subjects A-E for "
+      << ". Tracker correction: "
+      << (trackerCorrection && controller != motion::Controller::Paper ? "on" : "off") << ". "
+      << subjects.size() << " simulated subjects; their rows stand beside the paper's subjects A-E for "
       << "comparison only (they are not the same people).";
   if (failed > 0) {
     out << " " << failed << " of them could not be run (their rows say why); the means are over the other "

@@ -21,8 +21,8 @@ struct SubjectStudy {
 };
 
 // Both files into `dir`; false and *error on failure. A failed subject keeps its row in every table, saying
-// why; the means are over the others.
+// why; the means are over the others. `trackerCorrection`: the run allowed it (--no-tracker-correction).
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
-                      motion::Controller controller, QString* error);
+                      motion::Controller controller, bool trackerCorrection, QString* error);
 
 }  // namespace reachstim::reports

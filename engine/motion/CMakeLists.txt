@@ -7,4 +7,5 @@ reachstim_engine_library(motion
     sequential_mover.cpp
     movement_learning.cpp
     fatigue_watch.cpp
+    tracker_correction.cpp
   DEPENDS reachstim::kinematics reachstim::control reachstim::identification)
