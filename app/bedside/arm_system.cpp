@@ -3,6 +3,7 @@
 #include "engine/kinematics/arm_geometry.h"
 
 #include <cmath>
+#include <cstring>
 
 namespace reachstim::bedside {
 
@@ -170,6 +171,7 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
   placedActive_s_ = 0.0;
   placedSlips_ = 0;
   placedCorrections_ = 0;
+  placedOutcome_ = motion::MovementOutcome::Reached;
   movementRunning_ = true;
   publish(Event::make(now_s, EventKind::PhaseChange, "movement %d started", current_.movement));
 }
@@ -193,10 +195,16 @@ void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
   current_.slips = placedSlips_ + mover_.slips();
   current_.corrections = placedCorrections_ + mover_.corrections();
   current_.outcome = mover_.outcome();
+  const bool shortOfIt = placedOutcome_ == motion::MovementOutcome::Saturated ||
+                         placedOutcome_ == motion::MovementOutcome::TimedOut;
+  if (shortOfIt && (current_.outcome == motion::MovementOutcome::Reached ||
+                    current_.outcome == motion::MovementOutcome::OffTarget)) {
+    current_.outcome = placedOutcome_;  // a correction after it does not hide that a joint fell short
+  }
   movements_.tryPush(current_);
   warnOfFatigue(now_s, fatigue_.endMovement(current_.movement));
   publish(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
-  task_.movementFinished(now_s, mover_.outcome(), exo, frame.angles);
+  task_.movementFinished(now_s, current_.outcome, exo, frame.angles);
 }
 
 // The joints of a task movement are placed: true while the tracker check gathers samples or a correction
@@ -204,9 +212,9 @@ void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
 bool ArmSystem::closingByTracker(double now_s, const SensorFrame& frame) {
   const motion::MovementOutcome placed = mover_.outcome();
   if (linkMovement_ || !setup_.tracker_correction.enabled || step_.latched() ||
-      task_.state() != tasks::TaskState::WaitingForMover ||
-      (placed != motion::MovementOutcome::Reached && placed != motion::MovementOutcome::OffTarget)) {
-    checkingTracker_ = false;  // stopped, refused, or a joint that could not get there: no second try
+      task_.state() != tasks::TaskState::WaitingForMover || placed == motion::MovementOutcome::Aborted ||
+      placed == motion::MovementOutcome::Unreachable) {
+    checkingTracker_ = false;  // stopped or refused: nothing to correct
     return false;
   }
   if (!checkingTracker_) {
@@ -230,21 +238,27 @@ bool ArmSystem::closingByTracker(double now_s, const SensorFrame& frame) {
   placedActive_s_ += mover_.activeSeconds();
   placedSlips_ += mover_.slips();
   placedCorrections_ += mover_.corrections();
+  if (placed == motion::MovementOutcome::TimedOut ||
+      (placed == motion::MovementOutcome::Saturated && placedOutcome_ != motion::MovementOutcome::TimedOut)) {
+    placedOutcome_ = placed;  // the worst that fell short: timed out over saturated
+  }
   // Not a learning key: a correction's small step says nothing about what the whole movement needs.
   if (!mover_.start(motion::MovementCommand::toAngles(correction_.correctedAngles()), frame.angles)) {
     publish(Event::make(now_s, EventKind::Info, "tracker correction of movement %d refused: %.70s",
                         current_.movement, mover_.failureReason()));
     return false;
   }
-  const JointArray& to = correction_.correctedAngles();
-  const auto moves = [&](Joint j) {
-    return std::abs(to[index(j)] - frame.angles[index(j)]) >= setup_.mover.config.tolerance_rad
-               ? name(j).data()
-               : "";
-  };
-  publish(Event::make(now_s, EventKind::Info, "tracker correction of movement %d: %.1f cm, moving %s %s %s",
-                      current_.movement, error_cm, moves(Joint::ShoulderElevation),
-                      moves(Joint::ShoulderRotation), moves(Joint::Elbow)));
+  // Which joints move, e.g. "theta_f" or "phi_u+theta_f", so the record shows what a correction cost.
+  char joints[32] = "";
+  for (Joint j : kAllJoints) {
+    if (std::abs(correction_.correctedAngles()[index(j)] - frame.angles[index(j)]) >=
+        setup_.mover.config.tolerance_rad) {
+      std::strncat(joints, joints[0] ? "+" : "", sizeof joints - std::strlen(joints) - 1);
+      std::strncat(joints, name(j).data(), sizeof joints - std::strlen(joints) - 1);
+    }
+  }
+  publish(Event::make(now_s, EventKind::Info, "tracker correction of movement %d: %.1f cm, moving %s",
+                      current_.movement, error_cm, joints));
   return true;
 }
 

@@ -172,6 +172,8 @@ class ArmSystem final : public TickHandler, private StepClient {
   double placedActive_s_ = 0.0;
   int placedSlips_ = 0;
   int placedCorrections_ = 0;
+  // A placement that saturated or timed out stays the movement's outcome after a correction reached.
+  motion::MovementOutcome placedOutcome_ = motion::MovementOutcome::Reached;
   bool handMovePending_ = false;  // a MoveHand waits for startMovementIfDue
   Eigen::Vector3d handTarget_g_{0, 0, 0};
   bool linkMovement_ = false;  // the running movement is a MoveHand, not a step of the task

@@ -28,3 +28,7 @@ add_dependencies(tst_cli_study_short reachstim-cli)
 reachstim_add_test(NAME tst_cli_study_outcomes SOURCES tst_cli_study_outcomes.cpp LIBRARIES reachstim::trials
                    LABELS sim TIMEOUT 120)
 add_dependencies(tst_cli_study_outcomes reachstim-cli)
+
+# The tracker's final correction on one S1 trial, with and without it (issue 14).
+reachstim_add_test(NAME tst_cli_tracker_correction SOURCES tst_cli_tracker_correction.cpp LABELS sim TIMEOUT 60)
+add_dependencies(tst_cli_tracker_correction reachstim-cli)

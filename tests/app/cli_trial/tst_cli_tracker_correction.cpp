@@ -1,0 +1,93 @@
+// The tracker's final correction end to end (engine/motion/tracker_correction.h, issue 14): one drinking
+// trial on S1 with it ends more movements within 3 cm of their targets via the tracker than the same trial
+// with --no-tracker-correction, recomputed from movements.csv's target and tracker columns; every
+// correction is on record as an info event of an error above the threshold; the paper's controller never
+// makes one.
+#include <QDir>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+
+#include "tests/support/cli_process.h"
+#include "tests/support/trial_table.h"
+
+namespace {
+
+using reachstim::testing::readCsv;
+using reachstim::testing::runCli;
+using reachstim::testing::Table;
+
+constexpr double kThreshold_cm = 2.5;  // TrackerCorrectionConfig::threshold_m
+
+// Movements whose tracker position (valid: the columns are filled) lies within 3 cm of the target.
+int withinByTracker(const Table& movements) {
+  int within = 0;
+  for (std::size_t i = 0; i < movements.rows.size(); ++i) {
+    if (movements.at(i, "tracker_x").isEmpty()) {
+      continue;
+    }
+    double squared = 0.0;
+    for (const char* axis : {"x", "y", "z"}) {
+      const double d = movements.number(i, (QByteArray("tracker_") + axis).constData()) -
+                       movements.number(i, (QByteArray("target_") + axis).constData());
+      squared += d * d;
+    }
+    within += std::sqrt(squared) <= 0.03 ? 1 : 0;
+  }
+  return within;
+}
+
+// The "tracker correction of movement N: X cm, ..." events' X; -1 for one that is not of kind info.
+QList<double> corrections(const Table& events) {
+  QList<double> made;
+  for (std::size_t i = 0; i < events.rows.size(); ++i) {
+    QString detail = events.rows[i].mid(events.column("detail")).join(',');
+    detail.remove('"');  // quoted when it holds a comma
+    if (detail.startsWith("tracker correction of movement")) {
+      made << (events.at(i, "kind") == "info" ? detail.section(": ", 1).section(' ', 0, 0).toDouble() : -1.0);
+    }
+  }
+  return made;
+}
+
+}  // namespace
+
+class TstCliTrackerCorrection : public QObject {
+  Q_OBJECT
+  QTemporaryDir dir_;
+
+  Table run(const QStringList& extra, const char* file) {
+    const QString out = dir_.filePath(extra.join('_').remove('-') + "out");
+    const auto cli = runCli(QStringList{"trial", "--subject", "S1", "--out", out} + extra, 60000);
+    if (cli.exitCode != 0) {
+      qWarning("%s", cli.err.constData());
+      return {};
+    }
+    return readCsv(QDir(out).filePath(file));
+  }
+
+ private slots:
+  void moreMovementsWithinThreeCentimetres() {
+    const Table with = run({}, "movements.csv");
+    const Table without = run({"--no-tracker-correction"}, "movements.csv");
+    QCOMPARE(with.rows.size(), std::size_t{8});  // the trial completed all eight movements
+    QCOMPARE(without.rows.size(), std::size_t{8});
+    const int a = withinByTracker(with);
+    const int b = withinByTracker(without);
+    QVERIFY2(a > b, qPrintable(QString("within 3 cm via the tracker: %1 with, %2 without").arg(a).arg(b)));
+  }
+
+  void correctionsAreEventsAboveTheThreshold() {
+    const QList<double> made = corrections(run({}, "events.csv"));
+    QVERIFY(!made.isEmpty());
+    for (double cm : made) {
+      QVERIFY2(cm > kThreshold_cm, qPrintable(QString("a correction of %1 cm").arg(cm)));
+    }
+    QVERIFY(corrections(run({"--no-tracker-correction"}, "events.csv")).isEmpty());
+    QVERIFY(corrections(run({"--controller", "paper"}, "events.csv")).isEmpty());
+  }
+};
+
+QTEST_GUILESS_MAIN(TstCliTrackerCorrection)
+#include "tst_cli_tracker_correction.moc"
