@@ -84,9 +84,11 @@ class TstCliStudyShort : public QObject {
   QTemporaryDir dir_;
   StudyFigures ours_, paper_;
 
+  // Ours without the tracker's final correction: the README's figures these bounds come from were
+  // measured without it (tst_cli_tracker_correction checks what it changes).
   CliRun study(const QString& controller) {
-    return runCli({"study", "--repeat", "1", "--seed", "1", "--controller", controller, "--out",
-                   dir_.filePath(controller)},
+    return runCli({"study", "--repeat", "1", "--seed", "1", "--controller", controller,
+                   "--no-tracker-correction", "--out", dir_.filePath(controller)},
                   120000);
   }
 
