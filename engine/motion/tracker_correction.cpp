@@ -89,10 +89,18 @@ bool TrackerCorrection::fewestJoints(const Eigen::Vector3d& q, const Eigen::Vect
     Eigen::Matrix3d j = jacobian;
     for (int c = 0; c < 3; ++c) {
       if (!moves[static_cast<std::size_t>(c)]) {
-        j.col(c).setZero();  // a held joint: its step comes out zero in the least-squares solution
+        j.col(c).setZero();
       }
     }
-    const Eigen::Vector3d step = j.completeOrthogonalDecomposition().solve(shift);
+    // Least squares over the moving joints by the normal equations (a fixed-size LDLT allocates nothing);
+    // a held joint's row reads 1 * step = 0.
+    Eigen::Matrix3d normal = j.transpose() * j;
+    for (int c = 0; c < 3; ++c) {
+      if (!moves[static_cast<std::size_t>(c)]) {
+        normal(c, c) = 1.0;
+      }
+    }
+    const Eigen::Vector3d step = normal.ldlt().solve(j.transpose() * shift);
     const Eigen::Vector3d candidate = q + step;
     const Eigen::Vector3d moved = forwardKinematics(arm_, candidate) - hand;
     if (step.allFinite() && limits_.contains(candidate, 0.0) &&

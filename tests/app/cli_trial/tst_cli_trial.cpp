@@ -314,8 +314,10 @@ class TstCliTrial : public QObject {
   // --reidentify auto the shoulder is identified again before the sixth, on record in events.csv.
   void reidentifiesTheShoulderWhenTheFatigueWatchWarns() {
     const QString out = dir_.filePath("tired");
+    // Without the tracker correction, as the README's fatigue figures were measured: with it, S5 raised
+    // no warning in these six trials (its elbow corrections change what the first repetitions needed).
     const Run run = runCli({"trial", "--subject", "S5", "--repeat", "6", "--fatigue-factor", "2",
-                            "--reidentify", "auto", "--out", out},
+                            "--reidentify", "auto", "--no-tracker-correction", "--out", out},
                            240000);
     QCOMPARE(run.exitCode, 0);
     const QStringList events = lines(QDir(out).filePath("events.csv"));
