@@ -35,12 +35,15 @@ namespace reachstim::motion {
 struct TrackerCorrectionConfig {
   bool enabled = true;
   // Correct when the averaged tracker hand is farther than this from the target. Far above the averaged
-  // tracker noise (2.5-4 mm per sample, about 2 mm over 5 samples) and above what the mover can resolve
-  // (its joints stop within 1 deg, about 1 cm of hand at the arm's reach), so a correction is not
-  // triggered by noise nor asked for a move the 1 deg rule would skip; below the 3 cm of task success with
-  // room for that 1 cm the next placement may miss again.
+  // tracker noise (2.5-4 mm per sample, about 2 mm over 5 samples), so noise triggers no correction; 5 mm
+  // below the 3 cm of task success, room for the one noisy sample the movement's report takes at its end.
+  // Every correction costs about 3 s of active time (an elbow activation), so a lower threshold buys
+  // accuracy the task does not need with time it does (S1-S5 with aim_m 1.5 cm, before corrections
+  // after saturated placements: 2.0 cm took 70.5 s per task, 2.5 cm 63.6 s, both 19 of 25 trials).
   double threshold_m = 0.025;
-  double aim_m = 0.010;        // the shift moves the hand to this distance from the target (< threshold_m)
+  // The shift moves the hand to this distance from the target: far enough inside the threshold that a
+  // placement missing by the mover's 1 deg (about 1 cm of hand) still ends within it.
+  double aim_m = 0.010;
   int samples = 5;             // fresh valid tracker samples averaged before deciding
   double gather_s = 1.0;       // no `samples` within this long after the joints were placed: tracker lost
   double stale_s = 0.2;        // a sample older than this at the tick that reads it is not used
