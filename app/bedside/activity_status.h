@@ -71,7 +71,7 @@ struct TrialStatus {
   std::int64_t finished_tick = -1;      // first tick after which the run had ended (its last record)
   std::array<double, 2> intensities{};  // stored shoulder / elbow intensities for the next trial
   bool moving = false;                  // a movement is under way; target_angles is where it goes
-  JointArray target_angles{};           // the mover's joint targets (rad), shown in the arm view
+  JointArray target_angles{};           // the movement's joint targets (rad), shown in the arm view
 };
 
 struct ActivityStatus {

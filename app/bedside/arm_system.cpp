@@ -140,6 +140,7 @@ bool ArmSystem::startHandMove(double now_s, const SensorFrame& frame) {
   }
   linkMovement_ = true;
   movementRunning_ = true;
+  movementTargets_ = mover_.targets();
   publish(Event::make(now_s, EventKind::PhaseChange, "move_hand to %.3f %.3f %.3f started", handTarget_g_.x(),
                       handTarget_g_.y(), handTarget_g_.z()));
   return true;
@@ -167,6 +168,7 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
     return;
   }
   current_.target_g = toArray(handFromAngles(mover_.targets()));
+  movementTargets_ = mover_.targets();
   correction_.beginMovement(handFromAngles(mover_.targets()));
   placedActive_s_ = 0.0;
   placedSlips_ = 0;

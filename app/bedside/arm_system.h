@@ -119,6 +119,9 @@ class ArmSystem final : public TickHandler, private StepClient {
   const tasks::TaskStateMachine& task() const { return task_; }
   // Outside the tick, after the runner stopped: intensities to carry into the next trial.
   const motion::SequentialMover& mover() const { return mover_; }
+  // Tick thread (a status read after the tick), or outside the tick after the runner stopped: the running
+  // movement's own joint targets. A tracker correction sends the mover elsewhere so that the hand gets there.
+  const JointArray& movementTargets() const { return movementTargets_; }
   // Outside the tick, after the runner stopped: the fatigue watch's baseline to carry into the next trial.
   const motion::FatigueWatch& fatigueWatch() const { return fatigue_; }
 
@@ -166,6 +169,7 @@ class ArmSystem final : public TickHandler, private StepClient {
   motion::MoverTick moved_;  // this tick's mover output, from decide() to publish()
   MovementReport current_;
   bool movementRunning_ = false;
+  JointArray movementTargets_{};  // the mover's targets at the movement's start
   bool checkingTracker_ = false;  // the joints are placed; the tracker check of correction_ is gathering
   // What the movement's earlier placements (before a tracker correction) counted: the mover counts anew
   // at each start, the report counts the whole movement.

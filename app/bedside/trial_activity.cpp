@@ -73,7 +73,7 @@ void TrialActivity::afterAdvance(const TickContext& local) noexcept {
   t.finished_tick = finishedTick_;
   t.intensities = {system_->mover().storedShoulderIntensity(), system_->mover().storedElbowIntensity()};
   t.moving = system_->mover().busy();
-  t.target_angles = system_->mover().targets();
+  t.target_angles = system_->movementTargets();  // the task's target, also while the tracker corrects
   publish(status);
 }
 
