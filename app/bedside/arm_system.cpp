@@ -1,6 +1,7 @@
 #include "app/bedside/arm_system.h"
 
 #include "engine/kinematics/arm_geometry.h"
+#include "engine/kinematics/inverse_kinematics.h"
 
 #include <cmath>
 #include <cstring>
@@ -160,16 +161,33 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
   current_ = MovementReport{};
   current_.movement = task_.movementIndex();
   current_.start_s = now_s;
-  if (!frame.angles_valid || !mover_.start(*command, frame.angles, current_.movement)) {
+  const motion::MovementCommand placed = placementOf(*command, current_.movement);
+  const bool shifted = placed.target_g != command->target_g;
+  bool started = frame.angles_valid && mover_.start(placed, frame.angles, current_.movement);
+  if (!started && shifted) {
+    started = mover_.start(*command, frame.angles, current_.movement);  // the offset left the workspace
+  }
+  if (!started) {
     publish(Event::make(now_s, EventKind::SafetyFault, "movement refused: %.70s",
                         frame.angles_valid ? mover_.failureReason() : "no valid joint angles"));
     task_.movementFinished(now_s, motion::MovementOutcome::Unreachable, handFromAngles(frame.angles),
                            frame.angles);
     return;
   }
-  current_.target_g = toArray(handFromAngles(mover_.targets()));
+  // The movement's own target, not where a learned offset placed the exoskeleton: both errors count from it.
   movementTargets_ = mover_.targets();
-  correction_.beginMovement(handFromAngles(mover_.targets()));
+  if (shifted) {
+    const IkSolution own = solveInverseKinematics(setup_.mover.arm, command->target_g,
+                                                  Eigen::Vector3d(frame.angles.data()), setup_.mover.limits);
+    if (own.ok) {
+      movementTargets_ = {own.angles[0], own.angles[1], own.angles[2]};
+    }
+  }
+  current_.target_g = toArray(handFromAngles(movementTargets_));
+  correction_.beginMovement(handFromAngles(movementTargets_));
+  handTarget_ = command->kind == motion::MovementKind::HandToPosition;
+  trackerWithin_ = false;
+  aimCorrected_ = false;
   placedActive_s_ = 0.0;
   placedSlips_ = 0;
   placedCorrections_ = 0;
@@ -203,6 +221,7 @@ void ArmSystem::finishMovement(double now_s, const SensorFrame& frame) {
                     current_.outcome == motion::MovementOutcome::OffTarget)) {
     current_.outcome = placedOutcome_;  // a correction after it does not hide that a joint fell short
   }
+  learnPlacement();
   movements_.tryPush(current_);
   warnOfFatigue(now_s, fatigue_.endMovement(current_.movement));
   publish(Event::make(now_s, EventKind::PhaseChange, "movement %d ended", current_.movement));
@@ -230,6 +249,7 @@ bool ArmSystem::closingByTracker(double now_s, const SensorFrame& frame) {
   checkingTracker_ = false;
   const double error_cm = 100.0 * correction_.errorMeters();
   if (verdict == motion::TrackerCheck::Within) {
+    trackerWithin_ = true;
     return false;
   }
   if (verdict != motion::TrackerCheck::Correct) {
@@ -259,9 +279,33 @@ bool ArmSystem::closingByTracker(double now_s, const SensorFrame& frame) {
       std::strncat(joints, name(j).data(), sizeof joints - std::strlen(joints) - 1);
     }
   }
+  aimOffset_ = handFromAngles(correction_.correctedAngles()) - Eigen::Vector3d(current_.target_g.data());
+  aimCorrected_ = true;
   publish(Event::make(now_s, EventKind::Info, "tracker correction of movement %d: %.1f cm, moving %s",
                       current_.movement, error_cm, joints));
   return true;
+}
+
+motion::MovementCommand ArmSystem::placementOf(const motion::MovementCommand& command, int movement) const {
+  const motion::LearnedOffset* learned = mover_.learning().trackerOffset(movement);
+  if (!setup_.tracker_correction.enabled || !setup_.mover.config.learning || !learned ||
+      command.kind != motion::MovementKind::HandToPosition) {
+    return command;
+  }
+  return motion::MovementCommand::handTo(command.target_g + Eigen::Vector3d(learned->offset_m.data()));
+}
+
+// The aim of the correction after which the tracker saw the hand within the threshold is where the next
+// repetition of this movement is placed at once (movement_learning.h LearnedOffset). The aim, not where the
+// exoskeleton landed: the landing's own error (the mover's 1 deg) would add up from one repetition to the
+// next. A movement that needed no correction keeps what it was placed by.
+void ArmSystem::learnPlacement() {
+  if (!setup_.tracker_correction.enabled || !setup_.mover.config.learning || !handTarget_ ||
+      !trackerWithin_ || !aimCorrected_) {
+    return;
+  }
+  mover_.learning().learnTrackerOffset(current_.movement, {aimOffset_.x(), aimOffset_.y(), aimOffset_.z()},
+                                       setup_.tracker_correction.max_offset_m);
 }
 
 void ArmSystem::warnOfFatigue(double now_s, const motion::FatigueVerdict& verdict) {

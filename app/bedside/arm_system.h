@@ -147,6 +147,10 @@ class ArmSystem final : public TickHandler, private StepClient {
   bool startHandMove(double now_s, const SensorFrame& frame);
   void finishMovement(double now_s, const SensorFrame& frame);
   bool closingByTracker(double now_s, const SensorFrame& frame);
+  // A hand target moved by what earlier repetitions taught (movement_learning.h LearnedOffset); the
+  // command itself otherwise.
+  motion::MovementCommand placementOf(const motion::MovementCommand& command, int movement) const;
+  void learnPlacement();
   void warnOfFatigue(double now_s, const motion::FatigueVerdict& verdict);
   Eigen::Vector3d handFromAngles(const JointArray& angles) const;
 
@@ -170,6 +174,11 @@ class ArmSystem final : public TickHandler, private StepClient {
   MovementReport current_;
   bool movementRunning_ = false;
   JointArray movementTargets_{};  // the mover's targets at the movement's start
+  bool trackerWithin_ = false;    // the last tracker check of this movement saw the hand within its threshold
+  bool handTarget_ = false;       // this movement is a hand target (a learned offset may place it)
+  // Where the placement was aimed, relative to the target, by a correction of this movement.
+  Eigen::Vector3d aimOffset_ = Eigen::Vector3d::Zero();
+  bool aimCorrected_ = false;     // a tracker correction aimed this movement anew
   bool checkingTracker_ = false;  // the joints are placed; the tracker check of correction_ is gathering
   // What the movement's earlier placements (before a tracker correction) counted: the mover counts anew
   // at each start, the report counts the whole movement.

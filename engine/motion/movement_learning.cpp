@@ -19,6 +19,7 @@ bool MovementLearning::bindTask(std::string_view taskName) {
 
 void MovementLearning::clear() {
   table_ = {};
+  offsets_ = {};
   task_ = {};
   updates_ = 0;
 }
@@ -56,6 +57,24 @@ void MovementLearning::backOff(int movement, int joint, double default_uC) {
   }
   s->start_uC = 0.5 * (s->start_uC + default_uC);  // between two values that were both within range
   ++s->updates;
+  ++updates_;
+}
+
+const LearnedOffset* MovementLearning::trackerOffset(int movement) const {
+  if (movement < 0 || movement >= kMaxMovements) {
+    return nullptr;
+  }
+  const LearnedOffset& o = offsets_[static_cast<std::size_t>(movement)];
+  return o.known ? &o : nullptr;
+}
+
+void MovementLearning::learnTrackerOffset(int movement, const std::array<double, 3>& offset_m, double max_m) {
+  const double norm =
+      std::sqrt(offset_m[0] * offset_m[0] + offset_m[1] * offset_m[1] + offset_m[2] * offset_m[2]);
+  if (movement < 0 || movement >= kMaxMovements || !std::isfinite(norm) || norm > max_m) {
+    return;
+  }
+  offsets_[static_cast<std::size_t>(movement)] = LearnedOffset{true, offset_m};
   ++updates_;
 }
 

@@ -32,6 +32,15 @@ struct LearnedStart {
   int updates = 0;        // repetitions that updated it
 };
 
+// Beyond the paper (issue 14): where the exoskeleton had to place the hand, relative to a movement's
+// target, for the tracker to see the hand within the tracker correction's threshold of it
+// (tracker_correction.h). The next repetition is placed there at once, so it needs no correction: the arm's
+// play in the shells and the camera's offset repeat from one repetition to the next. Global frame, metres.
+struct LearnedOffset {
+  bool known = false;
+  std::array<double, 3> offset_m{0, 0, 0};
+};
+
 class MovementLearning {
  public:
   static constexpr int kMaxMovements = 32;
@@ -47,12 +56,18 @@ class MovementLearning {
   void learn(int movement, int joint, double onset_uC, double gain, double lo_uC, double hi_uC);
   // The joint ended off its target: halfway back toward the law's own start `default_uC`.
   void backOff(int movement, int joint, double default_uC);
+  // The learned placement offset of a movement, or nullptr when nothing is known yet.
+  const LearnedOffset* trackerOffset(int movement) const;
+  // A repetition ended with the tracker within the threshold with the exoskeleton `offset_m` from the
+  // target; a norm over `max_m` (or not finite) is not learned.
+  void learnTrackerOffset(int movement, const std::array<double, 3>& offset_m, double max_m);
   int updates() const { return updates_; }
 
  private:
   LearnedStart* slot(int movement, int joint);
 
   std::array<std::array<LearnedStart, kJointCount>, kMaxMovements> table_{};
+  std::array<LearnedOffset, kMaxMovements> offsets_{};
   std::array<char, 64> task_{};
   int updates_ = 0;
 };

@@ -4,6 +4,7 @@
 // correction is on record as an info event of an error above the threshold; the paper's controller never
 // makes one.
 #include <QDir>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -82,10 +83,44 @@ class TstCliTrackerCorrection : public QObject {
     const QList<double> made = corrections(run({}, "events.csv"));
     QVERIFY(!made.isEmpty());
     for (double cm : made) {
-      QVERIFY2(cm > kThreshold_cm, qPrintable(QString("a correction of %1 cm").arg(cm)));
+      QVERIFY2(cm >= kThreshold_cm,  // the event prints 0.1 cm: 2.504 cm reads 2.5
+               qPrintable(QString("a correction of %1 cm").arg(cm)));
     }
     QVERIFY(corrections(run({"--no-tracker-correction"}, "events.csv")).isEmpty());
     QVERIFY(corrections(run({"--controller", "paper"}, "events.csv")).isEmpty());
+  }
+
+  // A hand target of a later repetition is placed where the earlier ones needed the exoskeleton for the
+  // tracker to see the hand on target (movement_learning.h LearnedOffset): its corrections go, unless the
+  // learning is off.
+  void laterRepetitionsNeedFewerCorrectionsOfTheirHandTargets() {
+    const auto handTargetCorrections = [](const Table& events) {
+      QList<int> perTrial(4, 0);
+      for (std::size_t i = 0; i < events.rows.size(); ++i) {
+        const QString detail = events.rows[i].mid(events.column("detail")).join(',');
+        // The drinking task's hand targets: above_object, object, above_table, place.
+        if (QRegularExpression("tracker correction of movement [0145]:").match(detail).hasMatch()) {
+          ++perTrial[events.at(i, "trial").toInt() - 1];
+        }
+      }
+      return perTrial;
+    };
+    const QList<int> learned = handTargetCorrections(run({"--repeat", "4"}, "events.csv"));
+    const QList<int> fresh = handTargetCorrections(run({"--repeat", "4", "--no-learning"}, "events.csv"));
+    const int laterLearned = learned[1] + learned[2] + learned[3];
+    const int laterFresh = fresh[1] + fresh[2] + fresh[3];
+    QVERIFY2(
+        learned[0] > 0 && laterLearned < laterFresh,
+        qPrintable(QString("corrections of the hand targets per repetition: %1 %2 %3 %4 learned, %5 %6 %7 %8 "
+                           "without learning")
+                       .arg(learned[0])
+                       .arg(learned[1])
+                       .arg(learned[2])
+                       .arg(learned[3])
+                       .arg(fresh[0])
+                       .arg(fresh[1])
+                       .arg(fresh[2])
+                       .arg(fresh[3])));
   }
 };
 

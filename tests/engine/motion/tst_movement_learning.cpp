@@ -140,6 +140,25 @@ class TstMovementLearning : public QObject {
     QVERIFY(rotation->start_uC >= -muscle(stim, Muscle::DeltoidPosterior).max_uC &&
             rotation->start_uC <= muscle(stim, Muscle::DeltoidAnterior).max_uC);
   }
+
+  void aTrackerOffsetIsKeptPerMovementAndBounded() {
+    MovementLearning table;
+    QVERIFY(table.bindTask("drinking"));
+    QVERIFY(!table.trackerOffset(1));
+    table.learnTrackerOffset(1, {0.01, -0.02, 0.005}, 0.06);
+    QVERIFY(table.trackerOffset(1));
+    QCOMPARE(table.trackerOffset(1)->offset_m[1], -0.02);
+    QVERIFY(!table.trackerOffset(0));                      // per movement
+    table.learnTrackerOffset(2, {0.05, 0.05, 0.0}, 0.06);  // 7.1 cm: beyond the bound, not learned
+    QVERIFY(!table.trackerOffset(2));
+    table.learnTrackerOffset(3, {std::nan(""), 0.0, 0.0}, 0.06);
+    QVERIFY(!table.trackerOffset(3));
+    table.learnTrackerOffset(MovementLearning::kMaxMovements, {0.0, 0.0, 0.0}, 0.06);  // no slot: ignored
+    QVERIFY(!table.bindTask("drinking"));  // the same task keeps it
+    QVERIFY(table.trackerOffset(1));
+    QVERIFY(table.bindTask("eating"));  // another task forgets it
+    QVERIFY(!table.trackerOffset(1));
+  }
 };
 
 QTEST_GUILESS_MAIN(TstMovementLearning)
