@@ -355,6 +355,10 @@
         <source>reachstim (default): ours; paper: the paper&apos;s controllers with its printed constants, no slip correction, lock anticipation or settle watch</source>
         <translation>reachstim (Standard): unsere; paper: die Regler der Veröffentlichung mit ihren gedruckten Konstanten, ohne Schlupfkorrektur, Sperrvorgriff oder Beruhigungsüberwachung</translation>
     </message>
+    <message>
+        <source>our controller without the tracker&apos;s final correction of each movement (the paper&apos;s never has it)</source>
+        <translation>unsere Regelung ohne die abschließende Korrektur jeder Bewegung durch den Tracker (die des Artikels hat sie nie)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>

@@ -355,6 +355,10 @@
         <source>reachstim (default): ours; paper: the paper&apos;s controllers with its printed constants, no slip correction, lock anticipation or settle watch</source>
         <translation>reachstim (predefinito): i nostri; paper: i controllori dell&apos;articolo con le costanti stampate, senza correzione dello slittamento, anticipo del blocco o controllo di assestamento</translation>
     </message>
+    <message>
+        <source>our controller without the tracker&apos;s final correction of each movement (the paper&apos;s never has it)</source>
+        <translation>il nostro controllore senza la correzione finale di ogni movimento da parte del tracker (quello dell&apos;articolo non la ha mai)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
