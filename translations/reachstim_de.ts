@@ -357,7 +357,7 @@
     </message>
     <message>
         <source>our controller without the tracker&apos;s final correction of each movement (the paper&apos;s never has it)</source>
-        <translation>unsere Regelung ohne die abschließende Korrektur jeder Bewegung durch den Tracker (die des Artikels hat sie nie)</translation>
+        <translation>unser Regler ohne die abschließende Korrektur jeder Bewegung durch den Tracker (der Regler der Veröffentlichung hat sie nie)</translation>
     </message>
 </context>
 <context>
