@@ -162,10 +162,11 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
   current_.movement = task_.movementIndex();
   current_.start_s = now_s;
   const motion::MovementCommand placed = placementOf(*command, current_.movement);
-  const bool shifted = placed.target_g != command->target_g;
+  bool shifted = placed.target_g != command->target_g;
   bool started = frame.angles_valid && mover_.start(placed, frame.angles, current_.movement);
   if (!started && shifted) {
-    started = mover_.start(*command, frame.angles, current_.movement);  // the offset left the workspace
+    shifted = false;  // the offset left the workspace: placed at the movement's own target
+    started = mover_.start(*command, frame.angles, current_.movement);
   }
   if (!started) {
     publish(Event::make(now_s, EventKind::SafetyFault, "movement refused: %.70s",
@@ -183,8 +184,9 @@ void ArmSystem::startMovementIfDue(double now_s, const SensorFrame& frame) {
       movementTargets_ = {own.angles[0], own.angles[1], own.angles[2]};
     }
   }
-  current_.target_g = toArray(handFromAngles(movementTargets_));
-  correction_.beginMovement(handFromAngles(movementTargets_));
+  const Eigen::Vector3d target = handFromAngles(movementTargets_);
+  current_.target_g = toArray(target);
+  correction_.beginMovement(target);
   handTarget_ = command->kind == motion::MovementKind::HandToPosition;
   trackerWithin_ = false;
   aimCorrected_ = false;

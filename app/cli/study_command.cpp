@@ -1,11 +1,11 @@
 // reachstim-cli study [--cohort random [--count N]] [--controller paper|reachstim] [--no-slip-correction]
-// [--no-tracker-correction]
-// [--repeat 5] [--seed N] --out DIR The paper's validation (section 2.6) on the virtual patient: subjects
-// S1-S5, or with --cohort random N subjects sampled inside the cohort ranges (docs/VIRTUAL_PATIENT.md section
-// 4) from --seed, five drinking trials each. Each subject's trial files go into DIR/S1 ... DIR/S5 (DIR/R01
-// ... for a random cohort); DIR/tables.md and DIR/tables.csv hold our figures in the layout of Tables 2-4
-// beside the paper's. A subject that cannot be set up is reported there and the others go on
-// (study_runner.h); exit code 0 when at least one subject ran, 1 when none did. Progress on stderr.
+// [--no-tracker-correction] [--no-learning] [--repeat 5] [--seed N] --out DIR
+// The paper's validation (section 2.6) on the virtual patient: subjects S1-S5, or with --cohort random N
+// subjects sampled inside the cohort ranges (docs/VIRTUAL_PATIENT.md section 4) from --seed, five drinking
+// trials each. Each subject's trial files go into DIR/S1 ... DIR/S5 (DIR/R01 ... for a random cohort);
+// DIR/tables.md and DIR/tables.csv hold our figures in the layout of Tables 2-4 beside the paper's. A
+// subject that cannot be set up is reported there and the others go on (study_runner.h); exit code 0 when
+// at least one subject ran, 1 when none did. Progress on stderr.
 #include "app/cli/cli_output.h"
 #include "app/cli/command_options.h"
 #include "app/cli/study_runner.h"
@@ -80,14 +80,9 @@ int runStudyCommand(CommandOptions& args) {
   TrialRunOptions options;
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
-  options.slip_correction = !args.has("no-slip-correction");
-  options.tracker_correction = !args.has("no-tracker-correction");
-  const auto controller = controllerOption(args);
-  if (!controller) {
-    return fail(command, controller.error());
+  if (const auto read = readControllerChoices(args, options); !read) {
+    return fail(command, read.error());
   }
-  options.controller = *controller;
-  options.learning = !args.has("no-learning");
 
   const auto cohort =
       args.has("cohort") ? sim::randomCohort(options.seed, static_cast<int>(*count)) : sim::cohortS1toS5();

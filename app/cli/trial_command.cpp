@@ -152,14 +152,9 @@ int runTrialCommand(CommandOptions& args) {
   TrialRunOptions options;
   options.repeat = static_cast<int>(*repeat);
   options.seed = static_cast<std::uint64_t>(*seed);
-  options.slip_correction = !args.has("no-slip-correction");
-  options.tracker_correction = !args.has("no-tracker-correction");
-  const auto controller = controllerOption(args);
-  if (!controller) {
-    return fail(command, controller.error());
+  if (const auto read = readControllerChoices(args, options); !read) {
+    return fail(command, read.error());
   }
-  options.controller = *controller;
-  options.learning = !args.has("no-learning");
   options.rest_between_trials_s = *rest;
   const QString reidentify = args.value("reidentify", "off");
   if (reidentify != "off" && reidentify != "auto") {

@@ -97,6 +97,18 @@ Result<motion::Controller> controllerOption(const CommandOptions& args) {
   return Error{"--controller must be 'paper' or 'reachstim', not '" + name.toStdString() + "'"};
 }
 
+Result<bool> readControllerChoices(const CommandOptions& args, TrialRunOptions& options) {
+  const auto controller = controllerOption(args);
+  if (!controller) {
+    return Error{controller.error()};
+  }
+  options.controller = *controller;
+  options.slip_correction = !args.has("no-slip-correction");
+  options.tracker_correction = !args.has("no-tracker-correction");
+  options.learning = !args.has("no-learning");
+  return true;
+}
+
 bool fatigueWarned(const trials::TrialRecord& trial) {
   return std::any_of(trial.events.begin(), trial.events.end(),
                      [](const Event& e) { return e.kind == EventKind::FatigueWarning; });

@@ -60,6 +60,9 @@ void addControllerOption(CommandOptions& args);
 // --no-tracker-correction (trial, study).
 void addTrackerCorrectionFlag(CommandOptions& args);
 Result<motion::Controller> controllerOption(const CommandOptions& args);
+// The controller choices trial and study share, read into `options`: --controller, --no-slip-correction,
+// --no-tracker-correction, --no-learning. An error names the bad --controller.
+Result<bool> readControllerChoices(const CommandOptions& args, TrialRunOptions& options);
 // True when the trial's fatigue watch warned (an event `fatigue_warning`). Any thread.
 bool fatigueWarned(const trials::TrialRecord& trial);
 

@@ -107,10 +107,11 @@ class TstCliStudyShort : public QObject {
     QCOMPARE(paper_.movements, 40);
   }
 
-  // README (5 trials, learning on): 0.4 cm via exoskeleton, 2.9 cm via tracker, object 0.8 cm, 51.3 s,
-  // 194 / 200 reached. One trial per subject cannot learn: seeds 1-6 of this short study measured
-  // 0.4 / 2.7-2.9 / 0.8-0.9 cm, 56.5-62.1 s, 0.95-0.98 (issue 14's speed bound and settled-off correction;
-  // before them 0.55-0.66 / 2.48-2.70 / 1.04-1.50 cm, 50.7-55.5 s, 0.68-0.75).
+  // README (5 trials, learning on, the column without the tracker correction, as this test runs ours): 0.4
+  // cm via exoskeleton, 2.8 cm via tracker, object 0.9 cm, 52.3 s, 193 / 200 reached. One trial per subject
+  // cannot learn: seeds 1-6 of this short study measured 0.4 / 2.7-2.9 / 0.8-0.9 cm, 56.5-62.1 s, 0.95-0.98
+  // (issue 14's speed bound and settled-off correction; before them 0.55-0.66 / 2.48-2.70 / 1.04-1.50
+  // cm, 50.7-55.5 s, 0.68-0.75).
   void oursStaysWhereTheReadmeSays() {
     VERIFY_WITHIN(ours_.all_exo_cm, 0.2, 0.9, "all positions via exoskeleton [cm]");
     VERIFY_WITHIN(ours_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");
@@ -119,7 +120,7 @@ class TstCliStudyShort : public QObject {
     VERIFY_WITHIN(ours_.reached_share, 0.85, 1.0, "share of movements reached");
   }
 
-  // README: 0.6 cm via exoskeleton, 2.5 cm via tracker, object 1.0 cm, 61.2 s, 63 / 200 reached.
+  // README: 0.7 cm via exoskeleton, 2.6 cm via tracker, object 1.0 cm, 61.2 s, 53 / 200 reached.
   // Seeds 1-6 measured 0.78-1.01 / 2.41-2.80 / 0.86-1.24 cm, 57.8-61.3 s, 0.25-0.30.
   void paperControllerStaysWhereTheReadmeSays() {
     VERIFY_WITHIN(paper_.all_exo_cm, 0.6, 1.4, "all positions via exoskeleton [cm]");
