@@ -84,6 +84,13 @@ struct MotionConfig {
   // (2.5.5): the forearm stood still on it, and half of it let the forearm fall 35 deg on release before
   // the law caught it (S1, object). Fewer misses on S1-S5 (185 vs 181, seed 2: 179 vs 172) and 3 s faster.
   bool elbow_correction_from_last_charge = true;
+  // A locked elbow that slides down through its brake (gravity extends it) while another joint moves is
+  // caught at once: the biceps gets the charge the forearm was locked with, the brake stays locked, until
+  // the elbow's own activation takes over or the movement ends. The forearm's load at a flexed elbow and low
+  // shoulder can exceed the brake's kinetic torque (0.75 x static), so once it starts to slide it does not
+  // stop by itself, and the slip correction after the moving joint came too late: on the random cohort
+  // (seed 1) 26 of 100 trials ended in an elbow slide over the supervisor's 10 deg.
+  bool elbow_slip_catch = true;
   // With slip correction, a joint that ends the settle watch off target (more than slip_threshold_rad) after
   // its law locked it on target is corrected too, not only one that slipped that far from the lock: on the
   // random cohort (seed 1) 17 of 39 `off_target` movements were elbows that locked up to 1 deg past the
@@ -132,6 +139,7 @@ inline MotionConfig paperMotionConfig() {
   c.rotation_speed_limit_rad_s = 0.0;
   c.elbow_speed_limit_rad_s = 0.0;
   c.elbow_correction_from_last_charge = false;
+  c.elbow_slip_catch = false;
   c.correct_settled_off = false;
   c.slip_correction = false;
   c.settle_s = 0.0;

@@ -101,6 +101,7 @@ bool SequentialMover::start(const MovementCommand& command, const JointArray& me
   handled_ = {};
   slipped_ = {};
   correctionCount_ = {};
+  elbowCatch_uC_ = 0.0;
   if (!resolveTargets(command, measured)) {
     outcome_ = MovementOutcome::Unreachable;
     busy_ = false;
@@ -166,6 +167,7 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
     return;
   }
   busy_ = false;
+  elbowCatch_uC_ = 0.0;
   commitLearning(measured);
   if (outcome_ == MovementOutcome::Reached) {
     for (std::size_t j = 0; j < kJointCount; ++j) {
@@ -194,6 +196,9 @@ void SequentialMover::beginActivation(int joint, const JointArray& measured, boo
     if (const LearnedStart* learned = learning_.find(learningKey_, joint)) {
       law.setLearnedStart(learned->start_uC);
     }
+  }
+  if (joint == kElbow && elbowCatch_uC_ > 0.0) {
+    law.setLearnedStart(elbowCatch_uC_);  // the caught forearm hangs on this charge: start from it
   }
   activations_[joint].begin(targets_[joint], measured[joint]);
   quietTicks_[joint] = -1;  // an episode before this activation must not swallow a slip after it
@@ -256,6 +261,9 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
       continue;
     }
     const bool drifted = std::abs(measured[j] - lockAngles_[j]) > setup_.config.slip_threshold_rad;
+    if (drifted && j == kElbow && measured[j] < lockAngles_[j]) {
+      catchSlidingElbow();
+    }
     if (drifted) {
       // One episode is counted once, however far the joint slides; the watch follows it.
       if (quietTicks_[j] < 0) {
@@ -271,6 +279,23 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
   }
 }
 
+// Gravity extends the forearm: while this movement runs, the biceps holds the locked elbow with the charge
+// it was last locked with (the closed loop's own, so within the calibrated maximum).
+void SequentialMover::catchSlidingElbow() {
+  const bool elbowControlled = activeJoint_ == kElbow && activations_[kElbow].busy() &&
+                               activations_[kElbow].phase() != JointPhase::RampUp;
+  if (setup_.config.elbow_slip_catch && busy_ && !elbowControlled) {
+    elbowCatch_uC_ = std::max(elbowCatch_uC_, elbowLaw_.lastIntensity());
+  }
+}
+
+void SequentialMover::holdCaughtElbow(MoverTick& tick) const {
+  if (busy_ && elbowCatch_uC_ > 0.0) {
+    double& biceps = tick.command.charge_uC[index(Muscle::Biceps)];
+    biceps = std::max(biceps, elbowCatch_uC_);  // in the elbow's ramp-up: whichever holds more
+  }
+}
+
 MoverTick SequentialMover::step(const JointArray& measured) {
   MoverTick tick;
   lastMeasured_ = measured;
@@ -283,6 +308,7 @@ MoverTick SequentialMover::step(const JointArray& measured) {
       settled_ = true;
       beginNextJoint(measured);
     }
+    holdCaughtElbow(tick);
     return tick;
   }
   auto& activation = activations_[activeJoint_];
@@ -290,6 +316,10 @@ MoverTick SequentialMover::step(const JointArray& measured) {
   tick.active_joint = activeJoint_;
   tick.phase = jt.phase;
   activation.law().applyCharges(jt.signal, tick.command.charge_uC);
+  if (activeJoint_ == kElbow && jt.phase != JointPhase::RampUp) {
+    elbowCatch_uC_ = 0.0;  // the elbow's own law holds it now
+  }
+  holdCaughtElbow(tick);
   tick.command.brakes_lock[activeJoint_] = jt.brake_locked;
   activeBrakeHeld_ = jt.brake_locked;
   tick.reference[activeJoint_] = jt.reference;
@@ -320,6 +350,7 @@ void SequentialMover::abort() {
     outcome_ = MovementOutcome::Aborted;
   }
   busy_ = false;
+  elbowCatch_uC_ = 0.0;
   activeJoint_ = -1;
 }
 
