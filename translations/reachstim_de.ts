@@ -359,6 +359,10 @@
         <source>our controller without the tracker&apos;s final correction of each movement (the paper&apos;s never has it)</source>
         <translation>unser Regler ohne die abschließende Korrektur jeder Bewegung durch den Tracker (der Regler der Veröffentlichung hat sie nie)</translation>
     </message>
+    <message>
+        <source>how the set-up&apos;s 12 calibration poses carry the arm&apos;s weight: resting in the shells (ours, the default), or held by the therapist&apos;s hands (the paper&apos;s; the default with --controller paper)</source>
+        <translation>wie die 12 Kalibrierposen der Einrichtung das Gewicht des Arms tragen: in den Schalen ruhend (unsere, Standard) oder von den Händen der Therapeutin gehalten (die der Veröffentlichung; Standard mit --controller paper)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -2100,10 +2104,6 @@ oben = fest</translation>
         <translation>Kinematische Kalibrierung</translation>
     </message>
     <message>
-        <source>Place the unlocked arm at each suggested pose and hold it still while it records. Twelve poses fit the arm lengths and the camera&apos;s position (nine parameters).</source>
-        <translation>Bringen Sie den entriegelten Arm in jede vorgeschlagene Pose und halten Sie ihn während der Aufzeichnung ruhig. Aus zwölf Posen werden die Armlängen und die Kameraposition bestimmt (neun Parameter).</translation>
-    </message>
-    <message>
         <source>θu</source>
         <translation>θu</translation>
     </message>
@@ -2174,6 +2174,18 @@ oben = fest</translation>
     <message>
         <source>Kinematic calibration: not complete</source>
         <translation>Kinematische Kalibrierung: nicht abgeschlossen</translation>
+    </message>
+    <message>
+        <source>brakes cannot hold it: hold it and redo</source>
+        <translation>Bremsen halten ihn nicht: halten und wiederholen</translation>
+    </message>
+    <message>
+        <source>Place the unlocked arm at each suggested pose, then let go: the brakes hold it while it records, with the arm&apos;s weight resting in the shells as in use. Twelve poses fit the arm lengths and the camera&apos;s position (nine parameters).</source>
+        <translation>Bringen Sie den entriegelten Arm in jede vorgeschlagene Pose und lassen Sie dann los: Die Bremsen halten ihn während der Aufnahme, und das Gewicht des Arms ruht wie im Gebrauch in den Schalen. Zwölf Posen bestimmen die Armlängen und die Position der Kamera (neun Parameter).</translation>
+    </message>
+    <message>
+        <source>Recording pose %1: hands off, the brakes hold the arm…</source>
+        <translation>Pose %1 wird aufgenommen: Hände weg, die Bremsen halten den Arm…</translation>
     </message>
 </context>
 <context>

@@ -359,6 +359,10 @@
         <source>our controller without the tracker&apos;s final correction of each movement (the paper&apos;s never has it)</source>
         <translation>il nostro controllore senza la correzione finale di ogni movimento da parte del tracker (quello dell&apos;articolo non la ha mai)</translation>
     </message>
+    <message>
+        <source>how the set-up&apos;s 12 calibration poses carry the arm&apos;s weight: resting in the shells (ours, the default), or held by the therapist&apos;s hands (the paper&apos;s; the default with --controller paper)</source>
+        <translation>come le 12 pose di calibrazione della configurazione portano il peso del braccio: appoggiato nei gusci (le nostre, predefinito) o sostenuto dalle mani del terapista (quelle dell&apos;articolo; predefinito con --controller paper)</translation>
+    </message>
 </context>
 <context>
     <name>EventMarkers</name>
@@ -2100,10 +2104,6 @@ su = attivi</translation>
         <translation>Calibrazione cinematica</translation>
     </message>
     <message>
-        <source>Place the unlocked arm at each suggested pose and hold it still while it records. Twelve poses fit the arm lengths and the camera&apos;s position (nine parameters).</source>
-        <translation>Porti il braccio sbloccato in ciascuna posa proposta e lo tenga fermo durante la registrazione. Dodici pose servono a stimare le lunghezze del braccio e la posizione della telecamera (nove parametri).</translation>
-    </message>
-    <message>
         <source>θu</source>
         <translation>θu</translation>
     </message>
@@ -2174,6 +2174,18 @@ su = attivi</translation>
     <message>
         <source>Kinematic calibration: not complete</source>
         <translation>Calibrazione cinematica: non completata</translation>
+    </message>
+    <message>
+        <source>brakes cannot hold it: hold it and redo</source>
+        <translation>i freni non lo tengono: sostenerlo e ripetere</translation>
+    </message>
+    <message>
+        <source>Place the unlocked arm at each suggested pose, then let go: the brakes hold it while it records, with the arm&apos;s weight resting in the shells as in use. Twelve poses fit the arm lengths and the camera&apos;s position (nine parameters).</source>
+        <translation>Portare il braccio sbloccato in ogni posa suggerita, poi lasciarlo: i freni lo tengono durante la registrazione, con il peso del braccio appoggiato nei gusci come nell&apos;uso. Dodici pose stimano le lunghezze del braccio e la posizione della telecamera (nove parametri).</translation>
+    </message>
+    <message>
+        <source>Recording pose %1: hands off, the brakes hold the arm…</source>
+        <translation>Registrazione della posa %1: mani lontane, i freni tengono il braccio…</translation>
     </message>
 </context>
 <context>

@@ -37,6 +37,7 @@ struct ThresholdStatus {
 
 struct PoseSlot {
   std::uint8_t state = 0;  // setup::PoseCalibrationProcedure::PoseState
+  bool hand_held = false;  // the brakes could not hold it resting: it records held by the hands
   std::array<double, 3> angles{};
   std::array<double, 3> hand_k{};
 };

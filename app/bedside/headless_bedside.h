@@ -38,6 +38,8 @@ class HeadlessBedside {
 
   double time() const { return static_cast<double>(tickIndex_) * kSamplePeriod; }
   const char* faultReason() const { return step_.faultReason(); }
+  // The supervisor has latched: the set-up must stop.
+  bool latched() const { return step_.latched(); }
   // Only with usable() backends.
   ArmGuide& hands() { return *backends_.hands; }
 

@@ -119,19 +119,26 @@ void PoseActivity::handle(const Command& command, const SensorFrame&, double now
   }
 }
 
-ActuatorCommand PoseActivity::propose(const SensorFrame& frame, double) noexcept {
-  bool recording = false;
+ActuatorCommand PoseActivity::propose(const SensorFrame& frame, double now_s) noexcept {
+  int recording = -1;
   for (int i = 0; i < procedure_.poseCount(); ++i) {
-    recording = recording || procedure_.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording;
+    if (procedure_.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording) {
+      recording = i;
+    }
   }
-  const ActuatorCommand free = procedure_.step(frame);  // brakes released: the hands move the arm
+  const bool resting = recording >= 0 && procedure_.loading(recording) == setup::PoseLoading::RestingInShells;
+  // Brakes released while the hands move or hold the arm; locked while a pose records resting.
+  const ActuatorCommand free = procedure_.step(frame);
+  if (resting && procedure_.loading(recording) == setup::PoseLoading::CarriedByHands && backends_.hands) {
+    hands_.place(frame.angles, false, now_s);  // the brakes could not hold it: the therapist takes the arm
+  }
   if (!backends_.hands) {
     // The therapist's own hands: the brakes hold the arm unless released for placement (which then
     // overrides this proposal in SupervisedActivity::decide).
     return ActuatorCommand::safe();
   }
   // Nobody holds the arm: the brakes hold it instead of letting it sink.
-  return recording || hands_.state() != HandsState::Off ? free : ActuatorCommand::safe();
+  return recording >= 0 || hands_.state() != HandsState::Off ? free : ActuatorCommand::safe();
 }
 
 void PoseActivity::fill(ActivityStatus& status) const noexcept {
@@ -143,6 +150,7 @@ void PoseActivity::fill(ActivityStatus& status) const noexcept {
     const auto state = procedure_.state(i);
     PoseSlot& slot = p.poses[static_cast<std::size_t>(i)];
     slot.state = static_cast<std::uint8_t>(state);
+    slot.hand_held = procedure_.loading(i) == setup::PoseLoading::CarriedByHands;
     if (state == setup::PoseCalibrationProcedure::PoseState::Recording) {
       p.recording = i;
     }

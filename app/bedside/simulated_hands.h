@@ -1,8 +1,9 @@
 #pragma once
 // The therapist's hands on the virtual patient, as the set-up wizard's "move the arm there" button uses
 // them: guide the arm to a pose at a human pace with the brakes released, then either keep holding it
-// (the 12-pose calibration records while the therapist holds still) or let the brakes lock and let go
-// (thresholds, step response, teach-in), as HeadlessBedside::placeArm() does headless. Without the
+// (a calibration pose the brakes could not hold resting records while the therapist holds still) or let
+// the brakes lock and let go (thresholds, the 12 poses, step response, teach-in), as
+// HeadlessBedside::placeArm() does headless. Without the
 // capability (hardware: the therapist's own hands) every request is ignored and the state stays Off.
 //
 // States: Off -> Guiding -> Holding (hold) | Locking (0.2 s, brakes locked, hands still on) -> Off.

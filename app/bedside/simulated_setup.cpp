@@ -88,26 +88,38 @@ Result<PoseCalibrationResult> calibratePoses(HeadlessBedside& bedside, const Sim
                                              std::vector<CalibrationPose>& recorded) {
   announce(options, "poses", bedside);
   setup::PoseCalibrationProcedure procedure;
-  procedure.configure(suggestedCalibrationPoses());
+  procedure.configure(suggestedCalibrationPoses(), options.pose_loading);
   for (int attempt = 0; attempt < 2 && !procedure.allRecorded(); ++attempt) {
     for (int i = procedure.nextPending(); i >= 0 && i < procedure.poseCount(); ++i) {
       if (procedure.state(i) == setup::PoseCalibrationProcedure::PoseState::Recorded) {
         continue;
       }
       const Eigen::Vector3d& s = procedure.suggested(i);
-      bedside.hands().guideTo({s[0], s[1], s[2]}, options.pose_guide_speed_rad_s);
-      ActuatorCommand free = ActuatorCommand::safe();
-      free.brakes_lock = {false, false, false};
       bool running = true;
-      for (double t = 0; running && t < 20.0 && !bedside.hands().guideSettled(); t += kSamplePeriod) {
-        running = bedside.tick([&](const SensorFrame&) { return free; });
+      const bool resting = procedure.loading(i) == setup::PoseLoading::RestingInShells;
+      if (resting) {
+        // Placed, the brakes lock and the hands let go: the arm records resting in its shells.
+        bedside.placeArm({s[0], s[1], s[2]}, options.pose_guide_speed_rad_s);
+        running = !bedside.latched();
+      } else {
+        bedside.hands().guideTo({s[0], s[1], s[2]}, options.pose_guide_speed_rad_s);
+        ActuatorCommand free = ActuatorCommand::safe();
+        free.brakes_lock = {false, false, false};
+        for (double t = 0; running && t < 20.0 && !bedside.hands().guideSettled(); t += kSamplePeriod) {
+          running = bedside.tick([&](const SensorFrame&) { return free; });
+        }
       }
-      procedure.record(i);  // the therapist holds the arm still while it records
+      if (running) {
+        procedure.record(i);  // the therapist holds the arm still, or has let go of it, while it records
+      }
       while (running && procedure.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording) {
         running = bedside.tick([&](const SensorFrame& frame) { return procedure.step(frame); });
       }
       if (!running) {
         return safetyStop(bedside, "while recording the poses");
+      }
+      if (resting && procedure.loading(i) == setup::PoseLoading::CarriedByHands) {
+        --i;  // the brakes could not hold it resting: the therapist takes the arm and records it held, now
       }
     }
   }

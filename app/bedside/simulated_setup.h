@@ -9,6 +9,7 @@
 #include "app/bedside/setup_result.h"
 #include "engine/common/result.h"
 #include "engine/safety/supervisor.h"
+#include "engine/setup/pose_calibration_procedure.h"
 
 #include <functional>
 
@@ -21,6 +22,9 @@ struct SimulatedSetupOptions {
   // hands off) let it coast 8-11 deg through the 2.5 Nm brake (S1-S5), so the therapist moves it between
   // poses at half the pace (docs/SAFETY.md).
   double pose_guide_speed_rad_s = 0.3;
+  // Ours: each calibration pose records with the arm's weight resting in its shells (brakes locked, hands
+  // off); the paper's controller keeps the paper's hand-held poses (pose_calibration_procedure.h).
+  setup::PoseLoading pose_loading = setup::PoseLoading::RestingInShells;
   double visible_motion_rad = 0.035;  // 2 deg in the muscle's direction counts as "motion visible"
   double visible_activation = 0.03;   // 3 % of the fibres contracting is visible under the skin
   JointArray rest{0.26, 0.0, 1.2};    // where the therapist teaches the rest pose (hand on the table)

@@ -27,6 +27,7 @@ int runStudyCommand(CommandOptions& args) {
                                          "Cli", "the paper's controller, without the brake-slip correction"));
   addControllerOption(args);
   addTrackerCorrectionFlag(args);
+  addCalibrationPosesOption(args);
   args.addFlag("no-learning", QCoreApplication::translate(
                                   "Cli", "no trial-to-trial learning of the start charges (as trial)"));
   args.addOption("repeat", "N",

@@ -57,7 +57,8 @@ Result<StudyResult> runStudy(const std::vector<sim::SubjectParams>& cohort, cons
   result.task_success_fraction = trialCount > 0 ? static_cast<double>(succeeded) / trialCount : 0.0;
   QString error;
   if (!reports::writeStudyTables(dir, study, options.slip_correction, options.controller,
-                                 options.tracker_correction, &error)) {
+                                 options.tracker_correction,
+                                 poseLoadingOf(options) == setup::PoseLoading::RestingInShells, &error)) {
     return Error{error.toStdString()};
   }
   return result;

@@ -45,6 +45,7 @@ int runTrialCommand(CommandOptions& args) {
                                          "Cli", "the paper's controller, without the brake-slip correction"));
   addControllerOption(args);
   addTrackerCorrectionFlag(args);
+  addCalibrationPosesOption(args);
   args.addFlag("no-learning",
                QCoreApplication::translate(
                    "Cli",

@@ -89,6 +89,15 @@ void addTrackerCorrectionFlag(CommandOptions& args) {
                                            "each movement (the paper's never has it)"));
 }
 
+void addCalibrationPosesOption(CommandOptions& args) {
+  args.addOption("calibration-poses", "resting|held",
+                 QCoreApplication::translate(
+                     "Cli",
+                     "how the set-up's 12 calibration poses carry the arm's weight: resting in the shells "
+                     "(ours, the default), or held by the therapist's hands (the paper's; the default with "
+                     "--controller paper)"));
+}
+
 Result<motion::Controller> controllerOption(const CommandOptions& args) {
   const QString name = args.value("controller", "reachstim");
   if (const auto controller = motion::controllerByName(name.toStdString())) {
@@ -106,7 +115,21 @@ Result<bool> readControllerChoices(const CommandOptions& args, TrialRunOptions& 
   options.slip_correction = !args.has("no-slip-correction");
   options.tracker_correction = !args.has("no-tracker-correction");
   options.learning = !args.has("no-learning");
+  if (args.has("calibration-poses")) {
+    const QString loading = args.value("calibration-poses");
+    if (loading != "resting" && loading != "held") {
+      return Error{"--calibration-poses must be 'resting' or 'held', not '" + loading.toStdString() + "'"};
+    }
+    options.pose_loading =
+        loading == "resting" ? setup::PoseLoading::RestingInShells : setup::PoseLoading::CarriedByHands;
+  }
   return true;
+}
+
+setup::PoseLoading poseLoadingOf(const TrialRunOptions& options) {
+  return options.pose_loading.value_or(options.controller == motion::Controller::Paper
+                                           ? setup::PoseLoading::CarriedByHands
+                                           : setup::PoseLoading::RestingInShells);
 }
 
 bool fatigueWarned(const trials::TrialRecord& trial) {
@@ -149,7 +172,9 @@ Result<SubjectRun> runSubject(const sim::SubjectParams& subject, const tasks::Ta
   } else {
     progress(QString("%1: set-up (thresholds, 12 poses, step response, teach-in)")
                  .arg(QString::fromStdString(s.name)));
-    auto setup = bedside::runSimulatedSetup(backends);
+    bedside::SimulatedSetupOptions setupOptions;
+    setupOptions.pose_loading = poseLoadingOf(options);
+    auto setup = bedside::runSimulatedSetup(backends, setupOptions);
     if (!setup) {
       return Error{"set-up of " + s.name + " failed: " + setup.error()};
     }

@@ -9,6 +9,7 @@
 #include "app/link/link_listener.h"
 #include "devices/sim/subject.h"
 #include "engine/motion/motion_config.h"
+#include "engine/setup/pose_calibration_procedure.h"
 #include "engine/tasks/task_definition.h"
 #include "engine/trials/trial_record.h"
 
@@ -29,6 +30,9 @@ struct TrialRunOptions {
   bool slip_correction = true;
   bool tracker_correction = true;  // --no-tracker-correction turns it off (our controller only has it)
   motion::Controller controller = motion::Controller::ReachStim;
+  // --calibration-poses resting|held: how the set-up's 12 poses carry the arm's weight; unset, the
+  // controller's own (resting in the shells for ours, held by the hands for the paper's).
+  std::optional<setup::PoseLoading> pose_loading;
   bool learning = true;  // trial-to-trial learning of the start charges (--no-learning turns it off)
   // --reidentify auto: after a trial whose fatigue watch warned, the shoulder's step response is recorded
   // and identified again (the set-up's procedure) and the next trial uses the new controller.
@@ -59,10 +63,15 @@ struct SubjectRun {
 void addControllerOption(CommandOptions& args);
 // --no-tracker-correction (trial, study).
 void addTrackerCorrectionFlag(CommandOptions& args);
+// --calibration-poses resting|held (trial, study).
+void addCalibrationPosesOption(CommandOptions& args);
 Result<motion::Controller> controllerOption(const CommandOptions& args);
 // The controller choices trial and study share, read into `options`: --controller, --no-slip-correction,
-// --no-tracker-correction, --no-learning. An error names the bad --controller.
+// --no-tracker-correction, --no-learning, --calibration-poses. An error names the bad --controller or
+// --calibration-poses.
 Result<bool> readControllerChoices(const CommandOptions& args, TrialRunOptions& options);
+// How the set-up's calibration poses carry the arm's weight: --calibration-poses, else the controller's own.
+setup::PoseLoading poseLoadingOf(const TrialRunOptions& options);
 // True when the trial's fatigue watch warned (an event `fatigue_warning`). Any thread.
 bool fatigueWarned(const trials::TrialRecord& trial);
 

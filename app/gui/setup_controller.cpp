@@ -133,8 +133,11 @@ void SetupController::stopRamp() {
 void SetupController::guideToPose(int pose) {
   if (pose >= 0 && pose < static_cast<int>(suggested_.size())) {
     const Eigen::Vector3d& s = suggested_[static_cast<std::size_t>(pose)];
-    post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, 0,
-                              {s.x(), s.y(), s.z()}));  // hold it there while recording
+    // Placed, the brakes lock and the hands let go: the pose records resting in its shells; one the brakes
+    // could not hold resting is held by the hands while it records.
+    const bool handHeld = status_.kind == bedside::ActivityKind::Poses && pose < status_.poses.count &&
+                          status_.poses.poses[static_cast<std::size_t>(pose)].hand_held;
+    post(bedside::makeCommand(bedside::SetupCommand::PlaceArm, handHeld ? 0 : 1, {s.x(), s.y(), s.z()}));
   }
 }
 void SetupController::recordPose(int pose) {

@@ -25,7 +25,10 @@ class SetupController : public QObject {
   Q_OBJECT
  public:
   static constexpr double kSearchLimit_uC = 40.0;  // the threshold ramp's ceiling (ThresholdConfig)
-  static constexpr double kRmsWarning_m = 0.02;    // the page warns above this (paper: 0.4-1.8 cm)
+  // The page warns above this. The paper's hand-held poses left 0.4-1.8 cm (Table 2); ours rest in the
+  // shells, where the arm's sag changes from pose to pose and the rigid 9-parameter model keeps it in the
+  // residual: 1.15-2.19 cm on S1-S5 (README "Results"), while the hand lands closer to its targets.
+  static constexpr double kRmsWarning_m = 0.025;
 
   // GUI thread. The controller must outlive the session.
   explicit SetupController(BedsideController& controller, QObject* parent = nullptr);

@@ -69,7 +69,7 @@ wizard::TeachInModel teachInModel(const bedside::ActivityStatus& status) {
     if (status.teach.cannot_hold[i]) {
       model.cannotHold[i] = QString::fromStdString(
           setup::teachCannotHoldMessage(pose == bedside::kTeachMouth ? "mouth" : "rest",
-                                   status.teach.slid_joint[i], status.teach.slid_rad[i]));
+                                        status.teach.slid_joint[i], status.teach.slid_rad[i]));
     }
   }
   model.hands = toHands(status.hands);
@@ -87,6 +87,7 @@ QVector<wizard::PoseRow> poseRows(const bedside::PoseStatus& poses,
     const Eigen::Vector3d& s = suggested[static_cast<std::size_t>(i)];
     row.suggested_deg = {s.x() * kToDeg, s.y() * kToDeg, s.z() * kToDeg};
     row.state = static_cast<wizard::PoseRow::State>(poses.poses[static_cast<std::size_t>(i)].state);
+    row.handHeld = poses.poses[static_cast<std::size_t>(i)].hand_held;
     const Eigen::Vector3d hand = forwardKinematics(nominal, s);
     row.hand_g = {hand.x(), hand.y(), hand.z()};
     rows.push_back(row);

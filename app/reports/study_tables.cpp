@@ -67,7 +67,8 @@ Row3 table3Row(const std::vector<trials::TrialRecord>& trials) {
 }  // namespace
 
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
-                      motion::Controller controller, bool trackerCorrection, QString* error) {
+                      motion::Controller controller, bool trackerCorrection, bool restingPoses,
+                      QString* error) {
   std::vector<Row3> rows;
   std::vector<trials::DurationSummary> durations;
   for (const auto& s : subjects) {
@@ -104,6 +105,7 @@ bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subje
       << "Slip correction: " << (slipCorrection && controller != motion::Controller::Paper ? "on" : "off")
       << ". Tracker correction: "
       << (trackerCorrection && controller != motion::Controller::Paper ? "on" : "off") << ". "
+      << "Calibration poses: " << (restingPoses ? "resting in the shells" : "held by the hands") << ". "
       << subjects.size() << " simulated subjects; their rows stand beside the paper's subjects A-E for "
       << "comparison only (they are not the same people).";
   if (failed > 0) {

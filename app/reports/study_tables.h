@@ -21,8 +21,11 @@ struct SubjectStudy {
 };
 
 // Both files into `dir`; false and *error on failure. A failed subject keeps its row in every table, saying
-// why; the means are over the others. `trackerCorrection`: the run allowed it (--no-tracker-correction).
+// why; the means are over the others. `trackerCorrection`: the run allowed it (--no-tracker-correction);
+// `restingPoses`: the 12 calibration poses were recorded resting in the shells, not held
+// (--calibration-poses).
 bool writeStudyTables(const QString& dir, const std::vector<SubjectStudy>& subjects, bool slipCorrection,
-                      motion::Controller controller, bool trackerCorrection, QString* error);
+                      motion::Controller controller, bool trackerCorrection, bool restingPoses,
+                      QString* error);
 
 }  // namespace reachstim::reports

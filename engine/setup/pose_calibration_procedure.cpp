@@ -2,8 +2,13 @@
 
 namespace reachstim::setup {
 
-void PoseCalibrationProcedure::configure(std::vector<Eigen::Vector3d> suggested, int samplesPerPose,
-                                         double maxSpread_rad) {
+void PoseCalibrationProcedure::configure(std::vector<Eigen::Vector3d> suggested, PoseLoading loading,
+                                         int samplesPerPose, double maxSpread_rad) {
+  loading_ = loading;
+  poseLoading_.assign(suggested.size(), loading);
+  // The holding check watches the whole recording, settling and averaging.
+  holding_ =
+      HoldingCheck({(kSettleTicks + samplesPerPose) * kSamplePeriod, HoldingCheckConfig{}.slide_limit_rad});
   suggested_ = std::move(suggested);
   poses_.assign(suggested_.size(), CalibrationPose{});
   states_.assign(suggested_.size(), PoseState::Pending);
@@ -35,6 +40,11 @@ void PoseCalibrationProcedure::record(int i) {
   recording_ = i;
   states_[static_cast<size_t>(i)] = PoseState::Recording;
   averager_.restart();
+  const bool resting = loading(i) == PoseLoading::RestingInShells;
+  settleLeft_ = resting ? kSettleTicks : 0;
+  if (resting) {
+    holding_.start();
+  }
 }
 
 ActuatorCommand PoseCalibrationProcedure::step(const SensorFrame& frame) {
@@ -43,9 +53,24 @@ ActuatorCommand PoseCalibrationProcedure::step(const SensorFrame& frame) {
   if (recording_ < 0) {
     return command;
   }
+  const auto i = static_cast<size_t>(recording_);
+  if (poseLoading_[i] == PoseLoading::RestingInShells) {
+    command.brakes_lock = {true, true, true};
+    if (holding_.step(frame) == HoldingCheck::State::Slid) {
+      // The brakes cannot hold the arm resting here: stop before the slide becomes a drop; the therapist
+      // takes the arm and records this pose holding it.
+      states_[i] = PoseState::Failed;
+      poseLoading_[i] = PoseLoading::CarriedByHands;
+      recording_ = -1;
+      return command;
+    }
+  }
+  if (settleLeft_ > 0) {
+    --settleLeft_;
+    return command;
+  }
   averager_.add(frame);
   if (averager_.complete()) {
-    const auto i = static_cast<size_t>(recording_);
     const bool good = averager_.trackerSeen() && averager_.angleSpread() <= maxSpread_;
     states_[i] = good ? PoseState::Recorded : PoseState::Failed;
     if (good) {

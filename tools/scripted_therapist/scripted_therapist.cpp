@@ -134,12 +134,16 @@ Result<bool> ScriptedTherapist::poses() {
   const int count = static_cast<int>(page->model().poses.size());
   for (int i = 0; i < count; ++i) {
     page->selectPose(i);
-    if (auto ok = press(named(page, "guideButton"), pace_.click_s, "move the arm"); !ok) {
-      return ok;
-    }
     for (int attempt = 0; attempt < 3; ++attempt) {
-      if (!waitFor([&] { return page->model().hands == wizard::Hands::Holding; }, kStepTimeout_s)) {
-        return Error{"the hands never held the pose"};
+      // The hands place the arm and let go (the pose records resting in the shells), or hold it when the
+      // brakes could not hold it resting there.
+      const wizard::Hands placed =
+          page->model().poses[i].handHeld ? wizard::Hands::Holding : wizard::Hands::Off;
+      if (auto ok = press(named(page, "guideButton"), pace_.click_s, "move the arm"); !ok) {
+        return ok;
+      }
+      if (!waitFor([&] { return !page->model().pending && page->model().hands == placed; }, kStepTimeout_s)) {
+        return Error{"the hands never placed the pose"};
       }
       if (auto ok = press(named(page, "recordButton"), pace_.click_s, "record"); !ok) {
         return ok;

@@ -15,8 +15,11 @@ namespace reachstim::wizard {
 
 namespace {
 
-QString stateText(PoseRow::State state) {
-  switch (state) {
+QString stateText(const PoseRow& row) {
+  if (row.handHeld && row.state == PoseRow::State::Failed) {
+    return PosePage::tr("brakes cannot hold it: hold it and redo");
+  }
+  switch (row.state) {
     case PoseRow::State::Pending:
       return PosePage::tr("to do");
     case PoseRow::State::Recording:
@@ -34,8 +37,9 @@ QString stateText(PoseRow::State state) {
 PosePage::PosePage(QWidget* parent) : SetupPage(parent) {
   setTitle(tr("Kinematic calibration"));
   setSubTitle(
-      tr("Place the unlocked arm at each suggested pose and hold it still while it records. "
-         "Twelve poses fit the arm lengths and the camera's position (nine parameters)."));
+      tr("Place the unlocked arm at each suggested pose, then let go: the brakes hold it while it records, "
+         "with the arm's weight resting in the shells as in use. Twelve poses fit the arm lengths and the "
+         "camera's position (nine parameters)."));
   auto* layout = new QVBoxLayout(this);
   auto* top = new QHBoxLayout;
   table_ = new QTableWidget(0, 4, this);
@@ -125,7 +129,7 @@ void PosePage::simulatedHandsChanged() {
 
 void PosePage::refresh() {
   for (int row = 0; row < model_.poses.size() && row < table_->rowCount(); ++row) {
-    table_->item(row, 3)->setText(stateText(model_.poses[row].state));
+    table_->item(row, 3)->setText(stateText(model_.poses[row]));
   }
   coverage_->setPoses(model_.poses, selected_);
   const bool valid = selected_ >= 0 && selected_ < model_.poses.size();
@@ -139,7 +143,10 @@ void PosePage::refresh() {
   if (model_.latched) {
     next_->setText(tr("Safety stop: every brake is locked. Reset in the main window."));
   } else if (model_.recording >= 0) {
-    next_->setText(tr("Recording pose %1: hold the arm still…").arg(model_.recording + 1));
+    next_->setText(
+        model_.poses[model_.recording].handHeld
+            ? tr("Recording pose %1: hold the arm still…").arg(model_.recording + 1)
+            : tr("Recording pose %1: hands off, the brakes hold the arm…").arg(model_.recording + 1));
   } else if (valid) {
     const auto& s = model_.poses[selected_].suggested_deg;
     next_->setText(tr("Next: pose %1 of %2 — shoulder elevation %3°, rotation %4°, elbow %5°.")

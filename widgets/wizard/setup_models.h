@@ -44,6 +44,7 @@ struct PoseRow {
   std::array<double, 3> suggested_deg{};
   enum class State { Pending, Recording, Recorded, Failed } state = State::Pending;
   std::array<double, 3> hand_g{};  // where the hand is at the suggested pose (nominal geometry), m
+  bool handHeld = false;           // records held by the therapist (the brakes cannot hold it resting)
 };
 
 // Without simulated hands: the brakes released for placement by the therapist's own hands.

@@ -29,6 +29,7 @@ QByteArray bytes(const QString& path) {
 struct StudyFigures {
   double all_exo_cm = -1, all_tracker_cm = -1, object_exo_cm = -1, total_s = -1;
   double reached_share = -1;
+  double success_fraction = -1;  // tables.csv's task success over every trial
   int movements = 0;
 };
 
@@ -36,6 +37,10 @@ StudyFigures readStudy(const QString& dir) {
   StudyFigures f;
   const Table tables = readCsv(QDir(dir).filePath("tables.csv"));
   for (std::size_t r = 0; r < tables.rows.size(); ++r) {
+    if (tables.at(r, "table") == "success" && tables.at(r, "subject") == "all" &&
+        tables.at(r, "figure") == "task_success_fraction") {
+      f.success_fraction = tables.number(r, "ours");
+    }
     if (tables.at(r, "subject") != "mean") {
       continue;
     }
@@ -84,11 +89,11 @@ class TstCliStudyShort : public QObject {
   QTemporaryDir dir_;
   StudyFigures ours_, paper_;
 
-  // Ours without the tracker's final correction: the README's figures these bounds come from were
-  // measured without it (tst_cli_tracker_correction checks what it changes).
+  // Ours as the README's figures were measured: with the tracker's final correction
+  // (tst_cli_tracker_correction checks what it changes).
   CliRun study(const QString& controller) {
-    return runCli({"study", "--repeat", "1", "--seed", "1", "--controller", controller,
-                   "--no-tracker-correction", "--out", dir_.filePath(controller)},
+    return runCli({"study", "--repeat", "1", "--seed", "1", "--controller", controller, "--out",
+                   dir_.filePath(controller)},
                   120000);
   }
 
@@ -107,21 +112,23 @@ class TstCliStudyShort : public QObject {
     QCOMPARE(paper_.movements, 40);
   }
 
-  // README (5 trials, learning on, the column without the tracker correction, as this test runs ours): 0.4
-  // cm via exoskeleton, 2.8 cm via tracker, object 0.9 cm, 52.3 s, 193 / 200 reached. One trial per subject
-  // cannot learn: seeds 1-6 of this short study measured 0.4 / 2.7-2.9 / 0.8-0.9 cm, 56.5-62.1 s, 0.95-0.98
-  // (issue 14's speed bound and settled-off correction; before them 0.55-0.66 / 2.48-2.70 / 1.04-1.50
-  // cm, 50.7-55.5 s, 0.68-0.75).
+  // README (5 trials, learning on): 0.4 cm via exoskeleton, 0.9 cm via tracker, object 0.8 cm, 52.1 s, 195 /
+  // 200 reached, 25 / 25 trials succeeded. One trial per subject cannot learn: seeds 1-6 of this short study
+  // measured 0.32-0.43 / 0.94-1.10 / 0.66-0.95 cm, 56.5-62.0 s, 0.95-0.975, 5 / 5 succeeded (with the
+  // 12 poses recorded resting in the shells and the elbow's slip catch; before them, without the tracker
+  // correction, 0.4 / 2.7-2.9 / 0.8-0.9 cm, 56.5-62.1 s, 0.95-0.98).
   void oursStaysWhereTheReadmeSays() {
-    VERIFY_WITHIN(ours_.all_exo_cm, 0.2, 0.9, "all positions via exoskeleton [cm]");
-    VERIFY_WITHIN(ours_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");
-    VERIFY_WITHIN(ours_.object_exo_cm, 0.5, 3.5, "object via exoskeleton [cm]");
-    VERIFY_WITHIN(ours_.total_s, 46.0, 64.0, "total task time [s]");
-    VERIFY_WITHIN(ours_.reached_share, 0.85, 1.0, "share of movements reached");
+    VERIFY_WITHIN(ours_.all_exo_cm, 0.2, 0.7, "all positions via exoskeleton [cm]");
+    VERIFY_WITHIN(ours_.all_tracker_cm, 0.6, 1.6, "all positions via tracker [cm]");
+    VERIFY_WITHIN(ours_.object_exo_cm, 0.4, 1.4, "object via exoskeleton [cm]");
+    VERIFY_WITHIN(ours_.total_s, 50.0, 66.0, "total task time [s]");
+    VERIFY_WITHIN(ours_.reached_share, 0.9, 1.0, "share of movements reached");
+    VERIFY_WITHIN(ours_.success_fraction, 0.8, 1.0, "task success");
+    VERIFY_WITHIN(paper_.success_fraction, 0.0, 0.2, "task success of the paper's controller");
   }
 
   // README: 0.7 cm via exoskeleton, 2.6 cm via tracker, object 1.0 cm, 61.2 s, 53 / 200 reached.
-  // Seeds 1-6 measured 0.78-1.01 / 2.41-2.80 / 0.86-1.24 cm, 57.8-61.3 s, 0.25-0.30.
+  // Seeds 1-6 measured 0.76-1.16 / 2.48-2.80 / 0.85-1.27 cm, 58.5-61.9 s, 0.175-0.375.
   void paperControllerStaysWhereTheReadmeSays() {
     VERIFY_WITHIN(paper_.all_exo_cm, 0.6, 1.4, "all positions via exoskeleton [cm]");
     VERIFY_WITHIN(paper_.all_tracker_cm, 2.2, 3.7, "all positions via tracker [cm]");
@@ -130,11 +137,16 @@ class TstCliStudyShort : public QObject {
     VERIFY_WITHIN(paper_.reached_share, 0.15, 0.45, "share of movements reached");
   }
 
-  // The harder patient: the tracker sees the arm inside the shells and the camera's own error, so it is
-  // centimetres worse than the exoskeleton, as in the paper (2.3 cm); measured 1.7-2.6 cm over seeds 1-6.
+  // The harder patient: the tracker sees the arm inside the shells and the camera's own error, so with the
+  // paper's hand-held calibration poses it is centimetres worse than the exoskeleton, as in the paper (2.3
+  // cm; measured 1.45-1.81 cm over seeds 1-6). Ours records the poses with the arm resting in its shells,
+  // so the fit takes the sag in: 0.53-0.76 cm over the same seeds.
   void trackerIsWorseThanTheExoskeletonAsInThePaper() {
-    QVERIFY2(ours_.all_tracker_cm - ours_.all_exo_cm >= 1.2, qPrintable(describe("reachstim", ours_)));
-    QVERIFY2(paper_.all_tracker_cm - paper_.all_exo_cm >= 1.2, qPrintable(describe("paper", paper_)));
+    const double paperGap = paper_.all_tracker_cm - paper_.all_exo_cm;
+    const double oursGap = ours_.all_tracker_cm - ours_.all_exo_cm;
+    QVERIFY2(paperGap >= 1.2, qPrintable(describe("paper", paper_)));
+    QVERIFY2(oursGap <= paperGap - 0.5,
+             qPrintable(describe("reachstim", ours_) + "; " + describe("paper", paper_)));
   }
 
   // The two controllers differ where the README says: ours reaches more movements and places the arm
@@ -179,6 +191,27 @@ class TstCliStudyShort : public QObject {
              run.err.constData());
     QCOMPARE(run.err.count('\n'), 1);
     QVERIFY(!QDir(dir_.filePath("refused")).exists());
+  }
+
+  void refusesUnknownCalibrationPoses_data() { refusesAnUnknownController_data(); }
+  void refusesUnknownCalibrationPoses() {
+    QFETCH(QString, command);
+    const CliRun run =
+        runCli({command, "--calibration-poses", "floating", "--out", dir_.filePath("refused")});
+    QCOMPARE(run.exitCode, 2);
+    QVERIFY2(run.err.contains("--calibration-poses must be 'resting' or 'held', not 'floating'"),
+             run.err.constData());
+    QCOMPARE(run.err.count('\n'), 1);
+    QVERIFY(!QDir(dir_.filePath("refused")).exists());
+  }
+
+  // The paper's controller records the 12 poses held by the hands, ours resting in the shells; tables.md says
+  // which.
+  void theCalibrationPosesAreOnRecord() {
+    QVERIFY(QString::fromUtf8(bytes(dir_.filePath("paper/tables.md")))
+                .contains("Calibration poses: held by the hands."));
+    QVERIFY(QString::fromUtf8(bytes(dir_.filePath("reachstim/tables.md")))
+                .contains("Calibration poses: resting in the shells."));
   }
 };
 

@@ -2,7 +2,9 @@
 // trial on S1 with it ends more movements within 3 cm of their targets via the tracker than the same trial
 // with --no-tracker-correction, recomputed from movements.csv's target and tracker columns; every
 // correction is on record as an info event of an error above the threshold; the paper's controller never
-// makes one.
+// makes one. The set-up records its poses held by the hands (--calibration-poses held, the paper's way),
+// so the tracker sees the paper's 2-3 cm between hand and exoskeleton: with our own resting poses the
+// gap is under 1 cm and corrections are rare (README "Results").
 #include <QDir>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -60,7 +62,8 @@ class TstCliTrackerCorrection : public QObject {
 
   Table run(const QStringList& extra, const char* file) {
     const QString out = dir_.filePath(extra.join('_').remove('-') + "out");
-    const auto cli = runCli(QStringList{"trial", "--subject", "S1", "--out", out} + extra, 60000);
+    const auto cli = runCli(
+        QStringList{"trial", "--subject", "S1", "--calibration-poses", "held", "--out", out} + extra, 60000);
     if (cli.exitCode != 0) {
       qWarning("%s", cli.err.constData());
       return {};

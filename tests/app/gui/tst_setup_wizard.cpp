@@ -106,14 +106,17 @@ class TstSetupWizard : public QObject {
     QVERIFY(thresholds->model().complete);
     QVERIFY(next(wizard, SetupWizard::kPoses));
 
-    // 12 poses: move there, record; redo a pose whose recording failed.
+    // 12 poses: move there (the hands let go; they hold a pose the brakes could not hold resting), record;
+    // redo a pose whose recording failed.
     PosePage* poses = wizard.posePage();
     QVERIFY(QTest::qWaitFor([&] { return poses->model().poses.size() == 12; }, kWaitMs));
     for (int i = 0; i < 12; ++i) {
       QCOMPARE(poses->selectedPose(), i);
-      QVERIFY(press(named(poses, "guideButton")));
       for (int attempt = 0; attempt < 3; ++attempt) {
-        QVERIFY(QTest::qWaitFor([&] { return poses->model().hands == Hands::Holding; }, kWaitMs));
+        const Hands placed = poses->model().poses[i].handHeld ? Hands::Holding : Hands::Off;
+        QVERIFY(press(named(poses, "guideButton")));
+        QVERIFY(QTest::qWaitFor([&] { return !poses->model().pending && poses->model().hands == placed; },
+                                kWaitMs));
         QVERIFY(press(named(poses, "recordButton")));
         QVERIFY(QTest::qWaitFor(
             [&] {
@@ -130,9 +133,10 @@ class TstSetupWizard : public QObject {
       QCOMPARE(poses->model().poses[i].state, PoseRow::State::Recorded);
     }
     QVERIFY(QTest::qWaitFor([&] { return poses->model().hasFit; }, kWaitMs));
-    // The paper's 0.4-1.8 cm (Table 2); S1 measured 0.49-0.52 cm here, 0.53 cm in bench_wizard_time.
-    // With the therapist carrying the arm during the poses (VIRTUAL_PATIENT.md 4.2): 0.396-0.40 cm here.
-    QVERIFY2(poses->model().rms_m >= 0.0035 && poses->model().rms_m < 0.008,
+    // The paper's 0.4-1.8 cm (Table 2). With the therapist carrying the arm during the poses
+    // (VIRTUAL_PATIENT.md 4.2) S1 measured 0.396-0.40 cm here; with the poses resting in the shells (ours,
+    // pose_calibration_procedure.h) 1.12 cm, as the headless set-up's 1.15 cm.
+    QVERIFY2(poses->model().rms_m >= 0.009 && poses->model().rms_m < 0.014,
              qPrintable(QString::number(poses->model().rms_m)));
     QVERIFY(next(wizard, SetupWizard::kShoulder));
 

@@ -14,6 +14,7 @@
 
 using namespace reachstim;
 using reachstim::setup::PoseCalibrationProcedure;
+using reachstim::setup::PoseLoading;
 
 namespace {
 
@@ -106,7 +107,7 @@ class TstPoseCalibrationProcedure : public QObject {
 
   void theArmIsFreeAndUnstimulatedThroughout() {
     PoseCalibrationProcedure p;
-    p.configure(suggestedCalibrationPoses());
+    p.configure(suggestedCalibrationPoses(), PoseLoading::CarriedByHands);
     SyntheticBedside bedside(1);
     bedside.placeNear(p.suggested(0));
     QVERIFY(allReleasedNoCharge(p.step(bedside.tick())));  // not recording
@@ -116,9 +117,40 @@ class TstPoseCalibrationProcedure : public QObject {
     }
   }
 
+  // Ours: the brakes hold the exoskeleton while a pose records, so the arm's weight rests in its shells; the
+  // average starts once the arm has settled, and nothing is stimulated. Between poses the arm is free.
+  void aRestingPoseRecordsWithTheBrakesLockedAfterItSettled() {
+    PoseCalibrationProcedure p;
+    p.configure(suggestedCalibrationPoses(), PoseLoading::RestingInShells, 10);
+    QCOMPARE(p.loading(), PoseLoading::RestingInShells);
+    SensorFrame f;
+    f.angles_valid = true;
+    QVERIFY(allReleasedNoCharge(p.step(f)));  // not recording: the therapist moves the arm
+    p.record(0);
+    Eigen::Vector3d handSum = Eigen::Vector3d::Zero();
+    int ticks = 0;
+    while (p.state(0) == PoseState::Recording && ticks < 100) {
+      // The hand sinks into the shell during the settling ticks, then stays: only the settled hand counts.
+      const bool settling = ticks < PoseCalibrationProcedure::kSettleTicks;
+      f.angles = {0.5, 0.2, 1.0};
+      f.tracker = {0.04 * ticks, {0.1, 0.2, settling ? 1.4 : 1.5 + 0.001 * ticks}, true};
+      if (!settling) {
+        handSum += f.tracker.hand_k;
+      }
+      const ActuatorCommand c = p.step(f);
+      QVERIFY(c.brakes_lock == (BrakeArray{true, true, true}));
+      QVERIFY(c.charge_uC == (MuscleArray{0, 0, 0, 0}));
+      ++ticks;
+    }
+    QCOMPARE(p.state(0), PoseState::Recorded);
+    QCOMPARE(ticks, PoseCalibrationProcedure::kSettleTicks + 10);
+    QVERIFY((p.recorded()[0].hand_k - handSum / 10).norm() < 1e-12);
+    QVERIFY(allReleasedNoCharge(p.step(f)));  // recorded: free again for the next pose
+  }
+
   void aPoseIsTheMeanOfItsTicks() {
     PoseCalibrationProcedure p;
-    p.configure(suggestedCalibrationPoses(), 10);
+    p.configure(suggestedCalibrationPoses(), PoseLoading::CarriedByHands, 10);
     p.record(3);
     QCOMPARE(p.state(3), PoseState::Recording);
     QCOMPARE(p.nextPending(), 0);
@@ -184,7 +216,7 @@ class TstPoseCalibrationProcedure : public QObject {
 
   void anArmThatMovesWhileRecordingFailsThePose() {
     PoseCalibrationProcedure p;
-    p.configure(suggestedCalibrationPoses(), 25, 0.02);
+    p.configure(suggestedCalibrationPoses(), PoseLoading::CarriedByHands, 25, 0.02);
     SyntheticBedside bedside(3, 0.0005);
     bedside.placeNear(p.suggested(0));
     p.record(0);
@@ -236,7 +268,7 @@ class TstPoseCalibrationProcedure : public QObject {
 
   void recordingAPoseThatDoesNotExistIsIgnored() {
     PoseCalibrationProcedure p;
-    p.configure(suggestedCalibrationPoses(), 5);
+    p.configure(suggestedCalibrationPoses(), PoseLoading::CarriedByHands, 5);
     SyntheticBedside bedside(6);
     p.record(-1);
     p.record(12);
@@ -250,7 +282,7 @@ class TstPoseCalibrationProcedure : public QObject {
 
   void unusableReadingsDoNotCountTowardsAPose() {
     PoseCalibrationProcedure p;
-    p.configure(suggestedCalibrationPoses(), 10);
+    p.configure(suggestedCalibrationPoses(), PoseLoading::CarriedByHands, 10);
     SyntheticBedside bedside(8, 1e-9);
     bedside.placeNear(p.suggested(2));
     p.record(2);
