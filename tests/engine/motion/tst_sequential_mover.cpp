@@ -371,6 +371,46 @@ class TstSequentialMover : public QObject {
     }
   }
 
+  // The cohort's forearm that slid 10 deg through its locked elbow brake while the shoulder lowered
+  // (MotionConfig::elbow_slip_catch): once the locked elbow has slid down by the slip threshold, the biceps
+  // holds it with the charge it was locked with, its brake still locked, until the movement ends; a slide
+  // up (flexion) is not caught, and the paper's controller (no catch) leaves the biceps off.
+  void aLockedElbowSlidingDownIsCaughtByTheBiceps_data() {
+    QTest::addColumn<bool>("catchOn");
+    QTest::addColumn<double>("slideDeg");  // per tick, of the locked elbow
+    QTest::addColumn<bool>("caught");
+    QTest::newRow("sliding down") << true << -0.5 << true;
+    QTest::newRow("sliding up") << true << 0.5 << false;
+    QTest::newRow("no catch") << false << -0.5 << false;
+  }
+  void aLockedElbowSlidingDownIsCaughtByTheBiceps() {
+    QFETCH(bool, catchOn);
+    QFETCH(double, slideDeg);
+    QFETCH(bool, caught);
+    MoverSetup setup = setupFor(true);
+    setup.config.elbow_slip_catch = catchOn;
+    SequentialMover mover;
+    mover.configure(setup);
+    constexpr double kLocked_uC = 4.0;  // the charge the forearm was last locked with
+    mover.setStoredIntensities(muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC,
+                               kLocked_uC);
+    JointArray q{45 * kDeg, 15 * kDeg, 60 * kDeg};
+    mover.step(q);
+    QVERIFY(
+        mover.start(MovementCommand::toAngles({25 * kDeg, 15 * kDeg, 60 * kDeg}), q));  // the shoulder only
+    double biceps = -1.0;
+    for (int i = 0; i < 6; ++i) {  // 3 deg in 0.24 s, the shoulder in its ramp-up
+      q[2] += slideDeg * kDeg;
+      const MoverTick tick = mover.step(q);
+      QVERIFY(tick.command.brakes_lock[2]);
+      QCOMPARE(tick.active_joint, 0);
+      biceps = tick.command.charge_uC[index(Muscle::Biceps)];
+    }
+    QCOMPARE(biceps, caught ? kLocked_uC : 0.0);
+    mover.abort();  // a stop: nothing holds it any more but the brake
+    QCOMPARE(mover.step(q).command.charge_uC[index(Muscle::Biceps)], 0.0);
+  }
+
   void slipOnALockedJointIsWatchedAndCorrected_data() {
     QTest::addColumn<bool>("correction");
     QTest::addColumn<double>("rotationSlope");
