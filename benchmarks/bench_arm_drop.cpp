@@ -5,6 +5,9 @@
 //   bench_arm_drop [--subjects S1,S2,S3,S4,S5] [--step 0.5] [--min-per-phase 6] [--phases poses,step]
 // --step: seconds between stop moments within a phase; every phase gets at least --min-per-phase moments.
 // --phases: only the phases whose name contains one of these words (all phases without it).
+//   bench_arm_drop --trace S5@290.76 [--trace-before 3]
+// --trace: one stop only (subject@seconds on the patient clock, as the table's "worst stop"), printed tick by
+// tick as CSV from --trace-before seconds before it to 2 s after: why that joint slid.
 #include "app/task_files/task_library.h"
 #include "tools/arm_drop/arm_drop_probe.h"
 
@@ -35,6 +38,35 @@ std::vector<std::string> split(const std::string& text) {
   return out;
 }
 
+// The ticks around one stop as CSV on stdout.
+int printTrace(const std::string& spec, double before_s, const tasks::TaskDefinition& task) {
+  const auto at = spec.find('@');
+  const double stop_s = at == std::string::npos ? 0.0 : std::atof(spec.c_str() + at + 1);
+  if (at == std::string::npos || !(stop_s > 0.0) || !(before_s >= 0.0)) {
+    std::fprintf(stderr,
+                 "bench_arm_drop: --trace wants SUBJECT@SECONDS (e.g. S5@290.76), --trace-before >= 0\n");
+    return 2;
+  }
+  auto outcome = armdrop::stopAt(spec.substr(0, at), task, stop_s, std::max(before_s, 1e-3));
+  if (!outcome) {
+    std::fprintf(stderr, "bench_arm_drop: %s\n", outcome.error().c_str());
+    return 1;
+  }
+  std::printf(
+      "t_s,since_stop_s,theta_u_deg,phi_u_deg,theta_f_deg,theta_f_dot_deg_s,biceps_uC,biceps_Nm,"
+      "elbow_brake_Nm,elbow_brake_fraction,elbow_stuck\n");
+  for (const armdrop::TraceRow& r : outcome->trace) {
+    std::printf("%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.3f,%.3f,%.3f,%.2f,%d\n", r.t_s, r.t_s - outcome->stop_s,
+                r.angle_rad[0] / kDeg, r.angle_rad[1] / kDeg, r.angle_rad[2] / kDeg,
+                r.velocity_rad_s[2] / kDeg, r.biceps_uC, r.biceps_torque_Nm, r.elbow_brake_Nm,
+                r.elbow_brake_fraction, r.elbow_stuck ? 1 : 0);
+  }
+  std::printf("# stop at %.2f s (%s); moved in 2 s: theta_u %.2f, phi_u %.2f, theta_f %.2f deg\n",
+              outcome->stop_s, outcome->ended.c_str(), outcome->moved_rad[0] / kDeg,
+              outcome->moved_rad[1] / kDeg, outcome->moved_rad[2] / kDeg);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -42,6 +74,8 @@ int main(int argc, char** argv) {
   double step_s = 0.5;
   int minPerPhase = 6;
   std::vector<std::string> phaseWords;
+  std::string trace;
+  double traceBefore_s = 3.0;
   for (int i = 1; i < argc; ++i) {
     const bool hasValue = i + 1 < argc;
     if (!std::strcmp(argv[i], "--subjects") && hasValue) {
@@ -52,10 +86,15 @@ int main(int argc, char** argv) {
       minPerPhase = std::atoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--phases") && hasValue) {
       phaseWords = split(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--trace") && hasValue) {
+      trace = argv[++i];
+    } else if (!std::strcmp(argv[i], "--trace-before") && hasValue) {
+      traceBefore_s = std::atof(argv[++i]);
     } else {
       std::fprintf(
           stderr,
-          "usage: bench_arm_drop [--subjects S1,...] [--step S] [--min-per-phase N] [--phases W,...]\n");
+          "usage: bench_arm_drop [--subjects S1,...] [--step S] [--min-per-phase N] [--phases W,...]\n"
+          "       bench_arm_drop --trace SUBJECT@SECONDS [--trace-before S]\n");
       return 2;
     }
   }
@@ -67,6 +106,9 @@ int main(int argc, char** argv) {
   if (!task) {
     std::fprintf(stderr, "bench_arm_drop: %s\n", task.error().c_str());
     return 2;
+  }
+  if (!trace.empty()) {
+    return printTrace(trace, traceBefore_s, *task);
   }
 
   const auto wallStart = std::chrono::steady_clock::now();

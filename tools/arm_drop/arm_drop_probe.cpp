@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace reachstim::armdrop {
 
@@ -18,11 +19,17 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 // for kWatch_s after it.
 class StopClock final : public SimulationClock {
  public:
-  StopClock(sim::VirtualPatient& patient, double stop_s) : patient_(patient), stop_s_(stop_s) {}
+  StopClock(sim::VirtualPatient& patient, double stop_s, double trace_before_s)
+      : patient_(patient),
+        stop_s_(stop_s),
+        trace_from_s_(trace_before_s > 0.0 ? stop_s - trace_before_s : kNever) {}
 
   void advance(double dt_s) override {
     patient_.advance(dt_s);
     const double now = patient_.time();
+    if (now >= trace_from_s_ - 1e-9 && (!out_.stopped || now <= out_.stop_s + kWatch_s + 1e-9)) {
+      record(now);
+    }
     if (!out_.stopped && now >= stop_s_ - 1e-9) {
       // Read by the next tick, which latches and writes the safe command at this moment.
       sim::FaultInjection faults = patient_.faults();
@@ -44,8 +51,22 @@ class StopClock final : public SimulationClock {
   StopOutcome& outcome() { return out_; }
 
  private:
+  void record(double now) {
+    TraceRow row;
+    row.t_s = now;
+    row.angle_rad = patient_.trueAngles();
+    row.velocity_rad_s = patient_.trueVelocities();
+    row.biceps_uC = patient_.appliedCharge()[index(Muscle::Biceps)];
+    row.biceps_torque_Nm = patient_.muscleTorque(Muscle::Biceps);
+    row.elbow_brake_Nm = patient_.brakeTorque(Joint::Elbow);
+    row.elbow_brake_fraction = patient_.brakeHoldingFraction(Joint::Elbow);
+    row.elbow_stuck = patient_.jointStuck(Joint::Elbow);
+    out_.trace.push_back(row);
+  }
+
   sim::VirtualPatient& patient_;
   double stop_s_;
+  double trace_from_s_;
   StopOutcome out_;
 };
 
@@ -60,7 +81,8 @@ void closeLast(std::vector<PhaseSpan>& phases, double end_s) {
   }
 }
 
-Result<Run> run(const std::string& subjectName, const tasks::TaskDefinition& task, double stop_s) {
+Result<Run> run(const std::string& subjectName, const tasks::TaskDefinition& task, double stop_s,
+                double trace_before_s) {
   auto subject = sim::subjectPreset(subjectName);
   if (!subject) {
     return Error{subject.error()};
@@ -70,7 +92,7 @@ Result<Run> run(const std::string& subjectName, const tasks::TaskDefinition& tas
     return Error{created.error()};
   }
   sim::VirtualPatient& patient = **created;
-  StopClock clock(patient, stop_s);
+  StopClock clock(patient, stop_s, trace_before_s);
   bedside::Backends backends = backends::simulatedBackends(patient);
   backends.clock = &clock;
 
@@ -119,6 +141,7 @@ Result<Run> run(const std::string& subjectName, const tasks::TaskDefinition& tas
   result.outcome.stop_s = clock.outcome().stop_s;
   result.outcome.moved_rad = clock.outcome().moved_rad;
   result.outcome.angle_at_stop = clock.outcome().angle_at_stop;
+  result.outcome.trace = std::move(clock.outcome().trace);
   return result;
 }
 
@@ -126,7 +149,7 @@ Result<Run> run(const std::string& subjectName, const tasks::TaskDefinition& tas
 
 Result<std::vector<PhaseSpan>> referencePhases(const std::string& subject,
                                                const tasks::TaskDefinition& task) {
-  auto reference = run(subject, task, kNever);
+  auto reference = run(subject, task, kNever, 0.0);
   if (!reference) {
     return Error{reference.error()};
   }
@@ -136,8 +159,9 @@ Result<std::vector<PhaseSpan>> referencePhases(const std::string& subject,
   return reference->phases;
 }
 
-Result<StopOutcome> stopAt(const std::string& subject, const tasks::TaskDefinition& task, double stop_s) {
-  auto stopped = run(subject, task, stop_s);
+Result<StopOutcome> stopAt(const std::string& subject, const tasks::TaskDefinition& task, double stop_s,
+                           double trace_before_s) {
+  auto stopped = run(subject, task, stop_s, trace_before_s);
   if (!stopped) {
     return Error{stopped.error()};
   }

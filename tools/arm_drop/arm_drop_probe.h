@@ -33,16 +33,31 @@ struct PhaseSpan {
 // The phases of `subject`'s run without a stop. An error if the subject is unknown or the run fails.
 Result<std::vector<PhaseSpan>> referencePhases(const std::string& subject, const tasks::TaskDefinition& task);
 
-struct StopOutcome {
-  bool stopped = false;        // false: the run ended before the stop moment
-  double stop_s = 0.0;         // the tick that wrote the safe command
-  JointArray moved_rad{};      // per joint, the largest |angle - angle at the stop| within kWatch_s (truth)
-  JointArray angle_at_stop{};  // true angles at the stop
-  std::string ended;           // how the run ended ("set-up: safety stop ...", "trial: emergency_stop", ...)
+// One tick of the elbow around a stop, for finding out why a joint slid (bench_arm_drop --trace).
+struct TraceRow {
+  double t_s = 0.0;
+  JointArray angle_rad{};  // true angles
+  JointArray velocity_rad_s{};
+  double biceps_uC = 0.0;             // the charge the stimulator applies now
+  double biceps_torque_Nm = 0.0;      // what the muscle pulls with now (it lags the charge)
+  double elbow_brake_Nm = 0.0;        // the elbow brake's friction torque in the last physics step
+  double elbow_brake_fraction = 0.0;  // 0 released .. 1 engaged
+  bool elbow_stuck = false;           // the brake holds the forearm still (static friction)
 };
 
-// Runs `subject`'s set-up and trial with a stop at `stop_s` (patient clock).
-Result<StopOutcome> stopAt(const std::string& subject, const tasks::TaskDefinition& task, double stop_s);
+struct StopOutcome {
+  bool stopped = false;         // false: the run ended before the stop moment
+  double stop_s = 0.0;          // the tick that wrote the safe command
+  JointArray moved_rad{};       // per joint, the largest |angle - angle at the stop| within kWatch_s (truth)
+  JointArray angle_at_stop{};   // true angles at the stop
+  std::string ended;            // how the run ended ("set-up: safety stop ...", "trial: emergency_stop", ...)
+  std::vector<TraceRow> trace;  // every tick from trace_before_s before the stop to kWatch_s after it
+};
+
+// Runs `subject`'s set-up and trial with a stop at `stop_s` (patient clock); with trace_before_s > 0 the
+// outcome's trace holds the ticks from that long before the stop to kWatch_s after it.
+Result<StopOutcome> stopAt(const std::string& subject, const tasks::TaskDefinition& task, double stop_s,
+                           double trace_before_s = 0.0);
 
 // The phase `t_s` falls in ("" if none).
 std::string phaseAt(const std::vector<PhaseSpan>& phases, double t_s);
