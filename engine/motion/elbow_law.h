@@ -1,8 +1,8 @@
 #pragma once
 // Elbow flexion/extension (paper 2.5.5): the biceps charge is integrated with constant slope c_e toward
 // the sign of the error within [0, max tolerated] (equation 16). Before the brake is released the charge
-// ramps in 1 s to 50 % of the intensity the previous activation ended with, so the forearm does not drop.
-// Tick thread only; RT-safe.
+// ramps in 1 s to a share of the intensity the previous activation ended with (the paper's 50 %; ours the
+// whole, MotionConfig::elbow_ramp_fraction), so the forearm does not drop. Tick thread only; RT-safe.
 
 #include "engine/control/sign_integral.h"
 #include "engine/motion/approach_speed.h"
@@ -43,7 +43,7 @@ class ElbowLaw final : public JointLaw {
  private:
   control::SignIntegralLaw law_{0.067, 0.0, 0.0};
   double last_ = 0.0;
-  double rampFraction_ = 0.5;
+  double rampFraction_ = 1.0;  // MotionConfig::elbow_ramp_fraction
   double rampSeconds_ = 1.0;
   ApproachSpeedBound speedBound_;
   double target_ = 0.0;

@@ -38,8 +38,21 @@ struct MotionConfig {
   // virtual patient: the biceps range (a few uC) is crossed in seconds, and slower than 0.067 so the
   // forearm does not slide through the 1.5 Nm brake after the lock.
   double elbow_slope_uC = 0.04;
-  double elbow_ramp_s = 1.0;         // ramp-up before brake release (2.5.5)
-  double elbow_ramp_fraction = 0.5;  // to 50 % of the last activation's final intensity (2.5.5)
+  double elbow_ramp_s = 1.0;  // ramp-up before brake release (2.5.5)
+  // The ramp-up goes to this share of the charge the last activation ended (was locked) with. The paper
+  // (2.5.5) takes 50 %, "to prevent the forearm from rapidly falling down"; on the virtual patient half the
+  // charge is below the biceps' threshold or holding charge, and the forearm fell at 40-60 deg/s when the
+  // brake released, in extensions and flexions alike (S5's retract starts with a 4 deg flexion from 126
+  // deg: it fell 30 deg first, and a stop in that fall slid it 5.2 deg through the brake, docs/SAFETY.md
+  // "The arm never falls"). The whole charge held the forearm where it was locked, so releasing the brake
+  // does not drop it; the biceps carries the forearm through the movement and its decaying torque helps
+  // the brake after a stop. Against 0.5 (S1-S5 study, 25 trials / random cohort, 20 x 5, seed 1): reached
+  // 190 vs 190 of 200 / 622 of 684 vs 601 of 668, task success 25 vs 25 / 71 vs 66 of 100, task 50.7 vs
+  // 64.3 s / 45.4 vs 57.5 s, elbow slide after the lock p95 2.3 vs 4.9 / 3.3 vs 9.1 deg; mean exoskeleton
+  // error 1.83 vs 1.89 / 2.20 vs 2.00 cm (tracker 1.09 vs 1.01 / 1.07 vs 1.20). The whole charge for
+  // flexions only cost two task failures on S1-S5 and kept the 9 deg slides; for extensions only it kept
+  // S5's retract drop (5.6 deg).
+  double elbow_ramp_fraction = 1.0;
 
   // Beyond the paper: the error rule of the sign-integral joints judges the angle predicted this far
   // ahead (measured + velocity x lead), because their muscles keep pulling for the ~0.2 s of delay and
@@ -66,9 +79,10 @@ struct MotionConfig {
   // acts along it and its brake is stronger. approach_s 0.4 s: the speed falls to the minimum in the last
   // 2.4 deg; 0.35 s missed more, 0.5 s cost 3 s per task. The 6 deg/s minimum is above the velocity
   // estimate's noise (2.5 deg/s), so a joint near its target is never held still by noise.
-  // The elbow's extensions are not bounded this way: below the biceps' holding charge the forearm falls
-  // under gravity faster than a muscle with 0.1-0.3 s of delay can catch it (41 deg/s at the lock with or
-  // without the bound); the settle watch and the slip correction put them right.
+  // The elbow's extensions are bounded less well: once the charge falls below the biceps' holding charge
+  // the forearm sinks faster than a muscle with 0.1-0.3 s of delay can catch it (up to 39 deg/s from the
+  // whole lock charge, elbow_ramp_fraction; 41 deg/s at the lock, with or without the bound, when the
+  // ramp went to half of it); the settle watch and the slip correction put them right.
   double rotation_speed_limit_rad_s = 40.0 * kDeg;
   double elbow_speed_limit_rad_s = 25.0 * kDeg;
   double approach_s = 0.4;
@@ -132,6 +146,7 @@ inline MotionConfig paperMotionConfig() {
   c.rotation_speed_limit_rad_s = 0.0;
   c.elbow_speed_limit_rad_s = 0.0;
   c.elbow_correction_from_last_charge = false;
+  c.elbow_ramp_fraction = 0.5;  // 2.5.5: 50 % of the last intensity
   c.correct_settled_off = false;
   c.slip_correction = false;
   c.settle_s = 0.0;

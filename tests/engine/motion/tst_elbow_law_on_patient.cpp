@@ -1,8 +1,8 @@
 // The elbow law of paper 2.5.5 (sign integral, with the velocity lead of MotionConfig as
 // SequentialMover::configure sets it) on the virtual patient (S1, S3), the other two brakes locked: it must
 // end by the |error| < 1 deg rule for a reachable target, by saturation against the joint stop and by the
-// 15 s time-out when the law is too slow, hold the forearm on its first activation, and store its final
-// intensity for the next activation's ramp.
+// 15 s time-out when the law is too slow, hold the forearm on its first activation and on the activations
+// after a lock, and store its final intensity for the next activation's ramp.
 #include "engine/motion/elbow_law.h"
 #include "tests/engine/motion/law_on_patient.h"
 
@@ -80,7 +80,7 @@ class TstElbowLawOnPatient : public QObject {
   }
 
   // The first elbow activation of a session has no previous intensity; the middle of the calibrated
-  // biceps range stands in for it (as the trial set-up passes it on), so the law ramps to half of that.
+  // biceps range stands in for it (as the trial set-up passes it on), and the law ramps to that.
   // The forearm must not fall while the biceps charge builds up.
   void elbowFirstActivationHoldsTheForearm_data() { LawSubjects::addRows(); }
   void elbowFirstActivationHoldsTheForearm() {
@@ -102,14 +102,25 @@ class TstElbowLawOnPatient : public QObject {
     QVERIFY2(lowest > 55.0, qPrintable(QString("the forearm fell to %1 deg").arg(lowest)));
   }
 
-  void elbowStoresItsFinalIntensityAndRampsToHalfOfIt_data() { LawSubjects::addRows(); }
-  void elbowStoresItsFinalIntensityAndRampsToHalfOfIt() {
+  // Ours ramps to the whole charge the last activation ended with, the paper's controller to half of it.
+  void elbowStoresItsFinalIntensityAndRampsToIt_data() {
+    QTest::addColumn<QByteArray>("name");
+    QTest::addColumn<bool>("paper");
+    QTest::addColumn<double>("start");
+    for (const char* s : {"S1", "S3"}) {
+      QTest::addRow("%s reachstim", s) << QByteArray(s) << false << 4.0;
+      QTest::addRow("%s paper", s) << QByteArray(s) << true << 2.0;
+    }
+  }
+  void elbowStoresItsFinalIntensityAndRampsToIt() {
     QFETCH(QByteArray, name);
+    QFETCH(bool, paper);
+    QFETCH(double, start);
     auto& s = subjects_[name];
     const auto patient = motion_test::freshPatient(s);
     QVERIFY(patient);
     auto& p = *patient;
-    MotionConfig config;
+    const MotionConfig config = motionConfigFor(paper ? Controller::Paper : Controller::ReachStim);
     ElbowLaw law;
     law.configure(stim(s, Muscle::Biceps).max_uC, config);
     law.setLastIntensity(4.0);
@@ -119,21 +130,63 @@ class TstElbowLawOnPatient : public QObject {
     placeAt(p, {30 * kDeg, 0.2, 100 * kDeg});
     const ActivationRun run = runActivation(p, activation, Joint::Elbow, 120 * kDeg);
     QVERIFY(run.end != JointEnd::None && run.end != JointEnd::Aborted);
-    // 1 s ramp to 50 % of the previous final intensity (2 uC), brake locked; the integrator starts there.
+    // 1 s ramp to the start (4 or 2 uC), brake locked; the integrator starts there.
     int ramp = 0;
     for (const JointTick& t : run.ticks) {
       if (t.phase == JointPhase::RampUp) {
         ++ramp;
         QVERIFY(t.brake_locked);
-        QVERIFY(std::abs(t.signal - 2.0 * ramp / 25) < 1e-12);
+        QVERIFY(std::abs(t.signal - start * ramp / 25) < 1e-12);
       }
     }
     QCOMPARE(ramp, 25);
-    QVERIFY(std::abs(run.ticks[25].signal - 2.0) <= config.elbow_slope_uC + 1e-12);
-    // The final intensity is stored, and the next ramp goes to half of it.
+    QVERIFY(std::abs(run.ticks[25].signal - start) <= config.elbow_slope_uC + 1e-12);
+    // The final intensity is stored, and the next ramp goes to the same share of it.
     QCOMPARE(law.lastIntensity(), run.lastSignal);
-    QVERIFY(std::abs(law.rampTarget() - 0.5 * run.lastSignal) < 1e-12);
+    QVERIFY(std::abs(law.rampTarget() - start / 4.0 * run.lastSignal) < 1e-12);
     QCOMPARE(law.rampDuration(), run.lastSignal > 0.0 ? 1.0 : 0.0);
+  }
+
+  // The S5 / S3 trial's worst stop (docs/SAFETY.md "The arm never falls"): the forearm locked high after a
+  // flexion, then a small flexion further up (the retract's first elbow activation). Ramped to 50 % of the
+  // charge it was locked with (2.5.5), the biceps was below its threshold when the brake released and the
+  // forearm fell at 60 deg/s (here: 36 deg down at 58 deg/s on S1), and a stop in that fall slid it 5.2 deg
+  // through the brake. Ramped to the full charge (MotionConfig::elbow_ramp_fraction) it does not fall; and
+  // the extension back down starts with the biceps carrying the forearm, which then sinks at 39 deg/s at
+  // most on S1 and S3 (64-67 deg/s from half the charge).
+  void elbowAfterALockDoesNotDropTheForearm_data() { LawSubjects::addRows(); }
+  void elbowAfterALockDoesNotDropTheForearm() {
+    QFETCH(QByteArray, name);
+    auto& s = subjects_[name];
+    const auto patient = motion_test::freshPatient(s);
+    QVERIFY(patient);
+    auto& p = *patient;
+    MotionConfig config;
+    ElbowLaw law;
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    law.setLastIntensity(0.5 * (stim(s, Muscle::Biceps).threshold_uC + stim(s, Muscle::Biceps).max_uC));
+    JointActivation activation(law, config);
+    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
+    activation.setLockBand(config.elbow_lock_band_rad);
+    placeAt(p, {17 * kDeg, -10 * kDeg, 106 * kDeg});
+    QCOMPARE(runActivation(p, activation, Joint::Elbow, 126 * kDeg).end, JointEnd::Reached);
+    const auto fastestFall = [](const ActivationRun& run) {
+      double fastest = 0.0;
+      for (std::size_t i = 1; i < run.truth.size(); ++i) {
+        fastest = std::max(fastest, (run.truth[i - 1] - run.truth[i]) / kSamplePeriod);
+      }
+      return deg(fastest);
+    };
+    const double locked = deg(p.trueAngles()[index(Joint::Elbow)]);
+    const ActivationRun up = runActivation(p, activation, Joint::Elbow, (locked + 4.0) * kDeg);
+    const double lowest = deg(*std::min_element(up.truth.begin(), up.truth.end()));
+    const ActivationRun down = runActivation(p, activation, Joint::Elbow, 106 * kDeg);
+    qInfo("%s: locked at %.2f deg; the flexion went down to %.2f deg, the extension sank at up to %.1f deg/s",
+          name.constData(), locked, lowest, fastestFall(down));
+    QCOMPARE(up.end, JointEnd::Reached);
+    QVERIFY2(lowest > locked - 1.0, qPrintable(QString("the forearm fell to %1 deg").arg(lowest)));
+    QCOMPARE(down.end, JointEnd::Reached);
+    QVERIFY2(fastestFall(down) < 45.0, qPrintable(QString("%1 deg/s").arg(fastestFall(down))));
   }
 
   void elbowAgainstTheJointStopSaturates_data() { LawSubjects::addRows(); }

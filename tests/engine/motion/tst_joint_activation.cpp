@@ -479,7 +479,7 @@ class TstJointActivation : public QObject {
     elbow.setLastIntensity(12.0);
     JointActivation elbowActivation(elbow, config);
     elbowActivation.begin(kTarget, 0.3);
-    elbowActivation.step(0.3);  // 1 of 25 ramp samples toward 6 uC
+    elbowActivation.step(0.3);  // 1 of 25 ramp samples toward 12 uC (the whole last charge)
     elbowActivation.abort();
     QCOMPARE(elbow.lastIntensity(), 12.0);
   }

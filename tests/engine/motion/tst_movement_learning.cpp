@@ -33,7 +33,9 @@ class TstMovementLearning : public QObject {
   CalibratedSubject s1_;
 
   // The same movement (rotation inward and elbow flexion from the rest pose) repeated on one patient,
-  // with a rest between repetitions, as the task's repetitions are.
+  // with a rest between repetitions, as the task's repetitions are. As in the task, the arm is moved back
+  // (an elbow extension) before the next repetition, so that repetition's elbow does not start from the
+  // charge its own flexion was locked with, which is what learning would learn.
   std::vector<Repetition> repeat(bool learning, int times, MovementLearning* table = nullptr) {
     std::vector<Repetition> out;
     const auto patient = freshPatient(s1_);
@@ -62,6 +64,8 @@ class TstMovementLearning : public QObject {
       }
       out.push_back(r);
       holdLocked(*patient, 20.0);
+      runMovement(*patient, mover, MovementCommand::toAngles(start));
+      holdLocked(*patient, 2.0);
     }
     if (table) {
       *table = mover.learning();
@@ -126,9 +130,11 @@ class TstMovementLearning : public QObject {
     qInfo("with/without learning:%s", qPrintable(report));
     // The first repetition has nothing to start from: the same as without learning.
     QVERIFY2(std::abs(with[0].active_s - without[0].active_s) < 1e-9, qPrintable(report));
-    // The later ones start near the charges the movement needed: clearly faster on average (the shipped
-    // laws' slides after the lock and their corrections still vary from one repetition to the next) ...
-    QVERIFY2(withTime < 0.85 * withoutTime, qPrintable(report));
+    // The later ones start near the charges the movement needed: faster on average (the shipped laws'
+    // slides after the lock and their corrections still vary from one repetition to the next). Since the
+    // elbow's own start is the whole charge it was last locked with (MotionConfig::elbow_ramp_fraction),
+    // the margin is smaller: 4.50 vs 5.23 s here (with half of it 3.76 vs 6.94 s) ...
+    QVERIFY2(withTime < 0.9 * withoutTime, qPrintable(report));
     // ... and as accurate.
     QVERIFY2(withError < withoutError + 0.3, qPrintable(report));
     // What was learned stays inside the calibrated ranges.
