@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 using namespace reachstim;
@@ -29,6 +30,29 @@ namespace {
 // and 1.05 / 0.25 deg (S3) 1 s after the lock. Without the speed bound (80 ms lead, 1 deg band) the forearm
 // still moved when the brake locked and slid on through the 1.5 Nm brake: 7.85 / 5.28 and 8.19 / 4.33 deg.
 constexpr double kElbowAfterLockBound_deg = 1.5;
+
+using reachstim::motion_test::CalibratedSubject;
+
+// The elbow law and its activation on a fresh patient of one subject, set up as SequentialMover::configure
+// does (lead time, lock band), the law's last intensity `last_uC`.
+struct ElbowBench {
+  ElbowBench(const CalibratedSubject& s, const MotionConfig& c, double last_uC)
+      : patient(motion_test::freshPatient(s)), config(c) {
+    law.configure(stim(s, Muscle::Biceps).max_uC, config);
+    law.setLastIntensity(last_uC);
+    activation.setLeadTime(config.elbow_lead_s);
+    activation.setLockBand(config.elbow_lock_band_rad);
+  }
+  std::unique_ptr<sim::VirtualPatient> patient;
+  MotionConfig config;
+  ElbowLaw law;
+  JointActivation activation{law, config};
+};
+
+// The trial set-up's stand-in for the first activation's "last intensity": the middle of the biceps range.
+double standIn(const CalibratedSubject& s) {
+  return 0.5 * (stim(s, Muscle::Biceps).threshold_uC + stim(s, Muscle::Biceps).max_uC);
+}
 }  // namespace
 
 class TstElbowLawOnPatient : public QObject {
@@ -55,17 +79,11 @@ class TstElbowLawOnPatient : public QObject {
     QFETCH(double, fromDeg);
     QFETCH(double, toDeg);
     auto& s = subjects_[name];
-    const auto patient = motion_test::freshPatient(s);
-    QVERIFY(patient);
-    auto& p = *patient;
-    MotionConfig config;
-    ElbowLaw law;
-    law.configure(stim(s, Muscle::Biceps).max_uC, config);
-    JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
-    activation.setLockBand(config.elbow_lock_band_rad);
-    placeAt(p, {30 * kDeg, 0.2, fromDeg * kDeg});
-    const ActivationRun run = runActivation(p, activation, Joint::Elbow, toDeg * kDeg);
+    ElbowBench bench(s, MotionConfig{}, 0.0);
+    QVERIFY(bench.patient);
+    const MotionConfig& config = bench.config;
+    placeAt(*bench.patient, {30 * kDeg, 0.2, fromDeg * kDeg});
+    const ActivationRun run = runActivation(*bench.patient, bench.activation, Joint::Elbow, toDeg * kDeg);
     QCOMPARE(run.end, JointEnd::Reached);
     QVERIFY2(metTheErrorRule(run, toDeg * kDeg, config.elbow_lead_s, config.elbow_lock_band_rad),
              qPrintable(QString::number(deg(run.measuredAtEnd))));
@@ -86,17 +104,10 @@ class TstElbowLawOnPatient : public QObject {
   void elbowFirstActivationHoldsTheForearm() {
     QFETCH(QByteArray, name);
     auto& s = subjects_[name];
-    const auto patient = motion_test::freshPatient(s);
-    QVERIFY(patient);
-    auto& p = *patient;
-    MotionConfig config;
-    ElbowLaw law;
-    law.configure(stim(s, Muscle::Biceps).max_uC, config);
-    law.setLastIntensity(0.5 * (stim(s, Muscle::Biceps).threshold_uC + stim(s, Muscle::Biceps).max_uC));
-    JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);
-    placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
-    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
+    ElbowBench bench(s, MotionConfig{}, standIn(s));
+    QVERIFY(bench.patient);
+    placeAt(*bench.patient, {30 * kDeg, 0.2, 60 * kDeg});
+    const ActivationRun run = runActivation(*bench.patient, bench.activation, Joint::Elbow, 80 * kDeg);
     QVERIFY(run.end != JointEnd::None);
     const double lowest = deg(*std::min_element(run.truth.begin(), run.truth.end()));
     QVERIFY2(lowest > 55.0, qPrintable(QString("the forearm fell to %1 deg").arg(lowest)));
@@ -117,18 +128,12 @@ class TstElbowLawOnPatient : public QObject {
     QFETCH(bool, paper);
     QFETCH(double, start);
     auto& s = subjects_[name];
-    const auto patient = motion_test::freshPatient(s);
-    QVERIFY(patient);
-    auto& p = *patient;
-    const MotionConfig config = motionConfigFor(paper ? Controller::Paper : Controller::ReachStim);
-    ElbowLaw law;
-    law.configure(stim(s, Muscle::Biceps).max_uC, config);
-    law.setLastIntensity(4.0);
-    JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
-    activation.setLockBand(config.elbow_lock_band_rad);
-    placeAt(p, {30 * kDeg, 0.2, 100 * kDeg});
-    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 120 * kDeg);
+    ElbowBench bench(s, motionConfigFor(paper ? Controller::Paper : Controller::ReachStim), 4.0);
+    QVERIFY(bench.patient);
+    const MotionConfig& config = bench.config;
+    const ElbowLaw& law = bench.law;
+    placeAt(*bench.patient, {30 * kDeg, 0.2, 100 * kDeg});
+    const ActivationRun run = runActivation(*bench.patient, bench.activation, Joint::Elbow, 120 * kDeg);
     QVERIFY(run.end != JointEnd::None && run.end != JointEnd::Aborted);
     // 1 s ramp to the start (4 or 2 uC), brake locked; the integrator starts there.
     int ramp = 0;
@@ -158,16 +163,10 @@ class TstElbowLawOnPatient : public QObject {
   void elbowAfterALockDoesNotDropTheForearm() {
     QFETCH(QByteArray, name);
     auto& s = subjects_[name];
-    const auto patient = motion_test::freshPatient(s);
-    QVERIFY(patient);
-    auto& p = *patient;
-    MotionConfig config;
-    ElbowLaw law;
-    law.configure(stim(s, Muscle::Biceps).max_uC, config);
-    law.setLastIntensity(0.5 * (stim(s, Muscle::Biceps).threshold_uC + stim(s, Muscle::Biceps).max_uC));
-    JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
-    activation.setLockBand(config.elbow_lock_band_rad);
+    ElbowBench bench(s, MotionConfig{}, standIn(s));
+    QVERIFY(bench.patient);
+    auto& p = *bench.patient;
+    JointActivation& activation = bench.activation;
     placeAt(p, {17 * kDeg, -10 * kDeg, 106 * kDeg});
     QCOMPARE(runActivation(p, activation, Joint::Elbow, 126 * kDeg).end, JointEnd::Reached);
     const auto fastestFall = [](const ActivationRun& run) {
@@ -193,19 +192,12 @@ class TstElbowLawOnPatient : public QObject {
   void elbowAgainstTheJointStopSaturates() {
     QFETCH(QByteArray, name);
     auto& s = subjects_[name];
-    const auto patient = motion_test::freshPatient(s);
-    QVERIFY(patient);
-    auto& p = *patient;
-    MotionConfig config;
-    ElbowLaw law;
-    law.configure(stim(s, Muscle::Biceps).max_uC, config);
-    law.setLastIntensity(stim(s, Muscle::Biceps).max_uC);
-    JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
-    activation.setLockBand(config.elbow_lock_band_rad);
+    ElbowBench bench(s, MotionConfig{}, stim(s, Muscle::Biceps).max_uC);
+    QVERIFY(bench.patient);
+    const ElbowLaw& law = bench.law;
     // The exoskeleton's elbow stops at 152 deg; 160 deg cannot be reached however hard the biceps pulls.
-    placeAt(p, {30 * kDeg, 0.2, 140 * kDeg});
-    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 160 * kDeg);
+    placeAt(*bench.patient, {30 * kDeg, 0.2, 140 * kDeg});
+    const ActivationRun run = runActivation(*bench.patient, bench.activation, Joint::Elbow, 160 * kDeg);
     QCOMPARE(run.end, JointEnd::Saturated);
     QCOMPARE(run.lastSignal, stim(s, Muscle::Biceps).max_uC);
     QVERIFY(deg(maxFrom(run.truth, 0)) < 153.0);
@@ -216,18 +208,12 @@ class TstElbowLawOnPatient : public QObject {
   void elbowTooSlowTimesOut() {
     QFETCH(QByteArray, name);
     auto& s = subjects_[name];
-    const auto patient = motion_test::freshPatient(s);
-    QVERIFY(patient);
-    auto& p = *patient;
     MotionConfig config;
     config.elbow_slope_uC = 0.0067;  // the paper's printed 6.7 nAs per sample, read literally
-    ElbowLaw law;
-    law.configure(stim(s, Muscle::Biceps).max_uC, config);
-    JointActivation activation(law, config);
-    activation.setLeadTime(config.elbow_lead_s);  // as SequentialMover::configure sets them
-    activation.setLockBand(config.elbow_lock_band_rad);
-    placeAt(p, {30 * kDeg, 0.2, 60 * kDeg});
-    const ActivationRun run = runActivation(p, activation, Joint::Elbow, 80 * kDeg);
+    ElbowBench bench(s, config, 0.0);
+    QVERIFY(bench.patient);
+    placeAt(*bench.patient, {30 * kDeg, 0.2, 60 * kDeg});
+    const ActivationRun run = runActivation(*bench.patient, bench.activation, Joint::Elbow, 80 * kDeg);
     QCOMPARE(run.end, JointEnd::TimedOut);
     QCOMPARE(run.activeTicks, 376);  // > 15 s
     // It was still climbing: neither bound held the signal for 2 s.
