@@ -186,10 +186,6 @@ void SequentialMover::beginActivation(int joint, const JointArray& measured, boo
   correcting_[static_cast<std::size_t>(joint)] = correction;
   JointLaw& law = *laws_[static_cast<std::size_t>(joint)];
   law.setLearnedStart(std::nan(""));  // nothing left over from an activation that was aborted in its ramp
-  if (correction && joint == kElbow && setup_.config.elbow_correction_from_last_charge) {
-    // The forearm stood still on the charge it was locked with: 50 % of it (2.5.5) drops it first.
-    law.setLearnedStart(elbowLaw_.lastIntensity());
-  }
   const bool learns = !correction && learningKey_ >= 0 && law.learnable();
   if (learns) {
     pendingDefault_[static_cast<std::size_t>(joint)] = law.ownStart();
