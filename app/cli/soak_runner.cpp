@@ -195,6 +195,9 @@ Result<SoakResult> runSoak(const tasks::TaskDefinition& task, const SoakOptions&
       {"not_run", totals.notRun},
       {"violations", totals.violations},
       {"property_holds", totals.violations == 0 && totals.notRun == 0},
+      // The same over the trials that ran: a subject refused at its set-up (with its reason) has no trial
+      // to check, and `property_holds` counts it against the run.
+      {"property_holds_on_checked", totals.violations == 0 && totals.checked > 0},
       {"trials_over_max", totals.overMax},
       {"trials_not_safe_within_one_tick", totals.unsafe},
       {"trials_with_unreported_drift", totals.unreported},

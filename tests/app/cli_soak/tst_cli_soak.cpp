@@ -112,6 +112,7 @@ class TstCliSoak : public QObject {
     QCOMPARE(summary["violations"].toInt(), 0);
     QCOMPARE(summary["not_run"].toInt(), 0);
     QVERIFY(summary["property_holds"].toBool());
+    QVERIFY(summary["property_holds_on_checked"].toBool());
     int slips = 0, outcomes = 0;
     double ratio = 0;
     for (int i = 0; i < kTrials; ++i) {
