@@ -27,6 +27,16 @@ struct MotionConfig {
   // 25 Hz are 6 s; we take the 3 s (N = 75), which the virtual patient follows within the 1 deg band.
   int reference_transition_samples = 75;
 
+  // Beyond the paper: the shoulder's law may lower the medial deltoid's charge to zero, not only to its
+  // threshold (paper 2.5.2 bounds the RST's output to [threshold, maximum]). The set-up's threshold is where
+  // the therapist sees the contraction (a few per cent of the fibres, docs/VIRTUAL_PATIENT.md), so at it the
+  // deltoid still pulls: where the weight support nearly balances the arm the shoulder could not sink below
+  // about 23 deg (random cohort seed 1, R15: every `rest` ended saturated 5-9 cm off) and 28 of the cohort's
+  // movements ended saturated at the threshold on the way down. Down to zero the muscle relaxes and the
+  // supported arm sinks under the law's control: S1-S5 200 of 200 reached (was 194), task success 25 of 25
+  // (24), task 45.1 s (47.7); cohort 765 of 789 reached (749), success 98 of 100 (91), 47.9 s (50.0).
+  bool shoulder_relaxes_to_zero = true;
+
   // Shoulder horizontal rotation (2.5.4). The paper prints c_r = 0.3 uC per sample; on the virtual patient
   // that drives the rotation into the 1 deg band at 40-60 deg/s with the deltoid near its maximum, and the
   // muscle's delay then slides the joint 10-20 deg through the 2.5 Nm brake after the lock. 0.1 uC per
@@ -149,6 +159,7 @@ inline MotionConfig paperMotionConfig() {
   c.rotation_speed_limit_rad_s = 0.0;
   c.elbow_speed_limit_rad_s = 0.0;
   c.elbow_slip_catch = false;
+  c.shoulder_relaxes_to_zero = false;
   c.elbow_ramp_fraction = 0.5;  // 2.5.5: 50 % of the last intensity
   c.correct_settled_off = false;
   c.slip_correction = false;

@@ -23,8 +23,11 @@ SequentialMover::SequentialMover()
 void SequentialMover::configure(const MoverSetup& setup) {
   setup_ = setup;
   const auto& stim = setup_.stimulation;
-  shoulderLaw_.configure(setup_.shoulder, muscle(stim, Muscle::DeltoidMedial).threshold_uC,
-                         muscle(stim, Muscle::DeltoidMedial).max_uC, setup_.config);
+  // The shoulder's charge bottoms out at the threshold (the paper) or at zero (ours: MotionConfig).
+  const double shoulderMin_uC =
+      setup_.config.shoulder_relaxes_to_zero ? 0.0 : muscle(stim, Muscle::DeltoidMedial).threshold_uC;
+  shoulderLaw_.configure(setup_.shoulder, shoulderMin_uC, muscle(stim, Muscle::DeltoidMedial).max_uC,
+                         setup_.config);
   rotationLaw_.configure(setup_.config.rotation_slope_uC, muscle(stim, Muscle::DeltoidAnterior).max_uC,
                          muscle(stim, Muscle::DeltoidPosterior).max_uC, setup_.config.rotation_learned_ramp_s,
                          approachSpeedBound(setup_.config.rotation_speed_limit_rad_s, setup_.config));

@@ -112,16 +112,16 @@ class TstCliStudyShort : public QObject {
     QCOMPARE(paper_.movements, 40);
   }
 
-  // README (5 trials, learning on): 0.4 cm via exoskeleton, 1.0 cm via tracker, object 1.0 cm, 47.7 s, 194 /
-  // 200 reached, 24 / 25 trials succeeded. One trial per subject cannot learn: seeds 1-6 of this short study
-  // measured 0.33-0.42 / 0.96-1.06 / 0.87-1.04 cm, 50.4-56.2 s, 0.975, 4-5 of 5 succeeded (with the 12
-  // poses recorded resting in the shells, the elbow's slip catch and its whole-charge ramp; before them,
-  // without the tracker correction, 0.4 / 2.7-2.9 / 0.8-0.9 cm, 56.5-62.1 s, 0.95-0.98).
+  // README (5 trials, learning on): 0.2 cm via exoskeleton, 0.9 cm via tracker, object 0.6 cm, 45.1 s, 200 /
+  // 200 reached, 25 / 25 trials succeeded. One trial per subject cannot learn: seeds 1-6 of this short study
+  // measured 0.24-0.31 / 0.87-0.97 / 0.49-0.81 cm, 50.6-52.9 s, 1.0, 5 of 5 succeeded (with the 12 poses
+  // recorded resting in the shells, the elbow's slip catch and whole-charge ramp, the shoulder relaxing to
+  // zero; before them, without the tracker correction, 0.4 / 2.7-2.9 / 0.8-0.9 cm, 56.5-62.1 s, 0.95-0.98).
   void oursStaysWhereTheReadmeSays() {
-    VERIFY_WITHIN(ours_.all_exo_cm, 0.2, 0.7, "all positions via exoskeleton [cm]");
-    VERIFY_WITHIN(ours_.all_tracker_cm, 0.6, 1.6, "all positions via tracker [cm]");
-    VERIFY_WITHIN(ours_.object_exo_cm, 0.4, 1.4, "object via exoskeleton [cm]");
-    VERIFY_WITHIN(ours_.total_s, 45.0, 62.0, "total task time [s]");
+    VERIFY_WITHIN(ours_.all_exo_cm, 0.1, 0.6, "all positions via exoskeleton [cm]");
+    VERIFY_WITHIN(ours_.all_tracker_cm, 0.6, 1.5, "all positions via tracker [cm]");
+    VERIFY_WITHIN(ours_.object_exo_cm, 0.3, 1.2, "object via exoskeleton [cm]");
+    VERIFY_WITHIN(ours_.total_s, 45.0, 60.0, "total task time [s]");
     VERIFY_WITHIN(ours_.reached_share, 0.9, 1.0, "share of movements reached");
     VERIFY_WITHIN(ours_.success_fraction, 0.6, 1.0, "task success");
     VERIFY_WITHIN(paper_.success_fraction, 0.0, 0.2, "task success of the paper's controller");
@@ -140,7 +140,7 @@ class TstCliStudyShort : public QObject {
   // The harder patient: the tracker sees the arm inside the shells and the camera's own error, so with the
   // paper's hand-held calibration poses it is centimetres worse than the exoskeleton, as in the paper (2.3
   // cm; measured 1.45-1.81 cm over seeds 1-6). Ours records the poses with the arm resting in its shells,
-  // so the fit takes the sag in: 0.56-0.66 cm over the same seeds.
+  // so the fit takes the sag in: 0.56-0.72 cm over the same seeds.
   void trackerIsWorseThanTheExoskeletonAsInThePaper() {
     const double paperGap = paper_.all_tracker_cm - paper_.all_exo_cm;
     const double oursGap = ours_.all_tracker_cm - ours_.all_exo_cm;
