@@ -411,6 +411,42 @@ class TstSequentialMover : public QObject {
     QCOMPARE(mover.step(q).command.charge_uC[index(Muscle::Biceps)], 0.0);
   }
 
+  // A shoulder that does not sink (a weight support that nearly balances the arm, the cohort's R15): lowering
+  // it, our law relaxes the medial deltoid below its set-up threshold, down to zero
+  // (MotionConfig::shoulder_relaxes_to_zero); the paper's stays at the threshold, still contracting.
+  void aShoulderThatDoesNotSinkIsRelaxedBelowItsThreshold_data() {
+    QTest::addColumn<bool>("relaxes");
+    QTest::newRow("ours") << true;
+    QTest::newRow("paper's bound") << false;
+  }
+  void aShoulderThatDoesNotSinkIsRelaxedBelowItsThreshold() {
+    QFETCH(bool, relaxes);
+    MoverSetup setup = setupFor(true);
+    setup.config.shoulder_relaxes_to_zero = relaxes;
+    SequentialMover mover;
+    prepare(mover, setup);
+    const double threshold = muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC;
+    const JointArray q{40 * kDeg, 0.0, 60 * kDeg};  // stays where it is, however the law drives it
+    mover.step(q);
+    QVERIFY(mover.start(MovementCommand::toAngles({20 * kDeg, 0.0, 60 * kDeg}), q));
+    double lowest = 1e9;
+    for (int i = 0; i < 400 && mover.busy(); ++i) {
+      const MoverTick tick = mover.step(q);
+      if (tick.active_joint == 0 && tick.phase == JointPhase::Active) {
+        lowest = std::min(lowest, tick.command.charge_uC[index(Muscle::DeltoidMedial)]);
+      }
+    }
+    QVERIFY(lowest < 1e9);  // the shoulder's law ran
+    if (relaxes) {
+      QVERIFY2(lowest < 0.5 * threshold,
+               qPrintable(QString("lowest %1 uC, threshold %2").arg(lowest).arg(threshold)));
+      QVERIFY(lowest >= 0.0);
+    } else {
+      QVERIFY2(std::abs(lowest - threshold) < 1e-9,
+               qPrintable(QString("lowest %1 uC, threshold %2").arg(lowest).arg(threshold)));
+    }
+  }
+
   void slipOnALockedJointIsWatchedAndCorrected_data() {
     QTest::addColumn<bool>("correction");
     QTest::addColumn<double>("rotationSlope");
