@@ -97,8 +97,9 @@ ArmSystemSetup armSystemSetup(const SetupResult& setup, bool slipCorrection, mot
     s.safety.max_charge_uC[index(m)] = muscle(setup.stimulation, m).max_uC;
   }
   s.shoulder_intensity_uC = muscle(setup.stimulation, Muscle::DeltoidMedial).threshold_uC;
-  // The first elbow activation ramps to half of this (paper 2.5.5); with 0 the forearm would drop at the
-  // first release, so the middle of the calibrated biceps range stands in for "the last activation".
+  // The first elbow activation ramps to this (ours; half of it with the paper's 2.5.5,
+  // MotionConfig::elbow_ramp_fraction); with 0 the forearm would drop at the first release, so the middle of
+  // the calibrated biceps range stands in for "the last activation".
   const auto& biceps = muscle(setup.stimulation, Muscle::Biceps);
   s.elbow_intensity_uC = 0.5 * (biceps.threshold_uC + biceps.max_uC);
   return s;
