@@ -374,7 +374,7 @@ void SetupController::updatePoses(const bedside::ActivityStatus& status) {
 void SetupController::updateShoulder(const bedside::ActivityStatus& status) {
   using S = setup::StepResponseProcedure::State;
   const auto state = static_cast<S>(status.step.state);
-  shoulder_.running = state != S::Idle && state != S::Recorded && state != S::Stopped;
+  shoulder_.running = setup::StepResponseProcedure::running(state);
   shoulder_.recorded = state == S::Recorded;
   shoulder_.progress = status.step.progress;
   shoulder_.low_uC = status.step.low_uC;

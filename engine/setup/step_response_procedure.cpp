@@ -33,9 +33,9 @@ void StepResponseProcedure::stop() {
   state_ = State::Stopped;
 }
 
-bool StepResponseProcedure::running() const {
-  return state_ == State::RampingIn || state_ == State::Holding || state_ == State::Stepping ||
-         state_ == State::Lowering;
+bool StepResponseProcedure::running(State state) {
+  return state == State::RampingIn || state == State::Holding || state == State::Stepping ||
+         state == State::Lowering;
 }
 
 double StepResponseProcedure::progress() const {

@@ -80,8 +80,9 @@ class StepResponseProcedure {
   ActuatorCommand step(const SensorFrame& frame);
 
   State state() const { return state_; }
-  // Stimulating or moving the arm (RampingIn .. Lowering).
-  bool running() const;
+  // Stimulating or moving the arm (RampingIn .. Lowering); the static one for a published state.
+  static bool running(State state);
+  bool running() const { return running(state_); }
   double lowCharge() const { return low_; }
   double highCharge() const { return high_; }
   const std::vector<double>& charges() const { return charges_; }
