@@ -120,16 +120,12 @@ void PoseActivity::handle(const Command& command, const SensorFrame&, double now
 }
 
 ActuatorCommand PoseActivity::propose(const SensorFrame& frame, double now_s) noexcept {
-  int recording = -1;
-  for (int i = 0; i < procedure_.poseCount(); ++i) {
-    if (procedure_.state(i) == setup::PoseCalibrationProcedure::PoseState::Recording) {
-      recording = i;
-    }
-  }
+  const int recording = procedure_.recordingPose();
   const bool resting = recording >= 0 && procedure_.loading(recording) == setup::PoseLoading::RestingInShells;
   // Brakes released while the hands move or hold the arm; locked while a pose records resting.
   const ActuatorCommand free = procedure_.step(frame);
-  if (resting && procedure_.loading(recording) == setup::PoseLoading::CarriedByHands && backends_.hands) {
+  const bool fellBack = resting && procedure_.loading(recording) == setup::PoseLoading::CarriedByHands;
+  if (fellBack && backends_.hands) {
     hands_.place(frame.angles, false, now_s);  // the brakes could not hold it: the therapist takes the arm
   }
   if (!backends_.hands) {
@@ -145,15 +141,13 @@ void PoseActivity::fill(ActivityStatus& status) const noexcept {
   PoseStatus& p = status.poses;
   p.count = procedure_.poseCount();
   p.next_pending = procedure_.nextPending();
+  p.recording = procedure_.recordingPose();
   const auto& recorded = procedure_.recorded();
   for (int i = 0; i < p.count; ++i) {
     const auto state = procedure_.state(i);
     PoseSlot& slot = p.poses[static_cast<std::size_t>(i)];
     slot.state = static_cast<std::uint8_t>(state);
     slot.hand_held = procedure_.loading(i) == setup::PoseLoading::CarriedByHands;
-    if (state == setup::PoseCalibrationProcedure::PoseState::Recording) {
-      p.recording = i;
-    }
     const CalibrationPose& pose = recorded[static_cast<std::size_t>(i)];
     slot.angles = {pose.angles.x(), pose.angles.y(), pose.angles.z()};
     slot.hand_k = {pose.hand_k.x(), pose.hand_k.y(), pose.hand_k.z()};
@@ -222,8 +216,7 @@ void TeachActivity::handle(const Command& command, const SensorFrame&, double no
       break;
     case SetupCommand::Teach:
       if (!handsBusy(hands_.state()) && (command.argument == kTeachRest || command.argument == kTeachMouth)) {
-        averager_.restart();
-        holding_.start();
+        recording_.start();
         taught_.teaching = command.argument;
       }
       break;
@@ -235,17 +228,16 @@ void TeachActivity::handle(const Command& command, const SensorFrame&, double no
 ActuatorCommand TeachActivity::propose(const SensorFrame& frame, double now_s) noexcept {
   if (taught_.teaching >= 0) {
     const auto which = static_cast<std::size_t>(taught_.teaching);
-    averager_.add(frame);
-    const auto held = holding_.step(frame);
-    if (held == setup::HoldingCheck::State::Slid) {
+    const auto state = recording_.step(frame);
+    if (state == setup::TeachRecording::State::Slid) {
       taught_.cannot_hold[which] = true;
       taught_.taught[which] = false;  // the pose asked for is not where the arm stays
-      taught_.slid_joint[which] = holding_.slidJoint();
-      taught_.slid_rad[which] = holding_.slid_rad();
+      taught_.slid_joint[which] = recording_.slidJoint();
+      taught_.slid_rad[which] = recording_.slid_rad();
       taught_.teaching = -1;
       hands_.place(frame.angles, false, now_s);  // the therapist takes the arm before it slides on
-    } else if (averager_.complete() && held == setup::HoldingCheck::State::Held) {
-      const Eigen::Vector3d mean = averager_.meanAngles();
+    } else if (state == setup::TeachRecording::State::Taught) {
+      const Eigen::Vector3d mean = recording_.meanAngles();
       taught_.angles[which] = {mean.x(), mean.y(), mean.z()};
       taught_.taught[which] = true;
       taught_.cannot_hold[which] = false;

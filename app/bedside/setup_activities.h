@@ -9,10 +9,9 @@
 
 #include "app/bedside/supervised_activity.h"
 #include "app/bedside/threshold_poses.h"
-#include "engine/setup/holding_check.h"
-#include "engine/setup/pose_averager.h"
 #include "engine/setup/pose_calibration_procedure.h"
 #include "engine/setup/step_response_procedure.h"
+#include "engine/setup/teach_recording.h"
 #include "engine/setup/threshold_procedure.h"
 
 #include <Eigen/Core>
@@ -97,8 +96,7 @@ class TeachActivity final : public SupervisedActivity {
   void fill(ActivityStatus& status) const noexcept override;
   bool busy() const noexcept override { return taught_.teaching >= 0; }
 
-  setup::PoseAverager averager_;
-  setup::HoldingCheck holding_;
+  setup::TeachRecording recording_;
   TeachStatus taught_;
 };
 

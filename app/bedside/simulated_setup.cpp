@@ -5,8 +5,8 @@
 #include "engine/kinematics/calibration_poses.h"
 #include "engine/kinematics/joint_limits.h"
 #include "engine/setup/holding_check.h"
-#include "engine/setup/pose_averager.h"
 #include "engine/setup/pose_calibration_procedure.h"
+#include "engine/setup/teach_recording.h"
 #include "engine/setup/threshold_procedure.h"
 
 #include <cmath>
@@ -189,26 +189,24 @@ Result<JointArray> teach(HeadlessBedside& bedside, const char* what, const Joint
   }
   // The second averaged with the brakes locked and the hands off is also the holding check: a pose whose
   // locked joint slides is not taught, and the arm is not left to slide on.
-  setup::PoseAverager averager;
-  setup::HoldingCheck holding;
-  holding.start();
-  while (!averager.complete() || holding.state() == setup::HoldingCheck::State::Watching) {
+  setup::TeachRecording recording;
+  recording.start();
+  while (recording.state() == setup::TeachRecording::State::Recording) {
     const bool running = bedside.tick([&](const SensorFrame& frame) {
-      averager.add(frame);
-      holding.step(frame);
+      recording.step(frame);
       return ActuatorCommand::safe();
     });
     if (!running) {
       return safetyStop(bedside, "during teach-in");
     }
-    if (holding.state() == setup::HoldingCheck::State::Slid) {
-      // The therapist takes the arm again and carries it to rest, keeping hold of it: the set-up ends.
-      bedside.placeArm(options.rest, options.guide_speed_rad_s, 20.0, false);
-      return Error{"teach-in: " +
-                   setup::teachCannotHoldMessage(what, holding.slidJoint(), holding.slid_rad())};
-    }
   }
-  const Eigen::Vector3d mean = averager.meanAngles();
+  if (recording.state() == setup::TeachRecording::State::Slid) {
+    // The therapist takes the arm again and carries it to rest, keeping hold of it: the set-up ends.
+    bedside.placeArm(options.rest, options.guide_speed_rad_s, 20.0, false);
+    return Error{"teach-in: " +
+                 setup::teachCannotHoldMessage(what, recording.slidJoint(), recording.slid_rad())};
+  }
+  const Eigen::Vector3d mean = recording.meanAngles();
   return JointArray{mean[0], mean[1], mean[2]};
 }
 

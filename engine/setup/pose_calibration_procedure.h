@@ -54,6 +54,8 @@ class PoseCalibrationProcedure {
   // The first pose not yet recorded, or -1 when all are.
   int nextPending() const;
   bool allRecorded() const { return nextPending() < 0 && recording_ < 0; }
+  // The pose now recording, or -1.
+  int recordingPose() const { return recording_; }
 
   // Therapist: the arm is at pose i and held still (CarriedByHands) or resting in its shells with the hands
   // off (RestingInShells); averaging starts with the next tick (after kSettleTicks when resting).

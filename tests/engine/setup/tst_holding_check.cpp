@@ -1,7 +1,9 @@
 // The holding check of the teach-in (engine/setup/holding_check.h): an arm the locked brakes hold is Held
 // after the watched second, one that slides past the limit is Slid with the joint and how far, invalid
-// readings neither anchor nor count, and the message names the pose, the joint and the slide.
+// readings neither anchor nor count, and the message names the pose, the joint and the slide. The teach-in's
+// recording (engine/setup/teach_recording.h) averages the held second and stops on a slide.
 #include "engine/setup/holding_check.h"
+#include "engine/setup/teach_recording.h"
 
 #include <QtTest>
 
@@ -10,6 +12,7 @@
 
 using namespace reachstim;
 using reachstim::setup::HoldingCheck;
+using reachstim::setup::TeachRecording;
 
 namespace {
 
@@ -28,6 +31,31 @@ class TstHoldingCheck : public QObject {
   Q_OBJECT
 
  private slots:
+  void aTaughtPoseIsTheMeanOfTheHeldSecondAndASlidOneIsNotTaught() {
+    TeachRecording still;
+    QCOMPARE(still.step(at(0.5, 0.2, 1.0)), TeachRecording::State::Idle);
+    still.start();
+    int ticks = 0;
+    while (still.state() == TeachRecording::State::Recording && ticks < 100) {
+      still.step(at(0.5 + (ticks % 2 ? 0.001 : -0.001), 0.2, 1.0));
+      ++ticks;
+    }
+    QCOMPARE(still.state(), TeachRecording::State::Taught);
+    QCOMPARE(ticks, 25);  // the averager's 25 samples and the holding check's second end together
+    QVERIFY((still.meanAngles() - Eigen::Vector3d(0.5, 0.2, 1.0)).norm() < 1e-3);
+
+    TeachRecording sliding;
+    sliding.start();
+    ticks = 0;
+    while (sliding.state() == TeachRecording::State::Recording && ticks < 100) {
+      sliding.step(at(0.6, 0.87, 2.2 - ticks * 0.3 * kDeg));
+      ++ticks;
+    }
+    QCOMPARE(sliding.state(), TeachRecording::State::Slid);
+    QCOMPARE(sliding.slidJoint(), Joint::Elbow);
+    QVERIFY(sliding.slid_rad() > 2 * kDeg);
+  }
+
   void idleUntilStarted() {
     HoldingCheck check;
     QCOMPARE(check.step(at(0.5, 0.2, 1.0)), HoldingCheck::State::Idle);
