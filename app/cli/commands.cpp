@@ -37,7 +37,8 @@ constexpr Command kCommands[] = {
      QT_TRANSLATE_NOOP("Cli", "9-parameter kinematic calibration"), runCalibrateCommand},
     {"trial",
      "trial --subject S1 --task drinking [--repeat 5] [--seed N] [--controller paper|reachstim] "
-     "[--no-slip-correction] [--no-tracker-correction] [--no-learning] [--rest S] [--fatigue-factor X] "
+     "[--no-slip-correction] [--no-tracker-correction] [--calibration-poses resting|held] [--no-learning] "
+     "[--rest S] [--fatigue-factor X] "
      "[--reidentify off|auto] [--realtime] "
      "[--calibration FILE] [--db FILE [--patient CODE [--date YYYY-MM-DD]]] "
      "[--stimulator SPEC --exoskeleton SPEC --calibration FILE [--object NAME=X,Y,Z]] [--tracker SPEC] "
@@ -45,8 +46,8 @@ constexpr Command kCommands[] = {
      QT_TRANSLATE_NOOP("Cli", "headless trials on a virtual patient, with their report files"),
      runTrialCommand},
     {"study",
-     "study [--controller paper|reachstim] [--no-slip-correction] [--no-tracker-correction] [--repeat 5] "
-     "[--seed N] --out DIR",
+     "study [--controller paper|reachstim] [--no-slip-correction] [--no-tracker-correction] "
+     "[--calibration-poses resting|held] [--repeat 5] [--seed N] --out DIR",
      QT_TRANSLATE_NOOP("Cli", "S1-S5 x 5 trials, Tables 2-4"), runStudyCommand},
     {"export", "export --db FILE (--trial last|ID | --session ID) --out DIR",
      QT_TRANSLATE_NOOP("Cli", "stored trial(s) as report files"), runExportCommand},
