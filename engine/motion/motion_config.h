@@ -31,11 +31,15 @@ struct MotionConfig {
   // threshold (paper 2.5.2 bounds the RST's output to [threshold, maximum]). The set-up's threshold is where
   // the therapist sees the contraction (a few per cent of the fibres, docs/VIRTUAL_PATIENT.md), so at it the
   // deltoid still pulls: where the weight support nearly balances the arm the shoulder could not sink below
-  // about 23 deg (random cohort seed 1, R15: every `rest` ended saturated 5-9 cm off) and 28 of the cohort's
-  // movements ended saturated at the threshold on the way down. Down to zero the muscle relaxes and the
-  // supported arm sinks under the law's control: S1-S5 200 of 200 reached (was 194), task success 25 of 25
-  // (24), task 45.1 s (47.7); cohort 765 of 789 reached (749), success 98 of 100 (91), 47.9 s (50.0).
+  // about 23 deg (random cohort seed 1, R15: every `rest` ended saturated 5-9 cm off).
+  // The bound drops to zero only once the output has sat on the threshold for shoulder_relax_after_s with
+  // the arm above its reference, i.e. only when the threshold itself holds the arm up. From the start of
+  // every activation (the last stop's rule) the RST drove the charge through the muscle's dead zone below
+  // the threshold, which its linear model does not know: on cohort seed 2, R06's shoulder then swung 3 deg
+  // between zero and the maximum and the jolts slid the locked elbow 10 deg through its brake. Measured
+  // with the elbow catch below, after 0.5 s seed 1 completed 99 of 100 trials, after 1 s 100 of 100.
   bool shoulder_relaxes_to_zero = true;
+  double shoulder_relax_after_s = 1.0;
 
   // Shoulder horizontal rotation (2.5.4). The paper prints c_r = 0.3 uC per sample; on the virtual patient
   // that drives the rotation into the 1 deg band at 40-60 deg/s with the deltoid near its maximum, and the
@@ -104,12 +108,15 @@ struct MotionConfig {
   bool slip_correction = true;
   double slip_threshold_rad = 1.5 * kDeg;
   int max_corrections_per_joint = 2;
-  // A locked elbow that slides down through its brake (gravity extends it) while another joint moves is
-  // caught at once: the biceps gets the charge the forearm was locked with, the brake stays locked, until
-  // the elbow's own activation takes over or the movement ends. The forearm's load at a flexed elbow and low
-  // shoulder can exceed the brake's kinetic torque (0.75 x static), so once it starts to slide it does not
-  // stop by itself, and the slip correction after the moving joint came too late: on the random cohort
-  // (seed 1) 26 of 100 trials ended in an elbow slide over the supervisor's 10 deg.
+  // A locked elbow that slides down through its brake (gravity extends it) is caught at once: the biceps
+  // gets the charge the forearm was locked with, the brake stays locked. The forearm's load at a flexed
+  // elbow and low shoulder can exceed the brake's kinetic torque (0.75 x static), so once it starts to slide
+  // it does not stop by itself, and the slip correction after the moving joint came too late: on the random
+  // cohort (seed 1) 26 of 100 trials ended in an elbow slide over the supervisor's 10 deg.
+  // The catch holds until the elbow's own activation takes over or a stop ends the movement, also between
+  // movements (the tracker check, the wait for the next choice): released at the movement's end, the
+  // forearm slid again in the next one (seed 1: R07 and R16, trial 5), and an elbow sliding in the tracker
+  // check was not caught at all (seed 4: R04).
   bool elbow_slip_catch = true;
   // With slip correction, a joint that ends the settle watch off target (more than slip_threshold_rad) after
   // its law locked it on target is corrected too, not only one that slipped that far from the lock: on the

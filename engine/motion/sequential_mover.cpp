@@ -22,12 +22,12 @@ SequentialMover::SequentialMover()
 
 void SequentialMover::configure(const MoverSetup& setup) {
   setup_ = setup;
+  elbowCatch_uC_ = 0.0;
+  stopped_ = false;
   const auto& stim = setup_.stimulation;
-  // The shoulder's charge bottoms out at the threshold (the paper) or at zero (ours: MotionConfig).
-  const double shoulderMin_uC =
-      setup_.config.shoulder_relaxes_to_zero ? 0.0 : muscle(stim, Muscle::DeltoidMedial).threshold_uC;
-  shoulderLaw_.configure(setup_.shoulder, shoulderMin_uC, muscle(stim, Muscle::DeltoidMedial).max_uC,
-                         setup_.config);
+  // The shoulder's charge bottoms out at the threshold (ours may relax below it: MotionConfig).
+  shoulderLaw_.configure(setup_.shoulder, muscle(stim, Muscle::DeltoidMedial).threshold_uC,
+                         muscle(stim, Muscle::DeltoidMedial).max_uC, setup_.config);
   rotationLaw_.configure(setup_.config.rotation_slope_uC, muscle(stim, Muscle::DeltoidAnterior).max_uC,
                          muscle(stim, Muscle::DeltoidPosterior).max_uC, setup_.config.rotation_learned_ramp_s,
                          approachSpeedBound(setup_.config.rotation_speed_limit_rad_s, setup_.config));
@@ -95,6 +95,7 @@ bool SequentialMover::resolveTargets(const MovementCommand& command, const Joint
 
 bool SequentialMover::start(const MovementCommand& command, const JointArray& measured, int learningKey) {
   failure_[0] = '\0';
+  stopped_ = false;
   learningKey_ = setup_.config.learning ? learningKey : -1;
   pendingOnset_.fill(std::nan(""));
   slips_ = 0;
@@ -104,7 +105,6 @@ bool SequentialMover::start(const MovementCommand& command, const JointArray& me
   handled_ = {};
   slipped_ = {};
   correctionCount_ = {};
-  elbowCatch_uC_ = 0.0;
   if (!resolveTargets(command, measured)) {
     outcome_ = MovementOutcome::Unreachable;
     busy_ = false;
@@ -170,7 +170,6 @@ void SequentialMover::beginNextJoint(const JointArray& measured) {
     return;
   }
   busy_ = false;
-  elbowCatch_uC_ = 0.0;
   commitLearning(measured);
   if (outcome_ == MovementOutcome::Reached) {
     for (std::size_t j = 0; j < kJointCount; ++j) {
@@ -278,18 +277,18 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
   }
 }
 
-// Gravity extends the forearm: while this movement runs, the biceps holds the locked elbow with the charge
-// it was last locked with (the closed loop's own, so within the calibrated maximum).
+// Gravity extends the forearm: until the elbow moves again, the biceps holds the locked elbow with the
+// charge it was last locked with (the closed loop's own, so within the calibrated maximum).
 void SequentialMover::catchSlidingElbow() {
   const bool elbowControlled = activeJoint_ == kElbow && activations_[kElbow].busy() &&
                                activations_[kElbow].phase() != JointPhase::RampUp;
-  if (setup_.config.elbow_slip_catch && busy_ && !elbowControlled) {
+  if (setup_.config.elbow_slip_catch && !stopped_ && !elbowControlled) {
     elbowCatch_uC_ = std::max(elbowCatch_uC_, elbowLaw_.lastIntensity());
   }
 }
 
 void SequentialMover::holdCaughtElbow(MoverTick& tick) const {
-  if (busy_ && elbowCatch_uC_ > 0.0) {
+  if (elbowCatch_uC_ > 0.0) {
     double& biceps = tick.command.charge_uC[index(Muscle::Biceps)];
     biceps = std::max(biceps, elbowCatch_uC_);  // in the elbow's ramp-up: whichever holds more
   }
@@ -300,6 +299,7 @@ MoverTick SequentialMover::step(const JointArray& measured) {
   lastMeasured_ = measured;
   watchLockedJoints(measured, tick);
   if (!busy_) {
+    holdCaughtElbow(tick);
     return tick;
   }
   if (activeJoint_ < 0) {
@@ -349,6 +349,7 @@ void SequentialMover::abort() {
     outcome_ = MovementOutcome::Aborted;
   }
   busy_ = false;
+  stopped_ = true;
   elbowCatch_uC_ = 0.0;
   activeJoint_ = -1;
 }

@@ -6,7 +6,7 @@
 // Beyond the paper: every locked joint is watched; one that drifts more than the slip threshold from
 // where it was locked is counted as a brake slip, and with slip correction it is driven back to its target
 // before the next joint moves (the paper names brake slip its largest error source, section 4). A locked
-// elbow sliding down is caught by the biceps while the other joint moves (MotionConfig::elbow_slip_catch).
+// elbow sliding down is caught by the biceps until the elbow moves again (MotionConfig::elbow_slip_catch).
 //
 // configure() allocates (call it outside the tick); start(), step() and abort() run in the tick thread
 // and are real-time safe.
@@ -109,9 +109,10 @@ class SequentialMover {
   // step() anchors its slip watch where the engaged brake holds it (still coasting in the stop's tick is
   // not a slip yet).
   int anchorAtNextStep_ = -1;
-  // MotionConfig::elbow_slip_catch: the biceps charge holding a locked elbow that began to slide down in
-  // this movement; 0 = none.
+  // MotionConfig::elbow_slip_catch: the biceps charge holding a locked elbow that began to slide down;
+  // 0 = none. Kept across movements until the elbow's own activation or abort().
   double elbowCatch_uC_ = 0.0;
+  bool stopped_ = false;  // abort() ended the movement: nothing is caught until the next start()
   // Per joint: ticks without drift since the last slip detection, -1 when no slip episode is open.
   static constexpr int kSlipEpisodeEndTicks = 25;
   std::array<int, kJointCount> quietTicks_{-1, -1, -1};

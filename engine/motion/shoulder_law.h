@@ -18,7 +18,8 @@ namespace reachstim::motion {
 class ShoulderLaw final : public JointLaw {
  public:
   // Allocates (controller polynomials); call outside the tick.
-  void configure(const control::RstDesign& design, double min_uC, double max_uC, const MotionConfig& config);
+  void configure(const control::RstDesign& design, double threshold_uC, double max_uC,
+                 const MotionConfig& config);
   // The intensity the next activation ramps to (initially the lower bound).
   void setStoredIntensity(double uC) { stored_ = uC; }
   double storedIntensity() const { return stored_; }
@@ -37,6 +38,10 @@ class ShoulderLaw final : public JointLaw {
   void finish(double lastSignal) override;
 
  private:
+  // MotionConfig::shoulder_relaxes_to_zero: the bound drops from the threshold to zero once the output has
+  // sat on the threshold for shoulder_relax_after_s with the arm above its reference.
+  void relaxIfPinnedAbove(double measured, double u);
+
   control::RstController controller_;
   control::CosineReference trajectory_;
   double min_ = 0.0;
@@ -49,6 +54,8 @@ class ShoulderLaw final : public JointLaw {
   int sample_ = 0;
   int settledSample_ = 0;
   int storeSamples_ = 25;
+  int relaxAfterSamples_ = -1;  // -1: the bound stays at the threshold
+  int pinnedSamples_ = 0;
   static constexpr int kStoreWindow = 25;  // 1 s at 25 Hz
   std::array<double, kStoreWindow> recent_{};
 };

@@ -8,6 +8,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -411,6 +412,59 @@ class TstSequentialMover : public QObject {
     QCOMPARE(mover.step(q).command.charge_uC[index(Muscle::Biceps)], 0.0);
   }
 
+  // Released at the movement's end, a caught forearm slid again in the next movement (cohort seed 1: R07 and
+  // R16), and one sliding while the mover was idle (the tracker check) was not caught at all (seed 4: R04).
+  // The catch holds across movements and while idle, until the elbow's own law moves it; a stop releases it
+  // and nothing is caught again until the next movement starts.
+  void aCaughtElbowStaysHeldUntilTheElbowMovesAgain() {
+    SequentialMover mover;
+    mover.configure(setupFor(true));
+    constexpr double kLocked_uC = 4.0;
+    mover.setStoredIntensities(muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC,
+                               kLocked_uC);
+    const auto biceps = [](const MoverTick& t) { return t.command.charge_uC[index(Muscle::Biceps)]; };
+    JointArray q{45 * kDeg, 15 * kDeg, 60 * kDeg};
+    mover.step(q);
+    QVERIFY(!mover.busy());
+    for (int i = 0; i < 4; ++i) {  // slides 2 deg while the mover is idle
+      q[2] -= 0.5 * kDeg;
+      mover.step(q);
+    }
+    QCOMPARE(biceps(mover.step(q)), kLocked_uC);
+    // A shoulder movement that tracks its reference exactly: caught throughout, and after it ends.
+    QVERIFY(mover.start(MovementCommand::toAngles({40 * kDeg, 15 * kDeg, q[2]}), q));
+    int ticks = 0;
+    for (; mover.busy() && ticks < 600; ++ticks) {
+      const MoverTick tick = mover.step(q);
+      QCOMPARE(biceps(tick), kLocked_uC);
+      QVERIFY(tick.command.brakes_lock[2]);
+      if (std::isfinite(tick.reference[0])) {
+        q[0] = tick.reference[0];
+      }
+    }
+    QVERIFY2(!mover.busy(), qPrintable(QString("still busy after %1 ticks").arg(ticks)));
+    for (int i = 0; i < 50; ++i) {
+      QCOMPARE(biceps(mover.step(q)), kLocked_uC);  // idle, waiting for the next choice
+    }
+    // The elbow's own activation takes over from the catch once its brake is released.
+    QVERIFY(mover.start(MovementCommand::toAngles({q[0], 15 * kDeg, q[2] + 10 * kDeg}), q));
+    bool elbowActive = false;
+    for (int i = 0; i < 600 && mover.busy() && !elbowActive; ++i) {
+      const MoverTick tick = mover.step(q);
+      if (tick.active_joint == 2 && tick.phase == JointPhase::RampUp) {
+        QVERIFY(biceps(tick) >= kLocked_uC);
+      }
+      elbowActive = tick.active_joint == 2 && tick.phase == JointPhase::Active;
+    }
+    QVERIFY(elbowActive);
+    mover.abort();
+    QCOMPARE(biceps(mover.step(q)), 0.0);
+    for (int i = 0; i < 6; ++i) {  // after a stop a slide is reported, never answered with stimulation
+      q[2] -= 0.5 * kDeg;
+      QCOMPARE(biceps(mover.step(q)), 0.0);
+    }
+  }
+
   // A shoulder that does not sink (a weight support that nearly balances the arm, the cohort's R15): lowering
   // it, our law relaxes the medial deltoid below its set-up threshold, down to zero
   // (MotionConfig::shoulder_relaxes_to_zero); the paper's stays at the threshold, still contracting.
@@ -426,7 +480,51 @@ class TstSequentialMover : public QObject {
     SequentialMover mover;
     prepare(mover, setup);
     const double threshold = muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC;
+    mover.setStoredIntensities(2.0 * threshold, 0.0);  // the law starts above the threshold, not on it
     const JointArray q{40 * kDeg, 0.0, 60 * kDeg};  // stays where it is, however the law drives it
+    mover.step(q);
+    QVERIFY(mover.start(MovementCommand::toAngles({20 * kDeg, 0.0, 60 * kDeg}), q));
+    std::vector<double> charges;  // of the shoulder's active ticks
+    for (int i = 0; i < 400 && mover.busy(); ++i) {
+      const MoverTick tick = mover.step(q);
+      if (tick.active_joint == 0 && tick.phase == JointPhase::Active) {
+        charges.push_back(tick.command.charge_uC[index(Muscle::DeltoidMedial)]);
+      }
+    }
+    const double lowest = charges.empty() ? 1e9 : *std::min_element(charges.begin(), charges.end());
+    QVERIFY(lowest < 1e9);  // the shoulder's law ran
+    if (relaxes) {
+      QVERIFY2(lowest < 0.5 * threshold,
+               qPrintable(QString("lowest %1 uC, threshold %2").arg(lowest).arg(threshold)));
+      QVERIFY(lowest >= 0.0);
+      // Only after the threshold held the arm up for shoulder_relax_after_s (the dead zone below it is
+      // where the RST's linear model swung R06's shoulder): every active tick before the first one below
+      // the threshold, that long, sat on it.
+      const auto below =
+          std::find_if(charges.begin(), charges.end(), [&](double u) { return u < threshold - 1e-9; });
+      const int pinnedTicks =
+          static_cast<int>(std::lround(setup.config.shoulder_relax_after_s / kSamplePeriod));
+      QVERIFY(below - charges.begin() >= pinnedTicks);
+      for (auto it = below - pinnedTicks; it != below; ++it) {
+        QVERIFY2(std::abs(*it - threshold) < 1e-9,
+                 qPrintable(QString("active tick %1: %2 uC, %3 ticks before the first below the threshold")
+                                .arg(it - charges.begin())
+                                .arg(*it)
+                                .arg(below - it)));
+      }
+    } else {
+      QVERIFY2(std::abs(lowest - threshold) < 1e-9,
+               qPrintable(QString("lowest %1 uC, threshold %2").arg(lowest).arg(threshold)));
+    }
+  }
+
+  // A shoulder that sinks as its reference asks is never driven below the threshold: the RST's model knows
+  // nothing of the muscle's dead zone there.
+  void aShoulderThatSinksAsAskedStaysAtItsThreshold() {
+    SequentialMover mover;
+    prepare(mover, setupFor(true));
+    const double threshold = muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC;
+    JointArray q{40 * kDeg, 0.0, 60 * kDeg};
     mover.step(q);
     QVERIFY(mover.start(MovementCommand::toAngles({20 * kDeg, 0.0, 60 * kDeg}), q));
     double lowest = 1e9;
@@ -434,17 +532,12 @@ class TstSequentialMover : public QObject {
       const MoverTick tick = mover.step(q);
       if (tick.active_joint == 0 && tick.phase == JointPhase::Active) {
         lowest = std::min(lowest, tick.command.charge_uC[index(Muscle::DeltoidMedial)]);
+        q[0] = tick.reference[0];  // follows the reference exactly
       }
     }
-    QVERIFY(lowest < 1e9);  // the shoulder's law ran
-    if (relaxes) {
-      QVERIFY2(lowest < 0.5 * threshold,
-               qPrintable(QString("lowest %1 uC, threshold %2").arg(lowest).arg(threshold)));
-      QVERIFY(lowest >= 0.0);
-    } else {
-      QVERIFY2(std::abs(lowest - threshold) < 1e-9,
-               qPrintable(QString("lowest %1 uC, threshold %2").arg(lowest).arg(threshold)));
-    }
+    QVERIFY(!mover.busy());
+    QVERIFY2(lowest < 1e9 && lowest >= threshold - 1e-9,
+             qPrintable(QString("lowest %1 uC, threshold %2").arg(lowest).arg(threshold)));
   }
 
   void slipOnALockedJointIsWatchedAndCorrected_data() {
