@@ -118,6 +118,15 @@ struct MotionConfig {
   // forearm slid again in the next one (seed 1: R07 and R16, trial 5), and an elbow sliding in the tracker
   // check was not caught at all (seed 4: R04).
   bool elbow_slip_catch = true;
+  // After the elbow locks, the biceps lets go of the forearm over this time instead of in one tick, the
+  // brake locked (0 = at once, the paper), and a slide of elbow_release_catch_rad in it is caught: the
+  // muscle still pulls, so the catch acts before the forearm has fallen its delay's worth. Let go in one
+  // tick, the forearm on a brake that could not hold it fell 6 deg before the catch, whose charge then held
+  // it (cohort seed 5, R18: every reach off target). With the release and the catch at 1.5 deg, seed 5's
+  // R06 fell through its brake in every trial, as the charge passed the holding one; at 0.75 deg (the
+  // encoder noise is about 0.5 deg) seeds 1-5 completed 100 of 100 trials each.
+  double elbow_release_s = 1.0;
+  double elbow_release_catch_rad = 0.75 * kDeg;
   // With slip correction, a joint that ends the settle watch off target (more than slip_threshold_rad) after
   // its law locked it on target is corrected too, not only one that slipped that far from the lock: on the
   // random cohort (seed 1) 17 of 39 `off_target` movements were elbows that locked up to 1 deg past the
@@ -166,6 +175,7 @@ inline MotionConfig paperMotionConfig() {
   c.rotation_speed_limit_rad_s = 0.0;
   c.elbow_speed_limit_rad_s = 0.0;
   c.elbow_slip_catch = false;
+  c.elbow_release_s = 0.0;
   c.shoulder_relaxes_to_zero = false;
   c.elbow_ramp_fraction = 0.5;  // 2.5.5: 50 % of the last intensity
   c.correct_settled_off = false;

@@ -23,6 +23,8 @@ SequentialMover::SequentialMover()
 void SequentialMover::configure(const MoverSetup& setup) {
   setup_ = setup;
   elbowCatch_uC_ = 0.0;
+  releaseLeft_ = 0;
+  releaseTicks_ = static_cast<int>(std::lround(setup_.config.elbow_release_s / kSamplePeriod));
   stopped_ = false;
   const auto& stim = setup_.stimulation;
   // The shoulder's charge bottoms out at the threshold (ours may relax below it: MotionConfig).
@@ -229,6 +231,10 @@ void SequentialMover::finishJoint(int joint, const JointArray& measured) {
         activation.end() == JointEnd::Reached ? activation.onsetSignal() : std::nan("");
   }
   activeSeconds_ += activation.activeSeconds();
+  if (joint == kElbow && releaseTicks_ > 0) {
+    releaseFrom_uC_ = elbowLaw_.lastIntensity();
+    releaseLeft_ = releaseTicks_;
+  }
   lockAngles_[joint] = measured[joint];
   quietTicks_[joint] = -1;
   const JointEnd end = activation.end();
@@ -259,7 +265,11 @@ void SequentialMover::watchLockedJoints(const JointArray& measured, MoverTick& t
       continue;
     }
     const bool drifted = std::abs(measured[j] - lockAngles_[j]) > setup_.config.slip_threshold_rad;
-    if (drifted && j == kElbow && measured[j] < lockAngles_[j]) {
+    // In its release the forearm is caught at a smaller slide: the biceps still pulls, so it comes back in
+    // less than its full delay.
+    const double catchAt =
+        releaseLeft_ > 0 ? setup_.config.elbow_release_catch_rad : setup_.config.slip_threshold_rad;
+    if (j == kElbow && lockAngles_[j] - measured[j] > catchAt) {
       catchSlidingElbow();
     }
     if (drifted) {
@@ -287,9 +297,13 @@ void SequentialMover::catchSlidingElbow() {
   }
 }
 
-void SequentialMover::holdCaughtElbow(MoverTick& tick) const {
+void SequentialMover::holdCaughtElbow(MoverTick& tick) {
+  double& biceps = tick.command.charge_uC[index(Muscle::Biceps)];
+  if (releaseLeft_ > 0) {
+    --releaseLeft_;
+    biceps = std::max(biceps, releaseFrom_uC_ * releaseLeft_ / releaseTicks_);
+  }
   if (elbowCatch_uC_ > 0.0) {
-    double& biceps = tick.command.charge_uC[index(Muscle::Biceps)];
     biceps = std::max(biceps, elbowCatch_uC_);  // in the elbow's ramp-up: whichever holds more
   }
 }
@@ -317,6 +331,7 @@ MoverTick SequentialMover::step(const JointArray& measured) {
   activation.law().applyCharges(jt.signal, tick.command.charge_uC);
   if (activeJoint_ == kElbow && jt.phase != JointPhase::RampUp) {
     elbowCatch_uC_ = 0.0;  // the elbow's own law holds it now
+    releaseLeft_ = 0;
   }
   holdCaughtElbow(tick);
   tick.command.brakes_lock[activeJoint_] = jt.brake_locked;
@@ -351,6 +366,7 @@ void SequentialMover::abort() {
   busy_ = false;
   stopped_ = true;
   elbowCatch_uC_ = 0.0;
+  releaseLeft_ = 0;
   activeJoint_ = -1;
 }
 

@@ -86,7 +86,7 @@ class SequentialMover {
   void finishJoint(int joint, const JointArray& measured);
   void watchLockedJoints(const JointArray& measured, MoverTick& tick);
   void catchSlidingElbow();
-  void holdCaughtElbow(MoverTick& tick) const;
+  void holdCaughtElbow(MoverTick& tick);
   void setFailure(const char* text);
   void beginActivation(int joint, const JointArray& measured, bool correction);
   void commitLearning(const JointArray& measured);
@@ -112,6 +112,11 @@ class SequentialMover {
   // MotionConfig::elbow_slip_catch: the biceps charge holding a locked elbow that began to slide down;
   // 0 = none. Kept across movements until the elbow's own activation or abort().
   double elbowCatch_uC_ = 0.0;
+  // MotionConfig::elbow_release_s: the biceps charge the forearm was locked with, and the ticks of its
+  // release left.
+  double releaseFrom_uC_ = 0.0;
+  int releaseLeft_ = 0;
+  int releaseTicks_ = 0;
   bool stopped_ = false;  // abort() ended the movement: nothing is caught until the next start()
   // Per joint: ticks without drift since the last slip detection, -1 when no slip episode is open.
   static constexpr int kSlipEpisodeEndTicks = 25;

@@ -48,7 +48,8 @@ bool drives(int joint, Muscle m) {
   return false;
 }
 
-// Every tick: at most one brake released, and only the active joint's; charges only on its muscles.
+// Every tick: at most one brake released, and only the active joint's; charges only on its muscles, but
+// for the biceps holding the locked forearm (MotionConfig::elbow_release_s, elbow_slip_catch).
 bool oneJointAtATime(const MoverRun& run, QString* why) {
   for (std::size_t i = 0; i < run.ticks.size(); ++i) {
     const MoverTick& t = run.ticks[i];
@@ -70,7 +71,8 @@ bool oneJointAtATime(const MoverRun& run, QString* why) {
       return false;
     }
     for (Muscle m : kAllMuscles) {
-      if (t.command.charge_uC[index(m)] != 0.0 && !drives(t.active_joint, m)) {
+      const bool holdingLockedForearm = m == Muscle::Biceps && t.command.brakes_lock[2];
+      if (t.command.charge_uC[index(m)] != 0.0 && !drives(t.active_joint, m) && !holdingLockedForearm) {
         *why = QString("tick %1: %2 stimulated while joint %3 is active")
                    .arg(i)
                    .arg(name(m).data())
@@ -465,6 +467,67 @@ class TstSequentialMover : public QObject {
     }
   }
 
+  // After the elbow locks, the biceps lets go over MotionConfig::elbow_release_s (the paper: at once), and
+  // a slide in the release is caught at elbow_release_catch_rad, before the slip threshold.
+  void theBicepsLetsGoOfALockedForearmGradually_data() {
+    QTest::addColumn<bool>("ours");
+    QTest::addColumn<bool>("slide");
+    QTest::newRow("ours, held") << true << false;
+    QTest::newRow("ours, sliding 1 deg") << true << true;
+    QTest::newRow("the paper's") << false << false;
+  }
+  void theBicepsLetsGoOfALockedForearmGradually() {
+    QFETCH(bool, ours);
+    QFETCH(bool, slide);
+    MoverSetup setup = setupFor(true);
+    if (!ours) {
+      setup.config.elbow_release_s = 0.0;
+      setup.config.elbow_slip_catch = false;
+    }
+    SequentialMover mover;
+    prepare(mover, setup);
+    const auto biceps = [](const MoverTick& t) { return t.command.charge_uC[index(Muscle::Biceps)]; };
+    JointArray q{30 * kDeg, 0.0, 60 * kDeg};
+    mover.step(q);
+    QVERIFY(mover.start(MovementCommand::toAngles({30 * kDeg, 0.0, 70 * kDeg}), q));
+    double lockCharge = 0.0;
+    for (int i = 0; i < 600 && mover.busy(); ++i) {
+      const MoverTick tick = mover.step(q);
+      if (tick.active_joint == 2 && tick.phase == JointPhase::Active) {
+        q[2] = std::min(q[2] + 0.4 * kDeg, 70 * kDeg);  // the forearm rises to the target
+      }
+      if (tick.active_joint == 2 && tick.phase == JointPhase::Locking) {
+        lockCharge = biceps(tick);
+        break;
+      }
+    }
+    QVERIFY2(lockCharge > 0.0, "the elbow locked with a charge");
+    std::vector<double> after;
+    const int releaseTicks = static_cast<int>(std::lround(MotionConfig{}.elbow_release_s / kSamplePeriod));
+    for (int i = 0; i < releaseTicks + 5; ++i) {
+      if (slide && i == 5) {
+        q[2] -= 1.0 * kDeg;  // below the 1.5 deg slip threshold
+      }
+      after.push_back(biceps(mover.step(q)));
+    }
+    if (!ours) {
+      QCOMPARE(after.front(), 0.0);
+    } else if (!slide) {
+      for (int i = 1; i < releaseTicks - 1; ++i) {
+        QVERIFY2(
+            after[i] > 0.0 && after[i] < after[i - 1],
+            qPrintable(
+                QString("tick %1 after the lock: %2 uC, before %3").arg(i).arg(after[i]).arg(after[i - 1])));
+      }
+      QVERIFY(after.front() < lockCharge);
+      QCOMPARE(after[releaseTicks - 1], 0.0);  // let go within the release: only the brake holds it
+      QCOMPARE(after.back(), 0.0);
+    } else {
+      QCOMPARE(after[5], lockCharge);  // caught at once, with the charge it was locked with
+      QCOMPARE(after.back(), lockCharge);
+    }
+  }
+
   // A shoulder that does not sink (a weight support that nearly balances the arm, the cohort's R15): lowering
   // it, our law relaxes the medial deltoid below its set-up threshold, down to zero
   // (MotionConfig::shoulder_relaxes_to_zero); the paper's stays at the threshold, still contracting.
@@ -481,7 +544,7 @@ class TstSequentialMover : public QObject {
     prepare(mover, setup);
     const double threshold = muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC;
     mover.setStoredIntensities(2.0 * threshold, 0.0);  // the law starts above the threshold, not on it
-    const JointArray q{40 * kDeg, 0.0, 60 * kDeg};  // stays where it is, however the law drives it
+    const JointArray q{40 * kDeg, 0.0, 60 * kDeg};     // stays where it is, however the law drives it
     mover.step(q);
     QVERIFY(mover.start(MovementCommand::toAngles({20 * kDeg, 0.0, 60 * kDeg}), q));
     std::vector<double> charges;  // of the shoulder's active ticks
