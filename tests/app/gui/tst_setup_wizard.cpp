@@ -112,7 +112,11 @@ class TstSetupWizard : public QObject {
     QVERIFY(QTest::qWaitFor([&] { return poses->model().poses.size() == 12; }, kWaitMs));
     for (int i = 0; i < 12; ++i) {
       QCOMPARE(poses->selectedPose(), i);
-      for (int attempt = 0; attempt < 3; ++attempt) {
+      // A resting pose fails when its 25 samples spread over 1.15 deg (pose_calibration_procedure.h); a still
+      // arm's encoder noise alone spreads 1.2 deg at times, and an arm still settling in its shells 1.4 deg
+      // (S1's third pose): re-recorded, it passes once settled, after a varying number of attempts when the
+      // machine is loaded.
+      for (int attempt = 0; attempt < 6; ++attempt) {
         const Hands placed = poses->model().poses[i].handHeld ? Hands::Holding : Hands::Off;
         QVERIFY(press(named(poses, "guideButton")));
         QVERIFY(QTest::qWaitFor([&] { return !poses->model().pending && poses->model().hands == placed; },
