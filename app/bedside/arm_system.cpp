@@ -338,7 +338,7 @@ ActuatorCommand ArmSystem::decide(const SensorFrame& frame, const TickContext& c
   applyCommands(now);
   startMovementIfDue(now, frame);
 
-  moved_ = mover_.step(frame.angles);
+  moved_ = mover_.step(frame.angles, movementRunning_ || !paused_);
   if (movementRunning_) {
     fatigue_.sample(moved_.command.charge_uC, frame.angles[index(Joint::ShoulderElevation)],
                     moved_.active_joint == static_cast<int>(index(Joint::ShoulderElevation)) &&

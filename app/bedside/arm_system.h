@@ -94,6 +94,9 @@ class ArmSystem final : public TickHandler, private StepClient {
   int objectSlot(std::string_view name) const;
   // Tick thread only; real-time safe.
   void tick(const TickContext& context) noexcept override;
+  // Tick thread: while paused (the therapist's Pause) nothing is stimulated between movements, not even a
+  // caught forearm's hold (SequentialMover::step); the running movement still finishes as it would.
+  void setPaused(bool paused) noexcept { paused_ = paused; }
 
   // Any thread except the tick; false when the mailbox is full.
   bool post(TaskCommand command, int argument = -1, const Eigen::Vector3d& values = Eigen::Vector3d::Zero());
@@ -173,6 +176,7 @@ class ArmSystem final : public TickHandler, private StepClient {
   motion::MoverTick moved_;  // this tick's mover output, from decide() to publish()
   MovementReport current_;
   bool movementRunning_ = false;
+  bool paused_ = false;
   JointArray movementTargets_{};  // the mover's targets at the movement's start
   bool trackerWithin_ = false;    // the last tracker check of this movement saw the hand within its threshold
   bool handTarget_ = false;       // this movement is a hand target (a learned offset may place it)

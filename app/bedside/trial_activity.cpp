@@ -41,6 +41,7 @@ TrialActivity::TrialActivity(std::unique_ptr<ArmSystem> system, const tasks::Tas
     : Activity(ActivityKind::Trial), system_(std::move(system)), task_(task), options_(options) {}
 
 void TrialActivity::run(const TickContext& local) noexcept {
+  system_->setPaused(paused_.load(std::memory_order_acquire));
   system_->tick(local);
 }
 

@@ -125,8 +125,13 @@ struct MotionConfig {
   // it (cohort seed 5, R18: every reach off target). With the release and the catch at 1.5 deg, seed 5's
   // R06 fell through its brake in every trial, as the charge passed the holding one; at 0.75 deg (the
   // encoder noise is about 0.5 deg) seeds 1-5 completed 100 of 100 trials each.
+  // The release starts once the forearm has slid in the trial (elbow_release_after_a_slide): released at
+  // every lock, the biceps of the tiring S5 (--fatigue-factor 3, 20 trials) saturated in 22 of 160
+  // movements and 9 of 20 trials succeeded; releasing only after a slide, 5 and 15 of 20, with seeds 1-6
+  // still completing 100 of 100 trials each (without any release: 1 and 18 of 20).
   double elbow_release_s = 1.0;
   double elbow_release_catch_rad = 0.75 * kDeg;
+  bool elbow_release_after_a_slide = true;
   // With slip correction, a joint that ends the settle watch off target (more than slip_threshold_rad) after
   // its law locked it on target is corrected too, not only one that slipped that far from the lock: on the
   // random cohort (seed 1) 17 of 39 `off_target` movements were elbows that locked up to 1 deg past the

@@ -24,6 +24,7 @@ void SequentialMover::configure(const MoverSetup& setup) {
   setup_ = setup;
   elbowCatch_uC_ = 0.0;
   releaseLeft_ = 0;
+  elbowSlidSinceConfigure_ = false;
   releaseTicks_ = static_cast<int>(std::lround(setup_.config.elbow_release_s / kSamplePeriod));
   stopped_ = false;
   const auto& stim = setup_.stimulation;
@@ -231,7 +232,9 @@ void SequentialMover::finishJoint(int joint, const JointArray& measured) {
         activation.end() == JointEnd::Reached ? activation.onsetSignal() : std::nan("");
   }
   activeSeconds_ += activation.activeSeconds();
-  if (joint == kElbow && releaseTicks_ > 0) {
+  // Only where the elbow's brake has let the forearm slide in this trial: the release tires the biceps.
+  const bool releases = !setup_.config.elbow_release_after_a_slide || elbowSlidSinceConfigure_;
+  if (joint == kElbow && releaseTicks_ > 0 && releases) {
     releaseFrom_uC_ = elbowLaw_.lastIntensity();
     releaseLeft_ = releaseTicks_;
   }
@@ -294,6 +297,7 @@ void SequentialMover::catchSlidingElbow() {
                                activations_[kElbow].phase() != JointPhase::RampUp;
   if (setup_.config.elbow_slip_catch && !stopped_ && !elbowControlled) {
     elbowCatch_uC_ = std::max(elbowCatch_uC_, elbowLaw_.lastIntensity());
+    elbowSlidSinceConfigure_ = true;
   }
 }
 
@@ -308,12 +312,16 @@ void SequentialMover::holdCaughtElbow(MoverTick& tick) {
   }
 }
 
-MoverTick SequentialMover::step(const JointArray& measured) {
+MoverTick SequentialMover::step(const JointArray& measured, bool holdWhileIdle) {
   MoverTick tick;
   lastMeasured_ = measured;
   watchLockedJoints(measured, tick);
   if (!busy_) {
-    holdCaughtElbow(tick);
+    if (holdWhileIdle) {
+      holdCaughtElbow(tick);
+    } else {
+      releaseLeft_ = 0;  // nothing stimulates: the brake alone holds the forearm
+    }
     return tick;
   }
   if (activeJoint_ < 0) {

@@ -66,7 +66,10 @@ class SequentialMover {
   // Begins a movement; false (and failureReason()) when the target cannot be reached. `learningKey` names
   // the movement across repetitions (its ordinal in the task); -1 = neither use nor update the learning.
   bool start(const MovementCommand& command, const JointArray& measured, int learningKey = -1);
-  MoverTick step(const JointArray& measured);
+  // `holdWhileIdle`: while the mover is not busy, a caught forearm is still held and a lock's release goes
+  // on (the task's tracker check, the questions between movements); false when nothing may be stimulated
+  // between movements (the therapist's pause). The catch is kept and holds again once a movement starts.
+  MoverTick step(const JointArray& measured, bool holdWhileIdle = false);
   void abort();
 
   bool busy() const { return busy_; }
@@ -117,7 +120,9 @@ class SequentialMover {
   double releaseFrom_uC_ = 0.0;
   int releaseLeft_ = 0;
   int releaseTicks_ = 0;
-  bool stopped_ = false;  // abort() ended the movement: nothing is caught until the next start()
+  bool stopped_ = false;
+  bool elbowSlidSinceConfigure_ = false;  // a catch fired since configure() (one trial)  // abort() ended the
+                                          // movement: nothing is caught until the next start()
   // Per joint: ticks without drift since the last slip detection, -1 when no slip episode is open.
   static constexpr int kSlipEpisodeEndTicks = 25;
   std::array<int, kJointCount> quietTicks_{-1, -1, -1};

@@ -415,9 +415,11 @@ class TstSequentialMover : public QObject {
   }
 
   // Released at the movement's end, a caught forearm slid again in the next movement (cohort seed 1: R07 and
-  // R16), and one sliding while the mover was idle (the tracker check) was not caught at all (seed 4: R04).
-  // The catch holds across movements and while idle, until the elbow's own law moves it; a stop releases it
-  // and nothing is caught again until the next movement starts.
+  // R16), and one sliding while the mover was idle in the tracker check was not caught at all (seed 4: R04).
+  // The catch holds while the mover is busy and, when its caller allows it, while idle (the tracker check,
+  // the questions); not allowed (the therapist's pause), it is kept without stimulating and holds again from
+  // the next movement's first tick, until the elbow's own law moves it. A stop releases it and nothing is
+  // caught again until the next movement starts.
   void aCaughtElbowStaysHeldUntilTheElbowMovesAgain() {
     SequentialMover mover;
     mover.configure(setupFor(true));
@@ -426,14 +428,16 @@ class TstSequentialMover : public QObject {
                                kLocked_uC);
     const auto biceps = [](const MoverTick& t) { return t.command.charge_uC[index(Muscle::Biceps)]; };
     JointArray q{45 * kDeg, 15 * kDeg, 60 * kDeg};
-    mover.step(q);
+    constexpr bool kHoldWhileIdle = true;
+    mover.step(q, kHoldWhileIdle);
     QVERIFY(!mover.busy());
     for (int i = 0; i < 4; ++i) {  // slides 2 deg while the mover is idle
       q[2] -= 0.5 * kDeg;
-      mover.step(q);
+      mover.step(q, kHoldWhileIdle);
     }
-    QCOMPARE(biceps(mover.step(q)), kLocked_uC);
-    // A shoulder movement that tracks its reference exactly: caught throughout, and after it ends.
+    QCOMPARE(biceps(mover.step(q, kHoldWhileIdle)), kLocked_uC);
+    QCOMPARE(biceps(mover.step(q)), 0.0);  // paused: nothing stimulates
+    // A shoulder movement that tracks its reference exactly: caught from its first tick, throughout.
     QVERIFY(mover.start(MovementCommand::toAngles({40 * kDeg, 15 * kDeg, q[2]}), q));
     int ticks = 0;
     for (; mover.busy() && ticks < 600; ++ticks) {
@@ -446,7 +450,8 @@ class TstSequentialMover : public QObject {
     }
     QVERIFY2(!mover.busy(), qPrintable(QString("still busy after %1 ticks").arg(ticks)));
     for (int i = 0; i < 50; ++i) {
-      QCOMPARE(biceps(mover.step(q)), kLocked_uC);  // idle, waiting for the next choice
+      QCOMPARE(biceps(mover.step(q, kHoldWhileIdle)), kLocked_uC);
+      QCOMPARE(biceps(mover.step(q)), 0.0);
     }
     // The elbow's own activation takes over from the catch once its brake is released.
     QVERIFY(mover.start(MovementCommand::toAngles({q[0], 15 * kDeg, q[2] + 10 * kDeg}), q));
@@ -467,17 +472,21 @@ class TstSequentialMover : public QObject {
     }
   }
 
-  // After the elbow locks, the biceps lets go over MotionConfig::elbow_release_s (the paper: at once), and
-  // a slide in the release is caught at elbow_release_catch_rad, before the slip threshold.
+  // After the elbow locks, the biceps lets go over MotionConfig::elbow_release_s (the paper: at once) once
+  // the forearm has slid through its brake in the trial (elbow_release_after_a_slide), and a slide in the
+  // release is caught at elbow_release_catch_rad, before the slip threshold.
   void theBicepsLetsGoOfALockedForearmGradually_data() {
     QTest::addColumn<bool>("ours");
-    QTest::addColumn<bool>("slide");
-    QTest::newRow("ours, held") << true << false;
-    QTest::newRow("ours, sliding 1 deg") << true << true;
-    QTest::newRow("the paper's") << false << false;
+    QTest::addColumn<bool>("slidBefore");  // the forearm slid 2 deg, and was caught, before the movement
+    QTest::addColumn<bool>("slide");       // it slides 1 deg in the release
+    QTest::newRow("ours, after a slide, held") << true << true << false;
+    QTest::newRow("ours, after a slide, sliding 1 deg") << true << true << true;
+    QTest::newRow("ours, no slide yet") << true << false << false;
+    QTest::newRow("the paper's, after a slide") << false << true << false;
   }
   void theBicepsLetsGoOfALockedForearmGradually() {
     QFETCH(bool, ours);
+    QFETCH(bool, slidBefore);
     QFETCH(bool, slide);
     MoverSetup setup = setupFor(true);
     if (!ours) {
@@ -487,8 +496,12 @@ class TstSequentialMover : public QObject {
     SequentialMover mover;
     prepare(mover, setup);
     const auto biceps = [](const MoverTick& t) { return t.command.charge_uC[index(Muscle::Biceps)]; };
-    JointArray q{30 * kDeg, 0.0, 60 * kDeg};
+    JointArray q{30 * kDeg, 0.0, 62 * kDeg};
     mover.step(q);
+    for (int i = 0; i < 4 && slidBefore; ++i) {
+      q[2] -= 0.5 * kDeg;
+      mover.step(q);
+    }
     QVERIFY(mover.start(MovementCommand::toAngles({30 * kDeg, 0.0, 70 * kDeg}), q));
     double lockCharge = 0.0;
     for (int i = 0; i < 600 && mover.busy(); ++i) {
@@ -508,9 +521,9 @@ class TstSequentialMover : public QObject {
       if (slide && i == 5) {
         q[2] -= 1.0 * kDeg;  // below the 1.5 deg slip threshold
       }
-      after.push_back(biceps(mover.step(q)));
+      after.push_back(biceps(mover.step(q, true)));  // the watch after the lock, then the tracker check
     }
-    if (!ours) {
+    if (!ours || !slidBefore) {
       QCOMPARE(after.front(), 0.0);
     } else if (!slide) {
       for (int i = 1; i < releaseTicks - 1; ++i) {
