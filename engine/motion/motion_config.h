@@ -114,9 +114,10 @@ struct MotionConfig {
   // it does not stop by itself, and the slip correction after the moving joint came too late: on the random
   // cohort (seed 1) 26 of 100 trials ended in an elbow slide over the supervisor's 10 deg.
   // The catch holds until the elbow's own activation takes over or a stop ends the movement, also between
-  // movements (the tracker check, the wait for the next choice): released at the movement's end, the
-  // forearm slid again in the next one (seed 1: R07 and R16, trial 5), and an elbow sliding in the tracker
-  // check was not caught at all (seed 4: R04).
+  // movements (the tracker check, the wait for the next choice; not while the therapist has paused):
+  // released at the movement's end, the forearm slid again in the next one (seed 1: R07 and R16, trial 5),
+  // and an elbow sliding in the tracker check was not caught at all (seed 4: R04). Held only within the
+  // movements and the tracker check, seeds 5 and 6 completed 90 and 95 of 100 trials (100 each held).
   bool elbow_slip_catch = true;
   // After the elbow locks, the biceps lets go of the forearm over this time instead of in one tick, the
   // brake locked (0 = at once, the paper), and a slide of elbow_release_catch_rad in it is caught: the
