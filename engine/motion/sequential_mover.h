@@ -89,6 +89,7 @@ class SequentialMover {
   void finishJoint(int joint, const JointArray& measured);
   void watchLockedJoints(const JointArray& measured, MoverTick& tick);
   void catchSlidingElbow();
+  // The biceps on the locked forearm: the lock's release (elbow_release_s) and the catch's hold.
   void holdCaughtElbow(MoverTick& tick);
   void setFailure(const char* text);
   void beginActivation(int joint, const JointArray& measured, bool correction);
@@ -120,9 +121,8 @@ class SequentialMover {
   double releaseFrom_uC_ = 0.0;
   int releaseLeft_ = 0;
   int releaseTicks_ = 0;
-  bool stopped_ = false;
-  bool elbowSlidSinceConfigure_ = false;  // a catch fired since configure() (one trial)  // abort() ended the
-                                          // movement: nothing is caught until the next start()
+  bool stopped_ = false;                  // abort() ended the movement: nothing is caught until start()
+  bool elbowSlidSinceConfigure_ = false;  // a catch fired since configure() (one trial)
   // Per joint: ticks without drift since the last slip detection, -1 when no slip episode is open.
   static constexpr int kSlipEpisodeEndTicks = 25;
   std::array<int, kJointCount> quietTicks_{-1, -1, -1};
