@@ -84,6 +84,10 @@ bool oneJointAtATime(const MoverRun& run, QString* why) {
   return true;
 }
 
+double biceps(const MoverTick& t) {
+  return t.command.charge_uC[index(Muscle::Biceps)];
+}
+
 bool everyTickLocked(const MoverRun& run, int joint) {
   for (const MoverTick& t : run.ticks) {
     if (!t.command.brakes_lock[static_cast<std::size_t>(joint)]) {
@@ -426,7 +430,6 @@ class TstSequentialMover : public QObject {
     constexpr double kLocked_uC = 4.0;
     mover.setStoredIntensities(muscle(s1_.calibration.stimulation, Muscle::DeltoidMedial).threshold_uC,
                                kLocked_uC);
-    const auto biceps = [](const MoverTick& t) { return t.command.charge_uC[index(Muscle::Biceps)]; };
     JointArray q{45 * kDeg, 15 * kDeg, 60 * kDeg};
     constexpr bool kHoldWhileIdle = true;
     mover.step(q, kHoldWhileIdle);
@@ -495,7 +498,6 @@ class TstSequentialMover : public QObject {
     }
     SequentialMover mover;
     prepare(mover, setup);
-    const auto biceps = [](const MoverTick& t) { return t.command.charge_uC[index(Muscle::Biceps)]; };
     JointArray q{30 * kDeg, 0.0, 62 * kDeg};
     mover.step(q);
     for (int i = 0; i < 4 && slidBefore; ++i) {
